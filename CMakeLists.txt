@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.18)
+project(capmob VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# --- dependencies --------------------------------------------------------
+# FLINT 3 carries Arb (flint/arb.h, library flint); Debian 12 ships Arb 2.23
+# standalone (package libflint-arb-dev: arb.h, library flint-arb) on FLINT 2.9.
+function(capmob_require var what package)
+  if(NOT ${var})
+    message(FATAL_ERROR "capmob needs ${what}: install the Debian package ${package} "
+                        "(apt-get install ${package}), or run tools/install-deps.sh")
+  endif()
+endfunction()
+
+find_path(GMP_INCLUDE_DIR gmp.h)
+find_library(GMP_LIBRARY gmp)
+capmob_require(GMP_LIBRARY "GMP" libgmp-dev)
+capmob_require(GMP_INCLUDE_DIR "GMP headers (gmp.h)" libgmp-dev)
+find_path(MPFR_INCLUDE_DIR mpfr.h)
+find_library(MPFR_LIBRARY mpfr)
+capmob_require(MPFR_INCLUDE_DIR "MPFR headers (mpfr.h)" libmpfr-dev)
+capmob_require(MPFR_LIBRARY "MPFR" libmpfr-dev)
+find_path(MPC_INCLUDE_DIR mpc.h)
+find_library(MPC_LIBRARY mpc)
+capmob_require(MPC_INCLUDE_DIR "MPC headers (mpc.h)" libmpc-dev)
+capmob_require(MPC_LIBRARY "MPC" libmpc-dev)
+find_path(FLINT_INCLUDE_DIR flint/flint.h)
+find_library(FLINT_LIBRARY flint)
+capmob_require(FLINT_INCLUDE_DIR "FLINT headers (flint/flint.h)" libflint-dev)
+capmob_require(FLINT_LIBRARY "FLINT" libflint-dev)
+
+set(ARB_LIBRARIES "")
+if(EXISTS "${FLINT_INCLUDE_DIR}/flint/arb.h")
+  # FLINT 3: Arb is part of libflint; its headers live in flint/.
+  set(ARB_INCLUDE_DIR "${FLINT_INCLUDE_DIR}/flint")
+  message(STATUS "capmob: using FLINT 3 (Arb inside libflint)")
+else()
+  find_path(ARB_INCLUDE_DIR arb.h)
+  find_library(ARB_LIBRARY NAMES flint-arb arb)
+  capmob_require(ARB_INCLUDE_DIR "Arb headers (arb.h)" libflint-arb-dev)
+  capmob_require(ARB_LIBRARY "Arb" libflint-arb-dev)
+  set(ARB_LIBRARIES ${ARB_LIBRARY})
+  message(STATUS "capmob: using standalone Arb ${ARB_LIBRARY} with FLINT 2")
+endif()
+
+# --- library and tool ----------------------------------------------------
+add_library(capmob
+  src/point.c src/mode_solve.c src/self_sum.c src/self_tail.c src/self_tail_table.c
+  src/table_poly.c src/self.c src/parse_number.c src/format.c src/version.c)
+target_include_directories(capmob PUBLIC include ${ARB_INCLUDE_DIR} ${FLINT_INCLUDE_DIR}
+                           ${MPC_INCLUDE_DIR} ${MPFR_INCLUDE_DIR} ${GMP_INCLUDE_DIR}
+                           PRIVATE src)
+target_link_libraries(capmob PUBLIC ${ARB_LIBRARIES} ${FLINT_LIBRARY} ${MPC_LIBRARY}
+                      ${MPFR_LIBRARY} ${GMP_LIBRARY} m)
+
+add_executable(capmob_cli src/main.c src/cli_args.c src/cli_eval.c src/cli_sweep.c src/cli_bench.c)
+set_target_properties(capmob_cli PROPERTIES OUTPUT_NAME capmob)
+target_include_directories(capmob_cli PRIVATE src)
+target_link_libraries(capmob_cli capmob)
+
+# --- tests -----------------------------------------------------------------
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,159 @@
+/* capmob: certified frequency-dependent mobility of a small particle moving
+   perpendicular to a spherical elastic capsule (Daddi-Moussa-Ider & Gekle).
+
+   Conventions are those of SPEC.md: lengths in units of the capsule radius,
+   x = xi = 1/(1+h), alpha and alphaB the shear and bending parameters.
+
+   Everything is computed in Arb ball arithmetic.  A function that returns a
+   ball returns an enclosure of the exact value for the exact inputs.  */
+
+#ifndef CAPMOB_H
+#define CAPMOB_H
+
+#include <stddef.h>
+#include "flint/fmpq.h"
+#include "arb.h"
+#include "acb.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define CAPMOB_VERSION "0.1.0"
+
+/* Status codes (distinct, never a global abort). */
+enum {
+    CAPMOB_OK = 0,
+    CAPMOB_ERR_TOLERANCE = 1,   /* tolerance not met within the limits */
+    CAPMOB_ERR_INPUT = 2,       /* invalid parameters */
+    CAPMOB_ERR_SINGULAR = 3     /* a per-mode system is singular */
+};
+
+/* ---------------------------------------------------------------- point --
+   The exact inputs of one evaluation: rationals, and complex rationals for
+   alpha and alphaB, each of which may instead be the limit "infinity".  */
+typedef struct
+{
+    fmpq_t b, h, C;
+    fmpq_t alpha_re, alpha_im;
+    fmpq_t alphaB_re, alphaB_im;
+    int alpha_inf, alphaB_inf;
+}
+capmob_point_struct;
+typedef capmob_point_struct capmob_point_t[1];
+
+void capmob_point_init(capmob_point_t p);
+void capmob_point_clear(capmob_point_t p);
+void capmob_point_set(capmob_point_t res, const capmob_point_t p);
+
+/* alpha = -4iBh/beta with B = 2/(1+C)  (shear, from the reduced frequency) */
+void capmob_point_set_beta(capmob_point_t p, const fmpq_t beta);
+/* alphaB = -6iB EB h^3/beta  (bending, from EB and beta) */
+void capmob_point_set_beta_EB(capmob_point_t p, const fmpq_t beta, const fmpq_t EB);
+/* alphaB = -32i h^3/betaB^3  (bending, from the reduced bending frequency) */
+void capmob_point_set_betaB(capmob_point_t p, const fmpq_t betaB);
+
+/* Physical validity (0 < b < h, C >= 0, not both limits).  Returns
+   CAPMOB_OK or CAPMOB_ERR_INPUT with a message naming the parameter. */
+int capmob_point_check(const capmob_point_t p, char *msg, size_t msglen);
+
+/* ---------------------------------------------------------------- params --
+   The point as balls at a working precision. */
+typedef struct
+{
+    arb_t b, h, C, x, y;        /* y = x^2 */
+    acb_t alpha, alphaB;
+    int alpha_inf, alphaB_inf;
+    int has_shear, has_bending; /* alpha != 0, alphaB != 0 (exactly) */
+    int is_real;                /* alpha, alphaB real or infinite: a real result */
+}
+capmob_params_struct;
+typedef capmob_params_struct capmob_params_t[1];
+
+void capmob_params_init(capmob_params_t par);
+void capmob_params_clear(capmob_params_t par);
+void capmob_params_set_point(capmob_params_t par, const capmob_point_t p, slong prec);
+
+/* ----------------------------------------------------------------- modes --
+   Solves the per-mode 2x2 system of SPEC.md for mode n >= 1:
+   A = A_{n-1}, E = E_n = 2B_{n-1} + A_{n+1}/(2n+3), given xn = x^n.
+   Returns CAPMOB_OK, or CAPMOB_ERR_SINGULAR when the determinant ball
+   contains zero. */
+int capmob_mode_solve(acb_t A, acb_t E, slong n, const capmob_params_t par,
+                      const arb_t xn, slong prec);
+
+/* ------------------------------------------------------------------ self --
+   The self-mobility correction dmu/mu0 = (3b/4) sum_{n>=1} g_n with
+   g_n = nu [A_{n-1} x^n/(2n-1) - E_n x^{n+2}], nu = n(n+1)
+   (a regrouping of the paper's mobilityCorrection; docs/self-mobility.md). */
+
+/* Upper bound on |(3b/4) sum_{n>N} g_n| (docs/tail-bound.md); +inf when no
+   bound could be proved at this N. */
+void capmob_self_tail_bound(mag_t bound, const capmob_params_t par, slong N, slong prec);
+
+/* The N-term partial sum with the tail bound added to its radius: an
+   enclosure of dmu/mu0.  Returns a status as capmob_mode_solve. */
+int capmob_self_sum(acb_t res, const capmob_params_t par, slong N, slong prec);
+
+/* Tolerances and limits of an adaptive evaluation. */
+typedef struct
+{
+    fmpq_t rel_tol, abs_tol;    /* radius <= max(abs_tol, rel_tol |z|) */
+    slong max_terms;            /* 0: default */
+    slong max_prec;             /* 0: default */
+    slong start_prec;           /* 0: chosen from the tolerance */
+}
+capmob_tol_struct;
+typedef capmob_tol_struct capmob_tol_t[1];
+
+void capmob_tol_init(capmob_tol_t tol);   /* 30 digits */
+void capmob_tol_clear(capmob_tol_t tol);
+void capmob_tol_set_digits(capmob_tol_t tol, slong digits);
+
+/* What an evaluation did. */
+typedef struct
+{
+    slong terms;                /* series terms summed explicitly */
+    slong prec;                 /* working precision of the final pass */
+    mag_t tail;                 /* the truncation bound that was used */
+    char reason[256];           /* why it failed, when it did */
+}
+capmob_info_struct;
+typedef capmob_info_struct capmob_info_t[1];
+
+void capmob_info_init(capmob_info_t info);
+void capmob_info_clear(capmob_info_t info);
+
+/* Adaptive: chooses N and the precision so that the radii of the real and
+   imaginary parts are at most max(abs_tol, rel_tol |z|).  Returns CAPMOB_OK,
+   or an error status with info->reason filled in (res then still holds a
+   valid enclosure, possibly wider than asked). */
+int capmob_self(acb_t res, capmob_info_t info, const capmob_point_t p,
+                const capmob_tol_t tol);
+
+/* True when the radii of res meet the tolerance (as in capmob eval). */
+int capmob_tol_met(const acb_t res, const capmob_tol_t tol, slong prec);
+
+/* ----------------------------------------------------------------- input --
+   Exact decimal ("0.1", "-1.5e-3") or rational ("2/3") to fmpq.  Returns 0 on
+   success, or -1 with a message.  NaN and infinities are refused here. */
+int capmob_parse_rational(fmpq_t res, const char *s, char *msg, size_t msglen);
+
+/* -------------------------------------------------------------- output --
+   Decimal midpoint with `digits` significant digits, and a decimal radius
+   (rounded up) that covers the exact value after the midpoint's rounding.
+   Strings are malloc'ed; free them with flint_free. */
+void capmob_format_ball(char **mid, char **rad, const arb_t x, slong digits);
+
+/* The correctly rounded double of every point of x, when all points round to
+   the same double: returns 1 and sets *d; otherwise returns 0. */
+int capmob_ball_get_double(double *d, const arb_t x);
+
+/* "flint X\narb Y\nmpfr Z\n..." for provenance. */
+const char *capmob_library_versions(void);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,60 @@
+/* The command-line interface's shared pieces (src/cli_*.c). */
+#ifndef CAPMOB_CLI_H
+#define CAPMOB_CLI_H
+
+#include "capmob.h"
+
+#define CLI_MAX_KEYS 16
+
+typedef struct
+{
+    int n;
+    char key[CLI_MAX_KEYS][32];
+    const char *val[CLI_MAX_KEYS];
+}
+cli_kv_t;
+
+typedef struct
+{
+    capmob_tol_t tol;
+    slong digits;               /* significant digits asked for */
+}
+cli_opts_t;
+
+int cli_key_is_known(const char *key);
+int cli_kv_add(cli_kv_t *kv, const char *arg, char *msg, size_t len);
+const char *cli_kv_get(const cli_kv_t *kv, const char *key);
+int cli_point_from_kv(capmob_point_t p, const cli_kv_t *kv, const char *quantity,
+                      char *msg, size_t len);
+
+void cli_opts_init(cli_opts_t *o);
+void cli_opts_clear(cli_opts_t *o);
+/* 1: argv[*i] is not an option; 0: parsed (and *i advanced past its value); -1: error */
+int cli_parse_options(cli_opts_t *o, int argc, char **argv, int *i, char *msg, size_t len);
+
+/* One evaluated row: the strings of the CSV columns after the inputs. */
+typedef struct
+{
+    char *re, *re_rad, *im, *im_rad;
+    slong terms, prec;
+    double seconds;
+    char tail[32];
+    char re_double[40], im_double[40];
+    int status;
+    char reason[256];
+}
+cli_row_t;
+
+int cli_eval_point(cli_row_t *row, const char *quantity, const capmob_point_t p,
+                   const cli_opts_t *o);
+void cli_row_clear(cli_row_t *row);
+extern const char *cli_row_header;
+void cli_row_print(FILE *f, const cli_row_t *row);
+
+int cli_is_quantity(const char *q, char *msg, size_t len);
+
+int cmd_eval(int argc, char **argv);
+int cmd_sweep(int argc, char **argv);
+int cmd_bench(int argc, char **argv);
+
+#endif

@@ -1,0 +1,329 @@
+/* key=value arguments of the command line, turned into an exact point.
+
+   The rules of SPEC.md: beta alone -> shear only; beta + EB -> both;
+   betaB alone -> bending only; alpha / alphaB as given.  A quantity given
+   twice (alpha with beta, alphaB with EB or betaB, ...) is an error, and so
+   is a key the quantity does not use. */
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include "cli.h"
+
+static const char *known_keys[] = {
+    "b", "h", "C", "alpha", "beta", "alphaB", "EB", "betaB", "theta", NULL
+};
+
+int
+cli_key_is_known(const char *key)
+{
+    int i;
+    for (i = 0; known_keys[i] != NULL; i++)
+        if (!strcmp(key, known_keys[i]))
+            return 1;
+    return 0;
+}
+
+int
+cli_kv_add(cli_kv_t *kv, const char *arg, char *msg, size_t len)
+{
+    const char *eq = strchr(arg, '=');
+    size_t klen;
+    int i;
+    if (eq == NULL || eq == arg)
+    {
+        snprintf(msg, len, "argument '%s' is not of the form key=value", arg);
+        return -1;
+    }
+    klen = eq - arg;
+    if (klen >= sizeof(kv->key[0]))
+    {
+        snprintf(msg, len, "argument '%s': key too long", arg);
+        return -1;
+    }
+    if (kv->n >= CLI_MAX_KEYS)
+    {
+        snprintf(msg, len, "too many key=value arguments");
+        return -1;
+    }
+    memcpy(kv->key[kv->n], arg, klen);
+    kv->key[kv->n][klen] = '\0';
+    if (!cli_key_is_known(kv->key[kv->n]))
+    {
+        snprintf(msg, len, "unknown key '%s' (known: b, h, C, alpha, beta, alphaB, EB, betaB, theta)",
+                 kv->key[kv->n]);
+        return -1;
+    }
+    for (i = 0; i < kv->n; i++)
+        if (!strcmp(kv->key[i], kv->key[kv->n]))
+        {
+            snprintf(msg, len, "key '%s' is given twice", kv->key[i]);
+            return -1;
+        }
+    kv->val[kv->n] = eq + 1;
+    kv->n++;
+    return 0;
+}
+
+const char *
+cli_kv_get(const cli_kv_t *kv, const char *key)
+{
+    int i;
+    for (i = 0; i < kv->n; i++)
+        if (!strcmp(kv->key[i], key))
+            return kv->val[i];
+    return NULL;
+}
+
+static int
+_rational(fmpq_t q, const cli_kv_t *kv, const char *key, char *msg, size_t len)
+{
+    char m[200];
+    if (capmob_parse_rational(q, cli_kv_get(kv, key), m, sizeof(m)) != 0)
+    {
+        snprintf(msg, len, "key '%s': %s", key, m);
+        return -1;
+    }
+    return 0;
+}
+
+/* complex: "re", "re,im", or "inf" */
+static int
+_complex(fmpq_t re, fmpq_t im, int *inf, const char *key, const char *val, char *msg, size_t len)
+{
+    char m[200], buf[256];
+    const char *comma;
+    *inf = 0;
+    if (!strcasecmp(val, "inf") || !strcasecmp(val, "infinity") || !strcasecmp(val, "+inf"))
+    {
+        *inf = 1;
+        fmpq_zero(re); fmpq_zero(im);
+        return 0;
+    }
+    comma = strchr(val, ',');
+    if (comma == NULL)
+    {
+        fmpq_zero(im);
+        if (capmob_parse_rational(re, val, m, sizeof(m)) != 0)
+            goto bad;
+        return 0;
+    }
+    if ((size_t) (comma - val) >= sizeof(buf))
+    {
+        snprintf(msg, len, "key '%s': value too long", key);
+        return -1;
+    }
+    memcpy(buf, val, comma - val);
+    buf[comma - val] = '\0';
+    if (capmob_parse_rational(re, buf, m, sizeof(m)) != 0
+        || capmob_parse_rational(im, comma + 1, m, sizeof(m)) != 0)
+        goto bad;
+    return 0;
+bad:
+    snprintf(msg, len, "key '%s': %s (a complex value is written re,im; the limit is inf)", key, m);
+    return -1;
+}
+
+int
+cli_point_from_kv(capmob_point_t p, const cli_kv_t *kv, const char *quantity,
+                  char *msg, size_t len)
+{
+    fmpq_t beta, EB, betaB;
+    int ret = -1, i;
+    const char *need[] = { "b", "h", NULL };
+    int has_alpha = cli_kv_get(kv, "alpha") != NULL, has_beta = cli_kv_get(kv, "beta") != NULL;
+    int has_alphaB = cli_kv_get(kv, "alphaB") != NULL, has_EB = cli_kv_get(kv, "EB") != NULL;
+    int has_betaB = cli_kv_get(kv, "betaB") != NULL;
+
+    fmpq_init(beta); fmpq_init(EB); fmpq_init(betaB);
+
+    if (cli_kv_get(kv, "theta") != NULL && !strcmp(quantity, "self"))
+    {
+        snprintf(msg, len, "key 'theta' is not used by quantity '%s'", quantity);
+        goto out;
+    }
+    for (i = 0; need[i] != NULL; i++)
+        if (cli_kv_get(kv, need[i]) == NULL)
+        {
+            snprintf(msg, len, "missing key '%s'", need[i]);
+            goto out;
+        }
+    if (has_alpha && has_beta)
+    {
+        snprintf(msg, len, "keys 'alpha' and 'beta' both give the shear parameter: give one");
+        goto out;
+    }
+    if (has_alphaB + has_EB + has_betaB > 1)
+    {
+        snprintf(msg, len, "keys '%s' and '%s' both give the bending parameter: give one",
+                 has_alphaB ? "alphaB" : "EB", has_betaB ? "betaB" : "EB");
+        goto out;
+    }
+    if (has_EB && !has_beta)
+    {
+        snprintf(msg, len, "key 'EB' needs 'beta' (EB = kappaB/(kappaS h^2) sets alphaB through beta)");
+        goto out;
+    }
+    if (!has_alpha && !has_beta && !has_alphaB && !has_betaB)
+    {
+        snprintf(msg, len, "missing key: the membrane needs one of 'beta', 'alpha', 'betaB', 'alphaB'");
+        goto out;
+    }
+
+    if (_rational(p->b, kv, "b", msg, len) || _rational(p->h, kv, "h", msg, len))
+        goto out;
+    if (cli_kv_get(kv, "C") != NULL && _rational(p->C, kv, "C", msg, len))
+        goto out;
+    if (capmob_point_check(p, msg, len) != CAPMOB_OK)
+        goto out;
+
+    if (has_beta)
+    {
+        if (_rational(beta, kv, "beta", msg, len))
+            goto out;
+        if (fmpq_sgn(beta) <= 0)
+        {
+            snprintf(msg, len, "key 'beta': the reduced frequency must be > 0");
+            goto out;
+        }
+        capmob_point_set_beta(p, beta);
+    }
+    if (has_alpha && _complex(p->alpha_re, p->alpha_im, &p->alpha_inf, "alpha",
+                              cli_kv_get(kv, "alpha"), msg, len))
+        goto out;
+    if (has_EB)
+    {
+        if (_rational(EB, kv, "EB", msg, len))
+            goto out;
+        if (fmpq_sgn(EB) < 0)
+        {
+            snprintf(msg, len, "key 'EB': the reduced bending modulus must be >= 0");
+            goto out;
+        }
+        capmob_point_set_beta_EB(p, beta, EB);
+    }
+    if (has_betaB)
+    {
+        if (_rational(betaB, kv, "betaB", msg, len))
+            goto out;
+        if (fmpq_sgn(betaB) <= 0)
+        {
+            snprintf(msg, len, "key 'betaB': the reduced bending frequency must be > 0");
+            goto out;
+        }
+        capmob_point_set_betaB(p, betaB);
+    }
+    if (has_alphaB && _complex(p->alphaB_re, p->alphaB_im, &p->alphaB_inf, "alphaB",
+                               cli_kv_get(kv, "alphaB"), msg, len))
+        goto out;
+    if (capmob_point_check(p, msg, len) != CAPMOB_OK)
+        goto out;
+    ret = 0;
+out:
+    fmpq_clear(beta); fmpq_clear(EB); fmpq_clear(betaB);
+    return ret;
+}
+
+int
+cli_parse_options(cli_opts_t *o, int argc, char **argv, int *i, char *msg, size_t len)
+{
+    const char *a = argv[*i], *v;
+    char m[200];
+    fmpq_t q;
+    int ret = 0;
+
+    if (strncmp(a, "--", 2) != 0)
+        return 1;                             /* not an option */
+    if (*i + 1 >= argc)
+    {
+        snprintf(msg, len, "option '%s' needs a value", a);
+        return -1;
+    }
+    v = argv[*i + 1];
+    fmpq_init(q);
+    if (!strcmp(a, "--digits"))
+    {
+        char *end;
+        long d = strtol(v, &end, 10);
+        if (*v == '\0' || *end != '\0' || d < 1 || d > 10000)
+        {
+            snprintf(msg, len, "option '--digits': '%s' is not a whole number of digits from 1 to 10000", v);
+            ret = -1;
+        }
+        else
+            capmob_tol_set_digits(o->tol, d), o->digits = d;
+    }
+    else if (!strcmp(a, "--rel-tol") || !strcmp(a, "--abs-tol"))
+    {
+        if (capmob_parse_rational(q, v, m, sizeof(m)) != 0)
+        {
+            snprintf(msg, len, "option '%s': %s", a, m);
+            ret = -1;
+        }
+        else if (fmpq_sgn(q) < 0 || (a[2] == 'r' && (fmpq_sgn(q) <= 0 || fmpq_cmp_ui(q, 1) >= 0)))
+        {
+            snprintf(msg, len, "option '%s': '%s' must be %s", a, v,
+                     a[2] == 'r' ? "> 0 and < 1" : ">= 0");
+            ret = -1;
+        }
+        else if (a[2] == 'r')
+        {
+            fmpq_set(o->tol->rel_tol, q);
+            /* digits to print: enough for the tolerance */
+            o->digits = FLINT_MAX(1, (slong) (-log10(fmpq_get_d(q)) + 0.999));
+        }
+        else
+            fmpq_set(o->tol->abs_tol, q);
+    }
+    else if (!strcmp(a, "--engine"))
+    {
+        if (!strcmp(v, "arb"))
+            ;
+        else if (!strcmp(v, "mpfr") || !strcmp(v, "double"))
+        {
+            snprintf(msg, len, "option '--engine': engine '%s' is not available yet in this version (only 'arb')", v);
+            ret = -1;
+        }
+        else
+        {
+            snprintf(msg, len, "option '--engine': unknown engine '%s' (arb, mpfr, double)", v);
+            ret = -1;
+        }
+    }
+    else if (!strcmp(a, "--max-terms"))
+    {
+        char *end;
+        long long t = strtoll(v, &end, 10);
+        if (*v == '\0' || *end != '\0' || t < 1 || t > (1LL << 40))
+        {
+            snprintf(msg, len, "option '--max-terms': '%s' is not a positive whole number", v);
+            ret = -1;
+        }
+        else
+            o->tol->max_terms = t;
+    }
+    else
+    {
+        snprintf(msg, len, "unknown option '%s'", a);
+        ret = -1;
+    }
+    fmpq_clear(q);
+    if (ret == 0)
+        *i += 1;
+    return ret;
+}
+
+void
+cli_opts_init(cli_opts_t *o)
+{
+    capmob_tol_init(o->tol);
+    o->digits = 30;
+}
+
+void
+cli_opts_clear(cli_opts_t *o)
+{
+    capmob_tol_clear(o->tol);
+}

@@ -1,0 +1,55 @@
+/* capmob: the command-line tool. */
+
+#include <stdio.h>
+#include <string.h>
+#include "cli.h"
+
+static void
+_usage(FILE *f)
+{
+    fprintf(f,
+        "capmob %s: certified hydrodynamic mobility of a particle near a spherical elastic capsule\n"
+        "\n"
+        "usage: capmob COMMAND ...\n"
+        "  eval QUANTITY key=value ...   one certified point, as CSV (see 'capmob eval --help')\n"
+        "  sweep QUANTITY key=value ...  a certified table over one swept key ('capmob sweep --help')\n"
+        "  bench [--quick]               median compute time per point\n"
+        "  version                       versions of capmob and of the libraries it uses\n"
+        "\n"
+        "Quantities: self (dmu/mu0, the particle self-mobility correction).\n"
+        "Conventions: SPEC.md; method and proofs: docs/.\n", CAPMOB_VERSION);
+}
+
+int
+main(int argc, char **argv)
+{
+    int ret;
+    if (argc < 2)
+    {
+        _usage(stderr);
+        return 2;
+    }
+    if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help"))
+    {
+        _usage(stdout);
+        return 0;
+    }
+    if (!strcmp(argv[1], "version") || !strcmp(argv[1], "--version"))
+    {
+        printf("capmob %s\n%s", CAPMOB_VERSION, capmob_library_versions());
+        return 0;
+    }
+    if (!strcmp(argv[1], "eval"))
+        ret = cmd_eval(argc, argv);
+    else if (!strcmp(argv[1], "sweep"))
+        ret = cmd_sweep(argc, argv);
+    else if (!strcmp(argv[1], "bench"))
+        ret = cmd_bench(argc, argv);
+    else
+    {
+        fprintf(stderr, "capmob: error: unknown command '%s' (eval, sweep, bench, version; --help)\n", argv[1]);
+        ret = 2;
+    }
+    flint_cleanup();
+    return ret;
+}

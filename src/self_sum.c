@@ -1,0 +1,79 @@
+/* The self-mobility series summed to a fixed number of terms.
+
+   dmu/mu0 = (3b/4) sum_{n>=1} g_n,  g_n = nu [A_{n-1} x^n/(2n-1) - E_n x^{n+2}].
+
+   This is the paper's mobilityCorrection, sum_{m>=0} 2(A_m - (m+1)(m+2)x^2 B_m)
+   x^{m+1}, with 2B_m = E_{m+1} - A_{m+2}/(2m+5) substituted and the A terms
+   collected by index (docs/self-mobility.md): each g_n needs mode n only. */
+
+#include "capmob_internal.h"
+
+int
+_capmob_self_term(acb_t g, slong n, const capmob_params_t par, const arb_t xn, slong prec)
+{
+    acb_t A, E;
+    arb_t t;
+    int status;
+
+    acb_init(A); acb_init(E); arb_init(t);
+    status = capmob_mode_solve(A, E, n, par, xn, prec);
+    if (status == CAPMOB_OK)
+    {
+        acb_mul_arb(A, A, xn, prec);
+        acb_div_si(A, A, 2 * n - 1, prec);
+        arb_mul(t, xn, par->y, prec);               /* x^{n+2} */
+        acb_mul_arb(E, E, t, prec);
+        acb_sub(g, A, E, prec);
+        acb_mul_si(g, g, n, prec);
+        acb_mul_si(g, g, n + 1, prec);
+    }
+    else
+        acb_indeterminate(g);
+    acb_clear(A); acb_clear(E); arb_clear(t);
+    return status;
+}
+
+/* With real parameters every term is real (the per-mode systems are real),
+   so the tail enlarges the real part only and the imaginary part stays an
+   exact zero. */
+void
+_capmob_add_tail(acb_t z, const capmob_params_t par, const mag_t tail)
+{
+    if (par->is_real)
+    {
+        arb_add_error_mag(acb_realref(z), tail);
+        arb_zero(acb_imagref(z));
+    }
+    else
+        acb_add_error_mag(z, tail);
+}
+
+int
+capmob_self_sum(acb_t res, const capmob_params_t par, slong N, slong prec)
+{
+    acb_t s, g;
+    arb_t xn, c;
+    mag_t tail;
+    slong n;
+    int status = CAPMOB_OK;
+
+    acb_init(s); acb_init(g); arb_init(xn); arb_init(c); mag_init(tail);
+    arb_one(xn);
+    for (n = 1; n <= N && status == CAPMOB_OK; n++)
+    {
+        arb_mul(xn, xn, par->x, prec);
+        status = _capmob_self_term(g, n, par, xn, prec);
+        acb_add(s, s, g, prec);
+    }
+    /* (3b/4) */
+    arb_mul_ui(c, par->b, 3, prec);
+    arb_mul_2exp_si(c, c, -2);
+    acb_mul_arb(res, s, c, prec);
+    capmob_self_tail_bound(tail, par, N, prec);
+    _capmob_add_tail(res, par, tail);
+    if (status != CAPMOB_OK)
+        acb_indeterminate(res);
+
+    acb_clear(s); acb_clear(g); arb_clear(xn); arb_clear(c); mag_clear(tail);
+    return status;
+}
