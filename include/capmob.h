@@ -63,6 +63,7 @@ typedef struct
 {
     arb_t b, h, C, x, y;        /* y = x^2 */
     acb_t alpha, alphaB;
+    acb_t alpha2, alpha_alphaB; /* alpha^2, alpha alphaB (finite parameters) */
     int alpha_inf, alphaB_inf;
     int has_shear, has_bending; /* alpha != 0, alphaB != 0 (exactly) */
     int is_real;                /* alpha, alphaB real or infinite: a real result */

@@ -48,13 +48,18 @@ void _capmob_self_tail_init(capmob_self_tail_t tail, const capmob_params_t par, 
 void _capmob_self_tail_clear(capmob_self_tail_t tail);
 void _capmob_self_tail_eval(mag_t bound, const capmob_self_tail_t tail, slong N);
 
-/* One term g_n of the self series (without the factor 3b/4); xn = x^n. */
+/* One term g_n of the self series (without the factor 3b/4); xn = x^n.
+   _capmob_self_term picks the fast real-coefficient form for finite
+   parameters (src/self_term.c) and the general solve for the limits. */
 int _capmob_self_term(acb_t g, slong n, const capmob_params_t par, const arb_t xn, slong prec);
+int _capmob_self_term_solve(acb_t g, slong n, const capmob_params_t par, const arb_t xn, slong prec);
+void _capmob_self_term_fast(acb_t g, slong n, const capmob_params_t par, const acb_t a2,
+                            const acb_t aab, const arb_t xn, slong prec);
 
 /* Adds a tail bound to an enclosure (to the real part only for real parameters). */
 void _capmob_add_tail(acb_t z, const capmob_params_t par, const mag_t tail);
 
-/* Bound sum_{n >= na} n^2 y^n for 0 <= y < 1 (+inf if the ratio test fails). */
+/* Upper bound of sum_{n >= na} n^2 y^n for 0 <= y < 1 (closed form). */
 void _capmob_sum_n2_geom_bound(mag_t res, const arb_t y, ulong na, slong prec);
 
 #endif

@@ -17,14 +17,14 @@ _arf_get_decimal(const arf_t a, slong digits, mpfr_rnd_t rnd)
     slong bits = FLINT_MAX(arf_bits(a), 2), len;
     int neg;
 
+    digits = FLINT_MAX(digits, 2);            /* mpfr_get_str needs n >= 2 */
     mpfr_init2(m, bits);
     arf_get_mpfr(m, a, MPFR_RNDN);            /* exact: m has enough bits */
     d = mpfr_get_str(NULL, &e, 10, digits, m, rnd);
     neg = (d[0] == '-');
     len = strlen(d) + 32;
     out = flint_malloc(len);
-    snprintf(out, len, "%s%c%s%s%se%+ld", neg ? "-" : "", d[neg],
-             digits > 1 ? "." : "", digits > 1 ? d + neg + 1 : "", "", (long) (e - 1));
+    snprintf(out, len, "%s%c.%se%+ld", neg ? "-" : "", d[neg], d + neg + 1, (long) (e - 1));
     mpfr_free_str(d);
     mpfr_clear(m);
     return out;
@@ -67,11 +67,16 @@ capmob_format_ball(char **mid, char **rad, const arb_t x, slong digits)
     fmpq_init(q); arb_init(p); arb_init(err); arf_init(u);
     prec = FLINT_MAX(arf_bits(arb_midref(x)), 4 * digits) + 64;
     if (capmob_parse_rational(q, *mid, msg, sizeof(msg)) != 0)
-        flint_abort();                        /* our own output always parses */
-    arb_set_fmpq(p, q, prec);
-    arb_sub(err, x, p, prec);
-    arb_get_abs_ubound_arf(u, err, prec);     /* >= |x_true - printed| */
-    if (arf_is_zero(u))
+        arf_pos_inf(u);                       /* exponent beyond the parser: no claim */
+    else
+    {
+        arb_set_fmpq(p, q, prec);
+        arb_sub(err, x, p, prec);
+        arb_get_abs_ubound_arf(u, err, prec); /* >= |x_true - printed| */
+    }
+    if (!arf_is_finite(u))
+        *rad = _strdup_flint("inf");
+    else if (arf_is_zero(u))
         *rad = _strdup_flint("0");
     else
         *rad = _arf_get_decimal(u, 3, MPFR_RNDU);

@@ -10,7 +10,7 @@
 #include <strings.h>
 #include "capmob.h"
 
-#define MAX_EXPONENT 100000
+#define MAX_EXPONENT 1000000
 
 static int
 _fail(char *msg, size_t len, const char *s, const char *why)

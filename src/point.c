@@ -99,6 +99,7 @@ capmob_params_init(capmob_params_t par)
     arb_init(par->b); arb_init(par->h); arb_init(par->C);
     arb_init(par->x); arb_init(par->y);
     acb_init(par->alpha); acb_init(par->alphaB);
+    acb_init(par->alpha2); acb_init(par->alpha_alphaB);
     par->alpha_inf = par->alphaB_inf = 0;
     par->has_shear = par->has_bending = par->is_real = 0;
 }
@@ -109,6 +110,7 @@ capmob_params_clear(capmob_params_t par)
     arb_clear(par->b); arb_clear(par->h); arb_clear(par->C);
     arb_clear(par->x); arb_clear(par->y);
     acb_clear(par->alpha); acb_clear(par->alphaB);
+    acb_clear(par->alpha2); acb_clear(par->alpha_alphaB);
 }
 
 void
@@ -140,6 +142,8 @@ capmob_params_set_point(capmob_params_t par, const capmob_point_t p, slong prec)
         arb_set_fmpq(acb_realref(par->alphaB), p->alphaB_re, prec);
         arb_set_fmpq(acb_imagref(par->alphaB), p->alphaB_im, prec);
     }
+    acb_sqr(par->alpha2, par->alpha, prec);
+    acb_mul(par->alpha_alphaB, par->alpha, par->alphaB, prec);
     par->has_shear = p->alpha_inf || !(fmpq_is_zero(p->alpha_re) && fmpq_is_zero(p->alpha_im));
     par->has_bending = p->alphaB_inf || !(fmpq_is_zero(p->alphaB_re) && fmpq_is_zero(p->alphaB_im));
     par->is_real = (p->alpha_inf || fmpq_is_zero(p->alpha_im))

@@ -11,6 +11,18 @@
 int
 _capmob_self_term(acb_t g, slong n, const capmob_params_t par, const arb_t xn, slong prec)
 {
+    if (!par->alpha_inf && !par->alphaB_inf)
+    {
+        _capmob_self_term_fast(g, n, par, par->alpha2, par->alpha_alphaB, xn, prec);
+        return acb_is_finite(g) ? CAPMOB_OK : CAPMOB_ERR_SINGULAR;
+    }
+    return _capmob_self_term_solve(g, n, par, xn, prec);
+}
+
+/* The same term from the general per-mode solve (the reference). */
+int
+_capmob_self_term_solve(acb_t g, slong n, const capmob_params_t par, const arb_t xn, slong prec)
+{
     acb_t A, E;
     arb_t t;
     int status;

@@ -17,30 +17,39 @@
 #define PIECE_BUDGET 4000
 #define NA_LIMIT (UWORD(1) << 50)
 
+/* sum_{n>=na} n^2 y^n = y^na [na^2/(1-y) + 2 na y/(1-y)^2 + y(1+y)/(1-y)^3],
+   exactly, for 0 <= y < 1 (expand (na+k)^2 and sum the three series in k). */
 void
 _capmob_sum_n2_geom_bound(mag_t res, const arb_t y, ulong na, slong prec)
 {
-    arb_t rho, t;
-    arb_init(rho); arb_init(t);
+    arb_t u, s, t, a;
+    arb_init(u); arb_init(s); arb_init(t); arb_init(a);
 
-    /* rho = ((na+1)/na)^2 y bounds the ratio of consecutive terms for n >= na */
-    arb_set_ui(rho, na + 1);
-    arb_div_ui(rho, rho, na, prec);
-    arb_sqr(rho, rho, prec);
-    arb_mul(rho, rho, y, prec);
-    arb_sub_ui(t, rho, 1, prec);
-    if (!arb_is_negative(t))
+    arb_sub_ui(u, y, 1, prec);
+    arb_neg(u, u);                            /* u = 1 - y */
+    if (!arb_is_positive(u) || arb_is_negative(y))
         mag_inf(res);
     else
     {
-        arb_neg(t, t);                        /* 1 - rho > 0 */
-        arb_pow_ui(rho, y, na, prec);
-        arb_mul_ui(rho, rho, na, prec);
-        arb_mul_ui(rho, rho, na, prec);
-        arb_div(rho, rho, t, prec);
-        arb_get_mag(res, rho);
+        arb_set_ui(a, na);
+        arb_sqr(s, a, prec);
+        arb_div(s, s, u, prec);               /* na^2/(1-y) */
+        arb_mul(t, a, y, prec);
+        arb_mul_2exp_si(t, t, 1);
+        arb_div(t, t, u, prec);
+        arb_div(t, t, u, prec);
+        arb_add(s, s, t, prec);               /* + 2 na y/(1-y)^2 */
+        arb_add_ui(t, y, 1, prec);
+        arb_mul(t, t, y, prec);
+        arb_div(t, t, u, prec);
+        arb_div(t, t, u, prec);
+        arb_div(t, t, u, prec);
+        arb_add(s, s, t, prec);               /* + y(1+y)/(1-y)^3 */
+        arb_pow_ui(t, y, na, prec);
+        arb_mul(s, s, t, prec);
+        arb_get_mag(res, s);
     }
-    arb_clear(rho); arb_clear(t);
+    arb_clear(u); arb_clear(s); arb_clear(t); arb_clear(a);
 }
 
 /* Upper bound of |P(t)| over |t - m| <= r from the Taylor coefficients e of

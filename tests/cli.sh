@@ -1,0 +1,98 @@
+#!/usr/bin/env bash
+# The command line: the eval contract (header, one row, exit 0) and bad input
+# refused with a non-zero exit, a message naming the key, and nothing on
+# stdout.  Usage: cli.sh PATH/TO/capmob
+set -u
+capmob=$1
+pass=0 fail=0
+out=$(mktemp) err=$(mktemp)
+trap 'rm -f "$out" "$err"' EXIT
+
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
+
+# refuse WORD ARGS...: non-zero exit, WORD in stderr, empty stdout
+refuse() {
+    local word=$1; shift
+    "$capmob" "$@" >"$out" 2>"$err"
+    local rc=$?
+    if [ $rc -ne 0 ] && grep -q -- "$word" "$err" && [ ! -s "$out" ] && ! grep -qi "segmentation\|abort" "$err"; then
+        ok
+    else
+        bad "capmob $* -> rc=$rc, stderr: $(cat "$err"), stdout: $(head -c 200 "$out")"
+    fi
+}
+
+base="b=1/10 h=1/5"
+refuse "'b'" eval self b=1/5 h=1/5 beta=1                 # b >= h
+refuse "'b'" eval self b=1/2 h=1/5 beta=1
+refuse "'h'" eval self b=1/10 h=0 beta=1                  # h <= 0
+refuse "'h'" eval self b=1/10 h=-1 beta=1
+refuse "'b'" eval self b=0 h=1/5 beta=1                   # b <= 0
+refuse "'b'" eval self b=-0.1 h=1/5 beta=1
+refuse "'C'" eval self $base C=-1 beta=1                  # C < 0
+refuse "'beta'" eval self $base beta=0                    # beta <= 0
+refuse "'beta'" eval self $base beta=-2
+refuse "'EB'" eval self $base beta=1 EB=-1                # EB < 0
+refuse "'betaB'" eval self $base betaB=0
+refuse "'b'" eval self b=nan h=1/5 beta=1                 # NaN
+refuse "'beta'" eval self $base beta=NaN
+refuse "'h'" eval self b=1/10 h=inf beta=1                # inf where finite only
+refuse "'beta'" eval self $base beta=inf
+refuse "'C'" eval self $base C=inf beta=1
+refuse "'b'" eval self b=abc h=1/5 beta=1                 # does not parse
+refuse "'beta'" eval self $base beta=1.2.3
+refuse "'alpha'" eval self $base alpha=1,x
+refuse "'x'" eval self $base beta=1 x=2                   # unknown key
+refuse "'alpha'" eval self $base alpha=1 beta=1           # same quantity twice
+refuse "'alphaB'" eval self $base beta=1 alphaB=1 EB=1
+refuse "'EB'" eval self $base beta=1 EB=1 betaB=1
+refuse "'b'" eval self $base b=1/20 beta=1                # a key twice
+refuse "'b'" eval self h=1/5 beta=1                       # missing key
+refuse "'h'" eval self b=1/10 beta=1
+refuse "beta" eval self $base                             # no membrane at all
+refuse "'EB'" eval self $base EB=1                        # EB without beta
+refuse "'theta'" eval self $base beta=1 theta=1           # a key self does not use
+refuse "'nonsense'" eval nonsense $base beta=1            # unknown quantity
+refuse "'--digits'" eval self $base beta=1 --digits 0      # nonsensical digits
+refuse "'--digits'" eval self $base beta=1 --digits abc
+refuse "'--digits'" eval self $base beta=1 --digits 2.5
+refuse "'--digits'" eval self $base beta=1 --digits -3
+refuse "'--digits'" eval self $base beta=1 --digits
+refuse "'--rel-tol'" eval self $base beta=1 --rel-tol 0
+refuse "'--rel-tol'" eval self $base beta=1 --rel-tol 2
+refuse "'--abs-tol'" eval self $base beta=1 --abs-tol -1
+refuse "'--engine'" eval self $base beta=1 --engine quantum
+refuse "'--bogus'" eval self $base beta=1 --bogus 1
+refuse "alpha" eval self $base alpha=inf alphaB=inf        # ambiguous double limit
+refuse "unknown command" frobnicate
+refuse "max-terms" eval self b=1/2000 h=1/1000 beta=1 --max-terms 100   # cannot be met: says why
+
+# the contract: header + one row, the columns in order, exit 0
+"$capmob" eval self $base C=1 beta=1 >"$out" 2>"$err"
+rc=$?
+if [ $rc -eq 0 ] && [ "$(wc -l <"$out")" -eq 2 ] \
+   && head -1 "$out" | grep -q '^re,re_rad,im,im_rad,terms,seconds,' \
+   && [ "$(tail -1 "$out" | awk -F, '{print NF}')" -eq "$(head -1 "$out" | awk -F, '{print NF}')" ]; then
+    ok
+else
+    bad "eval self: rc=$rc $(cat "$out" "$err")"
+fi
+# the radii meet the tolerance: re_rad <= 1e-30 |z| (checked with bc, independently of the tool)
+row=$(tail -1 "$out")
+IFS=, read -r re rr im ir _ <<<"$row"
+tobc() { echo "$1" | sed -E 's/[eE]\+?(-?[0-9]+)/*10^(\1)/'; }
+chk=$(echo "scale=80; re=$(tobc "$re"); im=$(tobc "$im"); z=sqrt(re^2+im^2); ($(tobc "$rr") <= z*10^(-30)) && ($(tobc "$ir") <= z*10^(-30))" | bc -l)
+[ "$chk" = 1 ] && ok || bad "radii $rr, $ir not within 1e-30 |z| for $re, $im"
+
+# --help exits 0 and says how to call
+"$capmob" --help >"$out" 2>&1 && grep -q "eval" "$out" && ok || bad "--help"
+"$capmob" eval --help >"$out" 2>&1 && grep -q "key" "$out" && ok || bad "eval --help"
+
+# sweep: all points or none
+"$capmob" sweep self $base C=1 --log beta=1e-2:1e2:5 --digits 10 >"$out" 2>"$err" \
+    && [ "$(wc -l <"$out")" -eq 6 ] && ok || bad "sweep: $(cat "$err")"
+refuse "'beta'" sweep self $base --list beta=1,-1,2
+
+echo "$pass passed, $fail failed"
+[ $fail -eq 0 ]

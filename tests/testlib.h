@@ -1,0 +1,96 @@
+/* A minimal harness in the style of FLINT's test programs: random inputs,
+   iteration counts scaled by CAPMOB_TEST_MULTIPLIER, the failing inputs
+   printed, and one closing line "N passed, N failed". */
+#ifndef CAPMOB_TESTLIB_H
+#define CAPMOB_TESTLIB_H
+
+#include <stdio.h>
+#include <stdlib.h>
+#include "capmob.h"
+#include "flint/fmpq.h"
+
+static long test_passed = 0, test_failed = 0;
+
+#define CHECK(cond, ...)                                                    \
+    do {                                                                    \
+        if (cond)                                                           \
+            test_passed++;                                                  \
+        else                                                                \
+        {                                                                   \
+            test_failed++;                                                  \
+            printf("FAIL %s:%d: %s\n  ", __FILE__, __LINE__, #cond);        \
+            printf(__VA_ARGS__);                                            \
+            printf("\n");                                                   \
+        }                                                                   \
+    } while (0)
+
+/* CHECK, and on failure also the parameter point */
+#define CHECKP(cond, point, ...)                                            \
+    do {                                                                    \
+        if (cond)                                                           \
+            test_passed++;                                                  \
+        else                                                                \
+        {                                                                   \
+            test_failed++;                                                  \
+            printf("FAIL %s:%d: %s\n  ", __FILE__, __LINE__, #cond);        \
+            printf(__VA_ARGS__);                                            \
+            printf("\n  at ");                                              \
+            test_print_point(point);                                        \
+            printf("\n");                                                   \
+        }                                                                   \
+    } while (0)
+
+static void test_print_point(const capmob_point_t p);
+
+static int
+test_iterations(int base)
+{
+    const char *m = getenv("CAPMOB_TEST_MULTIPLIER");
+    double f = m ? atof(m) : 1.0;
+    int n = (int) (base * f);
+    return n < 1 ? 1 : n;
+}
+
+static int
+test_finish(void)
+{
+    printf("%ld passed, %ld failed\n", test_passed, test_failed);
+    flint_cleanup();
+    return test_failed ? 1 : 0;
+}
+
+/* random rational in [lo, hi) with denominator 2^bits */
+static void
+test_rand_fmpq(fmpq_t q, flint_rand_t st, double lo, double hi)
+{
+    fmpz_t num, den;
+    fmpz_init(num); fmpz_init(den);
+    fmpz_one(den);
+    fmpz_mul_2exp(den, den, 20);
+    fmpz_set_si(num, (slong) ((lo + (hi - lo) * (n_randint(st, 1 << 20) / 1048576.0)) * 1048576.0));
+    fmpq_set_fmpz_frac(q, num, den);
+    fmpz_clear(num); fmpz_clear(den);
+}
+
+/* random complex of modulus about 10^[e0, e1), random argument */
+static void
+test_rand_complex(fmpq_t re, fmpq_t im, flint_rand_t st, double e0, double e1)
+{
+    double m = pow(10.0, e0 + (e1 - e0) * (n_randint(st, 1000) / 1000.0));
+    double a = 6.283185307179586 * (n_randint(st, 1000) / 1000.0);
+    fmpq_set_si(re, (slong) (m * cos(a) * 1e6), 1000000);
+    fmpq_set_si(im, (slong) (m * sin(a) * 1e6), 1000000);
+    if (fmpq_is_zero(re) && fmpq_is_zero(im))
+        fmpq_set_si(im, -1, 1000);
+}
+
+static void
+test_print_point(const capmob_point_t p)
+{
+    printf("b = %g, h = %g, C = %g, alpha = %s(%g, %g), alphaB = %s(%g, %g)",
+           fmpq_get_d(p->b), fmpq_get_d(p->h), fmpq_get_d(p->C),
+           p->alpha_inf ? "inf " : "", fmpq_get_d(p->alpha_re), fmpq_get_d(p->alpha_im),
+           p->alphaB_inf ? "inf " : "", fmpq_get_d(p->alphaB_re), fmpq_get_d(p->alphaB_im));
+}
+
+#endif
