@@ -51,6 +51,9 @@ void cli_row_clear(cli_row_t *row);
 extern const char *cli_row_header;
 void cli_row_print(FILE *f, const cli_row_t *row);
 
+/* monotonic wall time in seconds */
+double cli_now(void);
+
 int cli_is_quantity(const char *q, char *msg, size_t len);
 
 int cmd_eval(int argc, char **argv);

@@ -14,14 +14,6 @@ _cmp(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-static double
-_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
 /* median seconds of `reps` evaluations of self at b, h = 2b, beta, digits */
 static int
 _bench_point(const char *b, const char *beta, const char *EB, slong digits, int reps,
@@ -53,9 +45,9 @@ _bench_point(const char *b, const char *beta, const char *EB, slong digits, int 
     capmob_tol_set_digits(tol, digits);
     for (r = 0; r < reps && status == CAPMOB_OK; r++)
     {
-        double t0 = _now();
+        double t0 = cli_now();
         status = capmob_self(z, info, p, tol);
-        t[r] = _now() - t0;
+        t[r] = cli_now() - t0;
     }
     qsort(t, reps, sizeof(double), _cmp);
     *median = t[reps / 2];

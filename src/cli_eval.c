@@ -8,6 +8,14 @@
 const char *cli_row_header =
     "re,re_rad,im,im_rad,terms,seconds,prec,tail_bound,re_double,im_double,certified";
 
+double
+cli_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
 int
 cli_is_quantity(const char *q, char *msg, size_t len)
 {
@@ -18,14 +26,6 @@ cli_is_quantity(const char *q, char *msg, size_t len)
     else
         snprintf(msg, len, "unknown quantity '%s' (self, pair, ur, utheta, planar-self)", q);
     return 0;
-}
-
-static double
-_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
 /* Is the printed radius (an exact decimal) within the tolerance? */
@@ -74,9 +74,9 @@ cli_eval_point(cli_row_t *row, const char *quantity, const capmob_point_t p,
     memset(row, 0, sizeof(*row));
     acb_init(z);
     capmob_info_init(info);
-    t0 = _now();
+    t0 = cli_now();
     status = capmob_self(z, info, p, o->tol);
-    row->seconds = _now() - t0;
+    row->seconds = cli_now() - t0;
     row->terms = info->terms;
     row->prec = info->prec;
     {

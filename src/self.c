@@ -105,6 +105,23 @@ _initial_terms(const capmob_point_t p, const capmob_tol_t tol)
     return FLINT_MAX((slong) n, 4);
 }
 
+/* How many more terms to try when the bound is still above the threshold:
+   the terms decay like y^n, so about ln(bound/thr)/ln(1/y) more, plus a small margin
+   for the polynomial factor; at least 8, at most N (geometric growth). */
+static slong
+_more_terms(const mag_t bound, const mag_t thr, const capmob_point_t p, slong N)
+{
+    double lb = mag_get_d_log2_approx(bound), lt = mag_get_d_log2_approx(thr);
+    double ly = 2.0 * log1p(fmpq_get_d(p->h)) / log(2.0);    /* log2(1/y) */
+    double extra;
+    if (!mag_is_finite(bound) || mag_is_zero(thr) || !(ly > 0))
+        return FLINT_MAX(16, N / 4);
+    extra = (lb - lt) / ly + 4;
+    if (!(extra < N))
+        extra = N;
+    return FLINT_MAX(8, (slong) extra);
+}
+
 /* One pass at a fixed precision.  Returns CAPMOB_OK when the tail bound has
    become small against the tolerance, CAPMOB_ERR_TOLERANCE when the term limit
    was hit, CAPMOB_ERR_SINGULAR from the modes. */
@@ -151,7 +168,7 @@ _self_pass(acb_t res, slong *terms, mag_t tail_used, const capmob_params_t par,
             status = CAPMOB_ERR_TOLERANCE;
             break;
         }
-        N = FLINT_MIN(max_terms, N + FLINT_MAX(16, N / 4));
+        N = FLINT_MIN(max_terms, N + _more_terms(bound, thr, p, N));
     }
 done:
     acb_set(res, z);

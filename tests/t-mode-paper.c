@@ -25,7 +25,7 @@ main(void)
     capmob_point_init(p); capmob_params_init(par);
     acb_init(A); acb_init(B); acb_init(Ap); acb_init(Bp); arb_init(a); arb_init(b);
 
-    for (iter = 0; iter < test_iterations(40); iter++)
+    for (iter = 0; iter < test_iterations(100); iter++)
     {
         prec = 64 + n_randint(st, 400);
         test_rand_fmpq(p->h, st, 0.05, 3.0);

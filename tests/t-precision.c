@@ -21,7 +21,7 @@ main(void)
         acb_init(z[k]);
     acb_init(lo); acb_init(hi);
 
-    for (iter = 0; iter < test_iterations(12); iter++)
+    for (iter = 0; iter < test_iterations(40); iter++)
     {
         test_rand_fmpq(p->h, st, 0.1, 2.0);
         fmpq_div_2exp(p->b, p->h, 1);

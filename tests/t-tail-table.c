@@ -22,24 +22,14 @@ main(void)
     capmob_point_init(p); capmob_params_init(par);
     acb_init(g); acb_init(G); arb_init(xn); arb_init(t);
 
-    for (iter = 0; iter < test_iterations(400); iter++)
+    for (iter = 0; iter < test_iterations(3000); iter++)
     {
         slong n = 2 + n_randint(st, iter % 2 ? 20 : 20000), prec = 128 + n_randint(st, 200);
         int model = n_randint(st, 5);
         test_rand_fmpq(p->h, st, 0.01, 3.0);
         fmpq_div_2exp(p->b, p->h, 1);
         test_rand_fmpq(p->C, st, 0.0, 10.0);
-        p->alpha_inf = p->alphaB_inf = 0;
-        test_rand_complex(p->alpha_re, p->alpha_im, st, -4, 4);
-        test_rand_complex(p->alphaB_re, p->alphaB_im, st, -4, 4);
-        if (model == 1)
-            fmpq_zero(p->alphaB_re), fmpq_zero(p->alphaB_im);
-        else if (model == 2)
-            fmpq_zero(p->alpha_re), fmpq_zero(p->alpha_im);
-        else if (model == 3)
-            p->alpha_inf = 1;
-        else if (model == 4)
-            p->alphaB_inf = 1;
+        test_rand_membrane(p, st, model, -4, 4, -4, 4);
         capmob_params_set_point(par, p, prec);
         arb_pow_ui(xn, par->x, n, prec);
         _capmob_self_term(g, n, par, xn, prec);

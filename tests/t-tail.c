@@ -17,7 +17,7 @@ main(void)
     capmob_point_init(p); capmob_params_init(par);
     acb_init(s1); acb_init(s3);
 
-    for (iter = 0; iter < test_iterations(300); iter++)
+    for (iter = 0; iter < test_iterations(2000); iter++)
     {
         slong N = 2 + n_randint(st, 80), prec = 64 + n_randint(st, 200);
         int model = n_randint(st, 5);
@@ -25,17 +25,7 @@ main(void)
         test_rand_fmpq(p->b, st, 0.01, 0.99);
         fmpq_mul(p->b, p->b, p->h);
         test_rand_fmpq(p->C, st, 0.0, 4.0);
-        p->alpha_inf = p->alphaB_inf = 0;
-        test_rand_complex(p->alpha_re, p->alpha_im, st, -3, 3);
-        test_rand_complex(p->alphaB_re, p->alphaB_im, st, -4, 2);
-        if (model == 1)                       /* shear only */
-            fmpq_zero(p->alphaB_re), fmpq_zero(p->alphaB_im);
-        else if (model == 2)                  /* bending only */
-            fmpq_zero(p->alpha_re), fmpq_zero(p->alpha_im);
-        else if (model == 3)
-            p->alpha_inf = 1;
-        else if (model == 4)
-            p->alphaB_inf = 1;
+        test_rand_membrane(p, st, model, -3, 3, -4, 2);
         capmob_params_set_point(par, p, prec);
         capmob_self_sum(s1, par, N, prec);
         capmob_self_sum(s3, par, 3 * N, prec);

@@ -84,6 +84,25 @@ test_rand_complex(fmpq_t re, fmpq_t im, flint_rand_t st, double e0, double e1)
         fmpq_set_si(im, -1, 1000);
 }
 
+/* random membrane of a model: 0 both, 1 shear only, 2 bending only,
+   3 alpha = inf, 4 alphaB = inf; |alpha| ~ 10^[a0,a1), |alphaB| ~ 10^[b0,b1) */
+static void
+test_rand_membrane(capmob_point_t p, flint_rand_t st, int model,
+                   double a0, double a1, double b0, double b1)
+{
+    p->alpha_inf = p->alphaB_inf = 0;
+    test_rand_complex(p->alpha_re, p->alpha_im, st, a0, a1);
+    test_rand_complex(p->alphaB_re, p->alphaB_im, st, b0, b1);
+    if (model == 1)
+        fmpq_zero(p->alphaB_re), fmpq_zero(p->alphaB_im);
+    else if (model == 2)
+        fmpq_zero(p->alpha_re), fmpq_zero(p->alpha_im);
+    else if (model == 3)
+        p->alpha_inf = 1;
+    else if (model == 4)
+        p->alphaB_inf = 1;
+}
+
 static void
 test_print_point(const capmob_point_t p)
 {
