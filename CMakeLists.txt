@@ -7,6 +7,12 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# GCC 12 misreads FLINT's one-element array parameters (fmpq_t, acb_t) as
+# buffers of the element size and warns on every call through a struct member;
+# these two warnings are false positives there.
+if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-stringop-overread -Wno-stringop-overflow)
+endif()
 
 # --- dependencies --------------------------------------------------------
 # FLINT 3 carries Arb (flint/arb.h, library flint); Debian 12 ships Arb 2.23

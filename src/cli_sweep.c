@@ -86,7 +86,7 @@ _grid(char ***vals, int *nvals, const char *kind, const char *spec, char *key,
     *nvals = n;
     for (k = 0; k < n; k++)
     {
-        char v[64];
+        char v[600];
         if (k == 0)
             snprintf(v, sizeof(v), "%s", a);
         else if (k == n - 1)
