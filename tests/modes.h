@@ -4,7 +4,7 @@
 #include "capmob.h"
 
 /* A_m from mode m+1; B_m = (E_{m+1} - A_{m+2}/(2m+5))/2 with A_{m+2} from mode m+3 */
-static int
+static inline int
 modes_AB(acb_t A, acb_t B, slong m, const capmob_params_t par, slong prec)
 {
     arb_t xn;

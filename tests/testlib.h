@@ -40,9 +40,9 @@ static long test_passed = 0, test_failed = 0;
         }                                                                   \
     } while (0)
 
-static void test_print_point(const capmob_point_t p);
+static inline void test_print_point(const capmob_point_t p);
 
-static int
+static inline int
 test_iterations(int base)
 {
     const char *m = getenv("CAPMOB_TEST_MULTIPLIER");
@@ -51,7 +51,7 @@ test_iterations(int base)
     return n < 1 ? 1 : n;
 }
 
-static int
+static inline int
 test_finish(void)
 {
     printf("%ld passed, %ld failed\n", test_passed, test_failed);
@@ -60,7 +60,7 @@ test_finish(void)
 }
 
 /* random rational in [lo, hi) with denominator 2^bits */
-static void
+static inline void
 test_rand_fmpq(fmpq_t q, flint_rand_t st, double lo, double hi)
 {
     fmpz_t num, den;
@@ -73,7 +73,7 @@ test_rand_fmpq(fmpq_t q, flint_rand_t st, double lo, double hi)
 }
 
 /* random complex of modulus about 10^[e0, e1), random argument */
-static void
+static inline void
 test_rand_complex(fmpq_t re, fmpq_t im, flint_rand_t st, double e0, double e1)
 {
     double m = pow(10.0, e0 + (e1 - e0) * (n_randint(st, 1000) / 1000.0));
@@ -86,7 +86,7 @@ test_rand_complex(fmpq_t re, fmpq_t im, flint_rand_t st, double e0, double e1)
 
 /* random membrane of a model: 0 both, 1 shear only, 2 bending only,
    3 alpha = inf, 4 alphaB = inf; |alpha| ~ 10^[a0,a1), |alphaB| ~ 10^[b0,b1) */
-static void
+static inline void
 test_rand_membrane(capmob_point_t p, flint_rand_t st, int model,
                    double a0, double a1, double b0, double b1)
 {
@@ -103,7 +103,7 @@ test_rand_membrane(capmob_point_t p, flint_rand_t st, int model,
         p->alphaB_inf = 1;
 }
 
-static void
+static inline void
 test_print_point(const capmob_point_t p)
 {
     printf("b = %g, h = %g, C = %g, alpha = %s(%g, %g), alphaB = %s(%g, %g)",
