@@ -57,7 +57,7 @@ endif()
 
 # --- library and tool ----------------------------------------------------
 add_library(capmob
-  src/point.c src/mode_solve.c src/self_sum.c src/self_term.c src/self_tail.c src/self_tail_table.c
+  src/point.c src/mode_solve.c src/self_sum.c src/self_term.c src/series_tail.c src/series_tables.c
   src/table_poly.c src/self.c src/parse_number.c src/format.c src/version.c)
 target_include_directories(capmob PUBLIC include ${ARB_INCLUDE_DIR} ${FLINT_INCLUDE_DIR}
                            ${MPC_INCLUDE_DIR} ${MPFR_INCLUDE_DIR} ${GMP_INCLUDE_DIR}

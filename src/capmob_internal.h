@@ -13,10 +13,19 @@ typedef struct
 }
 capmob_monomial_t;
 
-extern const capmob_monomial_t capmob_self_tail_num[];
-extern const slong capmob_self_tail_num_len;
-extern const capmob_monomial_t capmob_self_tail_den[];
-extern const slong capmob_self_tail_den_len;
+/* F(n) = NUM/DEN with term_n = x^{j n} F(n) (times a Legendre factor), and
+   k the growth of F that the tail bound assumes (F/n^k bounded). */
+typedef struct
+{
+    const capmob_monomial_t *num;
+    slong num_len;
+    const capmob_monomial_t *den;
+    slong den_len;
+    int j, k;
+}
+capmob_series_table_t;
+
+extern const capmob_series_table_t capmob_table_self, capmob_table_ur, capmob_table_utheta;
 
 /* The rational function G(n) = NUM(n)/DEN(n) of a table, as polynomials in n
    with ball coefficients at the given parameters; the limits alpha = inf and
@@ -29,24 +38,30 @@ void _capmob_table_poly(acb_poly_t P, const capmob_monomial_t *tab, slong len,
 int _capmob_table_degree_alpha(const capmob_monomial_t *tab, slong len);
 int _capmob_table_degree_alphaB(const capmob_monomial_t *tab, slong len);
 
-/* Reduced term G(n) = g_n / (n^2 x^(2n)) from the tables, for tests. */
-void _capmob_self_reduced_term_table(acb_t G, slong n, const capmob_params_t par, slong prec);
+/* F(n) of a table at an integer n, for tests. */
+void _capmob_series_reduced_term_table(acb_t F, const capmob_series_table_t *tab, slong n,
+                                       const capmob_params_t par, slong prec);
 
-/* The tail bound's polynomials, computed once per parameter point. */
+/* A tail bound's polynomials, computed once per parameter point. */
 typedef struct
 {
-    int kind;                   /* 0: G = 0; 1: bound below; 2: no bound */
-    acb_poly_t revN, revD;      /* t^d NUM(1/t), t^d DEN(1/t) */
-    mag_t c;                    /* upper bound of 3b/4 */
-    arb_t y;                    /* x^2 */
+    int kind;                   /* 0: F = 0; 1: bound below; 2: no bound */
+    acb_poly_t revN, revD;      /* t^d NUM(1/t), t^d (n^k DEN)(1/t) */
+    mag_t c;                    /* upper bound of the series' prefactor */
+    arb_t z;                    /* x^j */
+    int K;                      /* power of n in the geometric sums */
+    int weight_sqrt_nu;         /* terms carry dP_n/dtheta, |.| <= sqrt(n(n+1)) */
     slong prec;
 }
-capmob_self_tail_struct;
-typedef capmob_self_tail_struct capmob_self_tail_t[1];
+capmob_series_tail_struct;
+typedef capmob_series_tail_struct capmob_series_tail_t[1];
 
-void _capmob_self_tail_init(capmob_self_tail_t tail, const capmob_params_t par, slong prec);
-void _capmob_self_tail_clear(capmob_self_tail_t tail);
-void _capmob_self_tail_eval(mag_t bound, const capmob_self_tail_t tail, slong N);
+void _capmob_series_tail_init(capmob_series_tail_t tail, const capmob_series_table_t *tab,
+                              int weight_sqrt_nu, const mag_t prefactor,
+                              const capmob_params_t par, slong prec);
+void _capmob_series_tail_clear(capmob_series_tail_t tail);
+void _capmob_series_tail_eval(mag_t bound, const capmob_series_tail_t tail, slong N);
+void _capmob_self_tail_init(capmob_series_tail_t tail, const capmob_params_t par, slong prec);
 
 /* One term g_n of the self series (without the factor 3b/4); xn = x^n.
    _capmob_self_term picks the fast real-coefficient form for finite
@@ -59,7 +74,7 @@ void _capmob_self_term_fast(acb_t g, slong n, const capmob_params_t par, const a
 /* Adds a tail bound to an enclosure (to the real part only for real parameters). */
 void _capmob_add_tail(acb_t z, const capmob_params_t par, const mag_t tail);
 
-/* Upper bound of sum_{n >= na} n^2 y^n for 0 <= y < 1 (closed form). */
-void _capmob_sum_n2_geom_bound(mag_t res, const arb_t y, ulong na, slong prec);
+/* Upper bound of sum_{n >= na} n^K z^n for 0 <= z < 1, K <= 4 (closed form). */
+void _capmob_sum_nk_geom_bound(mag_t res, const arb_t z, ulong na, int K, slong prec);
 
 #endif

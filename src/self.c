@@ -130,7 +130,7 @@ _self_pass(acb_t res, slong *terms, mag_t tail_used, const capmob_params_t par,
            const capmob_point_t p, const capmob_tol_t tol, slong max_terms,
            slong prec)
 {
-    capmob_self_tail_t tail;
+    capmob_series_tail_t tail;
     acb_t s, g, z;
     arb_t xn, c;
     mag_t bound, thr;
@@ -156,7 +156,7 @@ _self_pass(acb_t res, slong *terms, mag_t tail_used, const capmob_params_t par,
                 goto done;
             acb_add(s, s, g, prec);
         }
-        _capmob_self_tail_eval(bound, tail, N);
+        _capmob_series_tail_eval(bound, tail, N);
         acb_mul_arb(z, s, c, prec);
         _capmob_add_tail(z, par, bound);
         _tol_threshold(thr, z, tol, prec);
@@ -174,7 +174,7 @@ done:
     acb_set(res, z);
     mag_set(tail_used, bound);
     *terms = n;
-    _capmob_self_tail_clear(tail);
+    _capmob_series_tail_clear(tail);
     acb_clear(s); acb_clear(g); acb_clear(z); arb_clear(xn); arb_clear(c);
     mag_clear(bound); mag_clear(thr);
     return status;

@@ -1,8 +1,8 @@
 /* Three independent routes to the general term g_n must agree: the general
    per-mode solve (capmob_mode_solve), the fast real-coefficient form
    (src/self_term.c), and the generated table G = NUM/DEN
-   (tools/derive_series.py): g_n / (n^2 x^{2n}) from the 2x2 system must overlap the
-   table's G(n) at random n and parameters, in every model and both limits.
+   (tools/derive_series.py): g_n / x^{2n} from the 2x2 system must overlap the
+   table's F(n) at random n and parameters, in every model and both limits.
    The tail bound is only as good as this identity.  n >= 2: the tail starts
    there, and at n = 1 the limit forms of the table are 0/0. */
 #include "testlib.h"
@@ -36,10 +36,8 @@ main(void)
         _capmob_self_term_solve(G, n, par, xn, prec);
         CHECKP(acb_overlaps(g, G), p, "fast term vs general solve, n = %ld, model %d", (long) n, model);
         arb_sqr(t, xn, prec);
-        arb_mul_si(t, t, n, prec);
-        arb_mul_si(t, t, n, prec);
         acb_div_arb(g, g, t, prec);
-        _capmob_self_reduced_term_table(G, n, par, prec);
+        _capmob_series_reduced_term_table(G, &capmob_table_self, n, par, prec);
         CHECKP(acb_overlaps(g, G), p, "n = %ld, model %d", (long) n, model);
         CHECKP(acb_rel_accuracy_bits(G) > 10 || acb_contains_zero(g), p, "table accuracy at n = %ld", (long) n);
     }

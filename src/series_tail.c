@@ -1,14 +1,17 @@
-/* A proved bound on the tail of the self-mobility series.
+/* A proved bound on the tail of a series capmob sums.
 
-   For n >= 1 the general term is g_n = n^2 x^{2n} G(n) with G = NUM/DEN a
-   rational function of n (tools/derive_series.py, src/self_tail_table.c).
-   With t = 1/n and d = deg DEN >= deg NUM,
+   For n >= 1 the general term is bounded by |F(n)| x^{jn} w_n, with F = NUM/DEN
+   a rational function of n from a generated table (tools/derive_series.py,
+   src/series_tables.c), w_n = 1 or |dP_n/dtheta| <= sqrt(n(n+1)) < n + 1/2.
+   Write F(n) = n^k G(n), G = NUM/(n^k DEN) bounded; with t = 1/n and
+   d = deg(n^k DEN) >= deg NUM,
        G(n) = revN(t) / revD(t),  revP(t) = t^d P(1/t),
    two polynomials in t.  The tail over n >= N+1 is cut into pieces
    [na, nb] (nb may be infinite); on each piece t lies in [1/nb, 1/na], and a
    Taylor form around the midpoint bounds |revN| from above and |revD| from
-   below.  With T(na) >= sum_{n>=na} n^2 y^n (y = x^2):
-       |sum_{n>N} g_n| <= sum_pieces sup_piece |G| * T(na).
+   below.  With T(na) = sum_{n>=na} n^K z^n (z = x^j, K = k or k+1, summed in
+   closed form):
+       |sum_{n>N} term_n| <= sum_pieces sup_piece |G| * T(na) (* (1 + 1/(2na))).
    A piece whose denominator cannot be bounded away from zero is split.  The
    derivation and the splitting rules are in docs/tail-bound.md. */
 
@@ -17,39 +20,53 @@
 #define PIECE_BUDGET 4000
 #define NA_LIMIT (UWORD(1) << 50)
 
-/* sum_{n>=na} n^2 y^n = y^na [na^2/(1-y) + 2 na y/(1-y)^2 + y(1+y)/(1-y)^3],
-   exactly, for 0 <= y < 1 (expand (na+k)^2 and sum the three series in k). */
+/* sum_{n>=na} n^K z^n = z^na sum_{i<=K} binom(K,i) na^{K-i} S_i(z), exactly, for
+   0 <= z < 1 and K <= 4, with S_i(z) = sum_{m>=0} m^i z^m:
+   S_0 = 1/(1-z), S_1 = z/(1-z)^2, S_2 = z(1+z)/(1-z)^3, S_3 = z(1+4z+z^2)/(1-z)^4,
+   S_4 = z(1+11z+11z^2+z^3)/(1-z)^5 (write n = na + m and expand). */
 void
-_capmob_sum_n2_geom_bound(mag_t res, const arb_t y, ulong na, slong prec)
+_capmob_sum_nk_geom_bound(mag_t res, const arb_t z, ulong na, int K, slong prec)
 {
-    arb_t u, s, t, a;
-    arb_init(u); arb_init(s); arb_init(t); arb_init(a);
+    static const int eul[5][4] = { {1, 0, 0, 0}, {1, 0, 0, 0}, {1, 1, 0, 0},
+                                   {1, 4, 1, 0}, {1, 11, 11, 1} };
+    static const int binom[5][5] = { {1}, {1, 1}, {1, 2, 1}, {1, 3, 3, 1}, {1, 4, 6, 4, 1} };
+    arb_t u, s, t, e, a;
+    int i, m;
 
-    arb_sub_ui(u, y, 1, prec);
-    arb_neg(u, u);                            /* u = 1 - y */
-    if (!arb_is_positive(u) || arb_is_negative(y))
+    if (K < 0 || K > 4)
+        flint_abort();
+    arb_init(u); arb_init(s); arb_init(t); arb_init(e); arb_init(a);
+    arb_sub_ui(u, z, 1, prec);
+    arb_neg(u, u);                            /* u = 1 - z */
+    if (!arb_is_positive(u) || arb_is_negative(z))
         mag_inf(res);
     else
     {
         arb_set_ui(a, na);
-        arb_sqr(s, a, prec);
-        arb_div(s, s, u, prec);               /* na^2/(1-y) */
-        arb_mul(t, a, y, prec);
-        arb_mul_2exp_si(t, t, 1);
-        arb_div(t, t, u, prec);
-        arb_div(t, t, u, prec);
-        arb_add(s, s, t, prec);               /* + 2 na y/(1-y)^2 */
-        arb_add_ui(t, y, 1, prec);
-        arb_mul(t, t, y, prec);
-        arb_div(t, t, u, prec);
-        arb_div(t, t, u, prec);
-        arb_div(t, t, u, prec);
-        arb_add(s, s, t, prec);               /* + y(1+y)/(1-y)^3 */
-        arb_pow_ui(t, y, na, prec);
+        arb_zero(s);
+        for (i = 0; i <= K; i++)
+        {
+            /* S_i = (z^{[i>0]} * eulerian_i(z)) / (1-z)^{i+1} */
+            arb_zero(e);
+            for (m = 3; m >= 0; m--)
+            {
+                arb_mul(e, e, z, prec);
+                arb_add_si(e, e, eul[i][m], prec);
+            }
+            if (i > 0)
+                arb_mul(e, e, z, prec);
+            arb_pow_ui(t, u, i + 1, prec);
+            arb_div(e, e, t, prec);
+            arb_pow_ui(t, a, K - i, prec);
+            arb_mul(e, e, t, prec);
+            arb_mul_si(e, e, binom[K][i], prec);
+            arb_add(s, s, e, prec);
+        }
+        arb_pow_ui(t, z, na, prec);
         arb_mul(s, s, t, prec);
         arb_get_mag(res, s);
     }
-    arb_clear(u); arb_clear(s); arb_clear(t); arb_clear(a);
+    arb_clear(u); arb_clear(s); arb_clear(t); arb_clear(e); arb_clear(a);
 }
 
 /* Upper bound of |P(t)| over |t - m| <= r from the Taylor coefficients e of
@@ -139,30 +156,32 @@ _reverse(acb_poly_t res, const acb_poly_t P, slong d)
 }
 
 void
-_capmob_self_tail_init(capmob_self_tail_t tail, const capmob_params_t par, slong prec)
+_capmob_series_tail_init(capmob_series_tail_t tail, const capmob_series_table_t *tab,
+                         int weight_sqrt_nu, const mag_t prefactor,
+                         const capmob_params_t par, slong prec)
 {
     acb_poly_t num, den;
     int top_a, top_b;
     slong d;
-    arb_t b34;
 
-    acb_poly_init(num); acb_poly_init(den); arb_init(b34);
+    acb_poly_init(num); acb_poly_init(den);
     acb_poly_init(tail->revN); acb_poly_init(tail->revD);
-    mag_init(tail->c); arb_init(tail->y);
-    arb_set(tail->y, par->y);
+    mag_init(tail->c); arb_init(tail->z);
+    arb_pow_ui(tail->z, par->x, tab->j, prec);
 
-    top_a = _capmob_table_degree_alpha(capmob_self_tail_den, capmob_self_tail_den_len);
-    top_b = _capmob_table_degree_alphaB(capmob_self_tail_den, capmob_self_tail_den_len);
+    top_a = _capmob_table_degree_alpha(tab->den, tab->den_len);
+    top_b = _capmob_table_degree_alphaB(tab->den, tab->den_len);
     /* the limits need the numerator no higher in alpha (alphaB) than the denominator */
-    if (_capmob_table_degree_alpha(capmob_self_tail_num, capmob_self_tail_num_len) > top_a
-        || _capmob_table_degree_alphaB(capmob_self_tail_num, capmob_self_tail_num_len) > top_b)
+    if (_capmob_table_degree_alpha(tab->num, tab->num_len) > top_a
+        || _capmob_table_degree_alphaB(tab->num, tab->num_len) > top_b)
         flint_abort();
-    _capmob_table_poly(num, capmob_self_tail_num, capmob_self_tail_num_len, par, top_a, top_b, prec);
-    _capmob_table_poly(den, capmob_self_tail_den, capmob_self_tail_den_len, par, top_a, top_b, prec);
+    _capmob_table_poly(num, tab->num, tab->num_len, par, top_a, top_b, prec);
+    _capmob_table_poly(den, tab->den, tab->den_len, par, top_a, top_b, prec);
+    acb_poly_shift_left(den, den, tab->k);    /* G = NUM / (n^k DEN) */
 
     d = acb_poly_degree(den);
     if (acb_poly_is_zero(num))
-        tail->kind = 0;                       /* G = 0 exactly: no membrane, no tail */
+        tail->kind = 0;                       /* F = 0 exactly: no membrane, no tail */
     else if (d < 0 || acb_poly_degree(num) > d)
         tail->kind = 2;                       /* no bound of this form */
     else
@@ -171,24 +190,23 @@ _capmob_self_tail_init(capmob_self_tail_t tail, const capmob_params_t par, slong
         _reverse(tail->revN, num, d);
         _reverse(tail->revD, den, d);
     }
-    /* the constant 3b/4 */
-    arb_mul_ui(b34, par->b, 3, prec);
-    arb_mul_2exp_si(b34, b34, -2);
-    arb_get_mag(tail->c, b34);
+    tail->K = tab->k + (weight_sqrt_nu ? 1 : 0);
+    tail->weight_sqrt_nu = weight_sqrt_nu;
+    mag_set(tail->c, prefactor);
     tail->prec = prec;
 
-    acb_poly_clear(num); acb_poly_clear(den); arb_clear(b34);
+    acb_poly_clear(num); acb_poly_clear(den);
 }
 
 void
-_capmob_self_tail_clear(capmob_self_tail_t tail)
+_capmob_series_tail_clear(capmob_series_tail_t tail)
 {
     acb_poly_clear(tail->revN); acb_poly_clear(tail->revD);
-    mag_clear(tail->c); arb_clear(tail->y);
+    mag_clear(tail->c); arb_clear(tail->z);
 }
 
 void
-_capmob_self_tail_eval(mag_t bound, const capmob_self_tail_t tail, slong N)
+_capmob_series_tail_eval(mag_t bound, const capmob_series_tail_t tail, slong N)
 {
     ulong stack_a[64], stack_b[64];
     slong sp = 0, pieces = 0, prec = tail->prec;
@@ -218,7 +236,18 @@ _capmob_self_tail_eval(mag_t bound, const capmob_self_tail_t tail, slong N)
         _piece_sup(sup, tail->revN, tail->revD, na, nb, prec);
         if (mag_is_finite(sup))
         {
-            _capmob_sum_n2_geom_bound(T, tail->y, na, prec);
+            _capmob_sum_nk_geom_bound(T, tail->z, na, tail->K, prec);
+            if (tail->weight_sqrt_nu)
+            {
+                /* sqrt(n(n+1)) < n + 1/2 <= n (1 + 1/(2 na)) on the piece */
+                mag_t w;
+                mag_init(w);
+                mag_set_ui(w, 1);
+                mag_div_ui(w, w, 2 * na);
+                mag_add_ui(w, w, 1);
+                mag_mul(T, T, w);
+                mag_clear(w);
+            }
             mag_addmul(bound, sup, T);
             continue;
         }
@@ -247,26 +276,40 @@ _capmob_self_tail_eval(mag_t bound, const capmob_self_tail_t tail, slong N)
 void
 capmob_self_tail_bound(mag_t bound, const capmob_params_t par, slong N, slong prec)
 {
-    capmob_self_tail_t tail;
+    capmob_series_tail_t tail;
     _capmob_self_tail_init(tail, par, prec);
-    _capmob_self_tail_eval(bound, tail, N);
-    _capmob_self_tail_clear(tail);
+    _capmob_series_tail_eval(bound, tail, N);
+    _capmob_series_tail_clear(tail);
 }
 
 void
-_capmob_self_reduced_term_table(acb_t G, slong n, const capmob_params_t par, slong prec)
+_capmob_self_tail_init(capmob_series_tail_t tail, const capmob_params_t par, slong prec)
+{
+    arb_t b34;
+    mag_t c;
+    arb_init(b34); mag_init(c);
+    arb_mul_ui(b34, par->b, 3, prec);
+    arb_mul_2exp_si(b34, b34, -2);
+    arb_get_mag(c, b34);                      /* the constant 3b/4 */
+    _capmob_series_tail_init(tail, &capmob_table_self, 0, c, par, prec);
+    arb_clear(b34); mag_clear(c);
+}
+
+void
+_capmob_series_reduced_term_table(acb_t F, const capmob_series_table_t *tab, slong n,
+                                  const capmob_params_t par, slong prec)
 {
     acb_poly_t num, den;
     acb_t nn, dd, z;
-    int top_a = _capmob_table_degree_alpha(capmob_self_tail_den, capmob_self_tail_den_len);
-    int top_b = _capmob_table_degree_alphaB(capmob_self_tail_den, capmob_self_tail_den_len);
+    int top_a = _capmob_table_degree_alpha(tab->den, tab->den_len);
+    int top_b = _capmob_table_degree_alphaB(tab->den, tab->den_len);
 
     acb_poly_init(num); acb_poly_init(den); acb_init(nn); acb_init(dd); acb_init(z);
-    _capmob_table_poly(num, capmob_self_tail_num, capmob_self_tail_num_len, par, top_a, top_b, prec);
-    _capmob_table_poly(den, capmob_self_tail_den, capmob_self_tail_den_len, par, top_a, top_b, prec);
+    _capmob_table_poly(num, tab->num, tab->num_len, par, top_a, top_b, prec);
+    _capmob_table_poly(den, tab->den, tab->den_len, par, top_a, top_b, prec);
     acb_set_si(z, n);
     acb_poly_evaluate(nn, num, z, prec);
     acb_poly_evaluate(dd, den, z, prec);
-    acb_div(G, nn, dd, prec);
+    acb_div(F, nn, dd, prec);
     acb_poly_clear(num); acb_poly_clear(den); acb_clear(nn); acb_clear(dd); acb_clear(z);
 }
