@@ -29,6 +29,21 @@ enum {
     CAPMOB_ERR_SINGULAR = 3     /* a per-mode system is singular */
 };
 
+/* ----------------------------------------------------------- quantities --
+   What capmob computes (SPEC.md, "Quantities"). */
+enum {
+    CAPMOB_SELF = 0,            /* dmu/mu0, the particle self-mobility correction */
+    CAPMOB_PAIR,                /* 6 pi eta a mu12, the pair mobility */
+    CAPMOB_UR,                  /* U_r(theta), membrane radial velocity per force */
+    CAPMOB_UTHETA,              /* U_theta(theta), meridional */
+    CAPMOB_PLANAR_SELF,         /* dmu/mu0 near a planar membrane (reference) */
+    CAPMOB_NUM_QUANTITIES
+};
+
+/* "self", "pair", ... -> CAPMOB_SELF, ...; -1 when unknown */
+int capmob_quantity_from_name(const char *name);
+const char *capmob_quantity_name(int quantity);
+
 /* ---------------------------------------------------------------- point --
    The exact inputs of one evaluation: rationals, and complex rationals for
    alpha and alphaB, each of which may instead be the limit "infinity".  */
@@ -38,6 +53,12 @@ typedef struct
     fmpq_t alpha_re, alpha_im;
     fmpq_t alphaB_re, alphaB_im;
     int alpha_inf, alphaB_inf;
+    /* the reduced inputs as given (the planar references need them) */
+    fmpq_t beta, EB, betaB;
+    int has_beta, has_EB, has_betaB;
+    /* polar angle and phase: the value, times pi when *_pi is set */
+    fmpq_t theta, phase;
+    int has_theta, theta_pi, has_phase, phase_pi;
 }
 capmob_point_struct;
 typedef capmob_point_struct capmob_point_t[1];
@@ -53,9 +74,10 @@ void capmob_point_set_beta_EB(capmob_point_t p, const fmpq_t beta, const fmpq_t 
 /* alphaB = -32i h^3/betaB^3  (bending, from the reduced bending frequency) */
 void capmob_point_set_betaB(capmob_point_t p, const fmpq_t betaB);
 
-/* Physical validity (0 < b < h, C >= 0, not both limits).  Returns
-   CAPMOB_OK or CAPMOB_ERR_INPUT with a message naming the parameter. */
-int capmob_point_check(const capmob_point_t p, char *msg, size_t msglen);
+/* Physical validity for a quantity (0 < b < h where b is used, h > 0, C >= 0,
+   not both limits, 0 <= theta <= pi where theta is used).  Returns CAPMOB_OK
+   or CAPMOB_ERR_INPUT with a message naming the parameter. */
+int capmob_point_check(const capmob_point_t p, int quantity, char *msg, size_t msglen);
 
 /* ---------------------------------------------------------------- params --
    The point as balls at a working precision. */
@@ -67,6 +89,8 @@ typedef struct
     int alpha_inf, alphaB_inf;
     int has_shear, has_bending; /* alpha != 0, alphaB != 0 (exactly) */
     int is_real;                /* alpha, alphaB real or infinite: a real result */
+    arb_t cos_theta, sin_theta; /* exact at 0, pi/2, pi */
+    int theta_pole;             /* 1 at theta = 0 or pi exactly (U_theta = 0) */
 }
 capmob_params_struct;
 typedef capmob_params_struct capmob_params_t[1];
@@ -83,6 +107,21 @@ void capmob_params_set_point(capmob_params_t par, const capmob_point_t p, slong 
 int capmob_mode_solve(acb_t A, acb_t E, slong n, const capmob_params_t par,
                       const arb_t xn, slong prec);
 
+/* Interior (Lamb) coefficients a_n, b_n (equations a_n, b_n of the paper),
+   from mode n alone: with 2B_{n-1} = E_n - A_{n+1}/(2n+3),
+     a_n = A_{n-1} - (2n+1) E_n + 2 x^{n+2}/(2n+3),
+     b_n = -(n+1)(2n+1)/(2(2n-1)) A_{n-1} + (n+1)(2n+3)/2 E_n - (n+1)/(2n-1) x^n. */
+int capmob_lamb_coeffs(acb_t a, acb_t b, slong n, const capmob_params_t par,
+                       const arb_t xn, slong prec);
+
+/* The displacement in the paper's natural scale, u kappaS/K = U 3 alpha/(16 pi),
+   from the membrane velocity U (ur or utheta).  Returns 0 (u untouched) when
+   it is not defined: alpha = inf or alpha = 0. */
+int capmob_displacement_scaled(acb_t u, const acb_t U, const capmob_params_t par, slong prec);
+/* Re(u e^{i phase}), phase in radians (times pi when phase_pi): the
+   time-domain displacement under a force K e^{i omega0 t} at omega0 t = phase. */
+void capmob_displacement_at_phase(arb_t r, const acb_t u, const fmpq_t phase, int phase_pi, slong prec);
+
 /* ------------------------------------------------------------------ self --
    The self-mobility correction dmu/mu0 = (3b/4) sum_{n>=1} g_n with
    g_n = nu [A_{n-1} x^n/(2n-1) - E_n x^{n+2}], nu = n(n+1)
@@ -95,6 +134,11 @@ void capmob_self_tail_bound(mag_t bound, const capmob_params_t par, slong N, slo
 /* The N-term partial sum with the tail bound added to its radius: an
    enclosure of dmu/mu0.  Returns a status as capmob_mode_solve. */
 int capmob_self_sum(acb_t res, const capmob_params_t par, slong N, slong prec);
+
+/* The same for any series quantity (CAPMOB_SELF, CAPMOB_UR, CAPMOB_UTHETA):
+   N terms, prefactor included, the proved tail bound added to the radius.
+   The deformation needs par set from a point with theta. */
+int capmob_series_sum(acb_t res, int quantity, const capmob_params_t par, slong N, slong prec);
 
 /* Tolerances and limits of an adaptive evaluation. */
 typedef struct
@@ -129,6 +173,8 @@ void capmob_info_clear(capmob_info_t info);
    imaginary parts are at most max(abs_tol, rel_tol |z|).  Returns CAPMOB_OK,
    or an error status with info->reason filled in (res then still holds a
    valid enclosure, possibly wider than asked). */
+int capmob_eval(acb_t res, capmob_info_t info, int quantity, const capmob_point_t p,
+                const capmob_tol_t tol);
 int capmob_self(acb_t res, capmob_info_t info, const capmob_point_t p,
                 const capmob_tol_t tol);
 

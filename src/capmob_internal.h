@@ -4,6 +4,7 @@
 
 #include "capmob.h"
 #include "acb_poly.h"
+#include "acb_hypgeom.h"
 
 /* One monomial coef * n^i * alpha^j * alphaB^k * C^l * x^m of a generated
    coefficient table (tools/derive_series.py). */
@@ -76,5 +77,17 @@ void _capmob_add_tail(acb_t z, const capmob_params_t par, const mag_t tail);
 
 /* Upper bound of sum_{n >= na} n^K z^n for 0 <= z < 1, K <= 4 (closed form). */
 void _capmob_sum_nk_geom_bound(mag_t res, const arb_t z, ulong na, int K, slong prec);
+
+/* A lower bound of max(abs_tol, rel_tol |z|) for z in res. */
+void _capmob_tol_threshold(mag_t thr, const acb_t res, const capmob_tol_t tol, slong prec);
+
+/* One pass of each kind at a fixed precision (src/series.c, pair.c, planar.c). */
+int _capmob_series_pass(acb_t res, slong *terms, mag_t tail_used, int quantity,
+                        const capmob_params_t par, const capmob_point_t p,
+                        const capmob_tol_t tol, slong max_terms, slong prec);
+int _capmob_pair_pass(acb_t res, const capmob_params_t par, slong prec);
+int _capmob_planar_pass(acb_t res, const capmob_point_t p, slong prec);
+void _capmob_planar_shear(acb_t res, const arb_t b_over_h, const arb_t beta, slong prec);
+void _capmob_planar_bending(acb_t res, const arb_t b_over_h, const arb_t betaB, slong prec);
 
 #endif

@@ -24,7 +24,7 @@ cli_opts_t;
 int cli_key_is_known(const char *key);
 int cli_kv_add(cli_kv_t *kv, const char *arg, char *msg, size_t len);
 const char *cli_kv_get(const cli_kv_t *kv, const char *key);
-int cli_point_from_kv(capmob_point_t p, const cli_kv_t *kv, const char *quantity,
+int cli_point_from_kv(capmob_point_t p, const cli_kv_t *kv, int quantity,
                       char *msg, size_t len);
 
 void cli_opts_init(cli_opts_t *o);
@@ -42,19 +42,22 @@ typedef struct
     char re_double[40], im_double[40];
     int status;
     char reason[256];
+    char *extra;                /* the quantity's extra columns, ",..." */
 }
 cli_row_t;
 
-int cli_eval_point(cli_row_t *row, const char *quantity, const capmob_point_t p,
+int cli_eval_point(cli_row_t *row, int quantity, const capmob_point_t p,
                    const cli_opts_t *o);
 void cli_row_clear(cli_row_t *row);
-extern const char *cli_row_header;
+/* the CSV header of a quantity's rows (after the input columns) */
+const char *cli_row_header(int quantity);
 void cli_row_print(FILE *f, const cli_row_t *row);
 
 /* monotonic wall time in seconds */
 double cli_now(void);
 
-int cli_is_quantity(const char *q, char *msg, size_t len);
+/* the quantity named q, or -1 with a message */
+int cli_quantity(const char *q, char *msg, size_t len);
 
 int cmd_eval(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);

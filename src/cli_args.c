@@ -13,8 +13,31 @@
 #include "cli.h"
 
 static const char *known_keys[] = {
-    "b", "h", "C", "alpha", "beta", "alphaB", "EB", "betaB", "theta", NULL
+    "b", "h", "C", "alpha", "beta", "alphaB", "EB", "betaB", "theta", "phase", NULL
 };
+
+/* the keys each quantity uses (SPEC.md: any other key is an error) */
+static int
+_key_used(int quantity, const char *key)
+{
+    int membrane = !strcmp(key, "alpha") || !strcmp(key, "beta") || !strcmp(key, "alphaB")
+        || !strcmp(key, "EB") || !strcmp(key, "betaB");
+    if (!strcmp(key, "h") || !strcmp(key, "C"))
+        return 1;
+    switch (quantity)
+    {
+        case CAPMOB_SELF:
+            return membrane || !strcmp(key, "b");
+        case CAPMOB_PAIR:
+            return membrane;
+        case CAPMOB_UR: case CAPMOB_UTHETA:
+            return membrane || !strcmp(key, "theta") || !strcmp(key, "phase");
+        case CAPMOB_PLANAR_SELF:
+            return !strcmp(key, "b") || !strcmp(key, "beta") || !strcmp(key, "EB")
+                || !strcmp(key, "betaB");
+    }
+    return 0;
+}
 
 int
 cli_key_is_known(const char *key)
@@ -52,7 +75,7 @@ cli_kv_add(cli_kv_t *kv, const char *arg, char *msg, size_t len)
     kv->key[kv->n][klen] = '\0';
     if (!cli_key_is_known(kv->key[kv->n]))
     {
-        snprintf(msg, len, "unknown key '%s' (known: b, h, C, alpha, beta, alphaB, EB, betaB, theta)",
+        snprintf(msg, len, "unknown key '%s' (known: b, h, C, alpha, beta, alphaB, EB, betaB, theta, phase)",
                  kv->key[kv->n]);
         return -1;
     }
@@ -126,30 +149,82 @@ bad:
     return -1;
 }
 
+/* an angle: a rational or decimal, or a multiple of pi written
+   pi, -pi, pi/2, 3pi/4, 3*pi/4, 0.5pi, 2/3*pi */
+static int
+_angle(fmpq_t q, int *is_pi, const cli_kv_t *kv, const char *key, char *msg, size_t len)
+{
+    const char *v = cli_kv_get(kv, key), *pi = strstr(v, "pi");
+    char pre[128], m[200];
+    fmpq_t d;
+    int ret = 0;
+    *is_pi = 0;
+    if (pi == NULL)
+        return _rational(q, kv, key, msg, len);
+    if ((size_t) (pi - v) >= sizeof(pre))
+    {
+        snprintf(msg, len, "key '%s': value too long", key);
+        return -1;
+    }
+    memcpy(pre, v, pi - v);
+    pre[pi - v] = '\0';
+    if (pi > v && pre[pi - v - 1] == '*')
+        pre[pi - v - 1] = '\0';
+    fmpq_init(d);
+    if (pre[0] == '\0' || !strcmp(pre, "+"))
+        fmpq_one(q);
+    else if (!strcmp(pre, "-"))
+        fmpq_set_si(q, -1, 1);
+    else if (capmob_parse_rational(q, pre, m, sizeof(m)) != 0)
+        ret = -1;
+    if (ret == 0 && pi[2] != '\0')
+    {
+        if (pi[2] != '/' || capmob_parse_rational(d, pi + 3, m, sizeof(m)) != 0 || fmpq_is_zero(d))
+            ret = -1;
+        else
+            fmpq_div(q, q, d);
+    }
+    if (ret != 0)
+        snprintf(msg, len, "key '%s': '%s' is not an angle (a number, or a multiple of pi such as pi/2 or 3*pi/4)",
+                 key, v);
+    *is_pi = 1;
+    fmpq_clear(d);
+    return ret;
+}
+
 int
-cli_point_from_kv(capmob_point_t p, const cli_kv_t *kv, const char *quantity,
-                  char *msg, size_t len)
+cli_point_from_kv(capmob_point_t p, const cli_kv_t *kv, int quantity, char *msg, size_t len)
 {
     fmpq_t beta, EB, betaB;
-    int ret = -1, i;
-    const char *need[] = { "b", "h", NULL };
+    int ret = -1, i, uses_b = (quantity == CAPMOB_SELF || quantity == CAPMOB_PLANAR_SELF);
+    const char *qname = capmob_quantity_name(quantity);
     int has_alpha = cli_kv_get(kv, "alpha") != NULL, has_beta = cli_kv_get(kv, "beta") != NULL;
     int has_alphaB = cli_kv_get(kv, "alphaB") != NULL, has_EB = cli_kv_get(kv, "EB") != NULL;
     int has_betaB = cli_kv_get(kv, "betaB") != NULL;
 
     fmpq_init(beta); fmpq_init(EB); fmpq_init(betaB);
 
-    if (cli_kv_get(kv, "theta") != NULL && !strcmp(quantity, "self"))
-    {
-        snprintf(msg, len, "key 'theta' is not used by quantity '%s'", quantity);
-        goto out;
-    }
-    for (i = 0; need[i] != NULL; i++)
-        if (cli_kv_get(kv, need[i]) == NULL)
+    for (i = 0; i < kv->n; i++)
+        if (!_key_used(quantity, kv->key[i]))
         {
-            snprintf(msg, len, "missing key '%s'", need[i]);
+            snprintf(msg, len, "key '%s' is not used by quantity '%s'", kv->key[i], qname);
             goto out;
         }
+    if (uses_b && cli_kv_get(kv, "b") == NULL)
+    {
+        snprintf(msg, len, "missing key 'b'");
+        goto out;
+    }
+    if (cli_kv_get(kv, "h") == NULL)
+    {
+        snprintf(msg, len, "missing key 'h'");
+        goto out;
+    }
+    if ((quantity == CAPMOB_UR || quantity == CAPMOB_UTHETA) && cli_kv_get(kv, "theta") == NULL)
+    {
+        snprintf(msg, len, "missing key 'theta' (the polar angle, 0 <= theta <= pi)");
+        goto out;
+    }
     if (has_alpha && has_beta)
     {
         snprintf(msg, len, "keys 'alpha' and 'beta' both give the shear parameter: give one");
@@ -168,15 +243,31 @@ cli_point_from_kv(capmob_point_t p, const cli_kv_t *kv, const char *quantity,
     }
     if (!has_alpha && !has_beta && !has_alphaB && !has_betaB)
     {
-        snprintf(msg, len, "missing key: the membrane needs one of 'beta', 'alpha', 'betaB', 'alphaB'");
+        snprintf(msg, len, quantity == CAPMOB_PLANAR_SELF
+                 ? "missing key: the membrane needs 'beta' and/or 'betaB'"
+                 : "missing key: the membrane needs one of 'beta', 'alpha', 'betaB', 'alphaB'");
         goto out;
     }
 
-    if (_rational(p->b, kv, "b", msg, len) || _rational(p->h, kv, "h", msg, len))
+    if (uses_b && _rational(p->b, kv, "b", msg, len))
+        goto out;
+    if (_rational(p->h, kv, "h", msg, len))
         goto out;
     if (cli_kv_get(kv, "C") != NULL && _rational(p->C, kv, "C", msg, len))
         goto out;
-    if (capmob_point_check(p, msg, len) != CAPMOB_OK)
+    if (cli_kv_get(kv, "theta") != NULL)
+    {
+        if (_angle(p->theta, &p->theta_pi, kv, "theta", msg, len))
+            goto out;
+        p->has_theta = 1;
+    }
+    if (cli_kv_get(kv, "phase") != NULL)
+    {
+        if (_angle(p->phase, &p->phase_pi, kv, "phase", msg, len))
+            goto out;
+        p->has_phase = 1;
+    }
+    if (capmob_point_check(p, quantity, msg, len) != CAPMOB_OK)
         goto out;
 
     if (has_beta)
@@ -218,7 +309,7 @@ cli_point_from_kv(capmob_point_t p, const cli_kv_t *kv, const char *quantity,
     if (has_alphaB && _complex(p->alphaB_re, p->alphaB_im, &p->alphaB_inf, "alphaB",
                                cli_kv_get(kv, "alphaB"), msg, len))
         goto out;
-    if (capmob_point_check(p, msg, len) != CAPMOB_OK)
+    if (capmob_point_check(p, quantity, msg, len) != CAPMOB_OK)
         goto out;
     ret = 0;
 out:

@@ -5,8 +5,21 @@
 #include <time.h>
 #include "cli.h"
 
-const char *cli_row_header =
-    "re,re_rad,im,im_rad,terms,seconds,prec,tail_bound,re_double,im_double,certified";
+#define BASE_HEADER "re,re_rad,im,im_rad,terms,seconds,prec,tail_bound,re_double,im_double,certified"
+
+const char *
+cli_row_header(int quantity)
+{
+    switch (quantity)
+    {
+        case CAPMOB_PAIR:
+            return BASE_HEADER ",debye_tau";
+        case CAPMOB_UR: case CAPMOB_UTHETA:
+            return BASE_HEADER ",u_re,u_re_rad,u_im,u_im_rad,u_t,u_t_rad";
+        default:
+            return BASE_HEADER;
+    }
+}
 
 double
 cli_now(void)
@@ -17,15 +30,12 @@ cli_now(void)
 }
 
 int
-cli_is_quantity(const char *q, char *msg, size_t len)
+cli_quantity(const char *q, char *msg, size_t len)
 {
-    if (!strcmp(q, "self"))
-        return 1;
-    if (!strcmp(q, "pair") || !strcmp(q, "ur") || !strcmp(q, "utheta") || !strcmp(q, "planar-self"))
-        snprintf(msg, len, "quantity '%s' is not available in this version (only 'self')", q);
-    else
+    int quantity = capmob_quantity_from_name(q);
+    if (quantity < 0)
         snprintf(msg, len, "unknown quantity '%s' (self, pair, ur, utheta, planar-self)", q);
-    return 0;
+    return quantity;
 }
 
 /* Is the printed radius (an exact decimal) within the tolerance? */
@@ -61,21 +71,100 @@ _double_str(char *buf, size_t len, const arb_t x)
         snprintf(buf, len, "undetermined");
 }
 
+/* ",mid,rad" of a ball, appended to *buf */
+static void
+_append_ball(char **buf, const arb_t x, slong digits)
+{
+    char *m, *r, *nb;
+    size_t len;
+    capmob_format_ball(&m, &r, x, digits);
+    len = strlen(*buf) + strlen(m) + strlen(r) + 3;
+    nb = flint_malloc(len);
+    snprintf(nb, len, "%s,%s,%s", *buf, m, r);
+    flint_free(*buf); flint_free(m); flint_free(r);
+    *buf = nb;
+}
+
+static char *
+_strdup_f(const char *s)
+{
+    char *r = flint_malloc(strlen(s) + 1);
+    strcpy(r, s);
+    return r;
+}
+
+/* the extra columns of a quantity */
+static void
+_extra_columns(cli_row_t *row, int quantity, const acb_t z, const capmob_point_t p,
+               const cli_opts_t *o, slong prec)
+{
+    row->extra = _strdup_f("");
+    if (quantity == CAPMOB_PAIR)
+    {
+        /* the Debye time tau = 15 eta a/(2(1+2C) kappaS), in units of eta a/kappaS: exact */
+        fmpq_t t;
+        char *str, *nb;
+        fmpq_init(t);
+        fmpq_mul_2exp(t, p->C, 1);
+        fmpq_add_si(t, t, 1);
+        fmpq_mul_2exp(t, t, 1);
+        fmpq_inv(t, t);
+        fmpq_mul_ui(t, t, 15);
+        str = fmpq_get_str(NULL, 10, t);
+        nb = flint_malloc(strlen(str) + 2);
+        snprintf(nb, strlen(str) + 2, ",%s", str);
+        flint_free(row->extra);
+        row->extra = nb;
+        flint_free(str);
+        fmpq_clear(t);
+    }
+    else if (quantity == CAPMOB_UR || quantity == CAPMOB_UTHETA)
+    {
+        capmob_params_t par;
+        acb_t u;
+        arb_t r;
+        slong wp = FLINT_MAX(prec, 64) + 32;
+        capmob_params_init(par); acb_init(u); arb_init(r);
+        capmob_params_set_point(par, p, wp);
+        if (capmob_displacement_scaled(u, z, par, wp))
+        {
+            _append_ball(&row->extra, acb_realref(u), o->digits + 3);
+            _append_ball(&row->extra, acb_imagref(u), o->digits + 3);
+            if (p->has_phase)
+            {
+                capmob_displacement_at_phase(r, u, p->phase, p->phase_pi, wp);
+                _append_ball(&row->extra, r, o->digits + 3);
+            }
+            else
+            {
+                char *nb = flint_malloc(strlen(row->extra) + 3);
+                snprintf(nb, strlen(row->extra) + 3, "%s,,", row->extra);
+                flint_free(row->extra);
+                row->extra = nb;
+            }
+        }
+        else
+        {
+            flint_free(row->extra);
+            row->extra = _strdup_f(",,,,,,");
+        }
+        capmob_params_clear(par); acb_clear(u); arb_clear(r);
+    }
+}
+
 int
-cli_eval_point(cli_row_t *row, const char *quantity, const capmob_point_t p,
-               const cli_opts_t *o)
+cli_eval_point(cli_row_t *row, int quantity, const capmob_point_t p, const cli_opts_t *o)
 {
     acb_t z;
     capmob_info_t info;
     double t0;
     int status;
-    (void) quantity;                          /* only 'self' so far */
 
     memset(row, 0, sizeof(*row));
     acb_init(z);
     capmob_info_init(info);
     t0 = cli_now();
-    status = capmob_self(z, info, p, o->tol);
+    status = capmob_eval(z, info, quantity, p, o->tol);
     row->seconds = cli_now() - t0;
     row->terms = info->terms;
     row->prec = info->prec;
@@ -122,6 +211,7 @@ cli_eval_point(cli_row_t *row, const char *quantity, const capmob_point_t p,
         }
         mag_clear(thr); mag_clear(a); arb_clear(t);
     }
+    _extra_columns(row, quantity, z, p, o, info->prec);
     row->status = status;
     snprintf(row->reason, sizeof(row->reason), "%s", info->reason);
     capmob_info_clear(info);
@@ -134,14 +224,15 @@ cli_row_clear(cli_row_t *row)
 {
     flint_free(row->re); flint_free(row->re_rad);
     flint_free(row->im); flint_free(row->im_rad);
+    flint_free(row->extra);
 }
 
 void
 cli_row_print(FILE *f, const cli_row_t *row)
 {
-    fprintf(f, "%s,%s,%s,%s,%ld,%.6e,%ld,%s,%s,%s,1\n", row->re, row->re_rad, row->im,
+    fprintf(f, "%s,%s,%s,%s,%ld,%.6e,%ld,%s,%s,%s,1%s\n", row->re, row->re_rad, row->im,
             row->im_rad, (long) row->terms, row->seconds, (long) row->prec, row->tail,
-            row->re_double, row->im_double);
+            row->re_double, row->im_double, row->extra ? row->extra : "");
 }
 
 static void
@@ -150,8 +241,12 @@ _eval_usage(FILE *f)
     fprintf(f,
         "usage: capmob eval QUANTITY key=value ... [--digits D] [--rel-tol X] [--abs-tol X]\n"
         "                   [--engine arb] [--max-terms N]\n"
-        "  QUANTITY  self (the particle self-mobility correction dmu/mu0)\n"
-        "  keys      b, h (required; 0 < b < h), C (default 1),\n"
+        "  QUANTITY  self         dmu/mu0, the particle self-mobility correction (keys b, h)\n"
+        "            pair         6 pi eta a mu12, the capsule-particle pair mobility (h)\n"
+        "            ur, utheta   U_r, U_theta: membrane velocity per force at theta (h, theta;\n"
+        "                         phase adds the time-domain displacement)\n"
+        "            planar-self  the planar-membrane reference (b, h; beta and/or betaB)\n"
+        "  keys      b, h (0 < b < h), C (default 1), theta and phase (radians, or pi/2, 3*pi/4 ...),\n"
         "            beta (shear, reduced frequency) or alpha (re,im or inf),\n"
         "            EB (with beta: bending too), betaB or alphaB (re,im or inf)\n"
         "  Numbers are exact decimals (0.1 = 1/10) or rationals (2/3).\n"
@@ -166,19 +261,17 @@ cmd_eval(int argc, char **argv)
     capmob_point_t p;
     cli_row_t row;
     char msg[320];
-    const char *quantity;
-    int i, ret = 2;
+    int quantity, i, ret = 2;
 
     if (argc < 3 || !strcmp(argv[2], "--help") || !strcmp(argv[2], "-h"))
     {
         _eval_usage(argc < 3 ? stderr : stdout);
         return argc < 3 ? 2 : 0;
     }
-    quantity = argv[2];
     memset(&kv, 0, sizeof(kv));
     cli_opts_init(&o);
     capmob_point_init(p);
-    if (!cli_is_quantity(quantity, msg, sizeof(msg)))
+    if ((quantity = cli_quantity(argv[2], msg, sizeof(msg))) < 0)
         goto error;
     for (i = 3; i < argc; i++)
     {
@@ -193,7 +286,7 @@ cmd_eval(int argc, char **argv)
 
     if (cli_eval_point(&row, quantity, p, &o) == CAPMOB_OK)
     {
-        printf("%s\n", cli_row_header);
+        printf("%s\n", cli_row_header(quantity));
         cli_row_print(stdout, &row);
         ret = 0;
     }

@@ -115,7 +115,7 @@ cmd_sweep(int argc, char **argv)
     cli_kv_t kv;
     cli_opts_t o;
     char msg[400], key[32] = "", **vals = NULL, arg[128];
-    const char *quantity;
+    int quantity;
     cli_row_t *rows = NULL;
     int nvals = 0, nrows = 0, i, k, ret = 2, progress;
     double started;
@@ -129,10 +129,9 @@ cmd_sweep(int argc, char **argv)
             "  Example (the default job): capmob sweep self b=1/10 h=1/5 C=1 --log beta=1e-3:1e3:13\n");
         return argc < 3 ? 2 : 0;
     }
-    quantity = argv[2];
     memset(&kv, 0, sizeof(kv));
     cli_opts_init(&o);
-    if (!cli_is_quantity(quantity, msg, sizeof(msg)))
+    if ((quantity = cli_quantity(argv[2], msg, sizeof(msg))) < 0)
         goto error;
     for (i = 3; i < argc; i++)
     {
@@ -217,7 +216,7 @@ cmd_sweep(int argc, char **argv)
     /* header: fixed keys, swept key, then the eval columns */
     for (i = 0; i < kv.n; i++)
         printf("%s,", kv.key[i]);
-    printf("%s,%s\n", key, cli_row_header);
+    printf("%s,%s\n", key, cli_row_header(quantity));
     for (k = 0; k < nvals; k++)
     {
         for (i = 0; i < kv.n; i++)

@@ -1,4 +1,4 @@
-/* The self-mobility series summed to a fixed number of terms.
+/* The general term of the self-mobility series.
 
    dmu/mu0 = (3b/4) sum_{n>=1} g_n,  g_n = nu [A_{n-1} x^n/(2n-1) - E_n x^{n+2}].
 
@@ -63,29 +63,5 @@ _capmob_add_tail(acb_t z, const capmob_params_t par, const mag_t tail)
 int
 capmob_self_sum(acb_t res, const capmob_params_t par, slong N, slong prec)
 {
-    acb_t s, g;
-    arb_t xn, c;
-    mag_t tail;
-    slong n;
-    int status = CAPMOB_OK;
-
-    acb_init(s); acb_init(g); arb_init(xn); arb_init(c); mag_init(tail);
-    arb_one(xn);
-    for (n = 1; n <= N && status == CAPMOB_OK; n++)
-    {
-        arb_mul(xn, xn, par->x, prec);
-        status = _capmob_self_term(g, n, par, xn, prec);
-        acb_add(s, s, g, prec);
-    }
-    /* (3b/4) */
-    arb_mul_ui(c, par->b, 3, prec);
-    arb_mul_2exp_si(c, c, -2);
-    acb_mul_arb(res, s, c, prec);
-    capmob_self_tail_bound(tail, par, N, prec);
-    _capmob_add_tail(res, par, tail);
-    if (status != CAPMOB_OK)
-        acb_indeterminate(res);
-
-    acb_clear(s); acb_clear(g); arb_clear(xn); arb_clear(c); mag_clear(tail);
-    return status;
+    return capmob_series_sum(res, CAPMOB_SELF, par, N, prec);
 }

@@ -68,6 +68,28 @@ refuse "alpha" eval self $base alpha=inf alphaB=inf        # ambiguous double li
 refuse "unknown command" frobnicate
 refuse "max-terms" eval self b=1/2000 h=1/1000 beta=1 --max-terms 100   # cannot be met: says why
 
+# the other quantities' keys
+refuse "'b'" eval pair b=1/10 h=1/5 beta=1                   # pair does not use b
+refuse "'theta'" eval ur h=1/5 beta=1                         # missing theta
+refuse "'theta'" eval utheta h=1/5 beta=1 theta=4             # theta > pi
+refuse "'theta'" eval utheta h=1/5 beta=1 theta=-0.1          # theta < 0
+refuse "'theta'" eval ur h=1/5 beta=1 theta=2pi
+refuse "'theta'" eval ur h=1/5 beta=1 theta=pi/0
+refuse "'theta'" eval ur h=1/5 beta=1 theta=pie
+refuse "'phase'" eval self b=1/10 h=1/5 beta=1 phase=1       # self does not use phase
+refuse "'alpha'" eval planar-self b=1/10 h=1/5 alpha=1       # the plane takes beta/betaB
+refuse "'b'" eval planar-self h=1/5 beta=1
+for q in "pair h=1/5 beta=1" "ur h=1/5 beta=1 theta=pi/3 phase=pi/2" "utheta h=1/5 beta=1 EB=1 theta=0.5" \
+         "planar-self b=1/10 h=1/5 beta=1 EB=2/3"; do
+    "$capmob" eval $q >"$out" 2>"$err" && [ "$(wc -l <"$out")" -eq 2 ] \
+        && [ "$(tail -1 "$out" | awk -F, '{print NF}')" -eq "$(head -1 "$out" | awk -F, '{print NF}')" ] \
+        && ok || bad "eval $q: $(cat "$out" "$err")"
+done
+"$capmob" eval pair h=1/5 C=1 beta=1 >"$out" && head -1 "$out" | grep -q ',debye_tau$' \
+    && tail -1 "$out" | grep -q ',5/2$' && ok || bad "pair reports the Debye time 15/(2(1+2C)) = 5/2"
+"$capmob" eval utheta h=1/5 beta=1 theta=pi >"$out" && tail -1 "$out" | grep -q '^0,0,0,0,' \
+    && ok || bad "U_theta(pi) is an exact 0: $(cat "$out")"
+
 # the contract: header + one row, the columns in order, exit 0
 "$capmob" eval self $base C=1 beta=1 >"$out" 2>"$err"
 rc=$?

@@ -1,0 +1,128 @@
+/* capmob_eval: any quantity to a tolerance.
+
+   Guess and verify, as Arb's own functions do: run a pass at a working
+   precision (a series pass chooses its number of terms itself, see
+   src/series.c); if rounding, not truncation, leaves the radius too wide,
+   double the precision and run again.  Fail, with a reason, at the term or
+   precision limit. */
+
+#include <math.h>
+#include <stdio.h>
+#include "capmob_internal.h"
+
+#define DEFAULT_MAX_TERMS 50000000
+#define DEFAULT_MAX_PREC 65536
+
+static slong
+_start_prec(const capmob_tol_t tol)
+{
+    double e = fmpq_get_d(tol->rel_tol);
+    slong bits = 53;
+    if (tol->start_prec > 0)
+        return tol->start_prec;
+    if (e > 0 && e < 1)
+        bits = (slong) ceil(-log2(e));
+    return FLINT_MAX(64, bits + 24);
+}
+
+static int
+_no_membrane(const capmob_point_t p)
+{
+    return !(p->alpha_inf || p->alphaB_inf || !fmpq_is_zero(p->alpha_re) || !fmpq_is_zero(p->alpha_im)
+             || !fmpq_is_zero(p->alphaB_re) || !fmpq_is_zero(p->alphaB_im));
+}
+
+int
+capmob_eval(acb_t res, capmob_info_t info, int quantity, const capmob_point_t p,
+            const capmob_tol_t tol)
+{
+    capmob_params_t par;
+    slong prec = _start_prec(tol);
+    slong max_terms = tol->max_terms > 0 ? tol->max_terms : DEFAULT_MAX_TERMS;
+    slong max_prec = tol->max_prec > 0 ? tol->max_prec : DEFAULT_MAX_PREC;
+    int status, series = (quantity == CAPMOB_SELF || quantity == CAPMOB_UR
+                          || quantity == CAPMOB_UTHETA);
+
+    info->terms = 0;
+    mag_zero(info->tail);
+    info->reason[0] = '\0';
+    if (quantity < 0 || quantity >= CAPMOB_NUM_QUANTITIES)
+    {
+        snprintf(info->reason, sizeof(info->reason), "unknown quantity");
+        return CAPMOB_ERR_INPUT;
+    }
+    status = capmob_point_check(p, quantity, info->reason, sizeof(info->reason));
+    if (status != CAPMOB_OK)
+        return status;
+    if (quantity == CAPMOB_PLANAR_SELF && !p->has_beta && !p->has_betaB)
+    {
+        snprintf(info->reason, sizeof(info->reason),
+                 "planar-self needs 'beta' and/or 'betaB' (or 'beta' with 'EB'), not alpha/alphaB");
+        return CAPMOB_ERR_INPUT;
+    }
+
+    capmob_params_init(par);
+    for (;;)
+    {
+        capmob_params_set_point(par, p, prec);
+        info->prec = prec;
+        if ((quantity == CAPMOB_SELF && _no_membrane(p))
+            || (quantity == CAPMOB_UTHETA && par->theta_pole))
+        {
+            /* exact zeros: no membrane resistance (every A_n, B_n vanishes), or
+               U_theta at a pole (every dP_n/dtheta vanishes) */
+            acb_zero(res);
+            status = CAPMOB_OK;
+            break;
+        }
+        if (series)
+            status = _capmob_series_pass(res, &info->terms, info->tail, quantity, par, p,
+                                         tol, max_terms, prec);
+        else if (quantity == CAPMOB_PAIR)
+            status = _capmob_pair_pass(res, par, prec);
+        else
+            status = _capmob_planar_pass(res, p, prec);
+
+        if (status == CAPMOB_OK && capmob_tol_met(res, tol, prec))
+            break;
+        if (status == CAPMOB_ERR_TOLERANCE && !mag_is_finite(info->tail))
+        {
+            snprintf(info->reason, sizeof(info->reason),
+                     "no tail bound could be proved within %ld terms: the general term's "
+                     "denominator is not bounded away from zero (docs/tail-bound.md)", (long) max_terms);
+            break;
+        }
+        if (status == CAPMOB_ERR_TOLERANCE)
+        {
+            snprintf(info->reason, sizeof(info->reason),
+                     "the series needs more than %ld terms (max_terms) for this tolerance: "
+                     "xi = 1/(1+h) is too close to 1 (h = %g); loosen the tolerance or raise --max-terms",
+                     (long) max_terms, fmpq_get_d(p->h));
+            break;
+        }
+        if (2 * prec > max_prec)
+        {
+            if (status == CAPMOB_ERR_SINGULAR)
+                snprintf(info->reason, sizeof(info->reason),
+                         "a per-mode system is singular or too ill-conditioned at %ld bits "
+                         "(alpha, alphaB near a resonance of the membrane)", (long) prec);
+            else
+            {
+                snprintf(info->reason, sizeof(info->reason),
+                         "tolerance not met at the precision limit of %ld bits "
+                         "(rounding errors dominate, or the value is zero and abs_tol is 0)", (long) prec);
+                status = CAPMOB_ERR_TOLERANCE;
+            }
+            break;
+        }
+        prec *= 2;
+    }
+    capmob_params_clear(par);
+    return status;
+}
+
+int
+capmob_self(acb_t res, capmob_info_t info, const capmob_point_t p, const capmob_tol_t tol)
+{
+    return capmob_eval(res, info, CAPMOB_SELF, p, tol);
+}

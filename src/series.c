@@ -1,0 +1,267 @@
+/* The series quantities summed to a tolerance at one working precision:
+   self (dmu/mu0), ur (U_r(theta)) and utheta (U_theta(theta)).
+
+   A pass sums terms until the proved tail bound (src/series_tail.c) is at
+   most 1/8 of the allowed radius, and reports whether the term limit stopped
+   it.  The precision loop around it is in src/eval.c. */
+
+#include <math.h>
+#include "arb_hypgeom.h"
+#include "capmob_internal.h"
+
+/* The state of the Legendre recurrences at cos(theta) = t: P_{n-1}, P_n and
+   P'_{n-1}, P'_n (derivatives in t).
+
+   In ball arithmetic the three-term recurrence suffers the wrapping effect:
+   the radius grows by up to 1 + sqrt(2) per step although P_n stays bounded
+   by 1.  So the recurrence runs LEGENDRE_GUARD bits above the working
+   precision and is re-anchored every LEGENDRE_ANCHOR steps with Arb's
+   arb_hypgeom_legendre_p_ui, which computes P_n and P'_n with rigorous error
+   bounds directly: between anchors at most (1 + sqrt 2)^32 < 2^41 is lost. */
+#define LEGENDRE_ANCHOR 32
+#define LEGENDRE_GUARD 64
+
+typedef struct
+{
+    arb_t Pm, P, dPm, dP;
+}
+legendre_t;
+
+static void
+_legendre_init(legendre_t *L, const arb_t t)
+{
+    arb_init(L->Pm); arb_init(L->P); arb_init(L->dPm); arb_init(L->dP);
+    arb_one(L->Pm);                           /* P_0 = 1, P_1 = t */
+    arb_set(L->P, t);
+    arb_zero(L->dPm);                         /* P'_0 = 0, P'_1 = 1 */
+    arb_one(L->dP);
+}
+
+static void
+_legendre_clear(legendre_t *L)
+{
+    arb_clear(L->Pm); arb_clear(L->P); arb_clear(L->dPm); arb_clear(L->dP);
+}
+
+/* from (P_{n-1}, P_n) to (P_n, P_{n+1}):
+   (n+1) P_{n+1} = (2n+1) t P_n - n P_{n-1},  P'_{n+1} = P'_{n-1} + (2n+1) P_n */
+static void
+_legendre_next(legendre_t *L, slong n, const arb_t t, slong prec)
+{
+    arb_t u;
+    prec += LEGENDRE_GUARD;
+    if ((n + 1) % LEGENDRE_ANCHOR == 0)
+    {
+        arb_hypgeom_legendre_p_ui(L->Pm, L->dPm, n, t, prec);
+        arb_hypgeom_legendre_p_ui(L->P, L->dP, n + 1, t, prec);
+        return;
+    }
+    arb_init(u);
+    arb_mul(u, t, L->P, prec);
+    arb_mul_si(u, u, 2 * n + 1, prec);
+    arb_submul_si(u, L->Pm, n, prec);
+    arb_div_si(u, u, n + 1, prec);
+    arb_addmul_si(L->dPm, L->P, 2 * n + 1, prec);
+    arb_swap(L->dPm, L->dP);
+    arb_swap(L->Pm, L->P);
+    arb_swap(L->P, u);
+    arb_clear(u);
+}
+
+/* term n of the deformation series, without the overall sign:
+   ur: (nu/2 a_n + n b_n) P_n,  utheta: ((n+3)/2 a_n + b_n) dP_n/dtheta,
+   dP_n/dtheta = -sin(theta) P'_n(cos theta) */
+static int
+_deformation_term(acb_t g, int quantity, slong n, const capmob_params_t par,
+                  const arb_t xn, const legendre_t *L, slong prec)
+{
+    acb_t a, b;
+    arb_t w;
+    int status;
+    acb_init(a); acb_init(b); arb_init(w);
+    status = capmob_lamb_coeffs(a, b, n, par, xn, prec);
+    if (quantity == CAPMOB_UR)
+    {
+        acb_mul_si(a, a, n * (n + 1), prec);
+        acb_mul_2exp_si(a, a, -1);
+        acb_mul_si(b, b, n, prec);
+        acb_add(g, a, b, prec);
+        acb_mul_arb(g, g, L->P, prec);
+    }
+    else
+    {
+        acb_mul_si(a, a, n + 3, prec);
+        acb_mul_2exp_si(a, a, -1);
+        acb_add(g, a, b, prec);
+        arb_mul(w, par->sin_theta, L->dP, prec);
+        arb_neg(w, w);
+        acb_mul_arb(g, g, w, prec);
+    }
+    acb_clear(a); acb_clear(b); arb_clear(w);
+    return status;
+}
+
+/* A first guess of N: terms behave like n^k z^n, z = x^j (docs/tail-bound.md). */
+static slong
+_initial_terms(const capmob_point_t p, const capmob_tol_t tol, int j)
+{
+    double h = fmpq_get_d(p->h), eps = fmpq_get_d(tol->rel_tol), lz, n;
+    int i;
+    if (!(eps > 0) || eps > 1e-2)
+        eps = 1e-2;
+    lz = j * log1p(h);                        /* ln(1/z) = j ln(1+h) */
+    n = log(1 / eps) / lz;
+    for (i = 0; i < 4; i++)
+        n = (log(1 / eps) + 2 * log(n + 1)) / lz;
+    if (!(n < 1e9))
+        n = 1e9;
+    return FLINT_MAX((slong) n, 4);
+}
+
+/* How many more terms when the bound is still above the threshold: the terms
+   decay like z^n, so about log(bound/thr)/log(1/z) more, and a small margin;
+   at least 8, at most N (geometric growth). */
+static slong
+_more_terms(const mag_t bound, const mag_t thr, const capmob_point_t p, int j, slong N)
+{
+    double lb = mag_get_d_log2_approx(bound), lt = mag_get_d_log2_approx(thr);
+    double lz = j * log1p(fmpq_get_d(p->h)) / log(2.0);     /* log2(1/z) */
+    double extra;
+    if (!mag_is_finite(bound) || mag_is_zero(thr) || !(lz > 0))
+        return FLINT_MAX(16, N / 4);
+    extra = (lb - lt) / lz + 4;
+    if (!(extra < N))
+        extra = N;
+    return FLINT_MAX(8, (slong) extra);
+}
+
+static const capmob_series_table_t *
+_table(int quantity)
+{
+    return quantity == CAPMOB_SELF ? &capmob_table_self
+        : quantity == CAPMOB_UR ? &capmob_table_ur : &capmob_table_utheta;
+}
+
+/* the tail and the prefactor of a series quantity */
+static void
+_tail_init(capmob_series_tail_t tail, arb_t c, int quantity, const capmob_params_t par, slong prec)
+{
+    if (quantity == CAPMOB_SELF)
+    {
+        _capmob_self_tail_init(tail, par, prec);
+        arb_mul_ui(c, par->b, 3, prec);
+        arb_mul_2exp_si(c, c, -2);            /* dmu/mu0 = (3b/4) sum g_n */
+    }
+    else
+    {
+        mag_t one;
+        mag_init(one);
+        mag_one(one);
+        _capmob_series_tail_init(tail, _table(quantity), quantity == CAPMOB_UTHETA, one, par, prec);
+        arb_set_si(c, -1);                    /* U = -sum ... */
+        mag_clear(one);
+    }
+}
+
+/* term n (without the prefactor), advancing the Legendre state */
+static int
+_term(acb_t g, int quantity, slong n, const capmob_params_t par, const arb_t xn,
+      legendre_t *L, slong prec)
+{
+    if (quantity == CAPMOB_SELF)
+        return _capmob_self_term(g, n, par, xn, prec);
+    if (n >= 2)
+        _legendre_next(L, n - 1, par->cos_theta, prec);
+    return _deformation_term(g, quantity, n, par, xn, L, prec);
+}
+
+int
+capmob_series_sum(acb_t res, int quantity, const capmob_params_t par, slong N, slong prec)
+{
+    capmob_series_tail_t tail;
+    legendre_t L;
+    acb_t s, g;
+    arb_t xn, c;
+    mag_t bound;
+    slong n;
+    int status = CAPMOB_OK;
+
+    if (quantity != CAPMOB_SELF && quantity != CAPMOB_UR && quantity != CAPMOB_UTHETA)
+        return CAPMOB_ERR_INPUT;
+    acb_init(s); acb_init(g); arb_init(xn); arb_init(c); mag_init(bound);
+    _legendre_init(&L, par->cos_theta);
+    _tail_init(tail, c, quantity, par, prec);
+    arb_one(xn);
+    for (n = 1; n <= N && status == CAPMOB_OK; n++)
+    {
+        arb_mul(xn, xn, par->x, prec);
+        status = _term(g, quantity, n, par, xn, &L, prec);
+        acb_add(s, s, g, prec);
+    }
+    acb_mul_arb(res, s, c, prec);
+    _capmob_series_tail_eval(bound, tail, N);
+    _capmob_add_tail(res, par, bound);
+    if (status != CAPMOB_OK)
+        acb_indeterminate(res);
+    _legendre_clear(&L);
+    _capmob_series_tail_clear(tail);
+    acb_clear(s); acb_clear(g); arb_clear(xn); arb_clear(c); mag_clear(bound);
+    return status;
+}
+
+int
+_capmob_series_pass(acb_t res, slong *terms, mag_t tail_used, int quantity,
+                    const capmob_params_t par, const capmob_point_t p,
+                    const capmob_tol_t tol, slong max_terms, slong prec)
+{
+    const capmob_series_table_t *tab = _table(quantity);
+    capmob_series_tail_t tail;
+    legendre_t L;
+    acb_t s, g, z;
+    arb_t xn, c;
+    mag_t bound, thr;
+    slong n = 0, N;
+    int status = CAPMOB_OK;
+
+    acb_init(s); acb_init(g); acb_init(z); arb_init(xn); arb_init(c);
+    mag_init(bound); mag_init(thr);
+    _legendre_init(&L, par->cos_theta);
+    _tail_init(tail, c, quantity, par, prec);
+    arb_one(xn);
+
+    N = FLINT_MIN(_initial_terms(p, tol, tab->j), max_terms);
+    for (;;)
+    {
+        for (; n < N; )
+        {
+            n++;
+            arb_mul(xn, xn, par->x, prec);
+            status = _term(g, quantity, n, par, xn, &L, prec);
+            if (status != CAPMOB_OK)
+                goto done;
+            acb_add(s, s, g, prec);
+        }
+        _capmob_series_tail_eval(bound, tail, N);
+        acb_mul_arb(z, s, c, prec);
+        _capmob_add_tail(z, par, bound);
+        _capmob_tol_threshold(thr, z, tol, prec);
+        mag_mul_2exp_si(thr, thr, -3);
+        if (mag_is_zero(bound) || mag_cmp(bound, thr) <= 0)
+            break;
+        if (N >= max_terms || tail->kind == 2)
+        {
+            status = CAPMOB_ERR_TOLERANCE;
+            break;
+        }
+        N = FLINT_MIN(max_terms, N + _more_terms(bound, thr, p, tab->j, N));
+    }
+done:
+    acb_set(res, z);
+    mag_set(tail_used, bound);
+    *terms = n;
+    _legendre_clear(&L);
+    _capmob_series_tail_clear(tail);
+    acb_clear(s); acb_clear(g); acb_clear(z); arb_clear(xn); arb_clear(c);
+    mag_clear(bound); mag_clear(thr);
+    return status;
+}
