@@ -140,6 +140,14 @@ int capmob_self_sum(acb_t res, const capmob_params_t par, slong N, slong prec);
    The deformation needs par set from a point with theta. */
 int capmob_series_sum(acb_t res, int quantity, const capmob_params_t par, slong N, slong prec);
 
+/* Term counts for an absolute truncation error eps (docs/term-counts.md):
+   the paper's asymptotic estimate (appendix seriesEstimation; depends on b, h
+   only), the least N whose proved tail bound is <= eps, and the least N whose
+   partial sum is certified within eps of the value.  -1 when not found. */
+slong capmob_terms_estimate(const capmob_point_t p, const fmpq_t eps);
+slong capmob_terms_bound(const capmob_point_t p, const fmpq_t eps, slong prec);
+slong capmob_terms_true(const capmob_point_t p, const fmpq_t eps, slong max_terms);
+
 /* Tolerances and limits of an adaptive evaluation. */
 typedef struct
 {

@@ -62,5 +62,6 @@ int cli_quantity(const char *q, char *msg, size_t len);
 int cmd_eval(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
 int cmd_bench(int argc, char **argv);
+int cmd_terms(int argc, char **argv);
 
 #endif

@@ -13,10 +13,12 @@ _usage(FILE *f)
         "usage: capmob COMMAND ...\n"
         "  eval QUANTITY key=value ...   one certified point, as CSV (see 'capmob eval --help')\n"
         "  sweep QUANTITY key=value ...  a certified table over one swept key ('capmob sweep --help')\n"
+        "  terms key=value ... | --paper term counts: the paper's estimate, the proved bound, the truth\n"
         "  bench [--quick]               median compute time per point\n"
         "  version                       versions of capmob and of the libraries it uses\n"
         "\n"
-        "Quantities: self (dmu/mu0, the particle self-mobility correction).\n"
+        "Quantities: self (dmu/mu0), pair (6 pi eta a mu12), ur, utheta (membrane velocity),\n"
+        "            planar-self (the planar-membrane reference).\n"
         "Conventions: SPEC.md; method and proofs: docs/.\n", CAPMOB_VERSION);
 }
 
@@ -43,11 +45,13 @@ main(int argc, char **argv)
         ret = cmd_eval(argc, argv);
     else if (!strcmp(argv[1], "sweep"))
         ret = cmd_sweep(argc, argv);
+    else if (!strcmp(argv[1], "terms"))
+        ret = cmd_terms(argc, argv);
     else if (!strcmp(argv[1], "bench"))
         ret = cmd_bench(argc, argv);
     else
     {
-        fprintf(stderr, "capmob: error: unknown command '%s' (eval, sweep, bench, version; --help)\n", argv[1]);
+        fprintf(stderr, "capmob: error: unknown command '%s' (eval, sweep, terms, bench, version; --help)\n", argv[1]);
         ret = 2;
     }
     flint_cleanup();

@@ -17,3 +17,4 @@ add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli.sh $<TARGET_FILE:capmo
 capmob_test(t-pair)
 capmob_test(t-deformation)
 capmob_test(t-planar)
+capmob_test(t-terms)
