@@ -56,6 +56,12 @@ typedef struct
     /* the reduced inputs as given (the planar references need them) */
     fmpq_t beta, EB, betaB;
     int has_beta, has_EB, has_betaB;
+    /* physical inputs (appendix transformationEquations): a in m, eta in Pa s,
+       kappaS in N/m, kappaB in J, and omega in rad/s (or f in Hz, omega = 2 pi f,
+       when freq_is_f); then alpha, alphaB above are to be divided by pi
+       when over_pi is set */
+    int phys, freq_is_f, over_pi;
+    fmpq_t a, eta, kS, kB, freq;
     /* polar angle and phase: the value, times pi when *_pi is set */
     fmpq_t theta, phase;
     int has_theta, theta_pi, has_phase, phase_pi;
@@ -73,6 +79,22 @@ void capmob_point_set_beta(capmob_point_t p, const fmpq_t beta);
 void capmob_point_set_beta_EB(capmob_point_t p, const fmpq_t beta, const fmpq_t EB);
 /* alphaB = -32i h^3/betaB^3  (bending, from the reduced bending frequency) */
 void capmob_point_set_betaB(capmob_point_t p, const fmpq_t betaB);
+
+/* Physical inputs: a, b, h in metres (b is ignored by the quantities that do
+   not use it), eta in Pa s, kappaS in N/m, kappaB in J, C, and the frequency
+   freq in rad/s, or in Hz when freq_is_f.  Sets the scaled b = b/a, h = h/a,
+   alpha = -2i kappaS/(3 eta omega a), alphaB = -i kappaB/(eta omega a^3). */
+void capmob_point_set_physical(capmob_point_t p, const fmpq_t a, const fmpq_t b, const fmpq_t h,
+                               const fmpq_t eta, const fmpq_t kS, const fmpq_t kB,
+                               const fmpq_t freq, int freq_is_f);
+
+/* The factor from the scaled value of a quantity to physical units, and the
+   unit: self, planar-self: mu0 = 1/(6 pi eta b) (s/kg); pair: 1/(6 pi eta a)
+   (s/kg); ur, utheta: psi = U/(8 pi eta a i omega) (m/N). */
+void capmob_physical_scale(acb_t s, int quantity, const capmob_point_t p, slong prec);
+const char *capmob_physical_unit(int quantity);
+/* omega in rad/s as a ball (2 pi f when given in Hz) */
+void capmob_physical_omega(arb_t w, const capmob_point_t p, slong prec);
 
 /* Physical validity for a quantity (0 < b < h where b is used, h > 0, C >= 0,
    not both limits, 0 <= theta <= pi where theta is used).  Returns CAPMOB_OK

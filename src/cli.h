@@ -24,6 +24,8 @@ cli_opts_t;
 int cli_key_is_known(const char *key);
 int cli_kv_add(cli_kv_t *kv, const char *arg, char *msg, size_t len);
 const char *cli_kv_get(const cli_kv_t *kv, const char *key);
+/* any physical key (a, eta, kS, kB, omega, f) given */
+int cli_kv_is_physical(const cli_kv_t *kv);
 int cli_point_from_kv(capmob_point_t p, const cli_kv_t *kv, int quantity,
                       char *msg, size_t len);
 
@@ -50,7 +52,7 @@ int cli_eval_point(cli_row_t *row, int quantity, const capmob_point_t p,
                    const cli_opts_t *o);
 void cli_row_clear(cli_row_t *row);
 /* the CSV header of a quantity's rows (after the input columns) */
-const char *cli_row_header(int quantity);
+const char *cli_row_header(int quantity, int physical);
 void cli_row_print(FILE *f, const cli_row_t *row);
 
 /* monotonic wall time in seconds */

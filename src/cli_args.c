@@ -13,8 +13,21 @@
 #include "cli.h"
 
 static const char *known_keys[] = {
-    "b", "h", "C", "alpha", "beta", "alphaB", "EB", "betaB", "theta", "phase", NULL
+    "b", "h", "C", "alpha", "beta", "alphaB", "EB", "betaB", "theta", "phase",
+    "a", "eta", "kS", "kB", "omega", "f", NULL
 };
+
+static const char *physical_keys[] = { "a", "eta", "kS", "kB", "omega", "f", NULL };
+
+int
+cli_kv_is_physical(const cli_kv_t *kv)
+{
+    int i;
+    for (i = 0; physical_keys[i] != NULL; i++)
+        if (cli_kv_get(kv, physical_keys[i]) != NULL)
+            return 1;
+    return 0;
+}
 
 /* the keys each quantity uses (SPEC.md: any other key is an error) */
 static int
@@ -22,6 +35,10 @@ _key_used(int quantity, const char *key)
 {
     int membrane = !strcmp(key, "alpha") || !strcmp(key, "beta") || !strcmp(key, "alphaB")
         || !strcmp(key, "EB") || !strcmp(key, "betaB");
+    int i;
+    for (i = 0; physical_keys[i] != NULL; i++)
+        if (!strcmp(key, physical_keys[i]))
+            return 1;                         /* the physical membrane and scales */
     if (!strcmp(key, "h") || !strcmp(key, "C"))
         return 1;
     switch (quantity)
@@ -75,7 +92,8 @@ cli_kv_add(cli_kv_t *kv, const char *arg, char *msg, size_t len)
     kv->key[kv->n][klen] = '\0';
     if (!cli_key_is_known(kv->key[kv->n]))
     {
-        snprintf(msg, len, "unknown key '%s' (known: b, h, C, alpha, beta, alphaB, EB, betaB, theta, phase)",
+        snprintf(msg, len, "unknown key '%s' (known: b, h, C, alpha, beta, alphaB, EB, betaB, theta, phase; "
+                 "physical: a, eta, kS, kB, omega, f)",
                  kv->key[kv->n]);
         return -1;
     }
@@ -192,6 +210,92 @@ _angle(fmpq_t q, int *is_pi, const cli_kv_t *kv, const char *key, char *msg, siz
     return ret;
 }
 
+/* a value that must be > 0 (strict) or >= 0 */
+static int
+_positive(fmpq_t q, const cli_kv_t *kv, const char *key, int strict, const char *what,
+          char *msg, size_t len)
+{
+    if (_rational(q, kv, key, msg, len))
+        return -1;
+    if (fmpq_sgn(q) < 0 || (strict && fmpq_is_zero(q)))
+    {
+        snprintf(msg, len, "key '%s': %s must be %s", key, what, strict ? "> 0" : ">= 0");
+        return -1;
+    }
+    return 0;
+}
+
+/* physical inputs: a, b, h in m, eta in Pa s, kS in N/m, kB in J, omega in
+   rad/s or f in Hz (docs/physical-units.md) */
+static int
+_physical(capmob_point_t p, const cli_kv_t *kv, int quantity, int uses_b, char *msg, size_t len)
+{
+    static const char *reduced[] = { "alpha", "beta", "alphaB", "EB", "betaB", NULL };
+    fmpq_t a, b, h, eta, kS, kB, w;
+    int i, ret = -1, is_f = cli_kv_get(kv, "f") != NULL;
+    fmpq_init(a); fmpq_init(b); fmpq_init(h); fmpq_init(eta); fmpq_init(kS); fmpq_init(kB); fmpq_init(w);
+    for (i = 0; reduced[i] != NULL; i++)
+        if (cli_kv_get(kv, reduced[i]) != NULL)
+        {
+            snprintf(msg, len, "key '%s' is a reduced input; with physical keys (a, eta, kS, kB, omega/f) "
+                     "give the membrane as kS and kB", reduced[i]);
+            goto out;
+        }
+    if (cli_kv_get(kv, "a") == NULL || cli_kv_get(kv, "eta") == NULL)
+    {
+        snprintf(msg, len, "missing key '%s': physical inputs need a (m), eta (Pa s), omega (rad/s) or f (Hz), "
+                 "kS (N/m) and/or kB (J)", cli_kv_get(kv, "a") == NULL ? "a" : "eta");
+        goto out;
+    }
+    if (is_f && cli_kv_get(kv, "omega") != NULL)
+    {
+        snprintf(msg, len, "keys 'omega' and 'f' both give the frequency: give one");
+        goto out;
+    }
+    if (!is_f && cli_kv_get(kv, "omega") == NULL)
+    {
+        snprintf(msg, len, "missing key 'omega' (rad/s) or 'f' (Hz)");
+        goto out;
+    }
+    if (cli_kv_get(kv, "kS") == NULL && cli_kv_get(kv, "kB") == NULL)
+    {
+        snprintf(msg, len, "missing key: the membrane needs 'kS' (N/m) and/or 'kB' (J)");
+        goto out;
+    }
+    if (_positive(a, kv, "a", 1, "the capsule radius", msg, len)
+        || _positive(h, kv, "h", 1, "the distance to the membrane", msg, len)
+        || _positive(eta, kv, "eta", 1, "the viscosity", msg, len)
+        || _positive(w, kv, is_f ? "f" : "omega", 1, "the frequency", msg, len)
+        || (cli_kv_get(kv, "kS") && _positive(kS, kv, "kS", 0, "the shear modulus", msg, len))
+        || (cli_kv_get(kv, "kB") && _positive(kB, kv, "kB", 0, "the bending modulus", msg, len)))
+        goto out;
+    if (uses_b && _positive(b, kv, "b", 1, "the particle radius", msg, len))
+        goto out;
+    if (!uses_b)
+        fmpq_zero(b);
+    if (cli_kv_get(kv, "C") != NULL && _rational(p->C, kv, "C", msg, len))
+        goto out;
+    capmob_point_set_physical(p, a, b, h, eta, kS, kB, w, is_f);
+    if (cli_kv_get(kv, "theta") != NULL)
+    {
+        if (_angle(p->theta, &p->theta_pi, kv, "theta", msg, len))
+            goto out;
+        p->has_theta = 1;
+    }
+    if (cli_kv_get(kv, "phase") != NULL)
+    {
+        if (_angle(p->phase, &p->phase_pi, kv, "phase", msg, len))
+            goto out;
+        p->has_phase = 1;
+    }
+    if (capmob_point_check(p, quantity, msg, len) != CAPMOB_OK)
+        goto out;
+    ret = 0;
+out:
+    fmpq_clear(a); fmpq_clear(b); fmpq_clear(h); fmpq_clear(eta); fmpq_clear(kS); fmpq_clear(kB); fmpq_clear(w);
+    return ret;
+}
+
 int
 cli_point_from_kv(capmob_point_t p, const cli_kv_t *kv, int quantity, char *msg, size_t len)
 {
@@ -223,6 +327,11 @@ cli_point_from_kv(capmob_point_t p, const cli_kv_t *kv, int quantity, char *msg,
     if ((quantity == CAPMOB_UR || quantity == CAPMOB_UTHETA) && cli_kv_get(kv, "theta") == NULL)
     {
         snprintf(msg, len, "missing key 'theta' (the polar angle, 0 <= theta <= pi)");
+        goto out;
+    }
+    if (cli_kv_is_physical(kv))
+    {
+        ret = _physical(p, kv, quantity, uses_b, msg, len);
         goto out;
     }
     if (has_alpha && has_beta)

@@ -8,16 +8,17 @@
 #define BASE_HEADER "re,re_rad,im,im_rad,terms,seconds,prec,tail_bound,re_double,im_double,certified"
 
 const char *
-cli_row_header(int quantity)
+cli_row_header(int quantity, int physical)
 {
     switch (quantity)
     {
         case CAPMOB_PAIR:
-            return BASE_HEADER ",debye_tau";
+            return physical ? BASE_HEADER ",debye_tau,unit" : BASE_HEADER ",debye_tau";
         case CAPMOB_UR: case CAPMOB_UTHETA:
-            return BASE_HEADER ",u_re,u_re_rad,u_im,u_im_rad,u_t,u_t_rad";
+            return physical ? BASE_HEADER ",u_re,u_re_rad,u_im,u_im_rad,u_t,u_t_rad,unit"
+                            : BASE_HEADER ",u_re,u_re_rad,u_im,u_im_rad,u_t,u_t_rad";
         default:
-            return BASE_HEADER;
+            return physical ? BASE_HEADER ",unit" : BASE_HEADER;
     }
 }
 
@@ -166,6 +167,16 @@ cli_eval_point(cli_row_t *row, int quantity, const capmob_point_t p, const cli_o
     t0 = cli_now();
     status = capmob_eval(z, info, quantity, p, o->tol);
     row->seconds = cli_now() - t0;
+    /* the extra columns come from the scaled value; the main one may be physical */
+    _extra_columns(row, quantity, z, p, o, info->prec);
+    if (p->phys)
+    {
+        acb_t s;
+        acb_init(s);
+        capmob_physical_scale(s, quantity, p, info->prec + 64);
+        acb_mul(z, z, s, info->prec + 64);
+        acb_clear(s);
+    }
     row->terms = info->terms;
     row->prec = info->prec;
     {
@@ -211,7 +222,14 @@ cli_eval_point(cli_row_t *row, int quantity, const capmob_point_t p, const cli_o
         }
         mag_clear(thr); mag_clear(a); arb_clear(t);
     }
-    _extra_columns(row, quantity, z, p, o, info->prec);
+    if (p->phys)
+    {
+        size_t l = strlen(row->extra) + 16;
+        char *nb = flint_malloc(l);
+        snprintf(nb, l, "%s,%s", row->extra, capmob_physical_unit(quantity));
+        flint_free(row->extra);
+        row->extra = nb;
+    }
     row->status = status;
     snprintf(row->reason, sizeof(row->reason), "%s", info->reason);
     capmob_info_clear(info);
@@ -286,7 +304,7 @@ cmd_eval(int argc, char **argv)
 
     if (cli_eval_point(&row, quantity, p, &o) == CAPMOB_OK)
     {
-        printf("%s\n", cli_row_header(quantity));
+        printf("%s\n", cli_row_header(quantity, p->phys));
         cli_row_print(stdout, &row);
         ret = 0;
     }

@@ -216,7 +216,12 @@ cmd_sweep(int argc, char **argv)
     /* header: fixed keys, swept key, then the eval columns */
     for (i = 0; i < kv.n; i++)
         printf("%s,", kv.key[i]);
-    printf("%s,%s\n", key, cli_row_header(quantity));
+    {
+        cli_kv_t kk = kv;
+        snprintf(arg, sizeof(arg), "%s=%s", key, vals[0]);
+        cli_kv_add(&kk, arg, msg, sizeof(msg));
+        printf("%s,%s\n", key, cli_row_header(quantity, cli_kv_is_physical(&kk)));
+    }
     for (k = 0; k < nvals; k++)
     {
         for (i = 0; i < kv.n; i++)

@@ -54,7 +54,7 @@ capmob_eval(acb_t res, capmob_info_t info, int quantity, const capmob_point_t p,
     status = capmob_point_check(p, quantity, info->reason, sizeof(info->reason));
     if (status != CAPMOB_OK)
         return status;
-    if (quantity == CAPMOB_PLANAR_SELF && !p->has_beta && !p->has_betaB)
+    if (quantity == CAPMOB_PLANAR_SELF && !p->phys && !p->has_beta && !p->has_betaB)
     {
         snprintf(info->reason, sizeof(info->reason),
                  "planar-self needs 'beta' and/or 'betaB' (or 'beta' with 'EB'), not alpha/alphaB");

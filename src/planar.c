@@ -108,30 +108,66 @@ _capmob_planar_bending(acb_t res, const arb_t b_over_h, const arb_t bB, slong pr
     arb_clear(sq3);
 }
 
-int
-_capmob_planar_pass(acb_t res, const capmob_point_t p, slong prec)
+/* beta and betaB as balls, from the reduced inputs or from physical ones:
+   beta = 6B eta omega h~/kappaS = 12 eta omega h~/((1+C) kappaS),
+   betaB = 2 h~ (4 eta omega/kappaB)^{1/3}, h~ = h a. */
+static void
+_planar_frequencies(int *shear, arb_t beta, int *bend, arb_t bB, const capmob_point_t p, slong prec)
 {
-    arb_t bh, beta, bB, t;
-    acb_t part;
     fmpq_t q;
-
-    arb_init(bh); arb_init(beta); arb_init(bB); arb_init(t); acb_init(part); fmpq_init(q);
-    fmpq_div(q, p->b, p->h);
-    arb_set_fmpq(bh, q, prec);
-    acb_zero(res);
-    if (p->has_beta)
+    arb_t t, w;
+    fmpq_init(q); arb_init(t); arb_init(w);
+    *shear = *bend = 0;
+    if (p->phys)
     {
-        arb_set_fmpq(beta, p->beta, prec);
-        _capmob_planar_shear(part, bh, beta, prec);
-        acb_add(res, res, part, prec);
+        fmpq_mul(q, p->h, p->a);              /* h~ */
+        capmob_physical_omega(w, p, prec);
+        if (!fmpq_is_zero(p->kS))
+        {
+            *shear = 1;
+            fmpq_mul(q, q, p->eta);
+            fmpq_div(q, q, p->kS);
+            {
+                fmpq_t c1;
+                fmpq_init(c1);
+                fmpq_add_si(c1, p->C, 1);
+                fmpq_div(q, q, c1);
+                fmpq_clear(c1);
+            }
+            arb_set_fmpq(beta, q, prec);
+            arb_mul(beta, beta, w, prec);
+            arb_mul_ui(beta, beta, 12, prec);
+        }
+        if (!fmpq_is_zero(p->kB))
+        {
+            *bend = 1;
+            fmpq_mul_ui(q, p->eta, 4);
+            fmpq_div(q, q, p->kB);
+            arb_set_fmpq(t, q, prec);
+            arb_mul(t, t, w, prec);
+            arb_root_ui(t, t, 3, prec);
+            fmpq_mul(q, p->h, p->a);
+            arb_set_fmpq(bB, q, prec);
+            arb_mul(bB, bB, t, prec);
+            arb_mul_2exp_si(bB, bB, 1);
+        }
     }
-    if (p->has_betaB || (p->has_EB && !fmpq_is_zero(p->EB)))
+    else
     {
+        if (p->has_beta)
+        {
+            *shear = 1;
+            arb_set_fmpq(beta, p->beta, prec);
+        }
         if (p->has_betaB)
+        {
+            *bend = 1;
             arb_set_fmpq(bB, p->betaB, prec);
-        else
+        }
+        else if (p->has_EB && !fmpq_is_zero(p->EB))
         {
             /* bB^3 = 8 beta (1+C)/(3 EB), exactly rational; then a cube root */
+            *bend = 1;
             fmpq_add_si(q, p->C, 1);
             fmpq_mul(q, q, p->beta);
             fmpq_mul_ui(q, q, 8);
@@ -140,9 +176,33 @@ _capmob_planar_pass(acb_t res, const capmob_point_t p, slong prec)
             arb_div_ui(t, t, 3, prec);
             arb_root_ui(bB, t, 3, prec);
         }
+    }
+    fmpq_clear(q); arb_clear(t); arb_clear(w);
+}
+
+int
+_capmob_planar_pass(acb_t res, const capmob_point_t p, slong prec)
+{
+    arb_t bh, beta, bB;
+    acb_t part;
+    fmpq_t q;
+    int shear, bend;
+
+    arb_init(bh); arb_init(beta); arb_init(bB); acb_init(part); fmpq_init(q);
+    fmpq_div(q, p->b, p->h);
+    arb_set_fmpq(bh, q, prec);
+    _planar_frequencies(&shear, beta, &bend, bB, p, prec);
+    acb_zero(res);
+    if (shear)
+    {
+        _capmob_planar_shear(part, bh, beta, prec);
+        acb_add(res, res, part, prec);
+    }
+    if (bend)
+    {
         _capmob_planar_bending(part, bh, bB, prec);
         acb_add(res, res, part, prec);
     }
-    arb_clear(bh); arb_clear(beta); arb_clear(bB); arb_clear(t); acb_clear(part); fmpq_clear(q);
+    arb_clear(bh); arb_clear(beta); arb_clear(bB); acb_clear(part); fmpq_clear(q);
     return CAPMOB_OK;
 }

@@ -11,6 +11,8 @@ capmob_point_init(capmob_point_t p)
     fmpq_init(p->alphaB_re); fmpq_init(p->alphaB_im);
     fmpq_init(p->beta); fmpq_init(p->EB); fmpq_init(p->betaB);
     fmpq_init(p->theta); fmpq_init(p->phase);
+    fmpq_init(p->a); fmpq_init(p->eta); fmpq_init(p->kS); fmpq_init(p->kB); fmpq_init(p->freq);
+    p->phys = p->freq_is_f = p->over_pi = 0;
     fmpq_one(p->C);                         /* SPEC default C = 1 */
     p->alpha_inf = p->alphaB_inf = 0;
     p->has_beta = p->has_EB = p->has_betaB = 0;
@@ -25,6 +27,7 @@ capmob_point_clear(capmob_point_t p)
     fmpq_clear(p->alphaB_re); fmpq_clear(p->alphaB_im);
     fmpq_clear(p->beta); fmpq_clear(p->EB); fmpq_clear(p->betaB);
     fmpq_clear(p->theta); fmpq_clear(p->phase);
+    fmpq_clear(p->a); fmpq_clear(p->eta); fmpq_clear(p->kS); fmpq_clear(p->kB); fmpq_clear(p->freq);
 }
 
 void
@@ -40,6 +43,9 @@ capmob_point_set(capmob_point_t res, const capmob_point_t p)
     fmpq_set(res->theta, p->theta); fmpq_set(res->phase, p->phase);
     res->has_theta = p->has_theta; res->theta_pi = p->theta_pi;
     res->has_phase = p->has_phase; res->phase_pi = p->phase_pi;
+    res->phys = p->phys; res->freq_is_f = p->freq_is_f; res->over_pi = p->over_pi;
+    fmpq_set(res->a, p->a); fmpq_set(res->eta, p->eta); fmpq_set(res->kS, p->kS);
+    fmpq_set(res->kB, p->kB); fmpq_set(res->freq, p->freq);
 }
 
 /* B = 2/(1+C), so alpha = -4iBh/beta = -8ih/((1+C) beta): purely imaginary. */
@@ -205,6 +211,16 @@ capmob_params_set_point(capmob_params_t par, const capmob_point_t p, slong prec)
     {
         arb_set_fmpq(acb_realref(par->alphaB), p->alphaB_re, prec);
         arb_set_fmpq(acb_imagref(par->alphaB), p->alphaB_im, prec);
+    }
+    if (p->over_pi)
+    {
+        /* the frequency was given in Hz: alpha and alphaB carry 1/pi */
+        arb_t pi;
+        arb_init(pi);
+        arb_const_pi(pi, prec);
+        acb_div_arb(par->alpha, par->alpha, pi, prec);
+        acb_div_arb(par->alphaB, par->alphaB, pi, prec);
+        arb_clear(pi);
     }
     acb_sqr(par->alpha2, par->alpha, prec);
     acb_mul(par->alpha_alphaB, par->alpha, par->alphaB, prec);

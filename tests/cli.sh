@@ -90,6 +90,22 @@ done
 "$capmob" eval utheta h=1/5 beta=1 theta=pi >"$out" && tail -1 "$out" | grep -q '^0,0,0,0,' \
     && ok || bad "U_theta(pi) is an exact 0: $(cat "$out")"
 
+# physical inputs
+phys="a=1e-6 b=1e-7 h=2e-7 eta=1e-3 kS=5e-6"
+refuse "'omega'" eval self $phys                              # no frequency
+refuse "'omega'" eval self $phys omega=1 f=1                  # both
+refuse "'a'" eval self b=1e-7 h=2e-7 eta=1e-3 kS=5e-6 omega=1  # no capsule radius
+refuse "'eta'" eval self $phys omega=1 eta=0
+refuse "'eta'" eval self a=1e-6 b=1e-7 h=2e-7 eta=-1 kS=5e-6 omega=1
+refuse "'kS'" eval self a=1e-6 b=1e-7 h=2e-7 eta=1e-3 kS=-1 omega=1
+refuse "'f'" eval self $phys f=0
+refuse "'beta'" eval self $phys omega=1 beta=1               # mixed reduced and physical
+refuse "'kS'" eval self a=1e-6 b=1e-7 h=2e-7 eta=1e-3 omega=1  # no membrane
+"$capmob" eval self $phys omega=10 >"$out" && head -1 "$out" | grep -q ',unit$' \
+    && tail -1 "$out" | grep -q ',s/kg$' && ok || bad "physical self in s/kg: $(cat "$out")"
+"$capmob" eval ur a=1e-6 h=2e-7 eta=1e-3 kS=5e-6 kB=1e-18 f=100 theta=pi/4 >"$out" \
+    && tail -1 "$out" | grep -q ',m/N$' && ok || bad "physical ur in m/N: $(cat "$out")"
+
 # the contract: header + one row, the columns in order, exit 0
 "$capmob" eval self $base C=1 beta=1 >"$out" 2>"$err"
 rc=$?
