@@ -69,6 +69,7 @@ void _capmob_self_tail_init(capmob_series_tail_t tail, const capmob_params_t par
    parameters (src/self_term.c) and the general solve for the limits. */
 int _capmob_self_term(acb_t g, slong n, const capmob_params_t par, const arb_t xn, slong prec);
 int _capmob_self_term_solve(acb_t g, slong n, const capmob_params_t par, const arb_t xn, slong prec);
+void _capmob_self_term_coeffs(arb_ptr W, arb_ptr d, slong n, const capmob_params_t par, slong prec);
 void _capmob_self_term_fast(acb_t g, slong n, const capmob_params_t par, const acb_t a2,
                             const acb_t aab, const arb_t xn, slong prec);
 

@@ -31,14 +31,16 @@
    |nu (nu-2) X| <= 4 n^6 are below 2^62 for n <= 1000 */
 #define SMALL_N 1000
 
-/* precomputed per point: the monomials alpha^2 and alpha alphaB */
+/* The real coefficients of term n: W[0..3] of the numerator monomials
+   (alpha, alphaB, alpha^2, alpha alphaB) and d[0..4] of the determinant
+   (1, alpha, alphaB, alpha^2, alpha alphaB).  They depend on n, C and x only,
+   not on alpha, alphaB; parts the model lacks are exact zeros. */
 void
-_capmob_self_term_fast(acb_t g, slong n, const capmob_params_t par, const acb_t a2,
-                       const acb_t aab, const arb_t xn, slong prec)
+_capmob_self_term_coeffs(arb_ptr W, arb_ptr d, slong n, const capmob_params_t par, slong prec)
 {
     arb_struct S1[4], SI[4], B1[4];
-    arb_t LI0, LI1, L10, L11, sI, s1, b1, t, u, d[5], U[4], V[4];
-    acb_t num, den, w;
+    arb_t LI0, LI1, L10, L11, sI, s1, b1, t, u, V[4];
+    arb_struct *U = W;
     slong k, m1 = 2 * n - 1, p3 = 2 * n + 3, p1 = 2 * n + 1, nu = n * (n + 1);
     slong dd = m1 * p3;
     int shear = par->has_shear, bend = par->has_bending;
@@ -52,13 +54,12 @@ _capmob_self_term_fast(acb_t g, slong n, const capmob_params_t par, const acb_t 
     for (k = 0; k < 4; k++)
     {
         arb_init(S1 + k); arb_init(SI + k); arb_init(B1 + k);
-        arb_init(U[k]); arb_init(V[k]);
+        arb_zero(U + k); arb_init(V[k]);
     }
     for (k = 0; k < 5; k++)
-        arb_init(d[k]);
+        arb_zero(d + k);
     arb_init(LI0); arb_init(LI1); arb_init(L10); arb_init(L11);
     arb_init(sI); arb_init(s1); arb_init(b1); arb_init(t); arb_init(u);
-    acb_init(num); acb_init(den); acb_init(w);
 
     if (shear)
     {
@@ -133,20 +134,20 @@ _capmob_self_term_fast(acb_t g, slong n, const capmob_params_t par, const acb_t 
     }
 
     /* determinant coefficients */
-    arb_mul(d[0], LI0, L11, prec);
-    arb_submul(d[0], LI1, L10, prec);
+    arb_mul((d + 0), LI0, L11, prec);
+    arb_submul((d + 0), LI1, L10, prec);
     if (shear)
     {
-        arb_mul(d[1], LI0, S1 + 1, prec);
-        arb_addmul(d[1], SI + 0, L11, prec);
-        arb_submul(d[1], LI1, S1 + 0, prec);
-        arb_submul(d[1], SI + 1, L10, prec);
-        arb_mul(d[3], SI + 0, S1 + 1, prec);
-        arb_submul(d[3], SI + 1, S1 + 0, prec);
-        arb_mul(U[0], sI, L11, prec);
-        arb_submul(U[0], LI1, s1, prec);
-        arb_mul(U[2], sI, S1 + 1, prec);
-        arb_submul(U[2], SI + 1, s1, prec);
+        arb_mul((d + 1), LI0, S1 + 1, prec);
+        arb_addmul((d + 1), SI + 0, L11, prec);
+        arb_submul((d + 1), LI1, S1 + 0, prec);
+        arb_submul((d + 1), SI + 1, L10, prec);
+        arb_mul((d + 3), SI + 0, S1 + 1, prec);
+        arb_submul((d + 3), SI + 1, S1 + 0, prec);
+        arb_mul((U + 0), sI, L11, prec);
+        arb_submul((U + 0), LI1, s1, prec);
+        arb_mul((U + 2), sI, S1 + 1, prec);
+        arb_submul((U + 2), SI + 1, s1, prec);
         arb_mul(V[0], LI0, s1, prec);
         arb_submul(V[0], sI, L10, prec);
         arb_mul(V[2], SI + 0, s1, prec);
@@ -154,17 +155,17 @@ _capmob_self_term_fast(acb_t g, slong n, const capmob_params_t par, const acb_t 
     }
     if (bend)
     {
-        arb_mul(d[2], LI0, B1 + 1, prec);
-        arb_submul(d[2], LI1, B1 + 0, prec);
-        arb_mul(U[1], LI1, b1, prec);
-        arb_neg(U[1], U[1]);
+        arb_mul((d + 2), LI0, B1 + 1, prec);
+        arb_submul((d + 2), LI1, B1 + 0, prec);
+        arb_mul((U + 1), LI1, b1, prec);
+        arb_neg((U + 1), (U + 1));
         arb_mul(V[1], LI0, b1, prec);
         if (shear)
         {
-            arb_mul(d[4], SI + 0, B1 + 1, prec);
-            arb_submul(d[4], SI + 1, B1 + 0, prec);
-            arb_mul(U[3], sI, B1 + 1, prec);
-            arb_submul(U[3], SI + 1, b1, prec);
+            arb_mul((d + 4), SI + 0, B1 + 1, prec);
+            arb_submul((d + 4), SI + 1, B1 + 0, prec);
+            arb_mul((U + 3), sI, B1 + 1, prec);
+            arb_submul((U + 3), SI + 1, b1, prec);
             arb_mul(V[3], SI + 0, b1, prec);
             arb_submul(V[3], sI, B1 + 0, prec);
         }
@@ -173,24 +174,52 @@ _capmob_self_term_fast(acb_t g, slong n, const capmob_params_t par, const acb_t 
     /* W_m = U_m - (2n-1) y V_m, assembled with the monomials */
     arb_mul_si(t, par->y, m1, prec);
     for (k = 0; k < 4; k++)
-        arb_submul(U[k], t, V[k], prec);
-    acb_set_arb(den, d[0]);
+        arb_submul(U + k, t, V[k], prec);
+    for (k = 0; k < 4; k++)
+    {
+        arb_clear(S1 + k); arb_clear(SI + k); arb_clear(B1 + k);
+        arb_clear(V[k]);
+    }
+    arb_clear(LI0); arb_clear(LI1); arb_clear(L10); arb_clear(L11);
+    arb_clear(sI); arb_clear(s1); arb_clear(b1); arb_clear(t); arb_clear(u);
+}
+
+/* precomputed per point: the monomials alpha^2 and alpha alphaB */
+void
+_capmob_self_term_fast(acb_t g, slong n, const capmob_params_t par, const acb_t a2,
+                       const acb_t aab, const arb_t xn, slong prec)
+{
+    arb_struct W[4], d[5];
+    arb_struct *U = W;
+    arb_t t;
+    acb_t num, den, w;
+    slong k, m1 = 2 * n - 1, nu = n * (n + 1);
+    int shear = par->has_shear, bend = par->has_bending;
+
+    for (k = 0; k < 4; k++)
+        arb_init(W + k);
+    for (k = 0; k < 5; k++)
+        arb_init(d + k);
+    arb_init(t);
+    acb_init(num); acb_init(den); acb_init(w);
+    _capmob_self_term_coeffs(W, d, n, par, prec);
+    acb_set_arb(den, (d + 0));
     acb_zero(num);
     if (shear)
     {
-        acb_mul_arb(w, par->alpha, d[1], prec); acb_add(den, den, w, prec);
-        acb_mul_arb(w, a2, d[3], prec);         acb_add(den, den, w, prec);
-        acb_mul_arb(w, par->alpha, U[0], prec); acb_add(num, num, w, prec);
-        acb_mul_arb(w, a2, U[2], prec);         acb_add(num, num, w, prec);
+        acb_mul_arb(w, par->alpha, (d + 1), prec); acb_add(den, den, w, prec);
+        acb_mul_arb(w, a2, (d + 3), prec);         acb_add(den, den, w, prec);
+        acb_mul_arb(w, par->alpha, (U + 0), prec); acb_add(num, num, w, prec);
+        acb_mul_arb(w, a2, (U + 2), prec);         acb_add(num, num, w, prec);
     }
     if (bend)
     {
-        acb_mul_arb(w, par->alphaB, d[2], prec); acb_add(den, den, w, prec);
-        acb_mul_arb(w, par->alphaB, U[1], prec); acb_add(num, num, w, prec);
+        acb_mul_arb(w, par->alphaB, (d + 2), prec); acb_add(den, den, w, prec);
+        acb_mul_arb(w, par->alphaB, (U + 1), prec); acb_add(num, num, w, prec);
         if (shear)
         {
-            acb_mul_arb(w, aab, d[4], prec);     acb_add(den, den, w, prec);
-            acb_mul_arb(w, aab, U[3], prec);     acb_add(num, num, w, prec);
+            acb_mul_arb(w, aab, (d + 4), prec);     acb_add(den, den, w, prec);
+            acb_mul_arb(w, aab, (U + 3), prec);     acb_add(num, num, w, prec);
         }
     }
     /* g = -nu x^{2n} num / ((2n-1) den) */
@@ -201,13 +230,9 @@ _capmob_self_term_fast(acb_t g, slong n, const capmob_params_t par, const acb_t 
     acb_mul_arb(g, g, t, prec);
 
     for (k = 0; k < 4; k++)
-    {
-        arb_clear(S1 + k); arb_clear(SI + k); arb_clear(B1 + k);
-        arb_clear(U[k]); arb_clear(V[k]);
-    }
+        arb_clear(W + k);
     for (k = 0; k < 5; k++)
-        arb_clear(d[k]);
-    arb_clear(LI0); arb_clear(LI1); arb_clear(L10); arb_clear(L11);
-    arb_clear(sI); arb_clear(s1); arb_clear(b1); arb_clear(t); arb_clear(u);
+        arb_clear(d + k);
+    arb_clear(t);
     acb_clear(num); acb_clear(den); acb_clear(w);
 }
