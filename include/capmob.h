@@ -170,6 +170,22 @@ slong capmob_terms_estimate(const capmob_point_t p, const fmpq_t eps);
 slong capmob_terms_bound(const capmob_point_t p, const fmpq_t eps, slong prec);
 slong capmob_terms_true(const capmob_point_t p, const fmpq_t eps, slong max_terms);
 
+/* A certified local maximum of Im dmu/mu0 over beta: beta is an enclosure of
+   the peak frequency (unique in that ball), im an enclosure of the peak value. */
+typedef struct
+{
+    arb_t beta, im;
+}
+capmob_peak_t;
+
+/* The maxima of Im dmu/mu0 for beta in [beta_min, beta_max], for the membrane
+   of p given through beta (shear) or beta + EB (the beta of p is ignored),
+   each beta to about `digits` digits, highest frequency first.  Peaks whose
+   bracket cannot be certified are left out.  The caller clears each found
+   peak's arb_t fields. (docs/peaks.md) */
+int capmob_self_peaks(capmob_peak_t *peaks, slong *npeaks, slong maxpeaks, const capmob_point_t p,
+                      const fmpq_t beta_min, const fmpq_t beta_max, slong digits);
+
 /* Tolerances and limits of an adaptive evaluation. */
 typedef struct
 {

@@ -65,5 +65,6 @@ int cmd_eval(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
 int cmd_bench(int argc, char **argv);
 int cmd_terms(int argc, char **argv);
+int cmd_peaks(int argc, char **argv);
 
 #endif
