@@ -66,7 +66,7 @@ target_include_directories(capmob PUBLIC include ${ARB_INCLUDE_DIR} ${FLINT_INCL
 target_link_libraries(capmob PUBLIC ${ARB_LIBRARIES} ${FLINT_LIBRARY} ${MPC_LIBRARY}
                       ${MPFR_LIBRARY} ${GMP_LIBRARY} m)
 
-add_executable(capmob_cli src/main.c src/cli_args.c src/cli_eval.c src/cli_sweep.c src/cli_bench.c src/cli_terms.c src/cli_peaks.c)
+add_executable(capmob_cli src/main.c src/cli_args.c src/cli_eval.c src/cli_sweep.c src/cli_bench.c src/cli_terms.c src/cli_peaks.c src/cli_verify.c src/csv.c)
 set_target_properties(capmob_cli PROPERTIES OUTPUT_NAME capmob)
 target_include_directories(capmob_cli PRIVATE src)
 target_link_libraries(capmob_cli capmob)

@@ -66,5 +66,6 @@ int cmd_sweep(int argc, char **argv);
 int cmd_bench(int argc, char **argv);
 int cmd_terms(int argc, char **argv);
 int cmd_peaks(int argc, char **argv);
+int cmd_verify(int argc, char **argv);
 
 #endif

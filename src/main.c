@@ -15,6 +15,7 @@ _usage(FILE *f)
         "  sweep QUANTITY key=value ...  a certified table over one swept key ('capmob sweep --help')\n"
         "  terms key=value ... | --paper term counts: the paper's estimate, the proved bound, the truth\n"
         "  peaks key=value ... | --table certified maxima of Im dmu/mu0 over beta (Fig. 3)\n"
+        "  verify REFERENCE CANDIDATE    check another implementation against a certified table\n"
         "  bench [--quick]               median compute time per point\n"
         "  version                       versions of capmob and of the libraries it uses\n"
         "\n"
@@ -46,6 +47,8 @@ main(int argc, char **argv)
         ret = cmd_eval(argc, argv);
     else if (!strcmp(argv[1], "sweep"))
         ret = cmd_sweep(argc, argv);
+    else if (!strcmp(argv[1], "verify"))
+        ret = cmd_verify(argc, argv);
     else if (!strcmp(argv[1], "peaks"))
         ret = cmd_peaks(argc, argv);
     else if (!strcmp(argv[1], "terms"))
@@ -54,7 +57,7 @@ main(int argc, char **argv)
         ret = cmd_bench(argc, argv);
     else
     {
-        fprintf(stderr, "capmob: error: unknown command '%s' (eval, sweep, terms, peaks, bench, version; --help)\n", argv[1]);
+        fprintf(stderr, "capmob: error: unknown command '%s' (eval, sweep, verify, terms, peaks, bench, version; --help)\n", argv[1]);
         ret = 2;
     }
     flint_cleanup();
