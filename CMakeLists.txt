@@ -41,6 +41,29 @@ find_library(FLINT_LIBRARY flint)
 capmob_require(FLINT_INCLUDE_DIR "FLINT headers (flint/flint.h)" libflint-dev)
 capmob_require(FLINT_LIBRARY "FLINT" libflint-dev)
 
+# The tool's I/O: inih (scene files), json-c (manifests), nettle (SHA-256).
+find_path(INIH_INCLUDE_DIR ini.h)
+find_library(INIH_LIBRARY inih)
+capmob_require(INIH_INCLUDE_DIR "inih headers (ini.h)" libinih-dev)
+capmob_require(INIH_LIBRARY "inih" libinih-dev)
+find_path(JSONC_INCLUDE_DIR json-c/json.h)
+find_library(JSONC_LIBRARY json-c)
+capmob_require(JSONC_INCLUDE_DIR "json-c headers (json-c/json.h)" libjson-c-dev)
+capmob_require(JSONC_LIBRARY "json-c" libjson-c-dev)
+find_path(NETTLE_INCLUDE_DIR nettle/sha2.h)
+find_library(NETTLE_LIBRARY nettle)
+capmob_require(NETTLE_INCLUDE_DIR "nettle headers (nettle/sha2.h)" nettle-dev)
+capmob_require(NETTLE_LIBRARY "nettle" nettle-dev)
+set(THREADS_PREFER_PTHREAD_FLAG ON)
+find_package(Threads REQUIRED)
+
+# the revision, for the manifests
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE CAPMOB_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT CAPMOB_GIT_REVISION)
+  set(CAPMOB_GIT_REVISION "unknown")
+endif()
+
 set(ARB_LIBRARIES "")
 if(EXISTS "${FLINT_INCLUDE_DIR}/flint/arb.h")
   # FLINT 3: Arb is part of libflint; its headers live in flint/.
@@ -66,10 +89,12 @@ target_include_directories(capmob PUBLIC include ${ARB_INCLUDE_DIR} ${FLINT_INCL
 target_link_libraries(capmob PUBLIC ${ARB_LIBRARIES} ${FLINT_LIBRARY} ${MPC_LIBRARY}
                       ${MPFR_LIBRARY} ${GMP_LIBRARY} m)
 
-add_executable(capmob_cli src/main.c src/cli_args.c src/cli_eval.c src/cli_sweep.c src/cli_bench.c src/cli_terms.c src/cli_peaks.c src/cli_verify.c src/csv.c)
+add_executable(capmob_cli src/main.c src/cli_args.c src/cli_eval.c src/cli_sweep.c src/cli_bench.c
+  src/cli_terms.c src/cli_peaks.c src/cli_verify.c src/csv.c src/scene.c src/output.c src/cli_run.c)
 set_target_properties(capmob_cli PROPERTIES OUTPUT_NAME capmob)
-target_include_directories(capmob_cli PRIVATE src)
-target_link_libraries(capmob_cli capmob)
+target_include_directories(capmob_cli PRIVATE src ${INIH_INCLUDE_DIR} ${JSONC_INCLUDE_DIR} ${NETTLE_INCLUDE_DIR})
+target_compile_definitions(capmob_cli PRIVATE CAPMOB_GIT_REVISION="${CAPMOB_GIT_REVISION}")
+target_link_libraries(capmob_cli capmob ${INIH_LIBRARY} ${JSONC_LIBRARY} ${NETTLE_LIBRARY} Threads::Threads)
 
 # --- tests -----------------------------------------------------------------
 enable_testing()

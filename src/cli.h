@@ -22,6 +22,8 @@ typedef struct
 cli_opts_t;
 
 int cli_key_is_known(const char *key);
+/* does the quantity use this key (SPEC.md: any other key is an error) */
+int cli_key_used(int quantity, const char *key);
 int cli_kv_add(cli_kv_t *kv, const char *arg, char *msg, size_t len);
 const char *cli_kv_get(const cli_kv_t *kv, const char *key);
 /* any physical key (a, eta, kS, kB, omega, f) given */
@@ -42,6 +44,7 @@ typedef struct
     double seconds;
     char tail[32];
     char re_double[40], im_double[40];
+    char re_hex[40], im_hex[40];    /* the same doubles as %a, or "undetermined" */
     int status;
     char reason[256];
     char *extra;                /* the quantity's extra columns, ",..." */
@@ -53,6 +56,10 @@ int cli_eval_point(cli_row_t *row, int quantity, const capmob_point_t p,
 void cli_row_clear(cli_row_t *row);
 /* the CSV header of a quantity's rows (after the input columns) */
 const char *cli_row_header(int quantity, int physical);
+/* the quantity's extra columns, ",..." */
+const char *cli_row_extra_header(int quantity, int physical);
+int cmd_run(int argc, char **argv);
+int cmd_merge(int argc, char **argv);
 void cli_row_print(FILE *f, const cli_row_t *row);
 
 /* monotonic wall time in seconds */

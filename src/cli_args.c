@@ -30,8 +30,8 @@ cli_kv_is_physical(const cli_kv_t *kv)
 }
 
 /* the keys each quantity uses (SPEC.md: any other key is an error) */
-static int
-_key_used(int quantity, const char *key)
+int
+cli_key_used(int quantity, const char *key)
 {
     int membrane = !strcmp(key, "alpha") || !strcmp(key, "beta") || !strcmp(key, "alphaB")
         || !strcmp(key, "EB") || !strcmp(key, "betaB");
@@ -309,7 +309,7 @@ cli_point_from_kv(capmob_point_t p, const cli_kv_t *kv, int quantity, char *msg,
     fmpq_init(beta); fmpq_init(EB); fmpq_init(betaB);
 
     for (i = 0; i < kv->n; i++)
-        if (!_key_used(quantity, kv->key[i]))
+        if (!cli_key_used(quantity, kv->key[i]))
         {
             snprintf(msg, len, "key '%s' is not used by quantity '%s'", kv->key[i], qname);
             goto out;

@@ -8,18 +8,26 @@
 #define BASE_HEADER "re,re_rad,im,im_rad,terms,seconds,prec,tail_bound,re_double,im_double,certified"
 
 const char *
-cli_row_header(int quantity, int physical)
+cli_row_extra_header(int quantity, int physical)
 {
     switch (quantity)
     {
         case CAPMOB_PAIR:
-            return physical ? BASE_HEADER ",debye_tau,unit" : BASE_HEADER ",debye_tau";
+            return physical ? ",debye_tau,unit" : ",debye_tau";
         case CAPMOB_UR: case CAPMOB_UTHETA:
-            return physical ? BASE_HEADER ",u_re,u_re_rad,u_im,u_im_rad,u_t,u_t_rad,unit"
-                            : BASE_HEADER ",u_re,u_re_rad,u_im,u_im_rad,u_t,u_t_rad";
+            return physical ? ",u_re,u_re_rad,u_im,u_im_rad,u_t,u_t_rad,unit"
+                            : ",u_re,u_re_rad,u_im,u_im_rad,u_t,u_t_rad";
         default:
-            return physical ? BASE_HEADER ",unit" : BASE_HEADER;
+            return physical ? ",unit" : "";
     }
+}
+
+const char *
+cli_row_header(int quantity, int physical)
+{
+    static __thread char buf[256];
+    snprintf(buf, sizeof(buf), "%s%s", BASE_HEADER, cli_row_extra_header(quantity, physical));
+    return buf;
 }
 
 double
@@ -63,13 +71,19 @@ _printed_rad_ok(const char *rad, const mag_t thr, slong prec)
 }
 
 static void
-_double_str(char *buf, size_t len, const arb_t x)
+_double_str(char *buf, char *hex, size_t len, const arb_t x)
 {
     double d;
     if (capmob_ball_get_double(&d, x))
+    {
         snprintf(buf, len, "%.17g", d);
+        snprintf(hex, len, "%a", d);
+    }
     else
+    {
         snprintf(buf, len, "undetermined");
+        snprintf(hex, len, "undetermined");
+    }
 }
 
 /* ",mid,rad" of a ball, appended to *buf */
@@ -193,8 +207,8 @@ cli_eval_point(cli_row_t *row, int quantity, const capmob_point_t p, const cli_o
     }
     capmob_format_ball(&row->re, &row->re_rad, acb_realref(z), o->digits + 3);
     capmob_format_ball(&row->im, &row->im_rad, acb_imagref(z), o->digits + 3);
-    _double_str(row->re_double, sizeof(row->re_double), acb_realref(z));
-    _double_str(row->im_double, sizeof(row->im_double), acb_imagref(z));
+    _double_str(row->re_double, row->re_hex, sizeof(row->re_double), acb_realref(z));
+    _double_str(row->im_double, row->im_hex, sizeof(row->im_double), acb_imagref(z));
 
     if (status == CAPMOB_OK)
     {

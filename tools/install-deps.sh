@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Installs, with apt-get, what capmob needs to build and test on Debian:
-# a C compiler, CMake, FLINT/Arb, MPFR, MPC, GMP, and bc (used by the CLI test).
+# a C compiler, CMake, FLINT/Arb, MPFR, MPC, GMP, inih, json-c, nettle, and for
+# the tests bc and GNU parallel.
 # Does nothing when everything is already there.  Needs root (or sudo).
 set -euo pipefail
 
-pkgs=(gcc make cmake libflint-dev libmpfr-dev libmpc-dev libgmp-dev bc)
+pkgs=(gcc make cmake libflint-dev libmpfr-dev libmpc-dev libgmp-dev libinih-dev libjson-c-dev nettle-dev bc parallel)
 
 as_root() {
     if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi

@@ -1,0 +1,110 @@
+#!/usr/bin/env bash
+# capmob run and merge: tables and manifest; identical bytes for --jobs 1 and
+# 3; shards run under GNU parallel and merged give the unsharded bytes; merge
+# refuses incomplete or foreign shards; bad scenes are refused with file, line
+# and key, and leave no output.  Usage: run.sh PATH/TO/capmob
+set -u
+capmob=$1
+pass=0 fail=0
+d=$(mktemp -d)
+trap 'rm -rf "$d"' EXIT
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
+export SOURCE_DATE_EPOCH=1700000000
+
+cat >"$d/s.ini" <<'INI'
+; a small scene: two quantities, two grids
+[scene]
+quantities = self, pair, utheta
+digits = 20
+[grid]
+b = 1/10, 1/50
+h_over_b = 2
+C = 1
+beta = log 1e-2 1e2 4
+theta = lin 0 pi 3
+[grid bending]
+b = 1/10
+h = 1/5
+EB = 1
+beta = 1
+theta = pi/2
+model = bending
+INI
+
+"$capmob" run "$d/s.ini" -o "$d/j1" --jobs 1 --no-progress 2>"$d/err" && ok || bad "run --jobs 1: $(cat "$d/err")"
+"$capmob" run "$d/s.ini" -o "$d/j3" --jobs 3 --no-progress 2>"$d/err" && ok || bad "run --jobs 3: $(cat "$d/err")"
+for t in self pair utheta; do
+    cmp -s "$d/j1/$t.csv" "$d/j3/$t.csv" && ok || bad "$t.csv differs between --jobs 1 and 3"
+    [ "$(sha256sum <"$d/j1/$t.csv" | cut -c1-64)" = "$(grep -A4 "\"file\":\"$t.csv\"" "$d/j1/manifest.json" | grep sha256 | sed 's/.*"sha256":"\([0-9a-f]*\)".*/\1/')" ] \
+        && ok || bad "$t.csv: the manifest's SHA-256 is not the file's"
+done
+diff <(grep -v '"seconds"' "$d/j1/manifest.json") <(grep -v '"seconds"' "$d/j3/manifest.json") >/dev/null \
+    && ok || bad "manifests differ beyond the run time"
+ls "$d/j1" | grep -q '\.tmp$' && bad "a temporary file was left" || ok
+# rows: self has 2 b x 4 beta (theta unused) + 1 = 9; pair drops b but h = 2b differs: 9; utheta 2x4x3 + 1 = 25
+[ "$(($(wc -l <"$d/j1/self.csv") - 1))" -eq 9 ] && ok || bad "self rows: $(wc -l <"$d/j1/self.csv")"
+[ "$(($(wc -l <"$d/j1/utheta.csv") - 1))" -eq 25 ] && ok || bad "utheta rows: $(wc -l <"$d/j1/utheta.csv")"
+head -1 "$d/j1/self.csv" | grep -q '^b,h,C,beta,EB,model,re,re_rad,im,im_rad,' && ok || bad "self columns: $(head -1 "$d/j1/self.csv")"
+grep -q '"text":' "$d/j1/manifest.json" && grep -q '"git_revision"' "$d/j1/manifest.json" \
+    && grep -q '"mpfr"' "$d/j1/manifest.json" && grep -q '"date":"2023-11-14T22:13:20Z"' "$d/j1/manifest.json" \
+    && ok || bad "manifest fields"
+# model = bending: the row equals eval with alphaB = -6iB EB h^3/beta = -12i (1/5)^3/2 = -0.048i and no alpha
+ref=$("$capmob" eval self b=1/10 h=1/5 alphaB=0,-0.048 --digits 20 | tail -1 | cut -d, -f1,3)
+row=$(grep ',bending,' "$d/j1/self.csv" | cut -d, -f7,9)
+[ -n "$row" ] && [ "$ref" = "$row" ] && ok || bad "model = bending row '$row' vs eval '$ref'"
+
+# shards under GNU parallel, then merge
+if command -v parallel >/dev/null; then
+    parallel --will-cite "$capmob" run "$d/s.ini" --shard {}/3 -o "$d/shard{}" --no-progress ::: 1 2 3 && ok || bad "parallel shards"
+    "$capmob" merge "$d/shard1" "$d/shard3" "$d/shard2" -o "$d/merged" && ok || bad "merge"
+    for t in self pair utheta; do
+        cmp -s "$d/j1/$t.csv" "$d/merged/$t.csv" && ok || bad "merged $t.csv differs from the unsharded run"
+    done
+    diff <(grep -v '"seconds"' "$d/j1/manifest.json") <(grep -v '"seconds"' "$d/merged/manifest.json") >/dev/null \
+        && ok || bad "merged manifest differs from the unsharded one: $(diff "$d/j1/manifest.json" "$d/merged/manifest.json")"
+    "$capmob" merge "$d/shard1" "$d/shard2" -o "$d/m2" 2>"$d/err" && bad "merge with a missing shard" || ok
+    grep -q "shard" "$d/err" && ok || bad "merge names the problem: $(cat "$d/err")"
+    "$capmob" merge "$d/shard1" "$d/j1" "$d/shard3" -o "$d/m3" 2>/dev/null && bad "merge with an unsharded dir" || ok
+    echo "tampered" >>"$d/shard2/self.csv"
+    "$capmob" merge "$d/shard1" "$d/shard2" "$d/shard3" -o "$d/m4" 2>"$d/err" && bad "merge of a tampered shard" || ok
+    grep -q "SHA-256" "$d/err" && ok || bad "merge reports the checksum: $(cat "$d/err")"
+else
+    bad "GNU parallel is not installed (tools/install-deps.sh installs it)"
+fi
+
+# bad scenes: a message with file:line and the key, non-zero exit, no output
+refuse_scene() {   # refuse_scene WORD LINE-CONTENT...
+    local word=$1; shift
+    printf '%s\n' "$@" >"$d/bad.ini"
+    rm -rf "$d/badout"
+    "$capmob" run "$d/bad.ini" -o "$d/badout" --no-progress >"$d/out" 2>"$d/err"
+    local rc=$?
+    if [ $rc -ne 0 ] && grep -q -- "$word" "$d/err" && grep -q "bad.ini" "$d/err" && [ ! -e "$d/badout" ]; then ok
+    else bad "scene $* -> rc=$rc: $(cat "$d/err")"; fi
+}
+hdr='[scene]'
+refuse_scene "bad.ini:3: unknown key 'bogus'" "$hdr" "quantities = self" "bogus = 1"
+refuse_scene "bad.ini:5: key 'beta': an empty value" "$hdr" "quantities = self" "[grid]" "b = 1/10" "beta = 1,,2"
+refuse_scene "bad.ini:5: key 'beta': the range" "$hdr" "quantities = self" "[grid]" "b = 1/10" "beta = lin 2 1 5" "h = 1/5"
+refuse_scene "bad.ini:5: key 'beta': COUNT" "$hdr" "quantities = self" "[grid]" "b = 1/10" "beta = log 1 10 0"
+refuse_scene "bad.ini:5: key 'beta': a log range" "$hdr" "quantities = self" "[grid]" "b = 1/10" "beta = log 0 10 3"
+refuse_scene "bad.ini:4: key 'b'" "$hdr" "quantities = self" "[grid]" "b = 1/2" "h = 1/5" "beta = 1"
+refuse_scene "bad.ini:6: key 'beta'" "$hdr" "quantities = self" "[grid]" "b = 1/10" "h = 1/5" "beta = -1"
+refuse_scene "bad.ini:2: key 'quantities': unknown quantity 'selff'" "$hdr" "quantities = selff"
+refuse_scene "missing key 'quantities'" "[grid]" "b = 1"
+refuse_scene "no \[grid\]" "$hdr" "quantities = self"
+refuse_scene "bad.ini:2: unknown section \[grids\]" "[grids]" "b = 1"
+refuse_scene "bad.ini:5: key 'b' is given twice" "$hdr" "quantities = self" "[grid]" "b = 1/10" "b = 1/20"
+refuse_scene "bad.ini:3: key 'digits'" "$hdr" "quantities = self" "digits = many"
+refuse_scene "bad.ini:4: not of the form" "$hdr" "quantities = self" "[grid]" "this line has no equals sign"
+refuse_scene "'theta'" "$hdr" "quantities = ur" "[grid]" "h = 1/5" "beta = 1"
+printf '[scene]\nquantities = self\n\0\001binary' >"$d/bin.ini"
+"$capmob" run "$d/bin.ini" -o "$d/binout" 2>"$d/err" && bad "binary scene accepted" \
+    || { grep -q "not a text file" "$d/err" && [ ! -e "$d/binout" ] && ok || bad "binary scene: $(cat "$d/err")"; }
+"$capmob" run "$d/nonexistent.ini" -o "$d/x" 2>/dev/null && bad "missing scene accepted" || ok
+"$capmob" run "$d/s.ini" -o "$d/x" --jobs 0 2>/dev/null && bad "--jobs 0 accepted" || ok
+"$capmob" run "$d/s.ini" -o "$d/x" --shard 4/3 2>/dev/null && bad "--shard 4/3 accepted" || ok
+
+echo "$pass passed, $fail failed"
+[ $fail -eq 0 ]
