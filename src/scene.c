@@ -21,7 +21,7 @@
 
 static const char *grid_keys[] = {
     "b", "h", "h_over_b", "C", "alpha", "beta", "alphaB", "EB", "betaB", "theta", "phase",
-    "a", "eta", "kS", "kB", "omega", "f", "model", NULL
+    "a", "eta", "kS", "kB", "omega", "f", "model", "quantities", NULL
 };
 
 typedef struct
@@ -290,7 +290,7 @@ _handler(void *user, const char *section, const char *name, const char *value)
             ;
         if (grid_keys[i] == NULL)
             return _fail(c, "unknown key '%s' (b, h, h_over_b, C, alpha, beta, alphaB, EB, betaB, theta, phase, "
-                         "a, eta, kS, kB, omega, f, model)", name, "");
+                         "a, eta, kS, kB, omega, f, model, quantities)", name, "");
         for (k = 0; k < g->nkeys; k++)
             if (!strcmp(g->key[k], name))
                 return _fail(c, "key '%s' is given twice in [%s]", name, section);
@@ -299,13 +299,26 @@ _handler(void *user, const char *section, const char *name, const char *value)
         k = g->nkeys++;
         snprintf(g->key[k], sizeof(g->key[k]), "%s", name);
         g->line[k] = c->line;
-        if (!strcmp(name, "model"))
+        if (!strcmp(name, "model") || !strcmp(name, "quantities"))
         {
-            if (strcmp(value, "shear") && strcmp(value, "bending") && strcmp(value, "both"))
-                return _fail(c, "key 'model': '%s' is not shear, bending or both", value, "");
-            g->vals[k] = malloc(sizeof(char *));
-            g->vals[k][0] = strdup(value);
-            g->nvals[k] = 1;
+            int v;
+            if (!_values(c, g, k, name, value))
+                return 0;
+            for (v = 0; v < g->nvals[k]; v++)
+                if (name[0] == 'm' ? (strcmp(g->vals[k][v], "shear") && strcmp(g->vals[k][v], "bending")
+                                      && strcmp(g->vals[k][v], "both"))
+                                   : capmob_quantity_from_name(g->vals[k][v]) < 0)
+                    return _fail(c, name[0] == 'm' ? "key 'model': '%s' is not shear, bending or both"
+                                 : "key 'quantities': unknown quantity '%s'", g->vals[k][v], "");
+            if (name[0] == 'q')
+            {
+                /* a grid for some quantities only: not a grid key, kept apart */
+                g->nkeys--;
+                g->only = g->vals[k];
+                g->nonly = g->nvals[k];
+                g->vals[k] = NULL;
+                g->nvals[k] = 0;
+            }
             return 1;
         }
         return _values(c, g, k, name, value);
@@ -317,13 +330,11 @@ int
 scene_read(scene_t *s, const char *path, char *msg, size_t len)
 {
     FILE *fp;
-    long size, i;
-    parse_ctx_t c;
+    long size;
+    char *text;
     int r;
 
     memset(s, 0, sizeof(*s));
-    cli_opts_init(&s->opts);
-    snprintf(s->path, sizeof(s->path), "%s", path);
     fp = fopen(path, "rb");
     if (fp == NULL)
         return snprintf(msg, len, "%s: cannot open the scene file", path), -1;
@@ -335,19 +346,39 @@ scene_read(scene_t *s, const char *path, char *msg, size_t len)
         fclose(fp);
         return snprintf(msg, len, "%s: not a scene file (over 1 MiB)", path), -1;
     }
-    s->text = malloc(size + 1);
-    if ((long) fread(s->text, 1, size, fp) != size)
+    text = malloc(size + 1);
+    if ((long) fread(text, 1, size, fp) != size)
     {
         fclose(fp);
+        free(text);
         return snprintf(msg, len, "%s: read error", path), -1;
     }
     fclose(fp);
+    text[size] = '\0';
+    r = scene_read_text(s, path, text, size, msg, len);
+    free(text);
+    return r;
+}
+
+int
+scene_read_text(scene_t *s, const char *label, const char *text, size_t size, char *msg, size_t len)
+{
+    parse_ctx_t c;
+    size_t i;
+    int r;
+    const char *path = label;
+
+    memset(s, 0, sizeof(*s));
+    cli_opts_init(&s->opts);
+    snprintf(s->path, sizeof(s->path), "%s", label);
+    s->text = malloc(size + 1);
+    memcpy(s->text, text, size);
     s->text[size] = '\0';
     for (i = 0; i < size; i++)
     {
         unsigned char ch = s->text[i];
         if (ch == 0 || (ch < 32 && ch != '\n' && ch != '\r' && ch != '\t') || ch == 127)
-            return snprintf(msg, len, "%s: not a text file (byte %ld is 0x%02x)", path, i, ch), -1;
+            return snprintf(msg, len, "%s: not a text file (byte %zu is 0x%02x)", path, i, ch), -1;
     }
     memset(&c, 0, sizeof(c));
     c.s = s;
@@ -381,6 +412,12 @@ scene_clear(scene_t *s)
                 free(s->grid[g].vals[k][i]);
             free(s->grid[g].vals[k]);
         }
+    for (g = 0; g < s->ngrids; g++)
+    {
+        for (i = 0; i < s->grid[g].nonly; i++)
+            free(s->grid[g].only[i]);
+        free(s->grid[g].only);
+    }
     free(s->text);
     cli_opts_clear(&s->opts);
     memset(s, 0, sizeof(*s));
@@ -392,6 +429,19 @@ static int
 _uses(int quantity, const char *key)
 {
     return !strcmp(key, "model") || !strcmp(key, "h_over_b") || cli_key_used(quantity, key);
+}
+
+/* is this grid for the quantity? (a grid's own 'quantities' key restricts it) */
+static int
+_grid_for(const scene_grid_t *g, int quantity)
+{
+    int i;
+    if (g->nonly == 0)
+        return 1;
+    for (i = 0; i < g->nonly; i++)
+        if (capmob_quantity_from_name(g->only[i]) == quantity)
+            return 1;
+    return 0;
 }
 
 /* the value of a table column for a grid row: h resolved from h_over_b */
@@ -529,7 +579,7 @@ scene_rows(scene_row_t **rows, size_t *nrows, char cols[][32], int *ncols,
     /* columns: the resolved keys the quantity uses, in order of appearance */
     *ncols = 0;
     for (g = 0; g < s->ngrids; g++)
-        for (k = 0; k < s->grid[g].nkeys; k++)
+        for (k = 0; k < s->grid[g].nkeys && _grid_for(s->grid + g, quantity); k++)
         {
             const char *key = s->grid[g].key[k];
             int have = 0;
@@ -547,7 +597,7 @@ scene_rows(scene_row_t **rows, size_t *nrows, char cols[][32], int *ncols,
     {
         const scene_grid_t *G = s->grid + g;
         int idx[SCENE_MAX_KEYS] = { 0 };
-        if (G->nkeys == 0)
+        if (G->nkeys == 0 || !_grid_for(G, quantity))
             continue;
         for (;;)
         {

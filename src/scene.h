@@ -19,6 +19,8 @@ typedef struct
     int line[SCENE_MAX_KEYS];
     int nvals[SCENE_MAX_KEYS];
     char **vals[SCENE_MAX_KEYS];
+    int nonly;                  /* the grid's own 'quantities' (0: all of the scene's) */
+    char **only;
 }
 scene_grid_t;
 
@@ -47,6 +49,8 @@ typedef struct
 scene_row_t;
 
 int scene_read(scene_t *s, const char *path, char *msg, size_t len);
+/* the same from the text itself (a manifest's copy); label names it in messages */
+int scene_read_text(scene_t *s, const char *label, const char *text, size_t size, char *msg, size_t len);
 void scene_clear(scene_t *s);
 
 /* The rows of a quantity's table, in order, duplicates (keys the quantity

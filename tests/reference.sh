@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# The golden tables in reference_data/ on their own terms: each directory's
+# manifest keeps the text of its scene, which must be the shipped
+# scenes/NAME.ini byte for byte (regenerate after changing a scene); every
+# table's SHA-256 matches the manifest; and a sample of rows (every 7th),
+# recomputed by this build, overlaps the stored balls (capmob check).
+# Usage: reference.sh PATH/TO/capmob SOURCE_DIR
+set -u
+capmob=$1 src=$2
+pass=0 fail=0
+log=$(mktemp)
+trap 'rm -f "$log"' EXIT
+for dir in "$src"/reference_data/*/; do
+    name=$(basename "$dir")
+    scene="$src/scenes/$name.ini"
+    if [ ! -f "$scene" ]; then
+        fail=$((fail + 1)); echo "FAIL: $dir has no scene scenes/$name.ini"; continue
+    fi
+    want=$(sha256sum <"$scene" | cut -c1-64)
+    have=$(grep -A3 '"scene"' "$dir/manifest.json" | grep '"sha256"' | sed 's/.*"sha256":"\([0-9a-f]*\)".*/\1/')
+    if [ "$want" = "$have" ]; then pass=$((pass + 1)); else
+        fail=$((fail + 1)); echo "FAIL: reference_data/$name was made from another version of scenes/$name.ini: regenerate it"; fi
+    if "$capmob" check "$dir" --every 7 --jobs 2 >"$log" 2>&1; then pass=$((pass + 1)); else
+        fail=$((fail + 1)); echo "FAIL: capmob check $dir"; cat "$log"; fi
+done
+echo "$pass passed, $fail failed"
+[ $fail -eq 0 ]
