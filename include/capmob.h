@@ -223,6 +223,10 @@ int capmob_eval(acb_t res, capmob_info_t info, int quantity, const capmob_point_
                 const capmob_tol_t tol);
 int capmob_self(acb_t res, capmob_info_t info, const capmob_point_t p,
                 const capmob_tol_t tol);
+/* U_r and U_theta at one point from one sum (they share the interior
+   coefficients); both meet the tolerance, or an error status. */
+int capmob_eval_deformation(acb_t ur, acb_t ut, capmob_info_t info, const capmob_point_t p,
+                            const capmob_tol_t tol);
 
 /* True when the radii of res meet the tolerance (as in capmob eval). */
 int capmob_tol_met(const acb_t res, const capmob_tol_t tol, slong prec);

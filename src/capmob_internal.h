@@ -86,6 +86,11 @@ void _capmob_tol_threshold(mag_t thr, const acb_t res, const capmob_tol_t tol, s
 int _capmob_series_pass(acb_t res, slong *terms, mag_t tail_used, int quantity,
                         const capmob_params_t par, const capmob_point_t p,
                         const capmob_tol_t tol, slong max_terms, slong prec);
+/* several series quantities from one sum: (CAPMOB_UR, CAPMOB_UTHETA) share their
+   interior coefficients */
+int _capmob_series_pass_multi(acb_ptr res, slong *terms, mag_ptr tail_used, const int *quantity, int nq,
+                              const capmob_params_t par, const capmob_point_t p,
+                              const capmob_tol_t tol, slong max_terms, slong prec);
 int _capmob_pair_pass(acb_t res, const capmob_params_t par, slong prec);
 int _capmob_planar_pass(acb_t res, const capmob_point_t p, slong prec);
 void _capmob_planar_shear(acb_t res, const arb_t b_over_h, const arb_t beta, slong prec);

@@ -53,6 +53,8 @@ cli_row_t;
 
 int cli_eval_point(cli_row_t *row, int quantity, const capmob_point_t p,
                    const cli_opts_t *o);
+/* U_r and U_theta at one point from one sum: two rows */
+int cli_eval_deformation(cli_row_t *row_r, cli_row_t *row_t, const capmob_point_t p, const cli_opts_t *o);
 void cli_row_clear(cli_row_t *row);
 /* the CSV header of a quantity's rows (after the input columns) */
 const char *cli_row_header(int quantity, int physical);

@@ -167,6 +167,9 @@ _extra_columns(cli_row_t *row, int quantity, const acb_t z, const capmob_point_t
     }
 }
 
+static int _row_from_value(cli_row_t *row, int quantity, const capmob_point_t p, const cli_opts_t *o,
+                           acb_t z, capmob_info_t info, int status, double seconds);
+
 int
 cli_eval_point(cli_row_t *row, int quantity, const capmob_point_t p, const cli_opts_t *o)
 {
@@ -175,12 +178,45 @@ cli_eval_point(cli_row_t *row, int quantity, const capmob_point_t p, const cli_o
     double t0;
     int status;
 
-    memset(row, 0, sizeof(*row));
     acb_init(z);
     capmob_info_init(info);
     t0 = cli_now();
     status = capmob_eval(z, info, quantity, p, o->tol);
-    row->seconds = cli_now() - t0;
+    status = _row_from_value(row, quantity, p, o, z, info, status, cli_now() - t0);
+    capmob_info_clear(info);
+    acb_clear(z);
+    return status;
+}
+
+int
+cli_eval_deformation(cli_row_t *row_r, cli_row_t *row_t, const capmob_point_t p, const cli_opts_t *o)
+{
+    acb_t zr, zt;
+    capmob_info_t info;
+    double t0, dt;
+    int status, sr, st;
+
+    acb_init(zr); acb_init(zt);
+    capmob_info_init(info);
+    t0 = cli_now();
+    status = capmob_eval_deformation(zr, zt, info, p, o->tol);
+    dt = cli_now() - t0;
+    sr = _row_from_value(row_r, CAPMOB_UR, p, o, zr, info, status, dt);
+    st = _row_from_value(row_t, CAPMOB_UTHETA, p, o, zt, info, status, dt);
+    capmob_info_clear(info);
+    acb_clear(zr); acb_clear(zt);
+    return sr != CAPMOB_OK ? sr : st;
+}
+
+/* a row's strings from an evaluated value (z is modified) */
+static int
+_row_from_value(cli_row_t *row, int quantity, const capmob_point_t p, const cli_opts_t *o,
+                acb_t z, capmob_info_t info, int status, double seconds)
+{
+    char reason[256];
+    memset(row, 0, sizeof(*row));
+    row->seconds = seconds;
+    snprintf(reason, sizeof(reason), "%s", info->reason);
     /* the extra columns come from the scaled value; the main one may be physical */
     _extra_columns(row, quantity, z, p, o, info->prec);
     if (p->phys)
@@ -231,8 +267,7 @@ cli_eval_point(cli_row_t *row, int quantity, const capmob_point_t p, const cli_o
         if (!_printed_rad_ok(row->re_rad, thr, 64) || !_printed_rad_ok(row->im_rad, thr, 64))
         {
             status = CAPMOB_ERR_TOLERANCE;
-            snprintf(info->reason, sizeof(info->reason),
-                     "the printed radii exceed the tolerance after rounding the midpoint");
+            snprintf(reason, sizeof(reason), "the printed radii exceed the tolerance after rounding the midpoint");
         }
         mag_clear(thr); mag_clear(a); arb_clear(t);
     }
@@ -245,9 +280,7 @@ cli_eval_point(cli_row_t *row, int quantity, const capmob_point_t p, const cli_o
         row->extra = nb;
     }
     row->status = status;
-    snprintf(row->reason, sizeof(row->reason), "%s", info->reason);
-    capmob_info_clear(info);
-    acb_clear(z);
+    snprintf(row->reason, sizeof(row->reason), "%s", reason);
     return status;
 }
 

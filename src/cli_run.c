@@ -27,7 +27,7 @@
 
 #define RUN_HEADER "re,re_rad,im,im_rad,terms,prec,tail_bound,re_double,im_double,re_hex,im_hex,certified"
 
-typedef struct
+typedef struct job_s
 {
     const scene_t *s;
     int quantity;
@@ -41,6 +41,9 @@ typedef struct
     slong *prec;
     size_t next, done;
     pthread_mutex_t lock;
+    char *filled;               /* rows already computed (by the twin job) */
+    struct job_s *twin_job;     /* ur: the utheta job whose rows share points */
+    long *twin;                 /* ur row -> utheta row at the same point, or -1 */
 }
 job_t;
 
@@ -76,11 +79,36 @@ _worker(void *arg)
         pthread_mutex_unlock(&j->lock);
         if (i >= j->hi)
             break;
+        if (j->filled[i - j->lo])
+        {
+            pthread_mutex_lock(&j->lock);
+            j->done++;
+            pthread_mutex_unlock(&j->lock);
+            continue;
+        }
         capmob_point_init(p);
         if (scene_row_point(p, j->rows + i, j->quantity, j->s, msg, sizeof(msg)) != 0)
         {
             j->status[i - j->lo] = CAPMOB_ERR_INPUT;
             snprintf(j->reason[i - j->lo], 256, "%s", msg);
+        }
+        else if (j->twin != NULL && j->twin[i - j->lo] >= 0)
+        {
+            /* U_r and U_theta at the same point: one sum for both */
+            job_t *u = j->twin_job;
+            size_t k = (size_t) j->twin[i - j->lo];
+            cli_row_t rt;
+            j->status[i - j->lo] = cli_eval_deformation(&row, &rt, p, &j->s->opts);
+            snprintf(j->reason[i - j->lo], 256, "%s", row.reason);
+            j->prec[i - j->lo] = row.prec;
+            _format_row(&j->lines[i - j->lo], j, i, &row);
+            u->status[k - u->lo] = j->status[i - j->lo];
+            snprintf(u->reason[k - u->lo], 256, "%s", rt.reason);
+            u->prec[k - u->lo] = rt.prec;
+            _format_row(&u->lines[k - u->lo], u, k, &rt);
+            u->filled[k - u->lo] = 1;
+            cli_row_clear(&row);
+            cli_row_clear(&rt);
         }
         else
         {
@@ -257,85 +285,141 @@ cmd_run(int argc, char **argv)
         goto error;
 
     t0 = _wall();
-    for (q = 0; q < s.nquantities; q++)
     {
-        job_t j;
-        pthread_t th[256];
-        size_t n = hi[q] - lo[q], r, used, cap;
-        int t, nthreads = (int) FLINT_MIN((size_t) jobs, FLINT_MAX(n, 1));
-        memset(&j, 0, sizeof(j));
-        j.s = &s;
-        j.quantity = s.quantity[q];
-        j.rows = rows[q];
-        j.lo = lo[q];
-        j.hi = hi[q];
-        j.next = lo[q];
-        memcpy(j.cols, cols[q], sizeof(j.cols));
-        j.ncols = ncols[q];
-        j.lines = calloc(n + 1, sizeof(char *));
-        j.status = calloc(n + 1, sizeof(int));
-        j.reason = calloc(n + 1, 256);
-        j.prec = calloc(n + 1, sizeof(slong));
-        pthread_mutex_init(&j.lock, NULL);
-        for (t = 0; t < nthreads; t++)
-            pthread_create(th + t, NULL, _worker, &j);
-        if (progress)
+        job_t *J = calloc(s.nquantities, sizeof(job_t));
+        int qr = -1, qt = -1;
+        for (q = 0; q < s.nquantities; q++)
         {
-            /* a progress line on stderr once the run is longer than a second */
-            for (;;)
+            job_t *j = J + q;
+            size_t n = hi[q] - lo[q];
+            j->s = &s;
+            j->quantity = s.quantity[q];
+            j->rows = rows[q];
+            j->lo = lo[q];
+            j->hi = hi[q];
+            j->next = lo[q];
+            memcpy(j->cols, cols[q], sizeof(j->cols));
+            j->ncols = ncols[q];
+            j->lines = calloc(n + 1, sizeof(char *));
+            j->status = calloc(n + 1, sizeof(int));
+            j->reason = calloc(n + 1, 256);
+            j->prec = calloc(n + 1, sizeof(slong));
+            j->filled = calloc(n + 1, 1);
+            if (j->quantity == CAPMOB_UR)
+                qr = q;
+            if (j->quantity == CAPMOB_UTHETA)
+                qt = q;
+        }
+        if (qr >= 0 && qt >= 0)
+        {
+            /* ur and utheta rows at the same point are computed together */
+            job_t *a = J + qr, *b = J + qt;
+            size_t i, k;
+            char va[SCENE_MAX_COLS][128], vb[SCENE_MAX_COLS][128];
+            (void) k;
+            int same_cols = a->ncols == b->ncols;
+            for (k = 0; same_cols && k < (size_t) a->ncols; k++)
+                same_cols = !strcmp(a->cols[k], b->cols[k]);
+            a->twin = malloc((a->hi - a->lo + 1) * sizeof(long));
+            a->twin_job = b;
+            /* twins only at the same index of two tables with the same rows, so that
+               every shard pairs the same rows as an unsharded run */
+            same_cols = same_cols && nrows[qr] == nrows[qt];
+            for (i = a->lo; i < a->hi; i++)
             {
-                size_t d;
-                usleep(200000);
-                pthread_mutex_lock(&j.lock);
-                d = j.done;
-                pthread_mutex_unlock(&j.lock);
+                int c, eq = same_cols;
+                a->twin[i - a->lo] = -1;
+                if (!eq)
+                    continue;
+                scene_row_values(va, a->rows + i, a->cols, a->ncols);
+                scene_row_values(vb, b->rows + i, b->cols, b->ncols);
+                for (c = 0; eq && c < a->ncols; c++)
+                    eq = !strcmp(va[c], vb[c]);
+                if (eq)
+                    a->twin[i - a->lo] = (long) i;
+            }
+        }
+        for (q = 0; q < s.nquantities; q++)
+        {
+            /* ur before utheta, whatever their order in the scene */
+            int qq = q;
+            job_t *j;
+            pthread_t th[256];
+            size_t n, r, used, cap;
+            int t, nthreads;
+            if (qr >= 0 && qt >= 0)
+                qq = (q == qt && qt < qr) ? qr : (q == qr && qt < qr) ? qt : q;
+            j = J + qq;
+            n = j->hi - j->lo;
+            nthreads = (int) FLINT_MIN((size_t) jobs, FLINT_MAX(n, 1));
+            pthread_mutex_init(&j->lock, NULL);
+            for (t = 0; t < nthreads; t++)
+                pthread_create(th + t, NULL, _worker, j);
+            if (progress)
+            {
+                /* a progress line on stderr once the run is longer than a second */
+                for (;;)
+                {
+                    size_t d;
+                    usleep(200000);
+                    pthread_mutex_lock(&j->lock);
+                    d = j->done;
+                    pthread_mutex_unlock(&j->lock);
+                    if (_wall() - t0 > 1.0)
+                        fprintf(stderr, "\rcapmob run: %s %zu/%zu rows, %.0f s", capmob_quantity_name(j->quantity),
+                                d, n, _wall() - t0);
+                    if (d >= n)
+                        break;
+                }
                 if (_wall() - t0 > 1.0)
-                    fprintf(stderr, "\rcapmob run: %s %zu/%zu rows, %.0f s", capmob_quantity_name(j.quantity),
-                            d, n, _wall() - t0);
-                if (d >= n)
-                    break;
+                    fprintf(stderr, "\n");
             }
-            if (_wall() - t0 > 1.0)
-                fprintf(stderr, "\n");
-        }
-        for (t = 0; t < nthreads; t++)
-            pthread_join(th[t], NULL);
-        pthread_mutex_destroy(&j.lock);
+            for (t = 0; t < nthreads; t++)
+                pthread_join(th[t], NULL);
+            pthread_mutex_destroy(&j->lock);
 
-        /* all rows or none */
-        for (r = 0; r < n; r++)
-            if (j.status[r] != CAPMOB_OK)
+            /* all rows or none */
+            for (r = 0; r < n && ret != 1; r++)
+                if (j->status[r] != CAPMOB_OK)
+                {
+                    snprintf(msg, sizeof(msg), "%s: %s row %zu: %s", scene_path, capmob_quantity_name(j->quantity),
+                             j->lo + r + 1, j->reason[r]);
+                    ret = 1;
+                }
+            if (ret != 1)
             {
-                snprintf(msg, sizeof(msg), "%s: %s row %zu: %s", scene_path, capmob_quantity_name(j.quantity),
-                         lo[q] + r + 1, j.reason[r]);
-                ret = 1;
+                char head[1024];
+                int k;
+                size_t hl = 0;
+                for (k = 0; k < ncols[qq]; k++)
+                    hl += snprintf(head + hl, sizeof(head) - hl, "%s,", cols[qq][k]);
+                snprintf(head + hl, sizeof(head) - hl, "%s%s\n", RUN_HEADER, cli_row_extra_header(j->quantity, physical[qq]));
+                cap = strlen(head) + 1;
+                for (r = 0; r < n; r++)
+                    cap += strlen(j->lines[r]);
+                tables[qq] = malloc(cap);
+                used = snprintf(tables[qq], cap, "%s", head);
+                for (r = 0; r < n; r++)
+                {
+                    size_t l = strlen(j->lines[r]);
+                    memcpy(tables[qq] + used, j->lines[r], l + 1);
+                    used += l;
+                    maxprec[qq] = FLINT_MAX(maxprec[qq], j->prec[r]);
+                }
+                tlen[qq] = used;
+            }
+            if (ret == 1)
                 break;
-            }
-        if (ret != 1)
-        {
-            char head[1024];
-            int k;
-            size_t hl = 0;
-            for (k = 0; k < ncols[q]; k++)
-                hl += snprintf(head + hl, sizeof(head) - hl, "%s,", cols[q][k]);
-            snprintf(head + hl, sizeof(head) - hl, "%s%s\n", RUN_HEADER, cli_row_extra_header(j.quantity, physical[q]));
-            cap = strlen(head) + 1;
-            for (r = 0; r < n; r++)
-                cap += strlen(j.lines[r]);
-            tables[q] = malloc(cap);
-            used = snprintf(tables[q], cap, "%s", head);
-            for (r = 0; r < n; r++)
-            {
-                size_t l = strlen(j.lines[r]);
-                memcpy(tables[q] + used, j.lines[r], l + 1);
-                used += l;
-                maxprec[q] = FLINT_MAX(maxprec[q], j.prec[r]);
-            }
-            tlen[q] = used;
         }
-        for (r = 0; r < n; r++)
-            free(j.lines[r]);
-        free(j.lines); free(j.status); free(j.reason); free(j.prec);
+        for (q = 0; q < s.nquantities; q++)
+        {
+            size_t r;
+            for (r = 0; r < J[q].hi - J[q].lo; r++)
+                free(J[q].lines[r]);
+            free(J[q].lines); free(J[q].status); free(J[q].reason); free(J[q].prec);
+            free(J[q].filled); free(J[q].twin);
+        }
+        free(J);
         if (ret == 1)
             goto fail;
     }

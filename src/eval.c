@@ -126,3 +126,52 @@ capmob_self(acb_t res, capmob_info_t info, const capmob_point_t p, const capmob_
 {
     return capmob_eval(res, info, CAPMOB_SELF, p, tol);
 }
+
+int
+capmob_eval_deformation(acb_t ur, acb_t ut, capmob_info_t info, const capmob_point_t p,
+                        const capmob_tol_t tol)
+{
+    static const int q[2] = { CAPMOB_UR, CAPMOB_UTHETA };
+    capmob_params_t par;
+    acb_struct res[2];
+    mag_struct tails[2];
+    slong prec = _start_prec(tol);
+    slong max_terms = tol->max_terms > 0 ? tol->max_terms : DEFAULT_MAX_TERMS;
+    slong max_prec = tol->max_prec > 0 ? tol->max_prec : DEFAULT_MAX_PREC;
+    int status;
+
+    info->terms = 0;
+    mag_zero(info->tail);
+    info->reason[0] = '\0';
+    status = capmob_point_check(p, CAPMOB_UR, info->reason, sizeof(info->reason));
+    if (status != CAPMOB_OK)
+        return status;
+    acb_init(res + 0); acb_init(res + 1); mag_init(tails + 0); mag_init(tails + 1);
+    capmob_params_init(par);
+    for (;;)
+    {
+        capmob_params_set_point(par, p, prec);
+        info->prec = prec;
+        status = _capmob_series_pass_multi(res, &info->terms, tails, q, 2, par, p, tol, max_terms, prec);
+        mag_max(info->tail, tails + 0, tails + 1);
+        if (status == CAPMOB_OK && capmob_tol_met(res + 0, tol, prec) && capmob_tol_met(res + 1, tol, prec))
+            break;
+        if (status == CAPMOB_ERR_TOLERANCE || 2 * prec > max_prec)
+        {
+            snprintf(info->reason, sizeof(info->reason), "%s",
+                     status == CAPMOB_ERR_TOLERANCE
+                     ? "the deformation series cannot meet the tolerance within the term limit"
+                     : status == CAPMOB_ERR_SINGULAR ? "a per-mode system is singular or too ill-conditioned"
+                     : "tolerance not met at the precision limit (rounding errors dominate)");
+            if (status == CAPMOB_OK)
+                status = CAPMOB_ERR_TOLERANCE;
+            break;
+        }
+        prec *= 2;
+    }
+    acb_swap(ur, res + 0);
+    acb_swap(ut, res + 1);
+    capmob_params_clear(par);
+    acb_clear(res + 0); acb_clear(res + 1); mag_clear(tails + 0); mag_clear(tails + 1);
+    return status;
+}

@@ -209,59 +209,132 @@ capmob_series_sum(acb_t res, int quantity, const capmob_params_t par, slong N, s
     return status;
 }
 
-int
-_capmob_series_pass(acb_t res, slong *terms, mag_t tail_used, int quantity,
-                    const capmob_params_t par, const capmob_point_t p,
-                    const capmob_tol_t tol, slong max_terms, slong prec)
+/* the deformation terms of mode n for both U_r and U_theta from one solve
+   (the interior coefficients are shared) */
+static int
+_deformation_terms(acb_t gr, acb_t gt, slong n, const capmob_params_t par, const arb_t xn,
+                   legendre_t *L, slong prec)
 {
-    const capmob_series_table_t *tab = _table(quantity);
-    capmob_series_tail_t tail;
-    legendre_t L;
-    acb_t s, g, z;
-    arb_t xn, c;
-    mag_t bound, thr;
-    slong n = 0, N;
-    int status = CAPMOB_OK;
+    acb_t a, b, t;
+    arb_t w;
+    int status;
+    if (n >= 2)
+        _legendre_next(L, n - 1, par->cos_theta, prec);
+    acb_init(a); acb_init(b); acb_init(t); arb_init(w);
+    status = capmob_lamb_coeffs(a, b, n, par, xn, prec);
+    /* U_r: (nu/2 a_n + n b_n) P_n */
+    acb_mul_si(t, a, n * (n + 1), prec);
+    acb_mul_2exp_si(t, t, -1);
+    acb_addmul_si(t, b, n, prec);
+    acb_mul_arb(gr, t, L->P, prec);
+    /* U_theta: ((n+3)/2 a_n + b_n) dP_n/dtheta */
+    acb_mul_si(t, a, n + 3, prec);
+    acb_mul_2exp_si(t, t, -1);
+    acb_add(t, t, b, prec);
+    arb_mul(w, par->sin_theta, L->dP, prec);
+    arb_neg(w, w);
+    acb_mul_arb(gt, t, w, prec);
+    acb_clear(a); acb_clear(b); acb_clear(t); arb_clear(w);
+    return status;
+}
 
-    acb_init(s); acb_init(g); acb_init(z); arb_init(xn); arb_init(c);
-    mag_init(bound); mag_init(thr);
+int
+_capmob_series_pass_multi(acb_ptr res, slong *terms, mag_ptr tail_used, const int *quantity, int nq,
+                          const capmob_params_t par, const capmob_point_t p,
+                          const capmob_tol_t tol, slong max_terms, slong prec)
+{
+    capmob_series_tail_t tail[2];
+    legendre_t L;
+    acb_struct s[2], g[2];
+    arb_struct c[2];
+    acb_t z;
+    arb_t xn;
+    mag_t bound, thr;
+    slong n = 0, N, more;
+    int status = CAPMOB_OK, k, done_all, both = (nq == 2), j = _table(quantity[0])->j;
+    int exact_zero[2];
+
+    if (nq < 1 || nq > 2 || (both && !(quantity[0] == CAPMOB_UR && quantity[1] == CAPMOB_UTHETA)))
+        return CAPMOB_ERR_INPUT;
+    acb_init(z); arb_init(xn); mag_init(bound); mag_init(thr);
     _legendre_init(&L, par->cos_theta);
-    _tail_init(tail, c, quantity, par, prec);
+    for (k = 0; k < nq; k++)
+    {
+        acb_init(s + k); acb_init(g + k); arb_init(c + k);
+        _tail_init(tail[k], c + k, quantity[k], par, prec);
+        /* U_theta at a pole: every dP_n/dtheta is an exact 0 */
+        exact_zero[k] = quantity[k] == CAPMOB_UTHETA && par->theta_pole;
+    }
     arb_one(xn);
 
-    N = FLINT_MIN(_initial_terms(p, tol, tab->j), max_terms);
+    N = FLINT_MIN(_initial_terms(p, tol, j), max_terms);
     for (;;)
     {
         for (; n < N; )
         {
             n++;
             arb_mul(xn, xn, par->x, prec);
-            status = _term(g, quantity, n, par, xn, &L, prec);
+            if (both)
+                status = _deformation_terms(g + 0, g + 1, n, par, xn, &L, prec);
+            else
+                status = _term(g + 0, quantity[0], n, par, xn, &L, prec);
             if (status != CAPMOB_OK)
                 goto done;
-            acb_add(s, s, g, prec);
+            for (k = 0; k < nq; k++)
+                acb_add(s + k, s + k, g + k, prec);
         }
-        _capmob_series_tail_eval(bound, tail, N);
-        acb_mul_arb(z, s, c, prec);
-        _capmob_add_tail(z, par, bound);
-        _capmob_tol_threshold(thr, z, tol, prec);
-        mag_mul_2exp_si(thr, thr, -3);
-        if (mag_is_zero(bound) || mag_cmp(bound, thr) <= 0)
+        done_all = 1;
+        more = 0;
+        for (k = 0; k < nq; k++)
+        {
+            if (exact_zero[k])
+            {
+                acb_zero(res + k);
+                mag_zero(tail_used + k);
+                continue;
+            }
+            _capmob_series_tail_eval(bound, tail[k], N);
+            acb_mul_arb(z, s + k, c + k, prec);
+            _capmob_add_tail(z, par, bound);
+            acb_set(res + k, z);
+            mag_set(tail_used + k, bound);
+            _capmob_tol_threshold(thr, z, tol, prec);
+            mag_mul_2exp_si(thr, thr, -3);
+            if (!(mag_is_zero(bound) || mag_cmp(bound, thr) <= 0))
+            {
+                done_all = 0;
+                if (tail[k]->kind == 2)
+                    status = CAPMOB_ERR_TOLERANCE;
+                more = FLINT_MAX(more, _more_terms(bound, thr, p, j, N));
+            }
+        }
+        if (done_all || status != CAPMOB_OK)
             break;
-        if (N >= max_terms || tail->kind == 2)
+        if (N >= max_terms)
         {
             status = CAPMOB_ERR_TOLERANCE;
             break;
         }
-        N = FLINT_MIN(max_terms, N + _more_terms(bound, thr, p, tab->j, N));
+        N = FLINT_MIN(max_terms, N + more);
     }
 done:
-    acb_set(res, z);
-    mag_set(tail_used, bound);
     *terms = n;
     _legendre_clear(&L);
-    _capmob_series_tail_clear(tail);
-    acb_clear(s); acb_clear(g); acb_clear(z); arb_clear(xn); arb_clear(c);
-    mag_clear(bound); mag_clear(thr);
+    for (k = 0; k < nq; k++)
+    {
+        if (status == CAPMOB_ERR_SINGULAR)
+            acb_indeterminate(res + k);
+        _capmob_series_tail_clear(tail[k]);
+        acb_clear(s + k); acb_clear(g + k); arb_clear(c + k);
+    }
+    acb_clear(z); arb_clear(xn); mag_clear(bound); mag_clear(thr);
     return status;
+}
+
+int
+_capmob_series_pass(acb_t res, slong *terms, mag_t tail_used, int quantity,
+                    const capmob_params_t par, const capmob_point_t p,
+                    const capmob_tol_t tol, slong max_terms, slong prec)
+{
+    return _capmob_series_pass_multi(res, terms, tail_used, &quantity, 1, par, p, tol, max_terms, prec);
 }
