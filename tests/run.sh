@@ -15,7 +15,7 @@ export SOURCE_DATE_EPOCH=1700000000
 cat >"$d/s.ini" <<'INI'
 ; a small scene: two quantities, two grids
 [scene]
-quantities = self, pair, utheta
+quantities = self, pair, ur, utheta
 digits = 20
 [grid]
 b = 1/10, 1/50
@@ -34,7 +34,7 @@ INI
 
 "$capmob" run "$d/s.ini" -o "$d/j1" --jobs 1 --no-progress 2>"$d/err" && ok || bad "run --jobs 1: $(cat "$d/err")"
 "$capmob" run "$d/s.ini" -o "$d/j3" --jobs 3 --no-progress 2>"$d/err" && ok || bad "run --jobs 3: $(cat "$d/err")"
-for t in self pair utheta; do
+for t in self pair ur utheta; do
     cmp -s "$d/j1/$t.csv" "$d/j3/$t.csv" && ok || bad "$t.csv differs between --jobs 1 and 3"
     [ "$(sha256sum <"$d/j1/$t.csv" | cut -c1-64)" = "$(grep -A4 "\"file\":\"$t.csv\"" "$d/j1/manifest.json" | grep sha256 | sed 's/.*"sha256":"\([0-9a-f]*\)".*/\1/')" ] \
         && ok || bad "$t.csv: the manifest's SHA-256 is not the file's"
