@@ -58,7 +58,7 @@ row=$(grep ',bending,' "$d/j1/self.csv" | cut -d, -f7,9)
 if command -v parallel >/dev/null; then
     parallel --will-cite "$capmob" run "$d/s.ini" --shard {}/3 -o "$d/shard{}" --no-progress ::: 1 2 3 && ok || bad "parallel shards"
     "$capmob" merge "$d/shard1" "$d/shard3" "$d/shard2" -o "$d/merged" && ok || bad "merge"
-    for t in self pair utheta; do
+    for t in self pair ur utheta; do
         cmp -s "$d/j1/$t.csv" "$d/merged/$t.csv" && ok || bad "merged $t.csv differs from the unsharded run"
     done
     diff <(grep -v '"seconds"' "$d/j1/manifest.json") <(grep -v '"seconds"' "$d/merged/manifest.json") >/dev/null \
