@@ -14,6 +14,14 @@ if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-Wno-stringop-overread -Wno-stringop-overflow)
 endif()
 
+# -DCAPMOB_SANITIZE=ON: AddressSanitizer and UndefinedBehaviorSanitizer, any
+# report fatal (tests/sanitizers.sh builds and tests such a tree).
+option(CAPMOB_SANITIZE "build with ASan and UBSan" OFF)
+if(CAPMOB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # --- dependencies --------------------------------------------------------
 # FLINT 3 carries Arb (flint/arb.h, library flint); Debian 12 ships Arb 2.23
 # standalone (package libflint-arb-dev: arb.h, library flint-arb) on FLINT 2.9.

@@ -11,10 +11,10 @@ _row(const capmob_point_t p, const fmpq_t eps, const char *label)
     slong est = capmob_terms_estimate(p, eps);
     slong bnd = capmob_terms_bound(p, eps, 128);
     slong tru = capmob_terms_true(p, eps, 100000000);
-    char *e = fmpq_get_str(NULL, 10, eps);
-    printf("%s,%s,%g,%s,%ld,%ld,%ld\n", label, fmpq_get_str(NULL, 10, p->b), fmpq_get_d(p->h), e,
-           (long) est, (long) bnd, (long) tru);
+    char *e = fmpq_get_str(NULL, 10, eps), *b = fmpq_get_str(NULL, 10, p->b);
+    printf("%s,%s,%g,%s,%ld,%ld,%ld\n", label, b, fmpq_get_d(p->h), e, (long) est, (long) bnd, (long) tru);
     flint_free(e);
+    flint_free(b);
     return bnd >= 0 && tru >= 0;
 }
 

@@ -310,6 +310,8 @@ _handler(void *user, const char *section, const char *name, const char *value)
                                    : capmob_quantity_from_name(g->vals[k][v]) < 0)
                     return _fail(c, name[0] == 'm' ? "key 'model': '%s' is not shear, bending or both"
                                  : "key 'quantities': unknown quantity '%s'", g->vals[k][v], "");
+            if (name[0] == 'q' && g->only != NULL)
+                return _fail(c, "key 'quantities' is given twice in [%s]", section, "");
             if (name[0] == 'q')
             {
                 /* a grid for some quantities only: not a grid key, kept apart */

@@ -23,3 +23,12 @@ capmob_test(t-peaks)
 add_test(NAME verify COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/verify.sh $<TARGET_FILE:capmob_cli>)
 add_test(NAME run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run.sh $<TARGET_FILE:capmob_cli>)
 add_test(NAME reference-data COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reference.sh $<TARGET_FILE:capmob_cli> ${CMAKE_SOURCE_DIR})
+
+# Hardening (label "hardening"): the suite under ASan/UBSan, valgrind, fuzzing,
+# an interrupted run.
+add_test(NAME kill COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill.sh $<TARGET_FILE:capmob_cli>)
+add_test(NAME valgrind COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/valgrind.sh $<TARGET_FILE:capmob_cli> ${CMAKE_SOURCE_DIR})
+add_test(NAME fuzz COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz.sh ${CMAKE_SOURCE_DIR})
+add_test(NAME sanitizers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(kill valgrind fuzz sanitizers PROPERTIES LABELS hardening)
+set_tests_properties(sanitizers PROPERTIES TIMEOUT 1200)

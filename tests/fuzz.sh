@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (scene parser, eval argument parser) with clang
+# and runs each for a short, bounded time (FUZZ_SECONDS, default 15), seeded
+# with the shipped scenes and typical arguments.  A longer campaign:
+#   FUZZ_SECONDS=3600 tests/fuzz.sh SRC
+# Usage: fuzz.sh SOURCE_DIR
+set -eu
+src=$1
+secs=${FUZZ_SECONDS:-15}
+cc=$(command -v clang || command -v clang-14 || true)
+if [ -z "$cc" ]; then
+    echo "fuzz.sh: clang is not installed (tools/install-deps.sh installs clang-14)"; echo "0 passed, 1 failed"; exit 1
+fi
+w=$(mktemp -d)
+trap 'rm -rf "$w"' EXIT
+inc="-I$src/include -I$src/src -I/usr/include/flint"
+libsrc=$(ls "$src"/src/*.c | grep -v -e main.c -e cli_run.c -e cli_check.c -e cli_bench.c -e cli_peaks.c -e cli_terms.c -e cli_verify.c -e cli_sweep.c)
+libs="-lflint-arb -lflint -lmpc -lmpfr -lgmp -linih -ljson-c -lnettle -lpthread -lm"
+[ -e /usr/include/flint/arb.h ] && libs="-lflint -lmpc -lmpfr -lgmp -linih -ljson-c -lnettle -lpthread -lm"
+pass=0 fail=0
+for t in scene args; do
+    if ! "$cc" -g -O1 -fsanitize=fuzzer,address,undefined $inc "$src/tests/fuzz/fuzz_$t.c" $libsrc $libs \
+            -o "$w/fuzz_$t" 2>"$w/build.log"; then
+        cat "$w/build.log"; fail=$((fail + 1)); continue
+    fi
+    mkdir -p "$w/corpus_$t"
+    if [ $t = scene ]; then cp "$src"/scenes/*.ini "$w/corpus_$t/"; else
+        i=0
+        for a in "self b=1/10 h=1/5 beta=1" "ur h=1/5 beta=1 EB=1 theta=pi/2 phase=pi/2" "pair h=1/5 alpha=1,-2" \
+                 "self a=1e-6 b=1e-7 h=2e-7 eta=1e-3 kS=5e-6 f=10 --digits 20" "planar-self b=0.1 h=0.2 betaB=3"; do
+            echo "$a" >"$w/corpus_$t/seed$i"; i=$((i + 1))
+        done
+    fi
+    if "$w/fuzz_$t" -max_total_time="$secs" -max_len=2048 -timeout=10 "$w/corpus_$t" >"$w/run_$t.log" 2>&1; then
+        pass=$((pass + 1)); grep -E "^#[0-9]+.*DONE|Done [0-9]+ runs" "$w/run_$t.log" | tail -1
+    else
+        fail=$((fail + 1)); tail -40 "$w/run_$t.log"
+    fi
+done
+echo "$pass passed, $fail failed"
+[ $fail -eq 0 ]
