@@ -1,0 +1,92 @@
+/* capmob stability SCENE: the stability study of docs/stability.md.  For every
+   row of every table of the scene (the stiff and extreme cases): the certified
+   value, the working precision of the final pass, the accuracy of the result
+   and the bits lost between them, the terms, and the compute time, as a
+   Markdown table.  The double and MPFR engines' errors join when they land. */
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "cli.h"
+#include "scene.h"
+
+/* -log2(rad/|mid|) of a printed part, or a large number for an exact one */
+static double
+_acc_bits(const char *mid, const char *rad)
+{
+    double m = fabs(strtod(mid, NULL)), r = strtod(rad, NULL);
+    if (r == 0)
+        return INFINITY;
+    if (m == 0)
+        return -INFINITY;
+    return log2(m / r);
+}
+
+int
+cmd_stability(int argc, char **argv)
+{
+    scene_t s;
+    char msg[600];
+    int q, ret = 2;
+
+    memset(&s, 0, sizeof(s));
+    if (argc < 3 || !strcmp(argv[2], "--help"))
+    {
+        printf("usage: capmob stability SCENE   (a Markdown report on stdout; docs/stability.md)\n");
+        return argc < 3 ? 2 : 0;
+    }
+    if (scene_read(&s, argv[2], msg, sizeof(msg)) != 0)
+        goto error;
+    printf("| quantity | inputs | value (re, im) | terms | bits | accuracy | lost | seconds | double | mpfr |\n");
+    printf("|---|---|---|---|---|---|---|---|---|---|\n");
+    for (q = 0; q < s.nquantities; q++)
+    {
+        scene_row_t *rows;
+        size_t n, i;
+        char cols[SCENE_MAX_COLS][32], vals[SCENE_MAX_COLS][128];
+        int nc, k;
+        if (scene_rows(&rows, &n, cols, &nc, &s, s.quantity[q], msg, sizeof(msg)) != 0)
+            goto error;
+        for (i = 0; i < n; i++)
+        {
+            capmob_point_t p;
+            cli_row_t row;
+            char in[512] = "";
+            size_t used = 0;
+            double acc;
+            scene_row_values(vals, rows + i, cols, nc);
+            for (k = 0; k < nc; k++)
+                if (vals[k][0])
+                    used += snprintf(in + used, sizeof(in) - used, "%s%s=%s", used ? " " : "", cols[k], vals[k]);
+            capmob_point_init(p);
+            scene_row_point(p, rows + i, s.quantity[q], &s, msg, sizeof(msg));
+            cli_eval_point(&row, s.quantity[q], p, &s.opts);
+            acc = fmin(_acc_bits(row.re, row.re_rad), _acc_bits(row.im, row.im_rad));
+            if (!isfinite(acc) && acc > 0)
+                printf("| %s | %s | %.6e, %.6e | %ld | %ld | exact | 0 | %.2e | n/a | n/a |\n", capmob_quantity_name(s.quantity[q]),
+                       in, strtod(row.re, NULL), strtod(row.im, NULL), (long) row.terms, (long) row.prec, row.seconds);
+            else
+            {
+                /* accuracy of the worse part relative to |z|, as the tolerance sees it */
+                double re = fabs(strtod(row.re, NULL)), im = fabs(strtod(row.im, NULL));
+                double z = hypot(re, im), r = fmax(strtod(row.re_rad, NULL), strtod(row.im_rad, NULL));
+                acc = (r > 0 && z > 0) ? log2(z / r) : 0;
+                printf("| %s | %s | %.6e, %.6e | %ld | %ld | %.0f | %.0f | %.2e | n/a | n/a |%s\n", capmob_quantity_name(s.quantity[q]),
+                       in, strtod(row.re, NULL), strtod(row.im, NULL), (long) row.terms, (long) row.prec, acc,
+                       row.prec - acc, row.seconds, row.status == CAPMOB_OK ? "" : " FAILED |");
+            }
+            cli_row_clear(&row);
+            capmob_point_clear(p);
+        }
+        free(rows);
+    }
+    ret = 0;
+    goto done;
+error:
+    fprintf(stderr, "capmob: error: %s\n", msg);
+done:
+    if (s.text != NULL)
+        scene_clear(&s);
+    return ret;
+}
