@@ -18,6 +18,7 @@ typedef struct
 {
     capmob_tol_t tol;
     slong digits;               /* significant digits asked for */
+    int engine;                 /* 0 arb (certified), 1 mpfr (estimates) */
 }
 cli_opts_t;
 
@@ -48,6 +49,7 @@ typedef struct
     int status;
     char reason[256];
     char *extra;                /* the quantity's extra columns, ",..." */
+    int certified;              /* 1: the radii are proved (arb); 0: estimates */
 }
 cli_row_t;
 

@@ -480,10 +480,12 @@ cli_parse_options(cli_opts_t *o, int argc, char **argv, int *i, char *msg, size_
     else if (!strcmp(a, "--engine"))
     {
         if (!strcmp(v, "arb"))
-            ;
-        else if (!strcmp(v, "mpfr") || !strcmp(v, "double"))
+            o->engine = 0;
+        else if (!strcmp(v, "mpfr"))
+            o->engine = 1;
+        else if (!strcmp(v, "double"))
         {
-            snprintf(msg, len, "option '--engine': engine '%s' is not available yet in this version (only 'arb')", v);
+            snprintf(msg, len, "option '--engine': engine 'double' is not available yet in this version (arb, mpfr)");
             ret = -1;
         }
         else
@@ -520,6 +522,7 @@ cli_opts_init(cli_opts_t *o)
 {
     capmob_tol_init(o->tol);
     o->digits = 30;
+    o->engine = 0;
 }
 
 void

@@ -109,7 +109,7 @@ cmd_check(int argc, char **argv)
 {
     const char *dir = NULL;
     size_t every = 1, t, ntab;
-    int i, jobs = 1, ret = 2, failures = 0;
+    int i, jobs = 1, ret = 2, failures = 0, engine = 0;
     char path[1100], msg[1400];
     json_object *man = NULL, *sc, *tl, *v;
     scene_t s;
@@ -119,10 +119,24 @@ cmd_check(int argc, char **argv)
     {
         if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))
         {
-            printf("usage: capmob check DIR [--every K] [--jobs N]\n"
+            printf("usage: capmob check DIR [--every K] [--jobs N] [--engine arb|mpfr]\n"
                    "  checks the tables of a capmob run against their manifest (SHA-256) and\n"
-                   "  recomputes every K-th row (default every row): the balls must overlap\n");
+                   "  recomputes every K-th row (default every row): the balls must overlap;\n"
+                   "  with --engine mpfr the rows are recomputed by the MPFR engine (a value\n"
+                   "  and an estimated radius) and must lie within the stored balls\n");
             return 0;
+        }
+        if (!strcmp(argv[i], "--engine") && i + 1 < argc)
+        {
+            if (!strcmp(argv[i + 1], "mpfr"))
+                engine = 1;
+            else if (strcmp(argv[i + 1], "arb"))
+            {
+                snprintf(msg, sizeof(msg), "option '--engine': '%s' is not arb or mpfr", argv[i + 1]);
+                goto error;
+            }
+            i++;
+            continue;
         }
         if ((!strcmp(argv[i], "--every") || !strcmp(argv[i], "--jobs")) && i + 1 < argc)
         {
@@ -166,6 +180,7 @@ cmd_check(int argc, char **argv)
         snprintf(label, sizeof(label), "%s (scene)", path);
         if (scene_read_text(&s, label, text, strlen(text), msg, sizeof(msg)) != 0)
             goto error;
+        s.opts.engine = engine;               /* mpfr: the second opinion, recomputed without Arb */
     }
     ntab = json_object_array_length(tl);
     for (t = 0; t < ntab; t++)

@@ -181,7 +181,33 @@ cli_eval_point(cli_row_t *row, int quantity, const capmob_point_t p, const cli_o
     acb_init(z);
     capmob_info_init(info);
     t0 = cli_now();
-    status = capmob_eval(z, info, quantity, p, o->tol);
+    if (o->engine == 1)
+    {
+        /* MPFR: an estimate, not an enclosure (certified = 0) */
+        double rad;
+        long terms;
+        /* twice the bits asked for: the plain floating-point sums have no radius
+           to warn of their cancellation (Cramer's rule at large n, docs/stability.md) */
+        slong prec = 2 * (slong) (o->digits * 3.33) + 64;
+        status = capmob_point_check(p, quantity, info->reason, sizeof(info->reason));
+        if (status == CAPMOB_OK)
+        {
+            status = capmob_mpfr_eval(z, &rad, &terms, quantity, p, prec);
+            {
+                mag_t m;
+                mag_init(m);
+                mag_set_d(m, rad);
+                acb_add_error_mag(z, m);
+                mag_clear(m);
+            }
+            info->terms = terms;
+            info->prec = prec;
+            if (status != CAPMOB_OK)
+                snprintf(info->reason, sizeof(info->reason), "the MPFR engine did not converge within its term limit");
+        }
+    }
+    else
+        status = capmob_eval(z, info, quantity, p, o->tol);
     status = _row_from_value(row, quantity, p, o, z, info, status, cli_now() - t0);
     capmob_info_clear(info);
     acb_clear(z);
@@ -216,6 +242,7 @@ _row_from_value(cli_row_t *row, int quantity, const capmob_point_t p, const cli_
     char reason[256];
     memset(row, 0, sizeof(*row));
     row->seconds = seconds;
+    row->certified = o->engine == 0;
     snprintf(reason, sizeof(reason), "%s", info->reason);
     /* the extra columns come from the scaled value; the main one may be physical */
     _extra_columns(row, quantity, z, p, o, info->prec);
@@ -295,9 +322,9 @@ cli_row_clear(cli_row_t *row)
 void
 cli_row_print(FILE *f, const cli_row_t *row)
 {
-    fprintf(f, "%s,%s,%s,%s,%ld,%.6e,%ld,%s,%s,%s,1%s\n", row->re, row->re_rad, row->im,
+    fprintf(f, "%s,%s,%s,%s,%ld,%.6e,%ld,%s,%s,%s,%d%s\n", row->re, row->re_rad, row->im,
             row->im_rad, (long) row->terms, row->seconds, (long) row->prec, row->tail,
-            row->re_double, row->im_double, row->extra ? row->extra : "");
+            row->re_double, row->im_double, row->certified, row->extra ? row->extra : "");
 }
 
 static void

@@ -57,10 +57,10 @@ _format_row(char **line, const job_t *j, size_t i, const cli_row_t *row)
     scene_row_values(vals, j->rows + i, (char (*)[32]) j->cols, j->ncols);
     for (k = 0; k < j->ncols; k++)
         used += snprintf(buf + used, len - used, strchr(vals[k], ',') ? "\"%s\"," : "%s,", vals[k]);
-    used += snprintf(buf + used, len - used, "%s,%s,%s,%s,%ld,%ld,%s,%s,%s,%s,%s,1%s\n",
+    used += snprintf(buf + used, len - used, "%s,%s,%s,%s,%ld,%ld,%s,%s,%s,%s,%s,%d%s\n",
                      row->re, row->re_rad, row->im, row->im_rad, (long) row->terms, (long) row->prec,
                      row->tail, row->re_double, row->im_double, row->re_hex, row->im_hex,
-                     row->extra ? row->extra : "");
+                     row->certified, row->extra ? row->extra : "");
     *line = buf;
 }
 
