@@ -89,13 +89,13 @@ endif()
 # --- library and tool ----------------------------------------------------
 add_library(capmob
   src/point.c src/mode_solve.c src/self_sum.c src/self_term.c src/series_tail.c src/series_tables.c
-  src/table_poly.c src/tol.c src/series.c src/eval.c src/lamb.c src/pair.c src/planar.c src/displacement.c src/term_count.c src/physical.c src/peaks.c src/mpfr_engine.c
+  src/table_poly.c src/tol.c src/series.c src/eval.c src/lamb.c src/pair.c src/planar.c src/displacement.c src/term_count.c src/physical.c src/peaks.c src/mpfr_engine.c src/double_engine.c
   src/parse_number.c src/format.c src/version.c)
 target_include_directories(capmob PUBLIC include ${ARB_INCLUDE_DIR} ${FLINT_INCLUDE_DIR}
                            ${MPC_INCLUDE_DIR} ${MPFR_INCLUDE_DIR} ${GMP_INCLUDE_DIR}
                            PRIVATE src)
 target_link_libraries(capmob PUBLIC ${ARB_LIBRARIES} ${FLINT_LIBRARY} ${MPC_LIBRARY}
-                      ${MPFR_LIBRARY} ${GMP_LIBRARY} m)
+                      ${MPFR_LIBRARY} ${GMP_LIBRARY} quadmath m)
 
 add_executable(capmob_cli src/main.c src/cli_args.c src/cli_eval.c src/cli_sweep.c src/cli_bench.c
   src/cli_terms.c src/cli_peaks.c src/cli_verify.c src/csv.c src/scene.c src/output.c src/cli_run.c src/cli_check.c src/cli_stability.c)

@@ -192,6 +192,14 @@ int capmob_self_peaks(capmob_peak_t *peaks, slong *npeaks, slong maxpeaks, const
    of its error; *terms the terms summed. */
 int capmob_mpfr_eval(acb_t res, double *rad, long *terms, int quantity, const capmob_point_t p, long prec_bits);
 
+/* The double-precision engine (src/double_engine.c, docs/double-engine.md):
+   any quantity at a point, with an error estimate (not a bound) in *err, the
+   terms summed in *terms and a status; and the self-mobility for finite
+   alpha, alphaB directly from doubles. */
+#include <complex.h>
+double complex capmob_d_eval(int quantity, const capmob_point_t p, double *err, long *terms, int *status);
+double complex capmob_d_self(double b, double h, double C, double complex alpha, double complex alphaB);
+
 /* Tolerances and limits of an adaptive evaluation. */
 typedef struct
 {

@@ -27,6 +27,8 @@ typedef struct
 capmob_series_table_t;
 
 extern const capmob_series_table_t capmob_table_self, capmob_table_ur, capmob_table_utheta;
+/* the same in u = 1 - x^2 (the monomials' x field is the power of u): the double engine */
+extern const capmob_series_table_t capmob_table_u_self, capmob_table_u_ur, capmob_table_u_utheta;
 
 /* The rational function G(n) = NUM(n)/DEN(n) of a table, as polynomials in n
    with ball coefficients at the given parameters; the limits alpha = inf and

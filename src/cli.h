@@ -18,7 +18,8 @@ typedef struct
 {
     capmob_tol_t tol;
     slong digits;               /* significant digits asked for */
-    int engine;                 /* 0 arb (certified), 1 mpfr (estimates) */
+    int engine;                 /* 0 arb (certified), 1 mpfr, 2 double (estimates) */
+    int tol_given;              /* --digits/--rel-tol/--abs-tol on the command line */
 }
 cli_opts_t;
 

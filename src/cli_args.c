@@ -484,10 +484,7 @@ cli_parse_options(cli_opts_t *o, int argc, char **argv, int *i, char *msg, size_
         else if (!strcmp(v, "mpfr"))
             o->engine = 1;
         else if (!strcmp(v, "double"))
-        {
-            snprintf(msg, len, "option '--engine': engine 'double' is not available yet in this version (arb, mpfr)");
-            ret = -1;
-        }
+            o->engine = 2;
         else
         {
             snprintf(msg, len, "option '--engine': unknown engine '%s' (arb, mpfr, double)", v);
@@ -513,7 +510,11 @@ cli_parse_options(cli_opts_t *o, int argc, char **argv, int *i, char *msg, size_
     }
     fmpq_clear(q);
     if (ret == 0)
+    {
+        if (strcmp(a, "--engine") && strcmp(a, "--max-terms"))
+            o->tol_given = 1;
         *i += 1;
+    }
     return ret;
 }
 
@@ -523,6 +524,7 @@ cli_opts_init(cli_opts_t *o)
     capmob_tol_init(o->tol);
     o->digits = 30;
     o->engine = 0;
+    o->tol_given = 0;
 }
 
 void

@@ -5,6 +5,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <math.h>
+#include <complex.h>
 #include "cli.h"
 
 static int
@@ -59,6 +61,103 @@ _bench_point(const char *b, const char *beta, const char *EB, slong digits, int 
     return status;
 }
 
+/* the engines side by side: time per evaluation and error against the
+   certified value, at b, h = 2b, beta = 1, C = 1 */
+static void
+_bench_engines(int quick)
+{
+    static const char *bs[3] = { "1/10", "1/100", "1/1000" };
+    int i;
+    printf("\nengine,b,h,beta,digits,median_seconds,evals_per_second,rel_error_vs_certified,terms\n");
+    for (i = 0; i < 3; i++)
+    {
+        capmob_point_t p;
+        capmob_tol_t tol;
+        capmob_info_t info;
+        acb_t ref, v;
+        fmpq_t q;
+        char msg[64];
+        int r, reps;
+        double t[401], med, err;
+        long terms;
+        capmob_point_init(p); capmob_tol_init(tol); capmob_info_init(info);
+        acb_init(ref); acb_init(v); fmpq_init(q);
+        capmob_parse_rational(p->b, bs[i], msg, sizeof(msg));
+        fmpq_mul_ui(p->h, p->b, 2);
+        fmpq_one(q);
+        capmob_point_set_beta(p, q);
+        capmob_tol_set_digits(tol, 30);
+        capmob_eval(ref, info, CAPMOB_SELF, p, tol);
+        /* arb at 30 digits */
+        reps = quick ? 3 : (i == 2 ? 5 : 51);
+        for (r = 0; r < reps; r++)
+        {
+            double t0 = cli_now();
+            capmob_eval(v, info, CAPMOB_SELF, p, tol);
+            t[r] = cli_now() - t0;
+        }
+        qsort(t, reps, sizeof(double), _cmp);
+        med = t[reps / 2];
+        printf("arb,%s,2b,1,30,%.3e,%.3g,certified (radius %.1e),%ld\n", bs[i], med, 1 / med,
+               mag_get_d(arb_radref(acb_realref(ref))) / fabs(arf_get_d(arb_midref(acb_realref(ref)), ARF_RND_NEAR)),
+               (long) info->terms);
+        /* mpfr at 30 digits (2 x 100 + 64 bits, as --engine mpfr) */
+        reps = quick ? 1 : (i == 2 ? 3 : 11);
+        for (r = 0; r < reps; r++)
+        {
+            double rad, t0 = cli_now();
+            capmob_mpfr_eval(v, &rad, &terms, CAPMOB_SELF, p, 2 * 100 + 64);
+            t[r] = cli_now() - t0;
+        }
+        qsort(t, reps, sizeof(double), _cmp);
+        med = t[reps / 2];
+        acb_sub(v, v, ref, 256);
+        err = (mag_get_d(arb_radref(acb_realref(v))) + fabs(arf_get_d(arb_midref(acb_realref(v)), ARF_RND_NEAR))
+               + mag_get_d(arb_radref(acb_imagref(v))) + fabs(arf_get_d(arb_midref(acb_imagref(v)), ARF_RND_NEAR)));
+        {
+            mag_t zm;
+            mag_init(zm);
+            acb_get_mag_lower(zm, ref);
+            err /= mag_get_d(zm);
+            mag_clear(zm);
+        }
+        printf("mpfr,%s,2b,1,30,%.3e,%.3g,%.2e,%ld\n", bs[i], med, 1 / med, err, terms);
+        /* double */
+        {
+            int n = quick ? 100 : (i == 0 ? 200000 : i == 1 ? 20000 : 2000), k;
+            double complex dv = 0, acc = 0;
+            double t0, e;
+            int st;
+            reps = quick ? 3 : 7;
+            for (r = 0; r < reps; r++)
+            {
+                t0 = cli_now();
+                for (k = 0; k < n; k++)
+                {
+                    dv = capmob_d_eval(CAPMOB_SELF, p, NULL, &terms, &st);
+                    acc += dv;
+                }
+                t[r] = (cli_now() - t0) / n;
+            }
+            qsort(t, reps, sizeof(double), _cmp);
+            med = t[reps / 2];
+            e = hypot(creal(dv) - arf_get_d(arb_midref(acb_realref(ref)), ARF_RND_NEAR),
+                      cimag(dv) - arf_get_d(arb_midref(acb_imagref(ref)), ARF_RND_NEAR));
+            {
+                mag_t zm;
+                mag_init(zm);
+                acb_get_mag_lower(zm, ref);
+                e /= mag_get_d(zm);
+                mag_clear(zm);
+            }
+            printf("double,%s,2b,1,16,%.3e,%.3g,%.2e,%ld%s\n", bs[i], med, 1 / med, e, terms, creal(acc) == 0.12345 ? " " : "");
+        }
+        fflush(stdout);
+        capmob_point_clear(p); capmob_tol_clear(tol); capmob_info_clear(info);
+        acb_clear(ref); acb_clear(v); fmpq_clear(q);
+    }
+}
+
 int
 cmd_bench(int argc, char **argv)
 {
@@ -97,5 +196,6 @@ cmd_bench(int argc, char **argv)
                (long) prec, med, reps);
         fflush(stdout);
     }
+    _bench_engines(quick);
     return 0;
 }

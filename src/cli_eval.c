@@ -3,6 +3,7 @@
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
+#include <complex.h>
 #include "cli.h"
 
 #define BASE_HEADER "re,re_rad,im,im_rad,terms,seconds,prec,tail_bound,re_double,im_double,certified"
@@ -206,6 +207,29 @@ cli_eval_point(cli_row_t *row, int quantity, const capmob_point_t p, const cli_o
                 snprintf(info->reason, sizeof(info->reason), "the MPFR engine did not converge within its term limit");
         }
     }
+    else if (o->engine == 2)
+    {
+        /* double: a value and an estimate (certified = 0) */
+        double err;
+        long terms;
+        status = capmob_point_check(p, quantity, info->reason, sizeof(info->reason));
+        if (status == CAPMOB_OK)
+        {
+            double complex v = capmob_d_eval(quantity, p, &err, &terms, &status);
+            mag_t m;
+            acb_zero(z);
+            arf_set_d(arb_midref(acb_realref(z)), creal(v));
+            arf_set_d(arb_midref(acb_imagref(z)), cimag(v));
+            mag_init(m);
+            mag_set_d(m, err);
+            acb_add_error_mag(z, m);
+            mag_clear(m);
+            info->terms = terms;
+            info->prec = 53;
+            if (status != CAPMOB_OK)
+                snprintf(info->reason, sizeof(info->reason), "the double engine did not converge");
+        }
+    }
     else
         status = capmob_eval(z, info, quantity, p, o->tol);
     status = _row_from_value(row, quantity, p, o, z, info, status, cli_now() - t0);
@@ -294,7 +318,11 @@ _row_from_value(cli_row_t *row, int quantity, const capmob_point_t p, const cli_
         if (!_printed_rad_ok(row->re_rad, thr, 64) || !_printed_rad_ok(row->im_rad, thr, 64))
         {
             status = CAPMOB_ERR_TOLERANCE;
-            snprintf(reason, sizeof(reason), "the printed radii exceed the tolerance after rounding the midpoint");
+            snprintf(reason, sizeof(reason), "%s", o->engine == 2
+                     ? "the double engine's error estimate exceeds the tolerance (it reaches 1e-13 for h >= 0.002; "
+                       "docs/double-engine.md): use --engine arb"
+                     : o->engine == 1 ? "the MPFR engine's error estimate exceeds the tolerance"
+                     : "the printed radii exceed the tolerance after rounding the midpoint");
         }
         mag_clear(thr); mag_clear(a); arb_clear(t);
     }
@@ -375,6 +403,11 @@ cmd_eval(int argc, char **argv)
     }
     if (cli_point_from_kv(p, &kv, quantity, msg, sizeof(msg)) != 0)
         goto error;
+    if (o.engine == 2 && !o.tol_given)
+    {
+        capmob_tol_set_digits(o.tol, 13);     /* what the double engine aims at */
+        o.digits = 13;
+    }
 
     if (cli_eval_point(&row, quantity, p, &o) == CAPMOB_OK)
     {

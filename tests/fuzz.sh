@@ -15,8 +15,8 @@ w=$(mktemp -d)
 trap 'rm -rf "$w"' EXIT
 inc="-I$src/include -I$src/src -I/usr/include/flint"
 libsrc=$(ls "$src"/src/*.c | grep -v -e main.c -e cli_run.c -e cli_check.c -e cli_bench.c -e cli_peaks.c -e cli_terms.c -e cli_verify.c -e cli_sweep.c)
-libs="-lflint-arb -lflint -lmpc -lmpfr -lgmp -linih -ljson-c -lnettle -lpthread -lm"
-[ -e /usr/include/flint/arb.h ] && libs="-lflint -lmpc -lmpfr -lgmp -linih -ljson-c -lnettle -lpthread -lm"
+libs="-lflint-arb -lflint -lmpc -lmpfr -lgmp -linih -ljson-c -lnettle -lpthread -lquadmath -lm"
+[ -e /usr/include/flint/arb.h ] && libs="-lflint -lmpc -lmpfr -lgmp -linih -ljson-c -lnettle -lpthread -lquadmath -lm"
 pass=0 fail=0
 for t in scene args; do
     if ! "$cc" -g -O1 -fsanitize=fuzzer,address,undefined $inc "$src/tests/fuzz/fuzz_$t.c" $libsrc $libs \

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# The double engine against every golden table (reference_data/), stiff cases
+# included: worst error at most 1e-13 relative to |z|, measured with capmob
+# verify (the tables are read, not values copied into this test).
+# Usage: double.sh PATH/TO/capmob SOURCE_DIR
+set -u
+capmob=$1 src=$2
+pass=0 fail=0
+d=$(mktemp -d)
+trap 'rm -rf "$d"' EXIT
+for dir in "$src"/reference_data/*/; do
+    name=$(basename "$dir")
+    if ! "$capmob" run "$src/scenes/$name.ini" -o "$d/$name" --engine double --no-progress --jobs 2 2>"$d/err"; then
+        fail=$((fail + 1)); echo "FAIL: run $name --engine double: $(cat "$d/err")"; continue
+    fi
+    for t in "$dir"/*.csv; do
+        q=$(basename "$t")
+        if "$capmob" verify "$t" "$d/$name/$q" --rel-tol 1e-13 >"$d/out" 2>&1; then
+            pass=$((pass + 1)); echo "$name/$q: $(grep '^column' "$d/out" | sed 's/ at .*//' | tr '\n' ';')"
+        else
+            fail=$((fail + 1)); echo "FAIL: $name/$q"; head -20 "$d/out"
+        fi
+    done
+done
+echo "$pass passed, $fail failed"
+[ $fail -eq 0 ]
