@@ -14,12 +14,16 @@ fi
 w=$(mktemp -d)
 trap 'rm -rf "$w"' EXIT
 inc="-I$src/include -I$src/src -I/usr/include/flint"
+# quadmath.h (the double engine) lives in GCC's own include directory: after clang's
+gccinc=$(gcc -print-file-name=include 2>/dev/null || true)
+[ -n "$gccinc" ] && inc="$inc -idirafter $gccinc"
+gcclib=$(dirname "$(gcc -print-file-name=libquadmath.so 2>/dev/null)" 2>/dev/null || true)
 libsrc=$(ls "$src"/src/*.c | grep -v -e main.c -e cli_run.c -e cli_check.c -e cli_bench.c -e cli_peaks.c -e cli_terms.c -e cli_verify.c -e cli_sweep.c)
 libs="-lflint-arb -lflint -lmpc -lmpfr -lgmp -linih -ljson-c -lnettle -lpthread -lquadmath -lm"
 [ -e /usr/include/flint/arb.h ] && libs="-lflint -lmpc -lmpfr -lgmp -linih -ljson-c -lnettle -lpthread -lquadmath -lm"
 pass=0 fail=0
 for t in scene args; do
-    if ! "$cc" -g -O1 -fsanitize=fuzzer,address,undefined $inc "$src/tests/fuzz/fuzz_$t.c" $libsrc $libs \
+    if ! "$cc" -g -O1 -fsanitize=fuzzer,address,undefined $inc "$src/tests/fuzz/fuzz_$t.c" $libsrc ${gcclib:+-L$gcclib} $libs \
             -o "$w/fuzz_$t" 2>"$w/build.log"; then
         cat "$w/build.log"; fail=$((fail + 1)); continue
     fi
