@@ -2,12 +2,14 @@
    row of every table of the scene (the stiff and extreme cases): the certified
    value, the working precision of the final pass, the accuracy of the result
    and the bits lost between them, the terms, and the compute time, as a
-   Markdown table.  The double and MPFR engines' errors join when they land. */
+   Markdown table, with the errors of the double and MPFR engines against the
+   certified value (relative to |z|; absolute where the value is 0). */
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <complex.h>
 #include "cli.h"
 #include "scene.h"
 
@@ -54,7 +56,7 @@ cmd_stability(int argc, char **argv)
             cli_row_t row;
             char in[512] = "";
             size_t used = 0;
-            double acc;
+            double acc, dbl_err = 0, mp_err = 0;
             scene_row_values(vals, rows + i, cols, nc);
             for (k = 0; k < nc; k++)
                 if (vals[k][0])
@@ -62,19 +64,48 @@ cmd_stability(int argc, char **argv)
             capmob_point_init(p);
             scene_row_point(p, rows + i, s.quantity[q], &s, msg, sizeof(msg));
             cli_eval_point(&row, s.quantity[q], p, &s.opts);
+            {
+                /* the other engines' errors against the certified value, relative to |z| */
+                double complex dv;
+                double derr, rad, zr = strtod(row.re, NULL), zi = strtod(row.im, NULL), za;
+                long tt;
+                int st;
+                acb_t mv, ref;
+                fmpq_t fq;
+                char m2[64];
+                acb_init(mv); acb_init(ref); fmpq_init(fq);
+                za = hypot(zr, zi);
+                dv = capmob_d_eval(s.quantity[q], p, &derr, &tt, &st);
+                dbl_err = za > 0 ? hypot(creal(dv) - zr, cimag(dv) - zi) / za : hypot(creal(dv), cimag(dv));
+                capmob_mpfr_eval(mv, &rad, &tt, s.quantity[q], p, 2 * (slong) (s.opts.digits * 3.33) + 64);
+                capmob_parse_rational(fq, row.re, m2, sizeof(m2));
+                arb_set_fmpq(acb_realref(ref), fq, 256);
+                capmob_parse_rational(fq, row.im, m2, sizeof(m2));
+                arb_set_fmpq(acb_imagref(ref), fq, 256);
+                acb_sub(mv, mv, ref, 256);
+                {
+                    mag_t mm;
+                    mag_init(mm);
+                    acb_get_mag(mm, mv);
+                    mp_err = za > 0 ? mag_get_d(mm) / za : mag_get_d(mm);
+                    mag_clear(mm);
+                }
+                acb_clear(mv); acb_clear(ref); fmpq_clear(fq);
+            }
             acc = fmin(_acc_bits(row.re, row.re_rad), _acc_bits(row.im, row.im_rad));
             if (!isfinite(acc) && acc > 0)
-                printf("| %s | %s | %.6e, %.6e | %ld | %ld | exact | 0 | %.2e | n/a | n/a |\n", capmob_quantity_name(s.quantity[q]),
-                       in, strtod(row.re, NULL), strtod(row.im, NULL), (long) row.terms, (long) row.prec, row.seconds);
+                printf("| %s | %s | %.6e, %.6e | %ld | %ld | exact | 0 | %.2e | %.1e | %.1e |\n", capmob_quantity_name(s.quantity[q]),
+                       in, strtod(row.re, NULL), strtod(row.im, NULL), (long) row.terms, (long) row.prec, row.seconds,
+                       dbl_err, mp_err);
             else
             {
                 /* accuracy of the worse part relative to |z|, as the tolerance sees it */
                 double re = fabs(strtod(row.re, NULL)), im = fabs(strtod(row.im, NULL));
                 double z = hypot(re, im), r = fmax(strtod(row.re_rad, NULL), strtod(row.im_rad, NULL));
                 acc = (r > 0 && z > 0) ? log2(z / r) : 0;
-                printf("| %s | %s | %.6e, %.6e | %ld | %ld | %.0f | %.0f | %.2e | n/a | n/a |%s\n", capmob_quantity_name(s.quantity[q]),
+                printf("| %s | %s | %.6e, %.6e | %ld | %ld | %.0f | %.0f | %.2e | %.1e | %.1e |%s\n", capmob_quantity_name(s.quantity[q]),
                        in, strtod(row.re, NULL), strtod(row.im, NULL), (long) row.terms, (long) row.prec, acc,
-                       row.prec - acc, row.seconds, row.status == CAPMOB_OK ? "" : " FAILED |");
+                       row.prec - acc, row.seconds, dbl_err, mp_err, row.status == CAPMOB_OK ? "" : " FAILED |");
             }
             cli_row_clear(&row);
             capmob_point_clear(p);

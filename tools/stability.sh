@@ -16,8 +16,10 @@ the certified value (rounded here for reading; the tables in
 working precision of the final pass (bits), the accuracy of the result
 (log2 |z|/radius, the worse part), the bits lost between them (this includes
 the 24 guard bits the driver starts with: 67 bits are needed for 20 digits and
-the first pass runs at 91), and the compute time. The double and MPFR engines'
-errors (columns `double`, `mpfr`) join when those engines land (issue 5).
+the first pass runs at 91), the compute time, and the errors of the double and
+MPFR engines against the certified value, relative to |z| (absolute where the
+value is an exact 0). The MPFR errors are measured against the printed 20-digit
+value, so they stop at its radius (~1e-21): the two agree within it.
 
 MD
 "$capmob" stability "$top/scenes/stiff.ini"
@@ -29,8 +31,9 @@ MD
 # a summary per quantity, from the rows above
 "$capmob" stability "$top/scenes/stiff.ini" | awk -F'|' 'NR > 2 {
     q = $2; gsub(/ /, "", q); n[q]++; b = $6 + 0; l = $8 + 0; t = $9 + 0
-    if (b > 91) d[q]++; if (l > L[q]) L[q] = l; if (t > T[q]) T[q] = t }
-    END { for (q in n) printf("- %s: %d cases, %d needed a precision doubling (more than 91 bits), at most %d bits lost, at most %.1f ms\n", q, n[q], d[q], L[q], 1000 * T[q]) }' | sort
+    if (b > 91) d[q]++; if (l > L[q]) L[q] = l; if (t > T[q]) T[q] = t
+    de = $10 + 0; me = $11 + 0; if (de > D[q]) D[q] = de; if (me > M[q]) M[q] = me }
+    END { for (q in n) printf("- %s: %d cases, %d needed a precision doubling (more than 91 bits), at most %d bits lost, at most %.1f ms; worst double engine error %.1e, worst MPFR engine error %.1e\n", q, n[q], d[q], L[q], 1000 * T[q], D[q], M[q]) }' | sort
 cat <<'MD'
 
 - self and pair meet 20 digits at the first working precision in every case:
@@ -55,7 +58,9 @@ cat <<'MD'
 - Cramer's rule in the per-mode system loses about 3.5 log2(n) bits at mode n
   (docs/self-mobility.md); it shows near the planar limit (b = 1/1000 at 30
   digits runs at 248 bits after one doubling).
-- The double and MPFR engines do not exist yet (issue 5).
+- The double engine reaches 1e-13 here and on every golden table; it is not
+  yet at its speed goal (docs/double-engine.md), and it degrades as h -> 0
+  (7.7e-12 at h = 0.0002), which its error estimate reports.
 MD
 } >"$top/docs/stability.md"
 echo "stability.sh: wrote $top/docs/stability.md"
