@@ -210,6 +210,25 @@ _angle(fmpq_t q, int *is_pi, const cli_kv_t *kv, const char *key, char *msg, siz
     return ret;
 }
 
+/* theta and phase, when given */
+static int
+_angles(capmob_point_t p, const cli_kv_t *kv, char *msg, size_t len)
+{
+    if (cli_kv_get(kv, "theta") != NULL)
+    {
+        if (_angle(p->theta, &p->theta_pi, kv, "theta", msg, len))
+            return -1;
+        p->has_theta = 1;
+    }
+    if (cli_kv_get(kv, "phase") != NULL)
+    {
+        if (_angle(p->phase, &p->phase_pi, kv, "phase", msg, len))
+            return -1;
+        p->has_phase = 1;
+    }
+    return 0;
+}
+
 /* a value that must be > 0 (strict) or >= 0 */
 static int
 _positive(fmpq_t q, const cli_kv_t *kv, const char *key, int strict, const char *what,
@@ -276,18 +295,8 @@ _physical(capmob_point_t p, const cli_kv_t *kv, int quantity, int uses_b, char *
     if (cli_kv_get(kv, "C") != NULL && _rational(p->C, kv, "C", msg, len))
         goto out;
     capmob_point_set_physical(p, a, b, h, eta, kS, kB, w, is_f);
-    if (cli_kv_get(kv, "theta") != NULL)
-    {
-        if (_angle(p->theta, &p->theta_pi, kv, "theta", msg, len))
-            goto out;
-        p->has_theta = 1;
-    }
-    if (cli_kv_get(kv, "phase") != NULL)
-    {
-        if (_angle(p->phase, &p->phase_pi, kv, "phase", msg, len))
-            goto out;
-        p->has_phase = 1;
-    }
+    if (_angles(p, kv, msg, len))
+        goto out;
     if (capmob_point_check(p, quantity, msg, len) != CAPMOB_OK)
         goto out;
     ret = 0;
@@ -364,18 +373,8 @@ cli_point_from_kv(capmob_point_t p, const cli_kv_t *kv, int quantity, char *msg,
         goto out;
     if (cli_kv_get(kv, "C") != NULL && _rational(p->C, kv, "C", msg, len))
         goto out;
-    if (cli_kv_get(kv, "theta") != NULL)
-    {
-        if (_angle(p->theta, &p->theta_pi, kv, "theta", msg, len))
-            goto out;
-        p->has_theta = 1;
-    }
-    if (cli_kv_get(kv, "phase") != NULL)
-    {
-        if (_angle(p->phase, &p->phase_pi, kv, "phase", msg, len))
-            goto out;
-        p->has_phase = 1;
-    }
+    if (_angles(p, kv, msg, len))
+        goto out;
     if (capmob_point_check(p, quantity, msg, len) != CAPMOB_OK)
         goto out;
 

@@ -12,21 +12,6 @@
 #include "testlib.h"
 #include "modes.h"
 
-static int
-eval(acb_t z, int q, const capmob_point_t p, slong digits)
-{
-    capmob_tol_t tol;
-    capmob_info_t info;
-    int s;
-    capmob_tol_init(tol); capmob_info_init(info);
-    capmob_tol_set_digits(tol, digits);
-    s = capmob_eval(z, info, q, p, tol);
-    if (s != CAPMOB_OK)
-        printf("  %s\n", info->reason);
-    capmob_tol_clear(tol); capmob_info_clear(info);
-    return s;
-}
-
 /* U of a unit force along +z at (0, 0, R), on the unit sphere at theta */
 static void
 stokeslet(arb_t Ur, arb_t Ut, const arb_t x, const arb_t ct, const arb_t stt, slong prec)
@@ -165,7 +150,7 @@ main(void)
         fmpq_zero(p->alpha_re); fmpq_zero(p->alpha_im);
         fmpq_zero(p->alphaB_re); fmpq_zero(p->alphaB_im);
         capmob_params_set_point(par, p, prec);
-        CHECKP(eval(zr, CAPMOB_UR, p, 30) == CAPMOB_OK && eval(zt, CAPMOB_UTHETA, p, 30) == CAPMOB_OK,
+        CHECKP(test_eval(zr, CAPMOB_UR, p, 30) == CAPMOB_OK && test_eval(zt, CAPMOB_UTHETA, p, 30) == CAPMOB_OK,
                p, "no membrane");
         stokeslet(Ur, Ut, par->x, par->cos_theta, par->sin_theta, prec);
         CHECKP(arb_overlaps(acb_realref(zr), Ur) && arb_is_zero(acb_imagref(zr)), p, "U_r = Stokeslet");
@@ -173,7 +158,7 @@ main(void)
 
         p->alpha_inf = 1;
         capmob_params_set_point(par, p, prec);
-        CHECKP(eval(zr, CAPMOB_UR, p, 30) == CAPMOB_OK && eval(zt, CAPMOB_UTHETA, p, 30) == CAPMOB_OK,
+        CHECKP(test_eval(zr, CAPMOB_UR, p, 30) == CAPMOB_OK && test_eval(zt, CAPMOB_UTHETA, p, 30) == CAPMOB_OK,
                p, "alpha = inf");
         arb_pow_ui(K, par->x, 3, prec);
         arb_mul_ui(K, K, 2, prec);
@@ -195,10 +180,10 @@ main(void)
         /* the poles */
         test_rand_membrane(p, st, n_randint(st, 5), -2, 2, -2, 2);
         fmpq_zero(p->theta);
-        CHECKP(eval(zt, CAPMOB_UTHETA, p, 30) == CAPMOB_OK && acb_is_zero(zt), p, "U_theta(0) = 0");
+        CHECKP(test_eval(zt, CAPMOB_UTHETA, p, 30) == CAPMOB_OK && acb_is_zero(zt), p, "U_theta(0) = 0");
         fmpq_one(p->theta);
-        CHECKP(eval(zt, CAPMOB_UTHETA, p, 30) == CAPMOB_OK && acb_is_zero(zt), p, "U_theta(pi) = 0");
-        CHECKP(eval(zr, CAPMOB_UR, p, 30) == CAPMOB_OK, p, "U_r(pi)");
+        CHECKP(test_eval(zt, CAPMOB_UTHETA, p, 30) == CAPMOB_OK && acb_is_zero(zt), p, "U_theta(pi) = 0");
+        CHECKP(test_eval(zr, CAPMOB_UR, p, 30) == CAPMOB_OK, p, "U_r(pi)");
         acb_clear(zr); acb_clear(zt); arb_clear(K);
     }
 

@@ -7,21 +7,6 @@
 #include "testlib.h"
 #include "paper.h"
 
-static int
-self_at(acb_t z, capmob_point_t p, slong digits)
-{
-    capmob_tol_t tol;
-    capmob_info_t info;
-    int s;
-    capmob_tol_init(tol); capmob_info_init(info);
-    capmob_tol_set_digits(tol, digits);
-    s = capmob_self(z, info, p, tol);
-    if (s != CAPMOB_OK)
-        printf("  capmob_self: %s\n", info->reason);
-    capmob_tol_clear(tol); capmob_info_clear(info);
-    return s;
-}
-
 int
 main(void)
 {
@@ -45,7 +30,7 @@ main(void)
         fmpq_div_2exp(p->b, p->h, 1);
         p->alpha_inf = 1;
         fmpq_zero(p->alphaB_re); fmpq_zero(p->alphaB_im);
-        CHECKP(self_at(z, p, 40) == CAPMOB_OK, p, "self at 40 digits");
+        CHECKP(test_eval(z, CAPMOB_SELF, p, 40) == CAPMOB_OK, p, "self at 40 digits");
         fmpq_add_si(x, p->h, 1);
         fmpq_inv(x, x);
         arb_set_fmpq(xx, x, 256);
@@ -55,7 +40,7 @@ main(void)
                "alpha = inf vs hardSphere");
         /* and with bending too: alpha = inf overrides any finite alphaB */
         fmpq_set_si(p->alphaB_re, 3, 2); fmpq_set_si(p->alphaB_im, -7, 1);
-        CHECKP(self_at(zinf, p, 40) == CAPMOB_OK && acb_overlaps(zinf, z), p,
+        CHECKP(test_eval(zinf, CAPMOB_SELF, p, 40) == CAPMOB_OK && acb_overlaps(zinf, z), p,
                "alpha = inf with finite alphaB is the hard sphere too");
         fmpq_clear(x);
     }
@@ -65,7 +50,7 @@ main(void)
     fmpq_div_2exp(p->b, p->h, 1);
     fmpq_zero(p->alphaB_re); fmpq_zero(p->alphaB_im);
     p->alpha_inf = 1;
-    self_at(zinf, p, 30);
+    test_eval(zinf, CAPMOB_SELF, p, 30);
     p->alpha_inf = 0;
     prev = 1e300;
     for (k = 2; k <= 12; k += 2)
@@ -81,7 +66,7 @@ main(void)
             fmpq_mul_fmpz(p->alpha_im, p->alpha_im, s);
             fmpz_clear(s);
         }
-        CHECKP(self_at(z, p, 30) == CAPMOB_OK, p, "self at alpha = 10^%d (1 - i)", k);
+        CHECKP(test_eval(z, CAPMOB_SELF, p, 30) == CAPMOB_OK, p, "self at alpha = 10^%d (1 - i)", k);
         acb_sub(z, z, zinf, 128);
         d = mag_get_d(arb_radref(acb_realref(z))) + fabs(arf_get_d(arb_midref(acb_realref(z)), ARF_RND_NEAR))
             + mag_get_d(arb_radref(acb_imagref(z))) + fabs(arf_get_d(arb_midref(acb_imagref(z)), ARF_RND_NEAR));
@@ -102,7 +87,7 @@ main(void)
             fmpq_zero(p->alphaB_re); fmpq_zero(p->alphaB_im);
             p->alpha_inf = (i == 0);
             p->alphaB_inf = (i == 1);
-            CHECKP(self_at(z, p, 12) == CAPMOB_OK, p, "wall limit at h = %g", h);
+            CHECKP(test_eval(z, CAPMOB_SELF, p, 12) == CAPMOB_OK, p, "wall limit at h = %g", h);
             err = fabs(arf_get_d(arb_midref(acb_realref(z)), ARF_RND_NEAR) * 2 - lim);
             CHECKP(err < 3 * h && err < prev_err, p, "|self h/b - (%g)| = %g at h = %g", lim, err, h);
             prev_err = err;

@@ -26,19 +26,6 @@ pair_mobi(acb_t r, const acb_t al, const arb_t C, const arb_t x, slong prec)
     acb_clear(s); acb_clear(t); arb_clear(x3);
 }
 
-static int
-eval(acb_t z, const capmob_point_t p, slong digits)
-{
-    capmob_tol_t tol;
-    capmob_info_t info;
-    int s;
-    capmob_tol_init(tol); capmob_info_init(info);
-    capmob_tol_set_digits(tol, digits);
-    s = capmob_eval(z, info, CAPMOB_PAIR, p, tol);
-    capmob_tol_clear(tol); capmob_info_clear(info);
-    return s;
-}
-
 int
 main(void)
 {
@@ -59,17 +46,17 @@ main(void)
         test_rand_fmpq(p->C, st, 0.0, 20.0);
         test_rand_membrane(p, st, 1, -4, 6, 0, 0);
         capmob_params_set_point(par, p, 200);
-        CHECKP(eval(z, p, 40) == CAPMOB_OK, p, "pair at 40 digits");
+        CHECKP(test_eval(z, CAPMOB_PAIR, p, 40) == CAPMOB_OK, p, "pair at 40 digits");
         pair_mobi(ref, par->alpha, par->C, par->x, 200);
         CHECKP(acb_overlaps(z, ref), p, "pair vs pair-mobi");
 
         /* alphaB does not matter: at 100 digits, for random alphaB and alphaB = inf */
-        CHECKP(eval(z, p, 100) == CAPMOB_OK, p, "pair at 100 digits");
+        CHECKP(test_eval(z, CAPMOB_PAIR, p, 100) == CAPMOB_OK, p, "pair at 100 digits");
         for (k = 0; k < 3; k++)
         {
             test_rand_complex(p->alphaB_re, p->alphaB_im, st, -6, 6);
             p->alphaB_inf = (k == 2);
-            CHECKP(eval(w, p, 100) == CAPMOB_OK && acb_overlaps(z, w), p, "pair independent of alphaB");
+            CHECKP(test_eval(w, CAPMOB_PAIR, p, 100) == CAPMOB_OK && acb_overlaps(z, w), p, "pair independent of alphaB");
         }
         p->alphaB_inf = 0;
 
@@ -82,7 +69,7 @@ main(void)
         acb_mul_ui(ref, ref, 3, 200);
         acb_mul_2exp_si(ref, ref, -1);
         acb_sub_arb(ref, ref, t, 200);        /* 3x/2 - x^3/2 */
-        CHECKP(eval(z, p, 40) == CAPMOB_OK && acb_overlaps(z, ref) && arb_is_zero(acb_imagref(z)),
+        CHECKP(test_eval(z, CAPMOB_PAIR, p, 40) == CAPMOB_OK && acb_overlaps(z, ref) && arb_is_zero(acb_imagref(z)),
                p, "pair-mobi-hard-sphere");
         p->alpha_inf = 0;
         fmpq_zero(p->alpha_re); fmpq_zero(p->alpha_im);
@@ -93,7 +80,7 @@ main(void)
         acb_mul_ui(ref, ref, 3, 200);
         acb_mul_2exp_si(ref, ref, -1);
         acb_sub_arb(ref, ref, t, 200);        /* 3x/2 - 3x^3/10 */
-        CHECKP(eval(z, p, 40) == CAPMOB_OK && acb_overlaps(z, ref), p, "pair-mobi-drop (bending only)");
+        CHECKP(test_eval(z, CAPMOB_PAIR, p, 40) == CAPMOB_OK && acb_overlaps(z, ref), p, "pair-mobi-drop (bending only)");
     }
 
     acb_clear(z); acb_clear(w); acb_clear(ref); arb_clear(t);

@@ -9,21 +9,6 @@
    capmob_series_sum. */
 #include "testlib.h"
 
-static int
-eval(acb_t z, int q, const capmob_point_t p, slong digits)
-{
-    capmob_tol_t tol;
-    capmob_info_t info;
-    int s;
-    capmob_tol_init(tol); capmob_info_init(info);
-    capmob_tol_set_digits(tol, digits);
-    s = capmob_eval(z, info, q, p, tol);
-    if (s != CAPMOB_OK)
-        printf("  %s\n", info->reason);
-    capmob_tol_clear(tol); capmob_info_clear(info);
-    return s;
-}
-
 static void
 rand_pos(fmpq_t q, flint_rand_t st, double lo_exp, double hi_exp)
 {
@@ -87,7 +72,7 @@ main(void)
         {
             fmpq_set_si(P->theta, 1, 3); P->theta_pi = 1; P->has_theta = 1;
             fmpq_set(D->theta, P->theta); D->theta_pi = 1; D->has_theta = 1;
-            CHECKP(eval(zp, q, P, 25) == CAPMOB_OK && eval(zd, q, D, 25) == CAPMOB_OK, D,
+            CHECKP(test_eval(zp, q, P, 25) == CAPMOB_OK && test_eval(zd, q, D, 25) == CAPMOB_OK, D,
                    "%s physical and reduced", capmob_quantity_name(q));
             /* the unit factor, written out */
             arb_set_fmpq(u, eta, prec);
@@ -126,7 +111,7 @@ main(void)
 
         /* f in Hz: alpha = -i kS/(3 pi eta f a), alphaB = -i kB/(2 pi eta f a^3) */
         capmob_point_set_physical(P, a, b, h, eta, kS, kB, w, 1);
-        CHECKP(eval(zp, CAPMOB_SELF, P, 25) == CAPMOB_OK, P, "self with f");
+        CHECKP(test_eval(zp, CAPMOB_SELF, P, 25) == CAPMOB_OK, P, "self with f");
         capmob_params_set_point(par, D, prec);
         fmpq_mul(t, eta, w);
         fmpq_mul(t, t, a);

@@ -6,21 +6,6 @@
      difference |self - planar| h/b decreases with b. */
 #include "testlib.h"
 
-static int
-eval(acb_t z, int q, const capmob_point_t p, slong digits)
-{
-    capmob_tol_t tol;
-    capmob_info_t info;
-    int s;
-    capmob_tol_init(tol); capmob_info_init(info);
-    capmob_tol_set_digits(tol, digits);
-    s = capmob_eval(z, info, q, p, tol);
-    if (s != CAPMOB_OK)
-        printf("  %s\n", info->reason);
-    capmob_tol_clear(tol); capmob_info_clear(info);
-    return s;
-}
-
 static double
 dist(const acb_t z, double re, double im)
 {
@@ -69,7 +54,7 @@ main(void)
                 capmob_point_set_beta(p, beta);
                 capmob_point_set_beta_EB(p, beta, q);
             }
-            CHECKP(eval(z, CAPMOB_PLANAR_SELF, p, 20) == CAPMOB_OK, p, "planar, beta = 1e-%d", k);
+            CHECKP(test_eval(z, CAPMOB_PLANAR_SELF, p, 20) == CAPMOB_OK, p, "planar, beta = 1e-%d", k);
             d = dist(z, lim / 2, 0);
             CHECKP(d < prev && d < 50 * pow(10, -k / 3.0), p, "model %d: |planar - (%g) b/h| = %g at 1e-%d",
                    model, lim, d, k);
@@ -99,8 +84,8 @@ main(void)
                 capmob_point_set_beta(p, beta);
                 capmob_point_set_beta_EB(p, beta, q);
             }
-            CHECKP(eval(z, CAPMOB_SELF, p, 8) == CAPMOB_OK, p, "self at b = 1e-%d", k);
-            CHECKP(eval(w, CAPMOB_PLANAR_SELF, p, 8) == CAPMOB_OK, p, "planar at b = 1e-%d", k);
+            CHECKP(test_eval(z, CAPMOB_SELF, p, 8) == CAPMOB_OK, p, "self at b = 1e-%d", k);
+            CHECKP(test_eval(w, CAPMOB_PLANAR_SELF, p, 8) == CAPMOB_OK, p, "planar at b = 1e-%d", k);
             acb_sub(z, z, w, 64);
             d = 2 * dist(z, 0, 0);            /* times h/b */
             CHECKP(d < prev && d < 2 * pow(10, -k) * 10, p, "model %d: |self - planar| h/b = %g at b = 1e-%d",

@@ -103,6 +103,22 @@ test_rand_membrane(capmob_point_t p, flint_rand_t st, int model,
         p->alphaB_inf = 1;
 }
 
+/* capmob_eval at `digits` digits; prints the reason on failure */
+static inline int
+test_eval(acb_t z, int quantity, const capmob_point_t p, slong digits)
+{
+    capmob_tol_t tol;
+    capmob_info_t info;
+    int s;
+    capmob_tol_init(tol); capmob_info_init(info);
+    capmob_tol_set_digits(tol, digits);
+    s = capmob_eval(z, info, quantity, p, tol);
+    if (s != CAPMOB_OK)
+        printf("  capmob_eval: %s\n", info->reason);
+    capmob_tol_clear(tol); capmob_info_clear(info);
+    return s;
+}
+
 static inline void
 test_print_point(const capmob_point_t p)
 {
