@@ -9,6 +9,7 @@
    |dmu/mu0 - S_N| <= eps, certified with a reference value at a tighter
    tolerance (S_N the partial sums of capmob's regrouped series). */
 
+#include <math.h>
 #include "capmob_internal.h"
 
 /* E(N) < eps, decided in ball arithmetic; 1, 0, or -1 when undecided */
@@ -19,11 +20,20 @@ _estimate_below(slong N, const arb_t b, const arb_t x, const arb_t eps, slong pr
     int r;
     arb_init(y); arb_init(t); arb_init(u); arb_init(E);
     arb_sqr(y, x, prec);
+    /* -N^2 x^4 + (2N^2 + 2N - 1) x^2 - (N+1)^2, with N^2 in ball arithmetic
+       (N reaches 10^9 and more near the planar limit) */
+    arb_set_si(E, N);
+    arb_sqr(E, E, prec);                                   /* N^2 */
     arb_sqr(t, y, prec);
-    arb_mul_si(t, t, -N * N, prec);                        /* -N^2 x^4 */
-    arb_mul_si(u, y, 2 * N * N + 2 * N - 1, prec);
+    arb_mul(t, t, E, prec);
+    arb_neg(t, t);                                         /* -N^2 x^4 */
+    arb_mul_2exp_si(u, E, 1);
+    arb_add_si(u, u, 2 * N - 1, prec);
+    arb_mul(u, u, y, prec);
     arb_add(t, t, u, prec);
-    arb_sub_si(t, t, (N + 1) * (N + 1), prec);
+    arb_set_si(u, N + 1);
+    arb_sqr(u, u, prec);
+    arb_sub(t, t, u, prec);
     arb_abs(t, t);
     arb_sub_ui(u, y, 1, prec);
     arb_neg(u, u);
@@ -43,21 +53,54 @@ capmob_terms_estimate(const capmob_point_t p, const fmpq_t eps)
 {
     arb_t b, x, e;
     fmpq_t q;
-    slong N, prec = 128;
+    slong N, lo, hi, prec = 128;
     arb_init(b); arb_init(x); arb_init(e); fmpq_init(q);
     for (;;)
     {
-        int r = 1;
+        int r = 1, undecided = 0;
         arb_set_fmpq(b, p->b, prec);
         fmpq_add_si(q, p->h, 1);
         fmpq_inv(q, q);
         arb_set_fmpq(x, q, prec);
         arb_set_fmpq(e, eps, prec);
-        for (N = 1; N < WORD(1) << 40; N++)
-            if ((r = _estimate_below(N, b, x, e, prec)) != 0)
+        /* E(N) ~ N^2 y^N rises up to N ~ 2/ln(1/y) and falls after: scan small N
+           when that peak is early, otherwise start at the peak; then double and
+           bisect on the falling side */
+        double ly = -2 * log(fmpq_get_d(q));   /* ln(1/y) */
+        slong peak = (slong) (2 / ly) + 2;
+        if (peak <= 32)
+        {
+            for (N = 1; N <= 64; N++)
+                if ((r = _estimate_below(N, b, x, e, prec)) != 0)
+                    break;
+            if (r == 1)
                 break;
-        if (r == 1)
-            break;
+            if (r < 0)
+                undecided = 1;
+        }
+        if (!undecided)
+        {
+            lo = peak <= 32 ? 64 : peak;
+            hi = 2 * lo;
+            while (hi < (WORD(1) << 40) && (r = _estimate_below(hi, b, x, e, prec)) == 0)
+                lo = hi, hi *= 2;
+            if (r < 0)
+                undecided = 1;
+            while (!undecided && hi - lo > 1)
+            {
+                slong mid = lo + (hi - lo) / 2;
+                r = _estimate_below(mid, b, x, e, prec);
+                if (r < 0)
+                    undecided = 1;
+                else if (r == 1)
+                    hi = mid;
+                else
+                    lo = mid;
+            }
+            N = hi;
+            if (!undecided)
+                break;
+        }
         prec *= 2;                            /* undecided: a tie at this precision */
     }
     arb_clear(b); arb_clear(x); arb_clear(e); fmpq_clear(q);
