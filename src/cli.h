@@ -67,6 +67,7 @@ int cmd_run(int argc, char **argv);
 int cmd_merge(int argc, char **argv);
 int cmd_check(int argc, char **argv);
 int cmd_stability(int argc, char **argv);
+int cmd_planar_study(int argc, char **argv);
 void cli_row_print(FILE *f, const cli_row_t *row);
 
 /* monotonic wall time in seconds */

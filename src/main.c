@@ -17,6 +17,7 @@ _usage(FILE *f)
         "  merge DIR... -o OUT           join the shards of a run (run --shard K/N)\n"
         "  check DIR [--every K]         check a run's tables: checksums, recomputed rows\n"
         "  stability SCENE               a Markdown report: precision, bits lost, time per point\n"
+        "  planar-study [--b-min B]      convergence towards the planar membrane (term counts, differences)\n"
         "  terms key=value ... | --paper term counts: the paper's estimate, the proved bound, the truth\n"
         "  peaks key=value ... | --table certified maxima of Im dmu/mu0 over beta (Fig. 3)\n"
         "  verify REFERENCE CANDIDATE    check another implementation against a certified table\n"
@@ -53,6 +54,8 @@ main(int argc, char **argv)
         ret = cmd_sweep(argc, argv);
     else if (!strcmp(argv[1], "run"))
         ret = cmd_run(argc, argv);
+    else if (!strcmp(argv[1], "planar-study"))
+        ret = cmd_planar_study(argc, argv);
     else if (!strcmp(argv[1], "stability"))
         ret = cmd_stability(argc, argv);
     else if (!strcmp(argv[1], "check"))
@@ -69,7 +72,7 @@ main(int argc, char **argv)
         ret = cmd_bench(argc, argv);
     else
     {
-        fprintf(stderr, "capmob: error: unknown command '%s' (eval, sweep, run, merge, check, stability, verify, terms, peaks, bench, version; --help)\n", argv[1]);
+        fprintf(stderr, "capmob: error: unknown command '%s' (eval, sweep, run, merge, check, stability, planar-study, verify, terms, peaks, bench, version; --help)\n", argv[1]);
         ret = 2;
     }
     flint_cleanup();
