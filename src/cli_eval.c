@@ -117,7 +117,8 @@ _extra_columns(cli_row_t *row, int quantity, const acb_t z, const capmob_point_t
     row->extra = _strdup_f("");
     if (quantity == CAPMOB_PAIR)
     {
-        /* the Debye time tau = 15 eta a/(2(1+2C) kappaS), in units of eta a/kappaS: exact */
+        /* the Debye time tau = 15 eta a/(2(1+2C) kappaS), in units of eta a/kappaS
+           (in seconds for physical inputs): exact, as a fraction */
         fmpq_t t;
         char *str, *nb;
         fmpq_init(t);
@@ -126,6 +127,18 @@ _extra_columns(cli_row_t *row, int quantity, const acb_t z, const capmob_point_t
         fmpq_mul_2exp(t, t, 1);
         fmpq_inv(t, t);
         fmpq_mul_ui(t, t, 15);
+        if (p->phys)
+        {
+            /* physical inputs: tau in seconds, 15 eta a/(2(1+2C) kappaS), exact */
+            if (fmpq_is_zero(p->kS))
+                fmpq_zero(t);                 /* no shear: no relaxation */
+            else
+            {
+                fmpq_mul(t, t, p->eta);
+                fmpq_mul(t, t, p->a);
+                fmpq_div(t, t, p->kS);
+            }
+        }
         str = fmpq_get_str(NULL, 10, t);
         nb = flint_malloc(strlen(str) + 2);
         snprintf(nb, strlen(str) + 2, ",%s", str);
