@@ -384,8 +384,16 @@ cmd_run(int argc, char **argv)
                     d = j->done;
                     pthread_mutex_unlock(&j->lock);
                     if (_wall() - t0 > 1.0)
-                        fprintf(stderr, "\rcapmob run: %s %zu/%zu rows, %.0f s", capmob_quantity_name(j->quantity),
-                                d, n, _wall() - t0);
+                    {
+                        /* [#####.....] a bar, the count and the elapsed time */
+                        char bar[41];
+                        int w = n ? (int) (40 * d / n) : 40, c;
+                        for (c = 0; c < 40; c++)
+                            bar[c] = c < w ? '#' : '.';
+                        bar[40] = '\0';
+                        fprintf(stderr, "\rcapmob run: %-11s [%s] %zu/%zu rows, %.0f s",
+                                capmob_quantity_name(j->quantity), bar, d, n, _wall() - t0);
+                    }
                     if (d >= n)
                         break;
                 }

@@ -200,7 +200,14 @@ cmd_sweep(int argc, char **argv)
         nrows = k + 1;
         capmob_point_clear(p);
         if (progress && (double) clock() / CLOCKS_PER_SEC - started > 1.0)
-            fprintf(stderr, "\rcapmob: %d/%d points", k + 1, nvals);
+        {
+            char bar[41];
+            int w = 40 * (k + 1) / nvals, c;
+            for (c = 0; c < 40; c++)
+                bar[c] = c < w ? '#' : '.';
+            bar[40] = '\0';
+            fprintf(stderr, "\rcapmob sweep: [%s] %d/%d points", bar, k + 1, nvals);
+        }
         if (rows[k].status != CAPMOB_OK)
         {
             if (progress)
