@@ -334,7 +334,6 @@ cmd_run(int argc, char **argv)
             job_t *a = J + qr, *b = J + qt;
             size_t i, k;
             char va[SCENE_MAX_COLS][128], vb[SCENE_MAX_COLS][128];
-            (void) k;
             int same_cols = a->ncols == b->ncols;
             for (k = 0; same_cols && k < (size_t) a->ncols; k++)
                 same_cols = !strcmp(a->cols[k], b->cols[k]);

@@ -367,12 +367,11 @@ _series(mpc_t res, double *rad, long *terms, int quantity, const mp_par_t *P, lo
 static void
 _eexpint(mpc_t r, long s, const mpc_t z, mpfr_prec_t pr)
 {
-    mpc_t e1, t, ez, f, C, D, Dl, del, an;
-    mpfr_t ab, gam;
+    mpc_t e1, t, ez, del;
+    mpfr_t ab;
     long k;
-    mpc_init2(e1, pr); mpc_init2(t, pr); mpc_init2(ez, pr); mpc_init2(f, pr);
-    mpc_init2(C, pr); mpc_init2(D, pr); mpc_init2(Dl, pr); mpc_init2(del, pr); mpc_init2(an, pr);
-    mpfr_inits2(pr, ab, gam, (mpfr_ptr) 0);
+    mpc_init2(e1, pr); mpc_init2(t, pr); mpc_init2(ez, pr); mpc_init2(del, pr);
+    mpfr_init2(ab, pr);
     mpc_abs(ab, z, RNDR);
     if (mpfr_cmp_d(ab, 2.0 + pr / 16.0) < 0)
     {
@@ -447,9 +446,8 @@ _eexpint(mpc_t r, long s, const mpc_t z, mpfr_prec_t pr)
         mpc_div_ui(r, t, k, RND);
     }
 done:
-    mpc_clear(e1); mpc_clear(t); mpc_clear(ez); mpc_clear(f);
-    mpc_clear(C); mpc_clear(D); mpc_clear(Dl); mpc_clear(del); mpc_clear(an);
-    mpfr_clears(ab, gam, (mpfr_ptr) 0);
+    mpc_clear(e1); mpc_clear(t); mpc_clear(ez); mpc_clear(del);
+    mpfr_clear(ab);
 }
 
 static void
