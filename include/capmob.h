@@ -200,6 +200,15 @@ int capmob_mpfr_eval(acb_t res, double *rad, long *terms, int quantity, const ca
 double complex capmob_d_eval(int quantity, const capmob_point_t p, double *err, long *terms, int *status);
 double complex capmob_d_self(double b, double h, double C, double complex alpha, double complex alphaB);
 
+/* How self is summed: the direct series with a proved tail bound
+   (docs/tail-bound.md), or the first terms and the rest in closed form by
+   partial fractions and Lerch transcendents (docs/fraction-sum.md), whose
+   cost does not grow as xi -> 1.  AUTO takes the direct sum when it needs
+   fewer than CAPMOB_FRACTION_THRESHOLD terms, else the closed form, and falls
+   back to the direct sum if the closed form cannot be certified. */
+enum { CAPMOB_METHOD_AUTO = 0, CAPMOB_METHOD_DIRECT = 1, CAPMOB_METHOD_FRACTION = 2 };
+#define CAPMOB_FRACTION_THRESHOLD 1000
+
 /* Tolerances and limits of an adaptive evaluation. */
 typedef struct
 {
@@ -207,6 +216,7 @@ typedef struct
     slong max_terms;            /* 0: default */
     slong max_prec;             /* 0: default */
     slong start_prec;           /* 0: chosen from the tolerance */
+    int method;                 /* self: CAPMOB_METHOD_AUTO, _DIRECT or _FRACTION */
 }
 capmob_tol_struct;
 typedef capmob_tol_struct capmob_tol_t[1];
@@ -220,6 +230,7 @@ typedef struct
 {
     slong terms;                /* series terms summed explicitly */
     slong prec;                 /* working precision of the final pass */
+    int method;                 /* self: the method that gave the value */
     mag_t tail;                 /* the truncation bound that was used */
     char reason[256];           /* why it failed, when it did */
 }

@@ -37,6 +37,12 @@ void _capmob_table_poly(acb_poly_t P, const capmob_monomial_t *tab, slong len,
                         const capmob_params_t par, int top_alpha, int top_alphaB,
                         slong prec);
 
+/* The same with the table's last variable set to var (u = 1 - x^2 for the
+   _u tables). */
+void _capmob_table_poly_var(acb_poly_t P, const capmob_monomial_t *tab, slong len,
+                            const capmob_params_t par, int top_alpha, int top_alphaB,
+                            const arb_t var, slong prec);
+
 /* Largest power of alpha (or alphaB) in a table. */
 int _capmob_table_degree_alpha(const capmob_monomial_t *tab, slong len);
 int _capmob_table_degree_alphaB(const capmob_monomial_t *tab, slong len);
@@ -80,6 +86,15 @@ void _capmob_add_tail(acb_t z, const capmob_params_t par, const mag_t tail);
 
 /* Upper bound of sum_{n >= na} n^K z^n for 0 <= z < 1, K <= 4 (closed form). */
 void _capmob_sum_nk_geom_bound(mag_t res, const arb_t z, ulong na, int K, slong prec);
+/* The sum itself, as a ball, given 1 - z computed without cancellation. */
+void _capmob_sum_nk_geom(arb_t res, const arb_t z, const arb_t one_minus_z, ulong na, int K, slong prec);
+
+/* dmu/mu0 with no truncation: the first terms summed, the rest in closed
+   form by partial fractions of g_n / x^{2n} and Lerch transcendents
+   (src/self_fraction.c, docs/fraction-sum.md); *terms gets the number of
+   terms summed.  Returns CAPMOB_OK, or CAPMOB_ERR_SINGULAR when the poles
+   could not be isolated at this precision or lie too close to the range. */
+int _capmob_self_fraction_sum(acb_t res, slong *terms, const capmob_params_t par, slong prec);
 
 /* A lower bound of max(abs_tol, rel_tol |z|) for z in res. */
 void _capmob_tol_threshold(mag_t thr, const acb_t res, const capmob_tol_t tol, slong prec);

@@ -490,6 +490,20 @@ cli_parse_options(cli_opts_t *o, int argc, char **argv, int *i, char *msg, size_
             ret = -1;
         }
     }
+    else if (!strcmp(a, "--method"))
+    {
+        if (!strcmp(v, "auto"))
+            o->tol->method = CAPMOB_METHOD_AUTO;
+        else if (!strcmp(v, "direct"))
+            o->tol->method = CAPMOB_METHOD_DIRECT;
+        else if (!strcmp(v, "fraction"))
+            o->tol->method = CAPMOB_METHOD_FRACTION;
+        else
+        {
+            snprintf(msg, len, "option '--method': unknown method '%s' (auto, direct, fraction)", v);
+            ret = -1;
+        }
+    }
     else if (!strcmp(a, "--max-terms"))
     {
         char *end;
@@ -510,7 +524,7 @@ cli_parse_options(cli_opts_t *o, int argc, char **argv, int *i, char *msg, size_
     fmpq_clear(q);
     if (ret == 0)
     {
-        if (strcmp(a, "--engine") && strcmp(a, "--max-terms"))
+        if (strcmp(a, "--engine") && strcmp(a, "--max-terms") && strcmp(a, "--method"))
             o->tol_given = 1;
         *i += 1;
     }

@@ -15,6 +15,8 @@ cli_row_extra_header(int quantity, int physical)
     {
         case CAPMOB_PAIR:
             return physical ? ",debye_tau,unit" : ",debye_tau";
+        case CAPMOB_SELF:
+            return physical ? ",method,unit" : ",method";
         case CAPMOB_UR: case CAPMOB_UTHETA:
             return physical ? ",u_re,u_re_rad,u_im,u_im_rad,u_t,u_t_rad,unit"
                             : ",u_re,u_re_rad,u_im,u_im_rad,u_t,u_t_rad";
@@ -283,6 +285,16 @@ _row_from_value(cli_row_t *row, int quantity, const capmob_point_t p, const cli_
     snprintf(reason, sizeof(reason), "%s", info->reason);
     /* the extra columns come from the scaled value; the main one may be physical */
     _extra_columns(row, quantity, z, p, o, info->prec);
+    if (quantity == CAPMOB_SELF)
+    {
+        /* how the value was summed (docs/fraction-sum.md); the other engines sum directly */
+        const char *m = (o->engine == 0 && info->method == CAPMOB_METHOD_FRACTION) ? "fraction" : "direct";
+        size_t l = strlen(row->extra) + strlen(m) + 2;
+        char *nb = flint_malloc(l);
+        snprintf(nb, l, "%s,%s", row->extra, m);
+        flint_free(row->extra);
+        row->extra = nb;
+    }
     if (p->phys)
     {
         acb_t s;
@@ -373,7 +385,7 @@ _eval_usage(FILE *f)
 {
     fprintf(f,
         "usage: capmob eval QUANTITY key=value ... [--digits D] [--rel-tol X] [--abs-tol X]\n"
-        "                   [--engine arb] [--max-terms N]\n"
+        "                   [--engine arb|mpfr|double] [--method auto|direct|fraction] [--max-terms N]\n"
         "  QUANTITY  self         dmu/mu0, the particle self-mobility correction (keys b, h)\n"
         "            pair         6 pi eta a mu12, the capsule-particle pair mobility (h)\n"
         "            ur, utheta   U_r, U_theta: membrane velocity per force at theta (h, theta;\n"
@@ -383,7 +395,11 @@ _eval_usage(FILE *f)
         "            beta (shear, reduced frequency) or alpha (re,im or inf),\n"
         "            EB (with beta: bending too), betaB or alphaB (re,im or inf)\n"
         "  Numbers are exact decimals (0.1 = 1/10) or rationals (2/3).\n"
-        "  Prints one CSV header row and one row; exit 0 only when the tolerance is met.\n");
+        "  --method  how self is summed: direct (the series, proved tail bound), fraction\n"
+        "            (a few terms, the rest in closed form; cost independent of 1/(1-xi)),\n"
+        "            auto (default: fraction when the direct sum needs more than %d terms)\n"
+        "  Prints one CSV header row and one row; exit 0 only when the tolerance is met.\n",
+        CAPMOB_FRACTION_THRESHOLD);
 }
 
 int

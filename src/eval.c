@@ -25,6 +25,31 @@ _start_prec(const capmob_tol_t tol)
     return FLINT_MAX(64, bits + 24);
 }
 
+/* The direct sum's term count, roughly: terms decay like n^2 x^{2n}. */
+static double
+_direct_terms_guess(const capmob_point_t p, const capmob_tol_t tol)
+{
+    double h = fmpq_get_d(p->h), eps = fmpq_get_d(tol->rel_tol);
+    if (!(eps > 0) || eps > 1e-2)
+        eps = 1e-2;
+    return log(1 / eps) / (2 * log1p(h));
+}
+
+/* Past this many terms the direct sum is no fallback for a closed form that
+   failed: higher precision is tried instead. */
+#define CAPMOB_FRACTION_FALLBACK 1000000
+
+/* Whether a self evaluation takes the closed form (docs/fraction-sum.md). */
+static int
+_use_fraction(const capmob_point_t p, const capmob_tol_t tol)
+{
+    if (tol->method == CAPMOB_METHOD_FRACTION)
+        return 1;
+    if (tol->method == CAPMOB_METHOD_DIRECT)
+        return 0;
+    return _direct_terms_guess(p, tol) > CAPMOB_FRACTION_THRESHOLD;
+}
+
 static int
 _no_membrane(const capmob_point_t p)
 {
@@ -42,8 +67,10 @@ capmob_eval(acb_t res, capmob_info_t info, int quantity, const capmob_point_t p,
     slong max_prec = tol->max_prec > 0 ? tol->max_prec : DEFAULT_MAX_PREC;
     int status, series = (quantity == CAPMOB_SELF || quantity == CAPMOB_UR
                           || quantity == CAPMOB_UTHETA);
+    int fraction = quantity == CAPMOB_SELF && _use_fraction(p, tol);
 
     info->terms = 0;
+    info->method = CAPMOB_METHOD_DIRECT;
     mag_zero(info->tail);
     info->reason[0] = '\0';
     if (quantity < 0 || quantity >= CAPMOB_NUM_QUANTITIES)
@@ -75,7 +102,19 @@ capmob_eval(acb_t res, capmob_info_t info, int quantity, const capmob_point_t p,
             status = CAPMOB_OK;
             break;
         }
-        if (series)
+        info->method = fraction ? CAPMOB_METHOD_FRACTION : CAPMOB_METHOD_DIRECT;
+        if (fraction)
+        {
+            status = _capmob_self_fraction_sum(res, &info->terms, par, prec);
+            mag_zero(info->tail);
+            if (status != CAPMOB_OK && tol->method == CAPMOB_METHOD_AUTO
+                && _direct_terms_guess(p, tol) < CAPMOB_FRACTION_FALLBACK)
+            {
+                fraction = 0;                 /* fall back to the direct sum */
+                continue;
+            }
+        }
+        else if (series)
             status = _capmob_series_pass(res, &info->terms, info->tail, quantity, par, p,
                                          tol, max_terms, prec);
         else if (quantity == CAPMOB_PAIR)
@@ -102,7 +141,11 @@ capmob_eval(acb_t res, capmob_info_t info, int quantity, const capmob_point_t p,
         }
         if (2 * prec > max_prec)
         {
-            if (status == CAPMOB_ERR_SINGULAR)
+            if (status == CAPMOB_ERR_SINGULAR && fraction)
+                snprintf(info->reason, sizeof(info->reason),
+                         "method=fraction: the poles of the general term could not be isolated, "
+                         "or lie on the summation range, at %ld bits (use the direct method)", (long) prec);
+            else if (status == CAPMOB_ERR_SINGULAR)
                 snprintf(info->reason, sizeof(info->reason),
                          "a per-mode system is singular or too ill-conditioned at %ld bits "
                          "(alpha, alphaB near a resonance of the membrane)", (long) prec);

@@ -25,48 +25,59 @@
    S_0 = 1/(1-z), S_1 = z/(1-z)^2, S_2 = z(1+z)/(1-z)^3, S_3 = z(1+4z+z^2)/(1-z)^4,
    S_4 = z(1+11z+11z^2+z^3)/(1-z)^5 (write n = na + m and expand). */
 void
-_capmob_sum_nk_geom_bound(mag_t res, const arb_t z, ulong na, int K, slong prec)
+_capmob_sum_nk_geom(arb_t res, const arb_t z, const arb_t one_minus_z, ulong na, int K, slong prec)
 {
     static const int eul[5][4] = { {1, 0, 0, 0}, {1, 0, 0, 0}, {1, 1, 0, 0},
                                    {1, 4, 1, 0}, {1, 11, 11, 1} };
     static const int binom[5][5] = { {1}, {1, 1}, {1, 2, 1}, {1, 3, 3, 1}, {1, 4, 6, 4, 1} };
-    arb_t u, s, t, e, a;
+    arb_t s, t, e, a;
     int i, m;
 
     if (K < 0 || K > 4)
         flint_abort();
-    arb_init(u); arb_init(s); arb_init(t); arb_init(e); arb_init(a);
+    if (!arb_is_positive(one_minus_z) || arb_is_negative(z))
+    {
+        arb_indeterminate(res);
+        return;
+    }
+    arb_init(s); arb_init(t); arb_init(e); arb_init(a);
+    arb_set_ui(a, na);
+    for (i = 0; i <= K; i++)
+    {
+        /* S_i = (z^{[i>0]} * eulerian_i(z)) / (1-z)^{i+1} */
+        arb_zero(e);
+        for (m = 3; m >= 0; m--)
+        {
+            arb_mul(e, e, z, prec);
+            arb_add_si(e, e, eul[i][m], prec);
+        }
+        if (i > 0)
+            arb_mul(e, e, z, prec);
+        arb_pow_ui(t, one_minus_z, i + 1, prec);
+        arb_div(e, e, t, prec);
+        arb_pow_ui(t, a, K - i, prec);
+        arb_mul(e, e, t, prec);
+        arb_mul_si(e, e, binom[K][i], prec);
+        arb_add(s, s, e, prec);
+    }
+    arb_pow_ui(t, z, na, prec);
+    arb_mul(res, s, t, prec);
+    arb_clear(s); arb_clear(t); arb_clear(e); arb_clear(a);
+}
+
+void
+_capmob_sum_nk_geom_bound(mag_t res, const arb_t z, ulong na, int K, slong prec)
+{
+    arb_t u, s;
+    arb_init(u); arb_init(s);
     arb_sub_ui(u, z, 1, prec);
     arb_neg(u, u);                            /* u = 1 - z */
-    if (!arb_is_positive(u) || arb_is_negative(z))
-        mag_inf(res);
-    else
-    {
-        arb_set_ui(a, na);
-        arb_zero(s);
-        for (i = 0; i <= K; i++)
-        {
-            /* S_i = (z^{[i>0]} * eulerian_i(z)) / (1-z)^{i+1} */
-            arb_zero(e);
-            for (m = 3; m >= 0; m--)
-            {
-                arb_mul(e, e, z, prec);
-                arb_add_si(e, e, eul[i][m], prec);
-            }
-            if (i > 0)
-                arb_mul(e, e, z, prec);
-            arb_pow_ui(t, u, i + 1, prec);
-            arb_div(e, e, t, prec);
-            arb_pow_ui(t, a, K - i, prec);
-            arb_mul(e, e, t, prec);
-            arb_mul_si(e, e, binom[K][i], prec);
-            arb_add(s, s, e, prec);
-        }
-        arb_pow_ui(t, z, na, prec);
-        arb_mul(s, s, t, prec);
+    _capmob_sum_nk_geom(s, z, u, na, K, prec);
+    if (arb_is_finite(s))
         arb_get_mag(res, s);
-    }
-    arb_clear(u); arb_clear(s); arb_clear(t); arb_clear(e); arb_clear(a);
+    else
+        mag_inf(res);
+    arb_clear(u); arb_clear(s);
 }
 
 /* Upper bound of |P(t)| over |t - m| <= r from the Taylor coefficients e of

@@ -30,6 +30,14 @@ _capmob_table_poly(acb_poly_t P, const capmob_monomial_t *tab, slong len,
                    const capmob_params_t par, int top_alpha, int top_alphaB,
                    slong prec)
 {
+    _capmob_table_poly_var(P, tab, len, par, top_alpha, top_alphaB, par->x, prec);
+}
+
+void
+_capmob_table_poly_var(acb_poly_t P, const capmob_monomial_t *tab, slong len,
+                       const capmob_params_t par, int top_alpha, int top_alphaB,
+                       const arb_t var, slong prec)
+{
     acb_struct apow[MAXPOW], bpow[MAXPOW];
     arb_struct cpow[MAXPOW], xpow[MAXPOW];
     acb_t term;
@@ -47,7 +55,7 @@ _capmob_table_poly(acb_poly_t P, const capmob_monomial_t *tab, slong len,
         acb_mul(apow + k, apow + k - 1, par->alpha, prec);
         acb_mul(bpow + k, bpow + k - 1, par->alphaB, prec);
         arb_mul(cpow + k, cpow + k - 1, par->C, prec);
-        arb_mul(xpow + k, xpow + k - 1, par->x, prec);
+        arb_mul(xpow + k, xpow + k - 1, var, prec);
     }
 
     acb_poly_zero(P);

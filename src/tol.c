@@ -10,6 +10,7 @@ capmob_tol_init(capmob_tol_t tol)
     tol->max_terms = 0;
     tol->max_prec = 0;
     tol->start_prec = 0;
+    tol->method = CAPMOB_METHOD_AUTO;
     capmob_tol_set_digits(tol, 30);
 }
 

@@ -66,7 +66,8 @@ refuse "'--engine'" eval self $base beta=1 --engine quantum
 refuse "'--bogus'" eval self $base beta=1 --bogus 1
 refuse "alpha" eval self $base alpha=inf alphaB=inf        # ambiguous double limit
 refuse "unknown command" frobnicate
-refuse "max-terms" eval self b=1/2000 h=1/1000 beta=1 --max-terms 100   # cannot be met: says why
+refuse "max-terms" eval self b=1/2000 h=1/1000 beta=1 --method direct --max-terms 100   # cannot be met: says why
+refuse "method" eval self b=1/10 h=1/5 beta=1 --method closed   # unknown method: names the option
 
 # the other quantities' keys
 refuse "'b'" eval pair b=1/10 h=1/5 beta=1                   # pair does not use b

@@ -1,0 +1,346 @@
+/* The tail of the self-mobility series in closed form, at a cost that does
+   not grow as xi -> 1.
+
+   For n >= 2 the general term is g_n = y^n F(n), y = x^2, with F = NUM/DEN
+   rational in n (tools/derive_series.py; the _u table, whose coefficients are
+   polynomials in u = 1 - y, so that the (1 - y) factors of the planar limit
+   carry no cancellation).  Divide, F = Q + R/DEN with deg R < deg DEN = d;
+   when the d roots rho_k of DEN are simple,
+
+       R/DEN = sum_k r_k / (n - rho_k),   r_k = R(rho_k) / DEN'(rho_k),
+
+   and for N0 >= 2
+
+       sum_{n>=N0} g_n = sum_j Q_j sum_{n>=N0} n^j y^n
+                         + sum_k r_k y^N0 Phi(y, 1, N0 - rho_k),
+
+   with Phi the Lerch transcendent sum_{m>=0} y^m/(m + a) (Arb's
+   acb_dirichlet_lerch_phi) and the power sums in closed form
+   (_capmob_sum_nk_geom).  Every root is enclosed with a proved isolation
+   (below), so each term is a ball function of an exact root evaluated on a
+   ball that contains it: the result encloses the exact tail with no
+   truncation.  Proofs in docs/fraction-sum.md. */
+
+#include <math.h>
+#include <stdlib.h>
+#include "acb_dirichlet.h"
+#include "capmob_internal.h"
+
+/* Encloses the roots of P, a polynomial of degree d >= 1 with ball
+   coefficients whose leading one excludes 0: each roots[k] contains exactly
+   one root of every polynomial in the family, and distinct k give disjoint
+   balls, so all roots are simple.  Returns 0 when that is not proved.
+
+   Inclusion: for a polynomial of degree d and any m with P'(m) != 0, the disk
+   |z - m| <= d |P(m)/P'(m)| holds a root (P'/P = sum_i 1/(m - z_i)).  The d
+   disks around the approximations, if pairwise disjoint, each hold at least
+   one root, hence exactly one. */
+static int
+_isolate_roots(acb_ptr roots, const acb_poly_t P, int have_initial, slong prec)
+{
+    slong d = acb_poly_degree(P), k, i;
+    acb_poly_t dP;
+    acb_t m, v, w;
+    mag_t num, den, r;
+    int ok = 1;
+
+    if (d < 1 || acb_contains_zero(P->coeffs + d))
+        return 0;
+    /* approximations (the Arb iteration reports its own isolation count;
+       capmob redoes the inclusion itself, below, so that the proof rests on
+       the theorem above only) */
+    if (have_initial)
+    {
+        acb_ptr init = _acb_vec_init(d);
+        for (k = 0; k < d; k++)
+            acb_get_mid(init + k, roots + k);
+        acb_poly_find_roots(roots, P, init, 20 * prec, prec);
+        _acb_vec_clear(init, d);
+    }
+    else
+        acb_poly_find_roots(roots, P, NULL, 20 * prec, prec);
+
+    acb_poly_init(dP); acb_init(m); acb_init(v); acb_init(w);
+    mag_init(num); mag_init(den); mag_init(r);
+    acb_poly_derivative(dP, P, prec);
+    for (k = 0; k < d && ok; k++)
+    {
+        /* a few Newton steps on the midpoint: the iteration above can stall
+           short of full accuracy (roots at 0, roots of very different size);
+           only the approximation changes, the proof below is unaffected */
+        acb_get_mid(m, roots + k);
+        for (i = 0; i < 3; i++)
+        {
+            acb_poly_evaluate(v, P, m, prec);
+            acb_poly_evaluate(w, dP, m, prec);
+            if (acb_contains_zero(w))
+                break;
+            acb_div(v, v, w, prec);
+            acb_sub(m, m, v, prec);
+            acb_get_mid(m, m);
+        }
+        acb_poly_evaluate(v, P, m, prec);
+        acb_poly_evaluate(w, dP, m, prec);
+        acb_get_mag(num, v);
+        acb_get_mag_lower(den, w);
+        if (mag_is_zero(den))
+        {
+            ok = 0;
+            break;
+        }
+        mag_div(r, num, den);
+        mag_mul_ui(r, r, d);
+        acb_set(roots + k, m);
+        acb_add_error_mag(roots + k, r);
+    }
+    if (getenv("CAPMOB_DEBUG_ROOTS"))
+        for (k = 0; k < d; k++) { flint_printf("root %wd: ", k); acb_printd(roots + k, 10); flint_printf("\n"); }
+    for (k = 0; k < d && ok; k++)
+        for (i = k + 1; i < d && ok; i++)
+            if (acb_overlaps(roots + k, roots + i))
+                ok = 0;
+    acb_poly_clear(dP); acb_clear(m); acb_clear(v); acb_clear(w);
+    mag_clear(num); mag_clear(den); mag_clear(r);
+    return ok;
+}
+
+/* Phi(z, 1, a) = sum_{m>=0} z^m/(m + a) for 0 < z < 1 and a ball a that
+   contains no pole of Phi.  Arb's acb_dirichlet_lerch_phi gives no finite
+   enclosure for an inexact a in parts of the range, so it is called at the
+   midpoint a_m and the mean value theorem covers the rest:
+   |Phi(a) - Phi(a_m)| <= |a - a_m| sup |dPhi/da|, dPhi/da = -sum z^m/(m+a)^2,
+   and over the ball, with sigma <= Re a and s <= |Im a|,
+       sum_m 1/|m + a|^2 <= 1/sigma^2 + 1/sigma              (sigma > 0),
+       sum_m 1/|m + a|^2 <= (pi/s) coth(pi s) <= pi/s + 1/s^2  (s > 0)
+   (docs/fraction-sum.md).  Returns 0 when neither holds. */
+static int
+_lerch_phi_1(acb_t res, const acb_t z, const acb_t a, slong prec)
+{
+    acb_t one, am;
+    arb_t t;
+    mag_t r, M, s;
+    int ok = 1;
+    acb_init(one); acb_init(am); arb_init(t); mag_init(r); mag_init(M); mag_init(s);
+    if (arb_is_positive(acb_realref(a)))
+    {
+        /* 1/sigma^2 + 1/sigma, upwards */
+        mag_t u;
+        mag_init(u);
+        arb_get_mag_lower(s, acb_realref(a));
+        mag_one(u);
+        mag_div(u, u, s);
+        mag_mul(M, u, u);
+        mag_add(M, M, u);
+        mag_clear(u);
+    }
+    else
+    {
+        arb_get_mag_lower(s, acb_imagref(a));
+        if (mag_is_zero(s))
+            ok = 0;
+        else
+        {
+            mag_t u;
+            mag_init(u);
+            mag_one(u);
+            mag_div(u, u, s);                 /* 1/s, upwards */
+            mag_mul(M, u, u);
+            mag_set_d(r, 3.1415926535897935); /* > pi */
+            mag_mul(u, u, r);
+            mag_add(M, M, u);
+            mag_clear(u);
+        }
+    }
+    if (ok)
+    {
+        acb_one(one);
+        acb_get_mid(am, a);
+        acb_dirichlet_lerch_phi(res, z, one, am, prec);
+        mag_hypot(r, arb_radref(acb_realref(a)), arb_radref(acb_imagref(a)));
+        mag_mul(r, r, M);
+        acb_add_error_mag(res, r);
+        ok = acb_is_finite(res);
+    }
+    acb_clear(one); acb_clear(am); arb_clear(t); mag_clear(r); mag_clear(M); mag_clear(s);
+    return ok;
+}
+
+/* The first index of the closed-form tail: 2, or further, so that every
+   pole near the real axis (|Im rho| < 1/4) has Re(N0 - rho) >= 5/4 and no
+   Lerch argument N0 - rho is close to a pole of Phi; at most max_N0. */
+static slong
+_choose_N0(acb_srcptr roots, slong d, slong max_N0)
+{
+    slong k, N0 = 2;
+    for (k = 0; k < d; k++)
+    {
+        double re = arf_get_d(arb_midref(acb_realref(roots + k)), ARF_RND_NEAR);
+        double im = arf_get_d(arb_midref(acb_imagref(roots + k)), ARF_RND_NEAR);
+        if (fabs(im) < 0.25 && re > N0 - 1.25)
+        {
+            if (!(re < max_N0))
+                return -1;
+            N0 = FLINT_MAX(N0, (slong) ceil(re + 1.25));
+        }
+    }
+    return N0;
+}
+
+#define MAX_N0 100000
+
+/* Bits lost to clusters of poles: a pair of poles at distance delta has
+   residues of size about 1/delta that cancel, and its roots, residues and
+   their products with the Lerch values each lose about log2(1/delta) bits;
+   measured losses at b = 1e-3 .. 1e-8 stay below 4 log2(1/delta) (from the
+   closest pair of approximate roots).  A guess only: the result's radius is
+   what is checked. */
+static slong
+_cluster_guard(acb_srcptr roots, slong d)
+{
+    slong k, i;
+    double dmin = 1.0;
+    for (k = 0; k < d; k++)
+        for (i = k + 1; i < d; i++)
+        {
+            double dr = arf_get_d(arb_midref(acb_realref(roots + k)), ARF_RND_NEAR)
+                - arf_get_d(arb_midref(acb_realref(roots + i)), ARF_RND_NEAR);
+            double di = arf_get_d(arb_midref(acb_imagref(roots + k)), ARF_RND_NEAR)
+                - arf_get_d(arb_midref(acb_imagref(roots + i)), ARF_RND_NEAR);
+            double dd = sqrt(dr * dr + di * di);
+            if (dd < dmin)
+                dmin = dd;
+        }
+    if (!(dmin > 1e-300))
+        return 2000;
+    return (slong) ceil(-4 * log2(dmin));
+}
+
+/* NUM and DEN of the _u table at working precision wp */
+static void
+_fraction_polys(acb_poly_t num, acb_poly_t den, arb_t u, const capmob_params_t par, slong wp)
+{
+    const capmob_series_table_t *tab = &capmob_table_u_self;
+    int top_a = _capmob_table_degree_alpha(tab->den, tab->den_len);
+    int top_b = _capmob_table_degree_alphaB(tab->den, tab->den_len);
+    /* u = 1 - y = h (2 + h) y, without cancellation */
+    arb_add_ui(u, par->h, 2, wp);
+    arb_mul(u, u, par->h, wp);
+    arb_mul(u, u, par->y, wp);
+    _capmob_table_poly_var(num, tab->num, tab->num_len, par, top_a, top_b, u, wp);
+    _capmob_table_poly_var(den, tab->den, tab->den_len, par, top_a, top_b, u, wp);
+}
+
+int
+_capmob_self_fraction_sum(acb_t res, slong *terms, const capmob_params_t par, slong prec)
+{
+    acb_poly_t num, den, Q, R, dden;
+    acb_ptr roots = NULL;
+    acb_t s, p, t, r, a, z;
+    arb_t u, mom, xn, yN;
+    slong d = 0, j, k, n, N0 = 0, wp, tries;
+    int status = CAPMOB_OK;
+
+    acb_poly_init(num); acb_poly_init(den); acb_poly_init(Q); acb_poly_init(R);
+    acb_poly_init(dden);
+    acb_init(s); acb_init(p); acb_init(t); acb_init(r); acb_init(a); acb_init(z);
+    arb_init(u); arb_init(mom); arb_init(xn); arb_init(yN);
+
+    /* Approximate roots at prec give the cluster guard; then the polynomials
+       and the isolation at prec + guard, doubled (at most 3 times) until the
+       roots are isolated.  Everything after runs at that precision: it is a
+       closed form, and its rounding is what the guard pays for. */
+    _fraction_polys(num, den, u, par, prec);
+    d = acb_poly_degree(den);
+    if (acb_poly_is_zero(num))
+    {
+        acb_zero(res);                        /* no membrane: every term is 0 */
+        goto cleanup;
+    }
+    if (d < 1 || acb_contains_zero(den->coeffs + d) || acb_poly_degree(num) - d > 4)
+    {
+        status = CAPMOB_ERR_SINGULAR;
+        goto cleanup;
+    }
+    roots = _acb_vec_init(d);
+    acb_poly_find_roots(roots, den, NULL, 4 * prec, prec);
+    wp = prec + _cluster_guard(roots, d) + 16;
+    for (tries = 0; ; tries++)
+    {
+        _fraction_polys(num, den, u, par, wp);
+        if (acb_poly_degree(den) == d && _isolate_roots(roots, den, 1, wp))
+            break;
+        if (tries == 3)
+        {
+            status = CAPMOB_ERR_SINGULAR;
+            goto cleanup;
+        }
+        wp *= 2;
+    }
+    prec = wp;
+    if ((N0 = _choose_N0(roots, d, MAX_N0)) < 2)
+    {
+        status = CAPMOB_ERR_SINGULAR;
+        goto cleanup;
+    }
+
+    /* the head, n < N0, term by term */
+    arb_one(xn);
+    for (n = 1; n < N0 && status == CAPMOB_OK; n++)
+    {
+        arb_mul(xn, xn, par->x, prec);
+        status = _capmob_self_term(t, n, par, xn, prec);
+        acb_add(s, s, t, prec);
+    }
+    if (status != CAPMOB_OK)
+        goto cleanup;
+
+    /* the polynomial part: sum_j Q_j sum_{n>=N0} n^j y^n */
+    acb_poly_divrem(Q, R, num, den, prec);
+    for (j = 0; j < acb_poly_length(Q); j++)
+    {
+        _capmob_sum_nk_geom(mom, par->y, u, N0, j, prec);
+        acb_mul_arb(t, Q->coeffs + j, mom, prec);
+        acb_add(s, s, t, prec);
+    }
+
+    /* the poles: y^N0 sum_k r_k Phi(y, 1, N0 - rho_k) */
+    acb_poly_derivative(dden, den, prec);
+    acb_set_arb(z, par->y);
+    for (k = 0; k < d; k++)
+    {
+        acb_poly_evaluate(r, R, roots + k, prec);
+        acb_poly_evaluate(t, dden, roots + k, prec);
+        acb_div(r, r, t, prec);
+        acb_sub_si(a, roots + k, N0, prec);
+        acb_neg(a, a);
+        if (!_lerch_phi_1(t, z, a, prec))
+        {
+            status = CAPMOB_ERR_SINGULAR;
+            goto cleanup;
+        }
+        acb_addmul(p, t, r, prec);
+    }
+    arb_pow_ui(yN, par->y, N0, prec);
+    acb_addmul_arb(s, p, yN, prec);
+
+    /* dmu/mu0 = (3b/4) sum g_n */
+    arb_mul_ui(mom, par->b, 3, prec);
+    arb_mul_2exp_si(mom, mom, -2);
+    acb_mul_arb(res, s, mom, prec);
+    if (par->is_real)
+        arb_zero(acb_imagref(res));           /* every term is real */
+    if (!acb_is_finite(res))
+        status = CAPMOB_ERR_SINGULAR;
+
+cleanup:
+    if (status != CAPMOB_OK)
+        acb_indeterminate(res);
+    *terms = N0 > 0 ? N0 - 1 : 0;
+    if (roots != NULL)
+        _acb_vec_clear(roots, d);
+    acb_poly_clear(num); acb_poly_clear(den); acb_poly_clear(Q); acb_poly_clear(R);
+    acb_poly_clear(dden);
+    acb_clear(s); acb_clear(p); acb_clear(t); acb_clear(r); acb_clear(a); acb_clear(z);
+    arb_clear(u); arb_clear(mom); arb_clear(xn); arb_clear(yN);
+    return status;
+}

@@ -1,0 +1,180 @@
+/* The closed-form (partial-fraction) sum of the self series against
+   independent values (docs/fraction-sum.md):
+   - the direct sum with its proved tail bound must overlap it at
+     b = 1e-2, 1e-3, 1e-4 (h = 2b) for shear, bending and both, and at random
+     membranes, C and h;
+   - at alpha = inf it must contain the paper's hardSphere closed form, down
+     to b = 1e-7, where the direct sum would need millions of terms;
+   - two working precisions must overlap, and the higher one must be narrower;
+   - as b -> 0 at h = 2b it must approach planar-self (within 1e-4 relative at
+     b = 1e-8: the sphere-plane difference is O(b), see docs/planar-limit.md). */
+
+#include <math.h>
+#include "testlib.h"
+#include "paper.h"
+#include "capmob_internal.h"
+
+static int
+eval_method(acb_t z, capmob_info_t info, const capmob_point_t p, int method, slong digits)
+{
+    capmob_tol_t tol;
+    int s;
+    capmob_tol_init(tol);
+    capmob_tol_set_digits(tol, digits);
+    tol->method = method;
+    s = capmob_eval(z, info, CAPMOB_SELF, p, tol);
+    if (s != CAPMOB_OK)
+        printf("  capmob_eval (method %d): %s\n", method, info->reason);
+    capmob_tol_clear(tol);
+    return s;
+}
+
+static void
+set_bh(capmob_point_t p, slong den)
+{
+    fmpq_set_si(p->b, 1, den);
+    fmpq_set_si(p->h, 2, den);
+}
+
+/* direct and fraction overlap, both certified to `digits` */
+static void
+check_overlap(const capmob_point_t p, slong digits)
+{
+    acb_t d, f;
+    capmob_info_t id, ifr;
+    int sd, sf;
+    acb_init(d); acb_init(f); capmob_info_init(id); capmob_info_init(ifr);
+    sd = eval_method(d, id, p, CAPMOB_METHOD_DIRECT, digits);
+    sf = eval_method(f, ifr, p, CAPMOB_METHOD_FRACTION, digits);
+    CHECKP(sd == CAPMOB_OK && sf == CAPMOB_OK, p, "status direct %d, fraction %d", sd, sf);
+    CHECKP(acb_overlaps(d, f), p, "direct and fraction disagree");
+    CHECKP(ifr->terms < 100 && id->terms > 10 * ifr->terms, p,
+           "terms: direct %ld, fraction %ld", (long) id->terms, (long) ifr->terms);
+    acb_clear(d); acb_clear(f); capmob_info_clear(id); capmob_info_clear(ifr);
+}
+
+int
+main(void)
+{
+    flint_rand_t st;
+    capmob_point_t p;
+    capmob_params_t par;
+    acb_t z, w;
+    arb_t r;
+    capmob_info_t info;
+    fmpq_t one;
+    slong den, i, terms;
+    int model;
+
+    flint_randinit(st);
+    capmob_point_init(p); capmob_params_init(par);
+    acb_init(z); acb_init(w); arb_init(r); capmob_info_init(info);
+    fmpq_init(one);
+    fmpq_one(one);
+
+    /* the overlap points, the three membrane models */
+    for (den = 100; den <= 10000; den *= 10)
+        for (model = 0; model < 3; model++)
+        {
+            set_bh(p, den);
+            fmpq_one(p->C);
+            p->alpha_inf = p->alphaB_inf = 0;
+            fmpq_zero(p->alpha_re); fmpq_zero(p->alpha_im);
+            fmpq_zero(p->alphaB_re); fmpq_zero(p->alphaB_im);
+            if (model == 0)
+                capmob_point_set_beta(p, one);
+            else if (model == 1)
+                capmob_point_set_betaB(p, one);
+            else
+            {
+                capmob_point_set_beta(p, one);
+                capmob_point_set_beta_EB(p, one, one);
+            }
+            /* 30 digits at 1e-2, 1e-3; 15 at 1e-4 (the direct sum's cost) */
+            check_overlap(p, den < 10000 ? 30 : 15);
+        }
+
+    /* random membranes of the finite models, random C and h near the plane */
+    for (i = 0; i < test_iterations(12); i++)
+    {
+        model = (int) n_randint(st, 3);
+        test_rand_membrane(p, st, model, -3, 1, -6, 0);
+        test_rand_fmpq(p->C, st, 0, 3);
+        test_rand_fmpq(p->h, st, 0.002, 0.01);
+        fmpq_div_2exp(p->b, p->h, 1 + n_randint(st, 3));
+        check_overlap(p, 20);
+    }
+
+    /* alpha = inf: the paper's hardSphere, far past the direct sum's reach */
+    for (den = 10; den <= 10000000; den *= 10)
+    {
+        set_bh(p, den);
+        fmpq_one(p->C);
+        p->alpha_inf = 1;
+        p->alphaB_inf = 0;
+        fmpq_zero(p->alphaB_re); fmpq_zero(p->alphaB_im);
+        CHECKP(eval_method(z, info, p, CAPMOB_METHOD_FRACTION, 30) == CAPMOB_OK, p, "hard sphere");
+        capmob_params_set_point(par, p, 256);
+        paper_hard_sphere(r, par->b, par->x, 256);
+        CHECKP(arb_contains(acb_realref(z), r) && arb_is_zero(acb_imagref(z)), p,
+               "alpha = inf does not contain hardSphere");
+        CHECKP(info->terms < 10, p, "hard sphere summed %ld terms", (long) info->terms);
+    }
+
+    /* a second precision: overlapping, and narrower */
+    {
+        acb_t lo, hi;
+        acb_init(lo); acb_init(hi);
+        set_bh(p, 1000000);
+        fmpq_one(p->C);
+        p->alpha_inf = p->alphaB_inf = 0;
+        fmpq_zero(p->alphaB_re); fmpq_zero(p->alphaB_im);
+        capmob_point_set_beta(p, one);
+        capmob_params_set_point(par, p, 128);
+        CHECK(_capmob_self_fraction_sum(lo, &terms, par, 128) == CAPMOB_OK, "128 bits");
+        capmob_params_set_point(par, p, 512);
+        CHECK(_capmob_self_fraction_sum(hi, &terms, par, 512) == CAPMOB_OK, "512 bits");
+        CHECK(acb_overlaps(lo, hi), "two precisions disagree at b = 1e-6");
+        CHECK(mag_cmp(arb_radref(acb_realref(hi)), arb_radref(acb_realref(lo))) < 0,
+              "the higher precision is not narrower");
+        acb_clear(lo); acb_clear(hi);
+    }
+
+    /* towards the planar membrane: b = 1e-8, shear, bending and both */
+    for (model = 0; model < 3; model++)
+    {
+        capmob_point_t q;
+        arb_t d;
+        capmob_point_init(q); arb_init(d);
+        set_bh(p, 100000000);
+        fmpq_one(p->C);
+        p->alpha_inf = p->alphaB_inf = 0;
+        fmpq_zero(p->alpha_re); fmpq_zero(p->alpha_im);
+        fmpq_zero(p->alphaB_re); fmpq_zero(p->alphaB_im);
+        p->has_beta = p->has_EB = p->has_betaB = 0;
+        if (model == 0)
+            capmob_point_set_beta(p, one);
+        else if (model == 1)
+            capmob_point_set_betaB(p, one);
+        else
+        {
+            capmob_point_set_beta(p, one);
+            capmob_point_set_beta_EB(p, one, one);
+        }
+        CHECKP(eval_method(z, info, p, CAPMOB_METHOD_AUTO, 20) == CAPMOB_OK, p, "b = 1e-8");
+        CHECKP(info->method == CAPMOB_METHOD_FRACTION, p, "auto did not take the closed form");
+        CHECKP(test_eval(w, CAPMOB_PLANAR_SELF, p, 20) == CAPMOB_OK, p, "planar-self");
+        acb_sub(z, z, w, 128);
+        acb_abs(d, z, 128);
+        acb_abs(r, w, 128);
+        arb_mul_2exp_si(r, r, -13);           /* 1.2e-4 relative */
+        CHECKP(arb_lt(d, r), p, "self at b = 1e-8 is not within 1e-4 of planar-self");
+        capmob_point_clear(q); arb_clear(d);
+    }
+
+    capmob_point_clear(p); capmob_params_clear(par);
+    acb_clear(z); acb_clear(w); arb_clear(r); capmob_info_clear(info);
+    fmpq_clear(one);
+    flint_randclear(st);
+    return test_finish();
+}
