@@ -125,6 +125,7 @@ cmd_sweep(int argc, char **argv)
         fprintf(argc < 3 ? stderr : stdout,
             "usage: capmob sweep QUANTITY key=value ... (--log KEY=A:B:N | --lin KEY=A:B:N | --list KEY=v1,v2,...)\n"
             "                    [--digits D] [--rel-tol X] [--abs-tol X] [--max-terms N]\n"
+            "                    [--engine arb|mpfr|double] [--method auto|direct|fraction]\n"
             "  Prints a CSV table: the swept key, then the columns of 'capmob eval'.\n"
             "  Example (the default job): capmob sweep self b=1/10 h=1/5 C=1 --log beta=1e-3:1e3:13\n");
         return argc < 3 ? 2 : 0;

@@ -253,12 +253,13 @@ _handler(void *user, const char *section, const char *name, const char *value)
                 return _fail(c, "key 'quantities': no quantity", "", "");
             return 1;
         }
-        if (!strcmp(name, "digits") || !strcmp(name, "rel_tol") || !strcmp(name, "abs_tol"))
+        if (!strcmp(name, "digits") || !strcmp(name, "rel_tol") || !strcmp(name, "abs_tol")
+            || !strcmp(name, "method"))
         {
             char opt[32], *argv[2];
             int j = 0;
             snprintf(opt, sizeof(opt), "--%s", !strcmp(name, "digits") ? "digits"
-                     : !strcmp(name, "rel_tol") ? "rel-tol" : "abs-tol");
+                     : !strcmp(name, "rel_tol") ? "rel-tol" : !strcmp(name, "method") ? "method" : "abs-tol");
             argv[0] = opt;
             argv[1] = (char *) value;
             if (cli_parse_options(&s->opts, 2, argv, &j, m, sizeof(m)) != 0)
@@ -269,7 +270,7 @@ _handler(void *user, const char *section, const char *name, const char *value)
         }
         if (!strcmp(name, "name") || !strcmp(name, "description") || !strcmp(name, "figure"))
             return 1;
-        return _fail(c, "unknown key '%s' in [scene] (quantities, digits, rel_tol, abs_tol, name, description, figure)", name, "");
+        return _fail(c, "unknown key '%s' in [scene] (quantities, digits, rel_tol, abs_tol, method, name, description, figure)", name, "");
     }
     if (!strncmp(section, "grid", 4) && (section[4] == '\0' || section[4] == ' '))
     {

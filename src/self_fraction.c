@@ -93,8 +93,6 @@ _isolate_roots(acb_ptr roots, const acb_poly_t P, int have_initial, slong prec)
         acb_set(roots + k, m);
         acb_add_error_mag(roots + k, r);
     }
-    if (getenv("CAPMOB_DEBUG_ROOTS"))
-        for (k = 0; k < d; k++) { flint_printf("root %wd: ", k); acb_printd(roots + k, 10); flint_printf("\n"); }
     for (k = 0; k < d && ok; k++)
         for (i = k + 1; i < d && ok; i++)
             if (acb_overlaps(roots + k, roots + i))
