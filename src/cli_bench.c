@@ -18,7 +18,7 @@ _cmp(const void *a, const void *b)
 
 /* median seconds of `reps` evaluations of self at b, h = 2b, beta, digits */
 static int
-_bench_point(const char *b, const char *beta, const char *EB, slong digits, int reps,
+_bench_point(const char *b, const char *beta, const char *EB, slong digits, int method, int reps,
              double *median, slong *terms, slong *prec)
 {
     capmob_point_t p;
@@ -45,6 +45,7 @@ _bench_point(const char *b, const char *beta, const char *EB, slong digits, int 
         fmpq_clear(e);
     }
     capmob_tol_set_digits(tol, digits);
+    tol->method = method;
     for (r = 0; r < reps && status == CAPMOB_OK; r++)
     {
         double t0 = cli_now();
@@ -161,13 +162,24 @@ _bench_engines(int quick)
 int
 cmd_bench(int argc, char **argv)
 {
-    static const struct { const char *b, *beta, *EB; slong digits; int reps; } cases[] = {
-        { "1/10", "1", NULL, 30, 201 },
-        { "1/10", "1", "1", 30, 201 },
-        { "1/10", "1", NULL, 15, 201 },
-        { "1/10", "1", NULL, 100, 51 },
-        { "1/100", "1", NULL, 30, 21 },
-        { "1/1000", "1", NULL, 30, 5 },
+    /* side by side in one run: the direct sum and the closed form
+       (docs/fraction-sum.md) at the same points, and the closed form where the
+       direct sum is out of reach (b = 1e-6: 3e7 terms) */
+    enum { A = CAPMOB_METHOD_AUTO, D = CAPMOB_METHOD_DIRECT, F = CAPMOB_METHOD_FRACTION };
+    static const char *mname[3] = { "auto", "direct", "fraction" };
+    static const struct { const char *b, *beta, *EB; slong digits; int method, reps; } cases[] = {
+        { "1/10", "1", NULL, 30, A, 201 },
+        { "1/10", "1", "1", 30, A, 201 },
+        { "1/10", "1", NULL, 15, A, 201 },
+        { "1/10", "1", NULL, 100, A, 51 },
+        { "1/10", "1", NULL, 30, F, 51 },
+        { "1/100", "1", NULL, 30, D, 21 },
+        { "1/100", "1", NULL, 30, F, 51 },
+        { "1/1000", "1", NULL, 30, D, 5 },
+        { "1/1000", "1", NULL, 30, F, 51 },
+        { "1/1000000", "1", NULL, 30, F, 51 },
+        { "1/1000000", "1", "1", 30, F, 21 },
+        { "1/100000000", "1", NULL, 30, F, 21 },
     };
     size_t i, ncases = sizeof(cases) / sizeof(cases[0]);
     int quick = argc > 2 && !strcmp(argv[2], "--quick");
@@ -179,20 +191,20 @@ cmd_bench(int argc, char **argv)
                 "  median compute time of 'self' at h = 2b over repeated runs, one core\n");
         return strcmp(argv[2], "--help") ? 2 : 0;
     }
-    printf("case,b,h,beta,EB,digits,terms,prec,median_seconds,runs\n");
+    printf("case,b,h,beta,EB,digits,method,terms,prec,median_seconds,runs\n");
     for (i = 0; i < ncases; i++)
     {
         double med;
         slong terms, prec;
         int reps = quick ? 3 : cases[i].reps;
-        if (_bench_point(cases[i].b, cases[i].beta, cases[i].EB, cases[i].digits, reps,
-                         &med, &terms, &prec) != CAPMOB_OK)
+        if (_bench_point(cases[i].b, cases[i].beta, cases[i].EB, cases[i].digits, cases[i].method,
+                         reps, &med, &terms, &prec) != CAPMOB_OK)
         {
             fprintf(stderr, "capmob: bench case %zu failed\n", i + 1);
             return 1;
         }
-        printf("%zu,%s,2b,%s,%s,%ld,%ld,%ld,%.3e,%d\n", i + 1, cases[i].b, cases[i].beta,
-               cases[i].EB ? cases[i].EB : "0", (long) cases[i].digits, (long) terms,
+        printf("%zu,%s,2b,%s,%s,%ld,%s,%ld,%ld,%.3e,%d\n", i + 1, cases[i].b, cases[i].beta,
+               cases[i].EB ? cases[i].EB : "0", (long) cases[i].digits, mname[cases[i].method], (long) terms,
                (long) prec, med, reps);
         fflush(stdout);
     }
