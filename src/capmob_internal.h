@@ -89,12 +89,15 @@ void _capmob_sum_nk_geom_bound(mag_t res, const arb_t z, ulong na, int K, slong 
 /* The sum itself, as a ball, given 1 - z computed without cancellation. */
 void _capmob_sum_nk_geom(arb_t res, const arb_t z, const arb_t one_minus_z, ulong na, int K, slong prec);
 
-/* dmu/mu0 with no truncation: the first terms summed, the rest in closed
-   form by partial fractions of g_n / x^{2n} and Lerch transcendents
-   (src/self_fraction.c, docs/fraction-sum.md); *terms gets the number of
-   terms summed.  Returns CAPMOB_OK, or CAPMOB_ERR_SINGULAR when the poles
-   could not be isolated at this precision or lie too close to the range. */
-int _capmob_self_fraction_sum(acb_t res, slong *terms, const capmob_params_t par, slong prec);
+/* dmu/mu0 (quantity CAPMOB_SELF), or U_r at theta = 0 or pi (CAPMOB_UR, par
+   set at a pole), with no truncation: the first terms summed, the rest in
+   closed form by partial fractions of the general term over x^{jn} and Lerch
+   transcendents (src/series_fraction.c, docs/fraction-sum.md); *terms gets
+   the number of terms summed.  Returns CAPMOB_OK, CAPMOB_ERR_INPUT for other
+   quantities, or CAPMOB_ERR_SINGULAR when the poles could not be isolated at
+   this precision or lie too close to the summation range. */
+int _capmob_series_fraction_sum(acb_t res, slong *terms, int quantity, const capmob_params_t par,
+                                slong prec);
 
 /* A lower bound of max(abs_tol, rel_tol |z|) for z in res. */
 void _capmob_tol_threshold(mag_t thr, const acb_t res, const capmob_tol_t tol, slong prec);

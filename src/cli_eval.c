@@ -18,8 +18,8 @@ cli_row_extra_header(int quantity, int physical)
         case CAPMOB_SELF:
             return physical ? ",method,unit" : ",method";
         case CAPMOB_UR: case CAPMOB_UTHETA:
-            return physical ? ",u_re,u_re_rad,u_im,u_im_rad,u_t,u_t_rad,unit"
-                            : ",u_re,u_re_rad,u_im,u_im_rad,u_t,u_t_rad";
+            return physical ? ",u_re,u_re_rad,u_im,u_im_rad,u_t,u_t_rad,method,unit"
+                            : ",u_re,u_re_rad,u_im,u_im_rad,u_t,u_t_rad,method";
         default:
             return physical ? ",unit" : "";
     }
@@ -285,7 +285,7 @@ _row_from_value(cli_row_t *row, int quantity, const capmob_point_t p, const cli_
     snprintf(reason, sizeof(reason), "%s", info->reason);
     /* the extra columns come from the scaled value; the main one may be physical */
     _extra_columns(row, quantity, z, p, o, info->prec);
-    if (quantity == CAPMOB_SELF)
+    if (quantity == CAPMOB_SELF || quantity == CAPMOB_UR || quantity == CAPMOB_UTHETA)
     {
         /* how the value was summed (docs/fraction-sum.md); the other engines sum directly */
         const char *m = (o->engine == 0 && info->method == CAPMOB_METHOD_FRACTION) ? "fraction" : "direct";

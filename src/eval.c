@@ -25,14 +25,22 @@ _start_prec(const capmob_tol_t tol)
     return FLINT_MAX(64, bits + 24);
 }
 
-/* The direct sum's term count, roughly: terms decay like n^2 x^{2n}. */
+/* The direct sum's term count, roughly: terms decay like x^{jn}, j = 2 for
+   self, 1 for the deformation. */
 static double
-_direct_terms_guess(const capmob_point_t p, const capmob_tol_t tol)
+_direct_terms_guess(const capmob_point_t p, const capmob_tol_t tol, int j)
 {
     double h = fmpq_get_d(p->h), eps = fmpq_get_d(tol->rel_tol);
     if (!(eps > 0) || eps > 1e-2)
         eps = 1e-2;
-    return log(1 / eps) / (2 * log1p(h));
+    return log(1 / eps) / (j * log1p(h));
+}
+
+/* theta = 0 or pi exactly */
+static int
+_at_pole(const capmob_point_t p)
+{
+    return p->has_theta && (fmpq_is_zero(p->theta) || (p->theta_pi && fmpq_is_one(p->theta)));
 }
 
 /* Past this many terms the direct sum is no fallback for a closed form that
@@ -41,13 +49,16 @@ _direct_terms_guess(const capmob_point_t p, const capmob_tol_t tol)
 
 /* Whether a self evaluation takes the closed form (docs/fraction-sum.md). */
 static int
-_use_fraction(const capmob_point_t p, const capmob_tol_t tol)
+_use_fraction(const capmob_point_t p, const capmob_tol_t tol, int quantity)
 {
+    int j = quantity == CAPMOB_SELF ? 2 : 1;
+    if (!(quantity == CAPMOB_SELF || (quantity == CAPMOB_UR && _at_pole(p))))
+        return 0;                             /* no closed form (yet): direct */
     if (tol->method == CAPMOB_METHOD_FRACTION)
         return 1;
     if (tol->method == CAPMOB_METHOD_DIRECT)
         return 0;
-    return _direct_terms_guess(p, tol) > CAPMOB_FRACTION_THRESHOLD;
+    return _direct_terms_guess(p, tol, j) > CAPMOB_FRACTION_THRESHOLD;
 }
 
 static int
@@ -67,7 +78,7 @@ capmob_eval(acb_t res, capmob_info_t info, int quantity, const capmob_point_t p,
     slong max_prec = tol->max_prec > 0 ? tol->max_prec : DEFAULT_MAX_PREC;
     int status, series = (quantity == CAPMOB_SELF || quantity == CAPMOB_UR
                           || quantity == CAPMOB_UTHETA);
-    int fraction = quantity == CAPMOB_SELF && _use_fraction(p, tol);
+    int fraction = _use_fraction(p, tol, quantity);
 
     info->terms = 0;
     info->method = CAPMOB_METHOD_DIRECT;
@@ -105,10 +116,10 @@ capmob_eval(acb_t res, capmob_info_t info, int quantity, const capmob_point_t p,
         info->method = fraction ? CAPMOB_METHOD_FRACTION : CAPMOB_METHOD_DIRECT;
         if (fraction)
         {
-            status = _capmob_self_fraction_sum(res, &info->terms, par, prec);
+            status = _capmob_series_fraction_sum(res, &info->terms, quantity, par, prec);
             mag_zero(info->tail);
             if (status != CAPMOB_OK && tol->method == CAPMOB_METHOD_AUTO
-                && _direct_terms_guess(p, tol) < CAPMOB_FRACTION_FALLBACK)
+                && _direct_terms_guess(p, tol, quantity == CAPMOB_SELF ? 2 : 1) < CAPMOB_FRACTION_FALLBACK)
             {
                 fraction = 0;                 /* fall back to the direct sum */
                 continue;
@@ -189,6 +200,12 @@ capmob_eval_deformation(acb_t ur, acb_t ut, capmob_info_t info, const capmob_poi
     status = capmob_point_check(p, CAPMOB_UR, info->reason, sizeof(info->reason));
     if (status != CAPMOB_OK)
         return status;
+    if (_use_fraction(p, tol, CAPMOB_UR))
+    {
+        /* at a pole U_theta is exactly 0 and U_r has a closed form */
+        acb_zero(ut);
+        return capmob_eval(ur, info, CAPMOB_UR, p, tol);
+    }
     acb_init(res + 0); acb_init(res + 1); mag_init(tails + 0); mag_init(tails + 1);
     capmob_params_init(par);
     for (;;)

@@ -35,10 +35,19 @@ _capmob_sum_nk_geom(arb_t res, const arb_t z, const arb_t one_minus_z, ulong na,
 
     if (K < 0 || K > 4)
         flint_abort();
-    if (!arb_is_positive(one_minus_z) || arb_is_negative(z))
     {
-        arb_indeterminate(res);
-        return;
+        /* |z| < 1 */
+        arb_t w;
+        int ok;
+        arb_init(w);
+        arb_add_ui(w, z, 1, prec);
+        ok = arb_is_positive(one_minus_z) && arb_is_positive(w);
+        arb_clear(w);
+        if (!ok)
+        {
+            arb_indeterminate(res);
+            return;
+        }
     }
     arb_init(s); arb_init(t); arb_init(e); arb_init(a);
     arb_set_ui(a, na);
@@ -69,6 +78,11 @@ void
 _capmob_sum_nk_geom_bound(mag_t res, const arb_t z, ulong na, int K, slong prec)
 {
     arb_t u, s;
+    if (!arb_is_nonnegative(z))
+    {
+        mag_inf(res);                         /* a bound for 0 <= z < 1 only */
+        return;
+    }
     arb_init(u); arb_init(s);
     arb_sub_ui(u, z, 1, prec);
     arb_neg(u, u);                            /* u = 1 - z */

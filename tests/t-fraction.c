@@ -1,5 +1,6 @@
-/* The closed-form (partial-fraction) sum of the self series against
-   independent values (docs/fraction-sum.md):
+/* The closed-form (partial-fraction) sum of the self series (and of U_r at
+   the poles) against independent values (docs/fraction-sum.md):
+   - U_r at theta = 0 and pi: the direct sum overlaps it at h = 1e-2, 1e-3;
    - the direct sum with its proved tail bound must overlap it at
      b = 1e-2, 1e-3, 1e-4 (h = 2b) for shear, bending and both, and at random
      membranes, C and h;
@@ -15,18 +16,25 @@
 #include "capmob_internal.h"
 
 static int
-eval_method(acb_t z, capmob_info_t info, const capmob_point_t p, int method, slong digits)
+eval_method_q(acb_t z, capmob_info_t info, int quantity, const capmob_point_t p, int method,
+              slong digits)
 {
     capmob_tol_t tol;
     int s;
     capmob_tol_init(tol);
     capmob_tol_set_digits(tol, digits);
     tol->method = method;
-    s = capmob_eval(z, info, CAPMOB_SELF, p, tol);
+    s = capmob_eval(z, info, quantity, p, tol);
     if (s != CAPMOB_OK)
         printf("  capmob_eval (method %d): %s\n", method, info->reason);
     capmob_tol_clear(tol);
     return s;
+}
+
+static int
+eval_method(acb_t z, capmob_info_t info, const capmob_point_t p, int method, slong digits)
+{
+    return eval_method_q(z, info, CAPMOB_SELF, p, method, digits);
 }
 
 static void
@@ -38,19 +46,25 @@ set_bh(capmob_point_t p, slong den)
 
 /* direct and fraction overlap, both certified to `digits` */
 static void
-check_overlap(const capmob_point_t p, slong digits)
+check_overlap_q(int quantity, const capmob_point_t p, slong digits)
 {
     acb_t d, f;
     capmob_info_t id, ifr;
     int sd, sf;
     acb_init(d); acb_init(f); capmob_info_init(id); capmob_info_init(ifr);
-    sd = eval_method(d, id, p, CAPMOB_METHOD_DIRECT, digits);
-    sf = eval_method(f, ifr, p, CAPMOB_METHOD_FRACTION, digits);
+    sd = eval_method_q(d, id, quantity, p, CAPMOB_METHOD_DIRECT, digits);
+    sf = eval_method_q(f, ifr, quantity, p, CAPMOB_METHOD_FRACTION, digits);
     CHECKP(sd == CAPMOB_OK && sf == CAPMOB_OK, p, "status direct %d, fraction %d", sd, sf);
     CHECKP(acb_overlaps(d, f), p, "direct and fraction disagree");
     CHECKP(ifr->terms < 100 && id->terms > 10 * ifr->terms, p,
            "terms: direct %ld, fraction %ld", (long) id->terms, (long) ifr->terms);
     acb_clear(d); acb_clear(f); capmob_info_clear(id); capmob_info_clear(ifr);
+}
+
+static void
+check_overlap(const capmob_point_t p, slong digits)
+{
+    check_overlap_q(CAPMOB_SELF, p, digits);
 }
 
 int
@@ -105,6 +119,34 @@ main(void)
         check_overlap(p, 20);
     }
 
+    /* U_r at the poles theta = 0 and pi, h = 1e-2 and 1e-3 */
+    for (den = 100; den <= 1000; den *= 10)
+        for (model = 0; model < 3; model++)
+            for (i = 0; i < 2; i++)
+            {
+                set_bh(p, 2 * den);
+                fmpq_one(p->C);
+                p->alpha_inf = p->alphaB_inf = 0;
+                fmpq_zero(p->alpha_re); fmpq_zero(p->alpha_im);
+                fmpq_zero(p->alphaB_re); fmpq_zero(p->alphaB_im);
+                if (model == 0)
+                    capmob_point_set_beta(p, one);
+                else if (model == 1)
+                    capmob_point_set_betaB(p, one);
+                else
+                {
+                    capmob_point_set_beta(p, one);
+                    capmob_point_set_beta_EB(p, one, one);
+                }
+                p->has_theta = 1;
+                fmpq_set_si(p->theta, i, 1);    /* 0, or 1 times pi */
+                p->theta_pi = i;
+                check_overlap_q(CAPMOB_UR, p, 20);
+            }
+    p->has_theta = 0;
+    p->theta_pi = 0;
+    fmpq_zero(p->theta);
+
     /* alpha = inf: the paper's hardSphere, far past the direct sum's reach */
     for (den = 10; den <= 10000000; den *= 10)
     {
@@ -131,9 +173,9 @@ main(void)
         fmpq_zero(p->alphaB_re); fmpq_zero(p->alphaB_im);
         capmob_point_set_beta(p, one);
         capmob_params_set_point(par, p, 128);
-        CHECK(_capmob_self_fraction_sum(lo, &terms, par, 128) == CAPMOB_OK, "128 bits");
+        CHECK(_capmob_series_fraction_sum(lo, &terms, CAPMOB_SELF, par, 128) == CAPMOB_OK, "128 bits");
         capmob_params_set_point(par, p, 512);
-        CHECK(_capmob_self_fraction_sum(hi, &terms, par, 512) == CAPMOB_OK, "512 bits");
+        CHECK(_capmob_series_fraction_sum(hi, &terms, CAPMOB_SELF, par, 512) == CAPMOB_OK, "512 bits");
         CHECK(acb_overlaps(lo, hi), "two precisions disagree at b = 1e-6");
         CHECK(mag_cmp(arb_radref(acb_realref(hi)), arb_radref(acb_realref(lo))) < 0,
               "the higher precision is not narrower");

@@ -1,5 +1,5 @@
-/* The tail of the self-mobility series in closed form, at a cost that does
-   not grow as xi -> 1.
+/* The self-mobility series (and U_r at the poles theta = 0, pi) in closed
+   form, at a cost that does not grow as xi -> 1.
 
    For n >= 2 the general term is g_n = y^n F(n), y = x^2, with F = NUM/DEN
    rational in n (tools/derive_series.py; the _u table, whose coefficients are
@@ -213,11 +213,11 @@ _cluster_guard(acb_srcptr roots, slong d)
     return (slong) ceil(-4 * log2(dmin));
 }
 
-/* NUM and DEN of the _u table at working precision wp */
+/* NUM and DEN of a _u table at working precision wp */
 static void
-_fraction_polys(acb_poly_t num, acb_poly_t den, arb_t u, const capmob_params_t par, slong wp)
+_fraction_polys(acb_poly_t num, acb_poly_t den, arb_t u, const capmob_series_table_t *tab,
+                const capmob_params_t par, slong wp)
 {
-    const capmob_series_table_t *tab = &capmob_table_u_self;
     int top_a = _capmob_table_degree_alpha(tab->den, tab->den_len);
     int top_b = _capmob_table_degree_alphaB(tab->den, tab->den_len);
     /* u = 1 - y = h (2 + h) y, without cancellation */
@@ -228,9 +228,33 @@ _fraction_polys(acb_poly_t num, acb_poly_t den, arb_t u, const capmob_params_t p
     _capmob_table_poly_var(den, tab->den, tab->den_len, par, top_a, top_b, u, wp);
 }
 
-int
-_capmob_self_fraction_sum(acb_t res, slong *terms, const capmob_params_t par, slong prec)
+/* term n < N0 of a series, without its prefactor: self, or U_r at a pole,
+   where P_n(cos theta) = (cos theta)^n = (+-1)^n */
+static int
+_head_term(acb_t g, int quantity, slong n, const capmob_params_t par, const arb_t xn, slong prec)
 {
+    acb_t a, b;
+    int status;
+    if (quantity == CAPMOB_SELF)
+        return _capmob_self_term(g, n, par, xn, prec);
+    acb_init(a); acb_init(b);
+    status = capmob_lamb_coeffs(a, b, n, par, xn, prec);
+    acb_mul_si(a, a, n * (n + 1), prec);
+    acb_mul_2exp_si(a, a, -1);
+    acb_addmul_si(a, b, n, prec);
+    if (n % 2 == 1 && arb_is_negative(par->cos_theta))
+        acb_neg(a, a);
+    acb_swap(g, a);
+    acb_clear(a); acb_clear(b);
+    return status;
+}
+
+int
+_capmob_series_fraction_sum(acb_t res, slong *terms, int quantity, const capmob_params_t par,
+                            slong prec)
+{
+    const capmob_series_table_t *tab;
+    arb_t zr, one_minus_z;
     acb_poly_t num, den, Q, R, dden;
     acb_ptr roots = NULL;
     acb_t s, p, t, r, a, z;
@@ -242,12 +266,24 @@ _capmob_self_fraction_sum(acb_t res, slong *terms, const capmob_params_t par, sl
     acb_poly_init(dden);
     acb_init(s); acb_init(p); acb_init(t); acb_init(r); acb_init(a); acb_init(z);
     arb_init(u); arb_init(mom); arb_init(xn); arb_init(yN);
+    arb_init(zr); arb_init(one_minus_z);
+
+    /* self: sum_n y^n F(n) times 3b/4; U_r at theta = 0 or pi: -sum_n (+-x)^n F(n) */
+    if (quantity == CAPMOB_SELF)
+        tab = &capmob_table_u_self;
+    else if (quantity == CAPMOB_UR && par->theta_pole)
+        tab = &capmob_table_u_ur;
+    else
+    {
+        status = CAPMOB_ERR_INPUT;
+        goto cleanup;
+    }
 
     /* Approximate roots at prec give the cluster guard; then the polynomials
        and the isolation at prec + guard, doubled (at most 3 times) until the
        roots are isolated.  Everything after runs at that precision: it is a
        closed form, and its rounding is what the guard pays for. */
-    _fraction_polys(num, den, u, par, prec);
+    _fraction_polys(num, den, u, tab, par, prec);
     d = acb_poly_degree(den);
     if (acb_poly_is_zero(num))
     {
@@ -264,7 +300,7 @@ _capmob_self_fraction_sum(acb_t res, slong *terms, const capmob_params_t par, sl
     wp = prec + _cluster_guard(roots, d) + 16;
     for (tries = 0; ; tries++)
     {
-        _fraction_polys(num, den, u, par, wp);
+        _fraction_polys(num, den, u, tab, par, wp);
         if (acb_poly_degree(den) == d && _isolate_roots(roots, den, 1, wp))
             break;
         if (tries == 3)
@@ -275,6 +311,21 @@ _capmob_self_fraction_sum(acb_t res, slong *terms, const capmob_params_t par, sl
         wp *= 2;
     }
     prec = wp;
+    if (quantity == CAPMOB_SELF)
+    {
+        arb_set(zr, par->y);                  /* z = y, 1 - z = u */
+        arb_set(one_minus_z, u);
+    }
+    else
+    {
+        arb_set(zr, par->x);                  /* z = x cos(theta) = +-x */
+        if (arb_is_negative(par->cos_theta))
+            arb_neg(zr, zr);
+        arb_sub_ui(one_minus_z, zr, 1, prec);
+        arb_neg(one_minus_z, one_minus_z);
+        if (arb_is_positive(zr))              /* 1 - x = h x, without cancellation */
+            arb_mul(one_minus_z, par->h, par->x, prec);
+    }
     if ((N0 = _choose_N0(roots, d, MAX_N0)) < 2)
     {
         status = CAPMOB_ERR_SINGULAR;
@@ -286,24 +337,24 @@ _capmob_self_fraction_sum(acb_t res, slong *terms, const capmob_params_t par, sl
     for (n = 1; n < N0 && status == CAPMOB_OK; n++)
     {
         arb_mul(xn, xn, par->x, prec);
-        status = _capmob_self_term(t, n, par, xn, prec);
+        status = _head_term(t, quantity, n, par, xn, prec);
         acb_add(s, s, t, prec);
     }
     if (status != CAPMOB_OK)
         goto cleanup;
 
-    /* the polynomial part: sum_j Q_j sum_{n>=N0} n^j y^n */
+    /* the polynomial part: sum_j Q_j sum_{n>=N0} n^j z^n */
     acb_poly_divrem(Q, R, num, den, prec);
     for (j = 0; j < acb_poly_length(Q); j++)
     {
-        _capmob_sum_nk_geom(mom, par->y, u, N0, j, prec);
+        _capmob_sum_nk_geom(mom, zr, one_minus_z, N0, j, prec);
         acb_mul_arb(t, Q->coeffs + j, mom, prec);
         acb_add(s, s, t, prec);
     }
 
-    /* the poles: y^N0 sum_k r_k Phi(y, 1, N0 - rho_k) */
+    /* the poles: z^N0 sum_k r_k Phi(z, 1, N0 - rho_k) */
     acb_poly_derivative(dden, den, prec);
-    acb_set_arb(z, par->y);
+    acb_set_arb(z, zr);
     for (k = 0; k < d; k++)
     {
         acb_poly_evaluate(r, R, roots + k, prec);
@@ -318,13 +369,18 @@ _capmob_self_fraction_sum(acb_t res, slong *terms, const capmob_params_t par, sl
         }
         acb_addmul(p, t, r, prec);
     }
-    arb_pow_ui(yN, par->y, N0, prec);
+    arb_pow_ui(yN, zr, N0, prec);
     acb_addmul_arb(s, p, yN, prec);
 
-    /* dmu/mu0 = (3b/4) sum g_n */
-    arb_mul_ui(mom, par->b, 3, prec);
-    arb_mul_2exp_si(mom, mom, -2);
-    acb_mul_arb(res, s, mom, prec);
+    if (quantity == CAPMOB_SELF)
+    {
+        /* dmu/mu0 = (3b/4) sum g_n */
+        arb_mul_ui(mom, par->b, 3, prec);
+        arb_mul_2exp_si(mom, mom, -2);
+        acb_mul_arb(res, s, mom, prec);
+    }
+    else
+        acb_neg(res, s);                      /* U_r = -sum ... */
     if (par->is_real)
         arb_zero(acb_imagref(res));           /* every term is real */
     if (!acb_is_finite(res))
@@ -340,5 +396,6 @@ cleanup:
     acb_poly_clear(dden);
     acb_clear(s); acb_clear(p); acb_clear(t); acb_clear(r); acb_clear(a); acb_clear(z);
     arb_clear(u); arb_clear(mom); arb_clear(xn); arb_clear(yN);
+    arb_clear(zr); arb_clear(one_minus_z);
     return status;
 }
