@@ -195,6 +195,7 @@ capmob_eval_deformation(acb_t ur, acb_t ut, capmob_info_t info, const capmob_poi
     int status;
 
     info->terms = 0;
+    info->method = CAPMOB_METHOD_DIRECT;
     mag_zero(info->tail);
     info->reason[0] = '\0';
     status = capmob_point_check(p, CAPMOB_UR, info->reason, sizeof(info->reason));

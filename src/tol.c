@@ -36,6 +36,7 @@ void
 capmob_info_init(capmob_info_t info)
 {
     info->terms = 0;
+    info->method = CAPMOB_METHOD_DIRECT;
     info->prec = 0;
     mag_init(info->tail);
     info->reason[0] = '\0';
