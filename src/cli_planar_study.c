@@ -1,10 +1,12 @@
-/* capmob planar-study [--b-min B] [--digits D]: convergence towards the planar
-   membrane at h = 2b.  For b = 1e-1, 1e-2, ..., 1e-8: the terms the direct sum
-   needs for an absolute error b 10^-D (the proved bound) beside the paper's
-   estimate (appendix seriesEstimation); and, down to b-min, certified, the
-   scaled difference |dmu_sphere - dmu_planar| h/b for shear (beta), bending
-   (betaB) and both (beta with EB = 1), at beta (or betaB) = 1/10, 1, 10.
-   CSV on stdout (docs/planar-limit.md). */
+/* capmob planar-study [--b-min B] [--digits D] [--png FILE]: convergence
+   towards the planar membrane at h = 2b.  For b = 1e-1, 1e-2, ..., 1e-8: the
+   terms the direct sum needs for an absolute error b 10^-D (the proved bound)
+   beside the paper's estimate (appendix seriesEstimation); and, down to b-min,
+   certified, the scaled difference |dmu_sphere - dmu_planar| h/b for shear
+   (beta), bending (betaB) and both (beta with EB = 1), at beta (or betaB) =
+   1/10, 1, 10 (the closed form of docs/fraction-sum.md makes every b cost the
+   same).  CSV on stdout; with --png, also a log-log plot drawn by gnuplot when
+   it is installed (docs/planar-limit.md). */
 
 #include <math.h>
 #include <stdio.h>
@@ -34,6 +36,44 @@ _point(capmob_point_t p, const fmpq_t b, int model, const fmpq_t beta)
     fmpq_clear(one);
 }
 
+/* The study as a PNG: term counts and the scaled sphere-plane differences
+   against b, log-log.  gnuplot is optional: without it, say so and go on. */
+static void
+_plot(const char *png, const char *data)
+{
+    static const char *models[3] = { "shear", "bending", "both" };
+    static const char *betas[3] = { "1/10", "1", "10" };
+    FILE *g;
+    int m, j;
+    if (system("command -v gnuplot >/dev/null 2>&1") != 0)
+    {
+        fprintf(stderr, "capmob: gnuplot is not installed: no PNG written (the table is complete)\n");
+        return;
+    }
+    g = popen("gnuplot", "w");
+    if (g == NULL)
+        return;
+    fprintf(g, "set terminal pngcairo size 1200,500 font 'sans,10'\n"
+               "set output '%s'\n"
+               "set multiplot layout 1,2\n"
+               "set logscale xy; set format x '10^{%%L}'; set format y '10^{%%L}'\n"
+               "set xrange [5e-9:0.2] reverse; set grid; set key top right\n"
+               "set xlabel 'b (h = 2b)'; set ylabel 'terms'\n"
+               "set title 'Terms the direct sum needs (absolute error b 10^{-D}); the closed form needs 1-2'\n"
+               "plot '%s' index 0 using 1:2 with linespoints title 'proved tail bound', "
+               "'' index 0 using 1:3 with lines dt 2 title 'paper estimate'\n", png, data);
+    fprintf(g, "set ylabel '|dmu_{sphere} - dmu_{planar}| h/b'; set key top right font ',8'\n"
+               "set title 'Sphere against plane, certified (closed form)'\n plot ");
+    for (m = 0; m < 3; m++)
+        for (j = 0; j < 3; j++)
+            fprintf(g, "%s'%s' index %d using 1:4 with linespoints "
+                       "lc %d dt %d title '%s, beta = %s'", (m || j) ? ", " : "", data, 3 * m + j,
+                    m + 1, j + 1, models[m], betas[j]);
+    fprintf(g, "\nunset multiplot\n");
+    if (pclose(g) != 0)
+        fprintf(stderr, "capmob: gnuplot failed: %s may be incomplete\n", png);
+}
+
 int
 cmd_planar_study(int argc, char **argv)
 {
@@ -45,17 +85,27 @@ cmd_planar_study(int argc, char **argv)
     capmob_info_t info;
     acb_t zs, zp;
     char msg[200];
-    slong digits = 10, k;
+    slong digits = 20, k;
     int i, j, m;
+    const char *png = NULL;
+    char tmpname[] = "/tmp/capmob-planar-XXXXXX";
+    FILE *tab = NULL;
+    static char rows[9][8][96];               /* the plot's data, one block per series */
 
     fmpq_init(bmin); fmpq_init(eps); fmpq_init(bq); fmpq_init(beta);
-    fmpq_set_si(bmin, 1, 10000);
+    fmpq_set_si(bmin, 1, 100000000);
     for (i = 2; i < argc; i++)
     {
         if (!strcmp(argv[i], "--help"))
         {
-            printf("usage: capmob planar-study [--b-min B] [--digits D]   (defaults 1e-4, 10)\n");
+            printf("usage: capmob planar-study [--b-min B] [--digits D] [--png FILE]   (defaults 1e-8, 20)\n"
+                   "  CSV on stdout; --png also draws the study with gnuplot, if it is installed\n");
             return 0;
+        }
+        if (!strcmp(argv[i], "--png") && i + 1 < argc)
+        {
+            png = argv[++i];
+            continue;
         }
         if (!strcmp(argv[i], "--b-min") && i + 1 < argc)
         {
@@ -76,8 +126,18 @@ cmd_planar_study(int argc, char **argv)
         }
         else
         {
-            fprintf(stderr, "capmob: error: unknown argument '%s' (--b-min B, --digits D)\n", argv[i]);
+            fprintf(stderr, "capmob: error: unknown argument '%s' (--b-min B, --digits D, --png FILE)\n", argv[i]);
             return 2;
+        }
+    }
+    if (png != NULL)
+    {
+        int fd = mkstemp(tmpname);
+        tab = fd >= 0 ? fdopen(fd, "w") : NULL;
+        if (tab == NULL)
+        {
+            fprintf(stderr, "capmob: error: cannot create a temporary file for the plot\n");
+            return 1;
         }
     }
     capmob_point_init(p); capmob_tol_init(tol); capmob_info_init(info);
@@ -130,6 +190,9 @@ cmd_planar_study(int argc, char **argv)
                     arb_mul_2exp_si(a, a, 1);
                     capmob_format_ball(&mid, &rad, a, 6);
                     printf("%s,%s\n", mid, rad);
+                    if (tab != NULL)
+                        snprintf(rows[3 * m + j][k - 1], sizeof(rows[0][0]), "%g %ld %ld %s\n",
+                                 fmpq_get_d(bq), (long) nb, (long) ne, mid);
                     flint_free(mid); flint_free(rad);
                     arb_clear(a);
                 }
@@ -139,5 +202,17 @@ cmd_planar_study(int argc, char **argv)
     capmob_point_clear(p); capmob_tol_clear(tol); capmob_info_clear(info);
     acb_clear(zs); acb_clear(zp);
     fmpq_clear(bmin); fmpq_clear(eps); fmpq_clear(bq); fmpq_clear(beta);
+    if (tab != NULL)
+    {
+        for (m = 0; m < 9; m++)
+        {
+            for (k = 0; k < 8; k++)
+                fputs(rows[m][k], tab);
+            fputs("\n\n", tab);
+        }
+        fclose(tab);
+        _plot(png, tmpname);
+        remove(tmpname);
+    }
     return 0;
 }
