@@ -98,7 +98,7 @@ target_link_libraries(capmob PUBLIC ${ARB_LIBRARIES} ${FLINT_LIBRARY} ${MPC_LIBR
                       ${MPFR_LIBRARY} ${GMP_LIBRARY} quadmath m)
 
 add_executable(capmob_cli src/main.c src/cli_args.c src/cli_eval.c src/cli_sweep.c src/cli_bench.c
-  src/cli_terms.c src/cli_peaks.c src/cli_verify.c src/csv.c src/scene.c src/output.c src/cli_run.c src/cli_check.c src/cli_stability.c src/cli_planar_study.c)
+  src/cli_terms.c src/cli_peaks.c src/cli_verify.c src/csv.c src/scene.c src/output.c src/cli_run.c src/cli_check.c src/cli_stability.c src/cli_planar_study.c src/cli_report.c)
 set_target_properties(capmob_cli PROPERTIES OUTPUT_NAME capmob)
 target_include_directories(capmob_cli PRIVATE src ${INIH_INCLUDE_DIR} ${JSONC_INCLUDE_DIR} ${NETTLE_INCLUDE_DIR})
 target_compile_definitions(capmob_cli PRIVATE CAPMOB_GIT_REVISION="${CAPMOB_GIT_REVISION}")

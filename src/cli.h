@@ -79,6 +79,7 @@ int cli_quantity(const char *q, char *msg, size_t len);
 int cmd_eval(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
 int cmd_bench(int argc, char **argv);
+int cmd_report(int argc, char **argv);
 int cmd_terms(int argc, char **argv);
 int cmd_peaks(int argc, char **argv);
 int cmd_verify(int argc, char **argv);

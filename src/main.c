@@ -22,6 +22,7 @@ _usage(FILE *f)
         "  peaks key=value ... | --table certified maxima of Im dmu/mu0 over beta (Fig. 3)\n"
         "  verify REFERENCE CANDIDATE    check another implementation against a certified table\n"
         "  bench [--quick]               median compute time per point\n"
+        "  report [--png FILE]           error against run time: engines, methods, b = 1e-1..1e-6\n"
         "  version                       versions of capmob and of the libraries it uses\n"
         "\n"
         "Quantities: self (dmu/mu0), pair (6 pi eta a mu12), ur, utheta (membrane velocity),\n"
@@ -70,9 +71,11 @@ main(int argc, char **argv)
         ret = cmd_terms(argc, argv);
     else if (!strcmp(argv[1], "bench"))
         ret = cmd_bench(argc, argv);
+    else if (!strcmp(argv[1], "report"))
+        ret = cmd_report(argc, argv);
     else
     {
-        fprintf(stderr, "capmob: error: unknown command '%s' (eval, sweep, run, merge, check, stability, planar-study, verify, terms, peaks, bench, version; --help)\n", argv[1]);
+        fprintf(stderr, "capmob: error: unknown command '%s' (eval, sweep, run, merge, check, stability, planar-study, verify, terms, peaks, bench, report, version; --help)\n", argv[1]);
         ret = 2;
     }
     flint_cleanup();

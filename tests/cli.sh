@@ -133,5 +133,14 @@ chk=$(echo "scale=80; re=$(tobc "$re"); im=$(tobc "$im"); z=sqrt(re^2+im^2); ($(
     && [ "$(wc -l <"$out")" -eq 6 ] && ok || bad "sweep: $(cat "$err")"
 refuse "'beta'" sweep self $base --list beta=1,-1,2
 
+# the closed form at b = 1e-6, its method column, and the direct sum refused
+# there for its term count; the report runs and certifies its arb rows
+"$capmob" eval self b=1/1000000 h=2/1000000 beta=1 >"$out" 2>"$err" \
+    && tail -1 "$out" | grep -q ",fraction$" && ok || bad "eval at b = 1e-6: $(cat "$err")"
+refuse "max-terms" eval self b=1/1000000 h=2/1000000 beta=1 --method direct --max-terms 100000
+"$capmob" report --quick >"$out" 2>"$err" && grep -q "^arb,fraction,1/1000000,30,.*,certified$" "$out" \
+    && ! grep -q "failed" "$out" && ok || bad "report --quick: $(cat "$err")"
+refuse "'--b-min'" planar-study --b-min -1
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
