@@ -23,6 +23,12 @@ typedef struct
 }
 cli_opts_t;
 
+/* The terms a direct sum of a series quantity needs for `digits` digits,
+   roughly (terms decay like x^{jn}); 0 for the closed forms.  The MPFR and
+   double engines, which sum directly, are not run past CLI_DIRECT_TERMS_MAX. */
+double cli_direct_terms(const capmob_point_t p, int quantity, slong digits);
+#define CLI_DIRECT_TERMS_MAX 2e6
+
 int cli_key_is_known(const char *key);
 /* does the quantity use this key (SPEC.md: any other key is an error) */
 int cli_key_used(int quantity, const char *key);

@@ -531,6 +531,15 @@ cli_parse_options(cli_opts_t *o, int argc, char **argv, int *i, char *msg, size_
     return ret;
 }
 
+double
+cli_direct_terms(const capmob_point_t p, int quantity, slong digits)
+{
+    int j = quantity == CAPMOB_SELF ? 2 : 1;
+    if (quantity != CAPMOB_SELF && quantity != CAPMOB_UR && quantity != CAPMOB_UTHETA)
+        return 0;
+    return (digits * 2.302585092994046 + 5) / (j * log1p(fmpq_get_d(p->h)));
+}
+
 void
 cli_opts_init(cli_opts_t *o)
 {

@@ -21,7 +21,7 @@ typedef struct
     int quantity;
     long col_re, col_rr, col_im, col_ir;
     size_t every, next;
-    size_t checked, bad;
+    size_t checked, bad, skipped;
     pthread_mutex_t lock;
     char first_bad[512];
 }
@@ -77,6 +77,16 @@ _check_worker(void *arg)
                 r.n++;
             }
         capmob_point_init(p);
+        if (j->s->opts.engine != 0 && scene_row_point(p, &r, j->quantity, j->s, msg, sizeof(msg)) == 0
+            && cli_direct_terms(p, j->quantity, j->s->opts.digits) > CLI_DIRECT_TERMS_MAX)
+        {
+            /* the MPFR engine sums directly: out of its reach (b -> 0) */
+            capmob_point_clear(p);
+            pthread_mutex_lock(&j->lock);
+            j->skipped++;
+            pthread_mutex_unlock(&j->lock);
+            continue;
+        }
         if (scene_row_point(p, &r, j->quantity, j->s, msg, sizeof(msg)) == 0
             && cli_eval_point(&row, j->quantity, p, &j->s->opts) == CAPMOB_OK)
         {
@@ -234,8 +244,12 @@ cmd_check(int argc, char **argv)
         for (k = 0; k < nthreads; k++)
             pthread_join(th[k], NULL);
         pthread_mutex_destroy(&j.lock);
-        printf("%s: SHA-256 ok, %zu of %zu rows recomputed, %zu disagree%s%s\n", path, j.checked, tab.nrows,
+        printf("%s: SHA-256 ok, %zu of %zu rows recomputed, %zu disagree%s%s", path, j.checked, tab.nrows,
                j.bad, j.bad ? ": first " : "", j.bad ? j.first_bad : "");
+        if (j.skipped)
+            printf(" (%zu rows skipped: the direct sum of this engine would need more than %.0e terms)",
+                   j.skipped, CLI_DIRECT_TERMS_MAX);
+        printf("\n");
         failures += j.bad != 0;
         csv_free(&tab);
     }

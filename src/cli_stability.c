@@ -57,6 +57,8 @@ cmd_stability(int argc, char **argv)
             char in[512] = "";
             size_t used = 0;
             double acc, dbl_err = 0, mp_err = 0;
+            int out_of_reach;
+            char engines[96], terms[48];
             scene_row_values(vals, rows + i, cols, nc);
             for (k = 0; k < nc; k++)
                 if (vals[k][0])
@@ -64,6 +66,8 @@ cmd_stability(int argc, char **argv)
             capmob_point_init(p);
             scene_row_point(p, rows + i, s.quantity[q], &s, msg, sizeof(msg));
             cli_eval_point(&row, s.quantity[q], p, &s.opts);
+            out_of_reach = cli_direct_terms(p, s.quantity[q], s.opts.digits) > CLI_DIRECT_TERMS_MAX;
+            if (!out_of_reach)
             {
                 /* the other engines' errors against the certified value, relative to |z| */
                 double complex dv;
@@ -92,20 +96,28 @@ cmd_stability(int argc, char **argv)
                 }
                 acb_clear(mv); acb_clear(ref); fmpq_clear(fq);
             }
+            if (out_of_reach)
+                snprintf(engines, sizeof(engines), "not run: %.1e terms | not run |",
+                         cli_direct_terms(p, s.quantity[q], s.opts.digits));
+            else
+                snprintf(engines, sizeof(engines), "%.1e | %.1e |", dbl_err, mp_err);
+            /* the closed form (docs/fraction-sum.md) says so beside its term count */
+            snprintf(terms, sizeof(terms), "%ld%s", (long) row.terms,
+                     row.extra != NULL && strstr(row.extra, ",fraction") ? " (closed form)" : "");
             acc = fmin(_acc_bits(row.re, row.re_rad), _acc_bits(row.im, row.im_rad));
             if (!isfinite(acc) && acc > 0)
-                printf("| %s | %s | %.6e, %.6e | %ld | %ld | exact | 0 | %.2e | %.1e | %.1e |\n", capmob_quantity_name(s.quantity[q]),
-                       in, strtod(row.re, NULL), strtod(row.im, NULL), (long) row.terms, (long) row.prec, row.seconds,
-                       dbl_err, mp_err);
+                printf("| %s | %s | %.6e, %.6e | %s | %ld | exact | 0 | %.2e | %s\n", capmob_quantity_name(s.quantity[q]),
+                       in, strtod(row.re, NULL), strtod(row.im, NULL), terms, (long) row.prec, row.seconds,
+                       engines);
             else
             {
                 /* accuracy of the worse part relative to |z|, as the tolerance sees it */
                 double re = fabs(strtod(row.re, NULL)), im = fabs(strtod(row.im, NULL));
                 double z = hypot(re, im), r = fmax(strtod(row.re_rad, NULL), strtod(row.im_rad, NULL));
                 acc = (r > 0 && z > 0) ? log2(z / r) : 0;
-                printf("| %s | %s | %.6e, %.6e | %ld | %ld | %.0f | %.0f | %.2e | %.1e | %.1e |%s\n", capmob_quantity_name(s.quantity[q]),
-                       in, strtod(row.re, NULL), strtod(row.im, NULL), (long) row.terms, (long) row.prec, acc,
-                       row.prec - acc, row.seconds, dbl_err, mp_err, row.status == CAPMOB_OK ? "" : " FAILED |");
+                printf("| %s | %s | %.6e, %.6e | %s | %ld | %.0f | %.0f | %.2e | %s%s\n", capmob_quantity_name(s.quantity[q]),
+                       in, strtod(row.re, NULL), strtod(row.im, NULL), terms, (long) row.prec, acc,
+                       row.prec - acc, row.seconds, engines, row.status == CAPMOB_OK ? "" : " FAILED |");
             }
             cli_row_clear(&row);
             capmob_point_clear(p);

@@ -153,7 +153,26 @@ _lerch_phi_1(acb_t res, const acb_t z, const acb_t a, slong prec)
     {
         acb_one(one);
         acb_get_mid(am, a);
-        acb_dirichlet_lerch_phi(res, z, one, am, prec);
+        if (arb_is_negative(acb_realref(z)))
+        {
+            /* z = -w, w > 0: Arb's Lerch gives no enclosure there for some
+               a (large negative Re a); split the series into even and odd m:
+               Phi(-w, 1, a) = Phi(w^2, 1, a/2)/2 - (w/2) Phi(w^2, 1, (a+1)/2) */
+            acb_t w2, a2, t;
+            acb_init(w2); acb_init(a2); acb_init(t);
+            acb_sqr(w2, z, prec);
+            acb_mul_2exp_si(a2, am, -1);
+            acb_dirichlet_lerch_phi(res, w2, one, a2, prec);
+            acb_add_ui(a2, am, 1, ARF_PREC_EXACT);    /* exact, as am: see above */
+            acb_mul_2exp_si(a2, a2, -1);
+            acb_dirichlet_lerch_phi(t, w2, one, a2, prec);
+            acb_mul(t, t, z, prec);           /* z = -w */
+            acb_add(res, res, t, prec);
+            acb_mul_2exp_si(res, res, -1);
+            acb_clear(w2); acb_clear(a2); acb_clear(t);
+        }
+        else
+            acb_dirichlet_lerch_phi(res, z, one, am, prec);
         mag_hypot(r, arb_radref(acb_realref(a)), arb_radref(acb_imagref(a)));
         mag_mul(r, r, M);
         acb_add_error_mag(res, r);

@@ -143,6 +143,38 @@ main(void)
                 p->theta_pi = i;
                 check_overlap_q(CAPMOB_UR, p, 20);
             }
+    /* ... and near the plane (h = 2e-6), where the poles of bending lie at
+       Re rho ~ +1e5 (Lerch arguments with large negative real part at z = -x):
+       two precisions must overlap */
+    for (model = 0; model < 3; model++)
+        for (i = 0; i < 2; i++)
+        {
+            acb_t lo, hi;
+            acb_init(lo); acb_init(hi);
+            set_bh(p, 1000000);
+            p->alpha_inf = p->alphaB_inf = 0;
+            fmpq_zero(p->alpha_re); fmpq_zero(p->alpha_im);
+            fmpq_zero(p->alphaB_re); fmpq_zero(p->alphaB_im);
+            if (model == 0)
+                capmob_point_set_beta(p, one);
+            else if (model == 1)
+                capmob_point_set_betaB(p, one);
+            else
+            {
+                capmob_point_set_beta(p, one);
+                capmob_point_set_beta_EB(p, one, one);
+            }
+            p->has_theta = 1;
+            fmpq_set_si(p->theta, i, 1);
+            p->theta_pi = i;
+            capmob_params_set_point(par, p, 128);
+            CHECKP(_capmob_series_fraction_sum(lo, &terms, CAPMOB_UR, par, 128) == CAPMOB_OK, p, "ur, 128 bits");
+            capmob_params_set_point(par, p, 400);
+            CHECKP(_capmob_series_fraction_sum(hi, &terms, CAPMOB_UR, par, 400) == CAPMOB_OK, p, "ur, 400 bits");
+            CHECKP(acb_overlaps(lo, hi) && acb_rel_accuracy_bits(lo) > 40, p,
+                   "ur at a pole, h = 2e-6: two precisions disagree or lose too much");
+            acb_clear(lo); acb_clear(hi);
+        }
     p->has_theta = 0;
     p->theta_pi = 0;
     fmpq_zero(p->theta);
