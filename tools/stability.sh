@@ -5,6 +5,9 @@
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 capmob=${1:-$top/build/capmob}
+rows=$(mktemp)
+trap 'rm -f "$rows"' EXIT
+"$capmob" stability "$top/scenes/stiff.ini" >"$rows"
 {
 cat <<'MD'
 # Stability study: stiff and extreme cases
@@ -21,19 +24,27 @@ MPFR engines against the certified value, relative to |z| (absolute where the
 value is an exact 0). The MPFR errors are measured against the printed 20-digit
 value, so they stop at its radius (~1e-21): the two agree within it.
 
+For the rows near the planar limit (b = 1e-6 and 1e-8 at h = 2b) the
+terms column says "(closed form)": the value comes from the partial-fraction
+sum of docs/fraction-sum.md, whose internal working precision is the bits
+column plus a guard for clustered poles; there "bits" is the caller's
+precision (91, or 182 after one doubling) and "lost" is not a loss of the
+method. The double and MPFR engines sum directly and are not run where that
+needs more than 2e6 terms.
+
 MD
-"$capmob" stability "$top/scenes/stiff.ini"
+cat "$rows"
 cat <<'MD'
 
 ## Reading it
 
 MD
 # a summary per quantity, from the rows above
-"$capmob" stability "$top/scenes/stiff.ini" | awk -F'|' 'NR > 2 {
+awk -F'|' 'NR > 2 {
     q = $2; gsub(/ /, "", q); n[q]++; b = $6 + 0; l = $8 + 0; t = $9 + 0
     if (b > 91) d[q]++; if (l > L[q]) L[q] = l; if (t > T[q]) T[q] = t
     de = $10 + 0; me = $11 + 0; if (de > D[q]) D[q] = de; if (me > M[q]) M[q] = me }
-    END { for (q in n) printf("- %s: %d cases, %d needed a precision doubling (more than 91 bits), at most %d bits lost, at most %.1f ms; worst double engine error %.1e, worst MPFR engine error %.1e\n", q, n[q], d[q], L[q], 1000 * T[q], D[q], M[q]) }' | sort
+    END { for (q in n) printf("- %s: %d cases, %d needed a precision doubling (more than 91 bits), at most %d bits lost, at most %.1f ms; worst double engine error %.1e, worst MPFR engine error %.1e (where run)\n", q, n[q], d[q], L[q], 1000 * T[q], D[q], M[q]) }' "$rows" | sort
 cat <<'MD'
 
 - self and pair meet 20 digits at the first working precision in every case:
@@ -50,17 +61,25 @@ cat <<'MD'
 - utheta is evaluated here at the poles theta = 0 and pi only, where it is an
   exact zero (no terms); elsewhere it behaves as ur (tests/t-deformation.c).
 
+- b = 1e-6 and 1e-8 at h = 2b (shear, bending, both with E_B from 1e-6 to
+  1e6; self, pair, ur at the poles, utheta): every case is certified to 20
+  digits in at most 75 ms with the closed form. The dearest are a tiny
+  bending modulus (beta = 1, EB = 1e-6: 728 bits, 74 ms at b = 1e-8) and
+  bending at low frequency: their poles come in pairs at distance ~|alphaB|,
+  and the cancellation between the pair's residues is paid in precision
+  (docs/fraction-sum.md, "Clusters").
+
 ## Known limits (not fixed here)
 
-- b down to 1e-8 is not in the scene: the direct series needs ~ln(1/eps)/(2h)
-  terms (3e7 at b = 1e-6 for 30 digits); the planar-limit method of issue 6
-  makes that constant-time. Until then b = 1e-6 at h = 2b takes minutes.
+- ur and utheta away from the poles theta = 0, pi still use the direct sum
+  near the planar limit (~ln(1/eps)/h terms): b = 1e-6 at theta = pi/2 takes
+  minutes, so the scene has no such row (issue 6 notes).
+- The double and MPFR engines sum directly: past 2e6 terms (h < 2e-5 at 20
+  digits) they are not run here, and the double engine's own error estimate
+  makes `--engine double` refuse for h < 0.002 (docs/double-engine.md).
 - Cramer's rule in the per-mode system loses about 3.5 log2(n) bits at mode n
-  (docs/self-mobility.md); it shows near the planar limit (b = 1/1000 at 30
-  digits runs at 248 bits after one doubling).
-- The double engine reaches 1e-13 here and on every golden table; it is not
-  yet at its speed goal (docs/double-engine.md), and it degrades as h -> 0
-  (7.7e-12 at h = 0.0002), which its error estimate reports.
+  (docs/self-mobility.md); it shows in the direct sum near the planar limit
+  (b = 1/1000 at 30 digits runs at 248 bits after one doubling).
 MD
 } >"$top/docs/stability.md"
 echo "stability.sh: wrote $top/docs/stability.md"
