@@ -136,10 +136,13 @@ _usage(FILE *f)
 {
     fprintf(f,
         "usage: capmob verify REFERENCE.csv CANDIDATE.csv [--rel-tol X] [--abs-tol X] [--max-ulps U]\n"
+        "                     [--declined-ok]\n"
         "  REFERENCE: a certified table (capmob run or sweep): inputs, then re,re_rad,im,im_rad,...\n"
         "  CANDIDATE: any CSV with the same input columns and columns re, im (decimal or %%a)\n"
         "  passes when every value is within max(abs_tol, rel_tol |z|) of the exact value\n"
-        "  (default rel_tol 1e-12) and, with --max-ulps, within U ulps; exit 1 otherwise.\n");
+        "  (default rel_tol 1e-12) and, with --max-ulps, within U ulps; exit 1 otherwise.\n"
+        "  --declined-ok: a value whose own estimate (the candidate's re_rad, im_rad) is above\n"
+        "  the tolerance is declined, not failed, if that estimate covers its actual error.\n");
 }
 
 int
@@ -150,7 +153,9 @@ cmd_verify(int argc, char **argv)
     fmpq_t rel_tol, abs_tol;
     double max_ulps = -1;
     const char *rpath = NULL, *cpath = NULL;
-    long icols_r[64], icols_c[64], vr[2], vrad[2], vc[2];
+    long icols_r[64], icols_c[64], vr[2], vrad[2], vc[2], vcr[2] = { -1, -1 };
+    int declined_ok = 0;
+    size_t declined = 0, dishonest = 0;
     size_t nin = 0, i, j;
     keyrow_t *keys = NULL;
     int ret = 2, *seen = NULL;
@@ -201,6 +206,8 @@ cmd_verify(int argc, char **argv)
             }
             i++;
         }
+        else if (!strcmp(a, "--declined-ok"))
+            declined_ok = 1;
         else if (a[0] == '-' && a[1] == '-')
         {
             snprintf(msg, sizeof(msg), "unknown option '%s'", a);
@@ -230,6 +237,11 @@ cmd_verify(int argc, char **argv)
         vr[j] = csv_column(&ref, vname[j]);
         vrad[j] = csv_column(&ref, rname[j]);
         vc[j] = csv_column(&cand, vname[j]);
+        if (declined_ok && (vcr[j] = csv_column(&cand, rname[j])) < 0)
+        {
+            snprintf(msg, sizeof(msg), "%s: --declined-ok needs the candidate's column '%s'", cpath, rname[j]);
+            goto error;
+        }
         if (vr[j] < 0 || vrad[j] < 0)
         {
             snprintf(msg, sizeof(msg), "%s: not a certified table (no column '%s' or '%s')", rpath, vname[j], rname[j]);
@@ -337,6 +349,35 @@ cmd_verify(int argc, char **argv)
                 ulps = mag_get_d(up) / ulp;
                 pass_tol = mag_cmp(up, thr) <= 0 && (max_ulps < 0 || ulps <= max_ulps);
                 fail_tol = !pass_tol;
+                if (declined_ok)
+                {
+                    /* the candidate's own error estimate above the tolerance: it
+                       declines the value (as eval --engine double refuses); that
+                       is no failure if the estimate covers the actual error */
+                    double cd;
+                    arb_t cr;
+                    mag_t crm;
+                    arb_init(cr); mag_init(crm);
+                    if (_value(cr, &cd, cand.cell[i][vcr[j]], prec))
+                    {
+                        arb_get_mag(crm, cr);
+                        if (mag_cmp(crm, thr) > 0)
+                        {
+                            arb_get_mag_lower(crm, cr);
+                            declined++;
+                            if (mag_cmp(lo, crm) > 0)
+                            {
+                                dishonest++;
+                                if (dishonest <= WORST)
+                                    fprintf(stdout, "row %zu, %s: declined with estimate %s, but the error is at least %.3g\n",
+                                            i + 2, vname[j], cand.cell[i][vcr[j]], mag_get_d(lo));
+                            }
+                            arb_clear(cr); mag_clear(crm);
+                            continue;
+                        }
+                    }
+                    arb_clear(cr); mag_clear(crm);
+                }
                 if (fail_tol)
                 {
                     /* proved beyond, or undecided because the reference is too coarse */
@@ -405,14 +446,17 @@ cmd_verify(int argc, char **argv)
     }
     {
         char *rt = fmpq_get_str(NULL, 10, rel_tol), *at = fmpq_get_str(NULL, 10, abs_tol);
-        int fail = bad_values || undecided || missing || unmatched || dup;
+        int fail = bad_values || undecided || missing || unmatched || dup || dishonest;
+        if (declined_ok)
+            printf("declined: %zu values (the candidate's estimate is above the tolerance), %zu of them "
+                   "with an estimate below the actual error\n", declined, dishonest);
         printf("tolerance: rel %s, abs %s%s\n", rt, at, max_ulps >= 0 ? "" : ", ulps not limited");
         if (max_ulps >= 0)
             printf("max ulps: %g\n", max_ulps);
         printf("result: %s (%zu values beyond the tolerance, %zu undecided, %zu rows missing, %zu unmatched, %zu duplicate)\n",
                fail ? "FAIL" : "PASS", bad_values, undecided, missing, unmatched, dup);
-        printf("%zu passed, %zu failed\n", compared * 2 - bad_values - undecided,
-               bad_values + undecided + missing + unmatched + dup);
+        printf("%zu passed, %zu failed\n", compared * 2 - bad_values - undecided - declined,
+               bad_values + undecided + missing + unmatched + dup + dishonest);
         flint_free(rt); flint_free(at);
         ret = fail ? 1 : 0;
     }

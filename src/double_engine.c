@@ -120,7 +120,7 @@ _series(double complex *res, double *err, long *terms, int quantity, const dpar_
         : quantity == CAPMOB_UR ? &capmob_table_u_ur : &capmob_table_u_utheta;
     double complex cn[MAXDEG], cd[MAXDEG], g, prev = 0;
     int dn, dd, small = 0;
-    double z = t->j == 2 ? P->y : P->x, zn = 1;
+    double z = t->j == 2 ? P->y : P->x, zn = 1, tail = 0;
     double Pm = 1, Pn = P->ct, dPm = 0, dPn = 1;       /* P_0, P_1, P'_0, P'_1 */
     ksum_t k;
     long n;
@@ -226,6 +226,14 @@ _series(double complex *res, double *err, long *terms, int quantity, const dpar_
     }
 finish:
     *terms = n;
+    {
+        /* stopped by max_terms, not by convergence: estimate the rest as a
+           geometric series from the last term, with the n^k growth of F,
+           sum_{m>N} z^m m^k ~ |g| z/(1-z) (1 + (k+1)/(N(1-z))) */
+        double oz = 1 - z;
+        if (oz > 0 && small == 0 && n >= max_terms)
+            tail = cabs(g) * z / oz * (1 + (t->k + 1) / ((double) n * oz));
+    }
     *res = _kval(&k);
     if (quantity == CAPMOB_SELF)
         *res *= 0.75 * P->b;
@@ -235,7 +243,8 @@ finish:
        3.4e-14 relative at h = 0.002, 7.7e-12 at h = 0.0002 (the rounding of
        ~1/h terms that nearly cancel); the model 8e-5 h^-2.4 ulps over-estimates
        both by about 1.5x (docs/double-engine.md) */
-    *err = cabs(*res) * 0x1p-52 * (4 + 8e-5 * pow(P->h, -2.4)) + cabs(prev);
+    *err = cabs(*res) * 0x1p-52 * (4 + 8e-5 * pow(P->h, -2.4)) + cabs(prev)
+        + (quantity == CAPMOB_SELF ? 0.75 * P->b : 1) * tail;
     return isfinite(creal(*res)) && isfinite(cimag(*res)) ? CAPMOB_OK : CAPMOB_ERR_SINGULAR;
 }
 

@@ -15,8 +15,8 @@ for dir in "$src"/reference_data/*/; do
     fi
     for t in "$dir"/*.csv; do
         q=$(basename "$t")
-        if "$capmob" verify "$t" "$d/$name/$q" --rel-tol 1e-13 >"$d/out" 2>&1; then
-            pass=$((pass + 1)); echo "$name/$q: $(grep '^column' "$d/out" | sed 's/ at .*//' | tr '\n' ';')"
+        if "$capmob" verify "$t" "$d/$name/$q" --rel-tol 1e-13 --declined-ok >"$d/out" 2>&1; then
+            pass=$((pass + 1)); echo "$name/$q: $(grep '^column' "$d/out" | sed 's/ at .*//' | tr '\n' ';') $(grep "^declined" "$d/out")"
         else
             fail=$((fail + 1)); echo "FAIL: $name/$q"; head -20 "$d/out"
         fi
