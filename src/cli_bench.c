@@ -152,6 +152,32 @@ _bench_engines(int quick)
                 mag_clear(zm);
             }
             printf("double,%s,2b,1,16,%.3e,%.3g,%.2e,%ld%s\n", bs[i], med, 1 / med, e, terms, creal(acc) == 0.12345 ? " " : "");
+            /* the C API for simulations, from doubles: capmob_d_self(b, h, C, alpha, alphaB) */
+            {
+                double bd = fmpq_get_d(p->b), hd = 2 * bd;
+                double complex al = -4 * I * hd;  /* -4iBh/beta, B = 1 (C = 1), beta = 1 */
+                for (r = 0; r < reps; r++)
+                {
+                    t0 = cli_now();
+                    for (k = 0; k < n; k++)
+                        acc += capmob_d_self(bd, hd, 1.0, al * (1 + 1e-12 * k), 0);
+                    t[r] = (cli_now() - t0) / n;
+                }
+                qsort(t, reps, sizeof(double), _cmp);
+                med = t[reps / 2];
+                dv = capmob_d_self(bd, hd, 1.0, al, 0);
+                e = hypot(creal(dv) - arf_get_d(arb_midref(acb_realref(ref)), ARF_RND_NEAR),
+                          cimag(dv) - arf_get_d(arb_midref(acb_imagref(ref)), ARF_RND_NEAR));
+                {
+                    mag_t zm;
+                    mag_init(zm);
+                    acb_get_mag_lower(zm, ref);
+                    e /= mag_get_d(zm);
+                    mag_clear(zm);
+                }
+                printf("double capmob_d_self,%s,2b,1,16,%.3e,%.3g,%.2e,%ld%s\n", bs[i], med, 1 / med, e, terms,
+                       creal(acc) == 0.12345 ? " " : "");
+            }
         }
         fflush(stdout);
         capmob_point_clear(p); capmob_tol_clear(tol); capmob_info_clear(info);

@@ -18,9 +18,12 @@
 
 #include <complex.h>
 #include <math.h>
+#include <stdint.h>
 #include <string.h>
+#include <pthread.h>
 #include <quadmath.h>
 #include "capmob_internal.h"
+#include "flint/fmpz_poly.h"
 
 #define MAXDEG 24
 
@@ -32,46 +35,204 @@ typedef struct
 }
 dpar_t;
 
-/* NUM and DEN of a table as polynomials in n at the point; the powers of the
-   parameters are tabulated once (a table has a few hundred monomials) */
-#define MAXPOW 16
-static void
-_coeffs(double complex *cn, int *dn, double complex *cd, int *dd, const capmob_series_table_t *t,
-        const dpar_t *P)
+/* The tables compiled once for this engine: each (n, alpha^j, alphaB^k)
+   triple with its coefficients as a polynomial in C and u (the generated
+   tables have C^l, u^m with l <= 1, m <= 2; checked here), so that a point
+   costs a few real multiply-adds per triple and one complex product. */
+#define DT_C 2
+#define DT_U 3
+typedef struct
 {
-    int top_a = _capmob_table_degree_alpha(t->den, t->den_len);
-    int top_b = _capmob_table_degree_alphaB(t->den, t->den_len);
-    double complex ap[MAXPOW], bp[MAXPOW];
-    double cp[MAXPOW], up[MAXPOW];
-    int pass, i;
-    ap[0] = bp[0] = 1;
-    cp[0] = up[0] = 1;
-    for (i = 1; i < MAXPOW; i++)
+    int n, j, k;
+    double c[DT_C][DT_U];
+}
+dtriple_t;
+
+typedef struct
+{
+    dtriple_t *t[2];            /* num, den */
+    int len[2];
+    int top_a, top_b;
+    int factored;               /* NUM / (n(n+1)), DEN / ((2n-1)(2n+3)) (self) */
+}
+dtable_t;
+
+static dtable_t _dtab[3];
+static pthread_once_t _dtab_once = PTHREAD_ONCE_INIT;
+
+/* With factor != NULL, every n-polynomial of the table (one per monomial in
+   alpha, alphaB, C, u) is divided exactly by factor[pass] (integer
+   arithmetic); the division must be exact, else the table is used as it is
+   and *factored stays 0. */
+static void
+_compile_one(dtable_t *d, const capmob_series_table_t *t, const fmpz_poly_struct *factor)
+{
+    int pass;
+    d->top_a = _capmob_table_degree_alpha(t->den, t->den_len);
+    d->top_b = _capmob_table_degree_alphaB(t->den, t->den_len);
+    d->factored = 0;
+    if (factor != NULL)
     {
-        ap[i] = P->ainf ? 1 : ap[i - 1] * P->alpha;
-        bp[i] = P->binf ? 1 : bp[i - 1] * P->alphaB;
-        cp[i] = cp[i - 1] * P->C;
-        up[i] = up[i - 1] * P->u;
+        /* try the exact division first, group by group */
+        int ok = 1;
+        for (pass = 0; pass < 2 && ok; pass++)
+        {
+            const capmob_monomial_t *m = pass ? t->den : t->num;
+            slong len = pass ? t->den_len : t->num_len, k, i;
+            for (k = 0; k < len && ok; k++)
+            {
+                fmpz_poly_t P, Q;
+                fmpz_poly_init(P); fmpz_poly_init(Q);
+                for (i = 0; i < len; i++)
+                    if (m[i].alpha == m[k].alpha && m[i].alphaB == m[k].alphaB && m[i].C == m[k].C
+                        && m[i].x == m[k].x)
+                    {
+                        fmpz_t c;
+                        fmpz_init(c);
+                        fmpz_poly_get_coeff_fmpz(c, P, m[i].n);
+                        fmpz_add_si(c, c, m[i].coef);
+                        fmpz_poly_set_coeff_fmpz(P, m[i].n, c);
+                        fmpz_clear(c);
+                    }
+                ok = fmpz_poly_divides(Q, P, factor + pass);
+                fmpz_poly_clear(P); fmpz_poly_clear(Q);
+            }
+        }
+        d->factored = ok;
     }
     for (pass = 0; pass < 2; pass++)
     {
         const capmob_monomial_t *m = pass ? t->den : t->num;
         slong len = pass ? t->den_len : t->num_len, k;
+        int i, nt = 0;
+        dtriple_t *v = flint_calloc(len * MAXDEG, sizeof(dtriple_t));
+        for (k = 0; k < len; k++)
+        {
+            if (m[k].C >= DT_C || m[k].x >= DT_U || m[k].n >= MAXDEG || m[k].alpha > 3 || m[k].alphaB > 3)
+                flint_abort();                /* a table outside what this was written for */
+            for (i = 0; i < nt; i++)
+                if (v[i].n == m[k].n && v[i].j == m[k].alpha && v[i].k == m[k].alphaB)
+                    break;
+            if (i == nt)
+            {
+                v[nt].n = m[k].n; v[nt].j = m[k].alpha; v[nt].k = m[k].alphaB;
+                nt++;
+            }
+            v[i].c[m[k].C][m[k].x] += m[k].coef;
+        }
+        if (d->factored)
+        {
+            /* the same triples' n-polynomials divided by the factor: for each
+               (j, k, l, m) the coefficients over n, divided exactly */
+            dtriple_t *w = flint_calloc(len * MAXDEG, sizeof(dtriple_t));
+            int nw = 0, jj, kk, l, mm, e;
+            for (jj = 0; jj <= 3; jj++)
+                for (kk = 0; kk <= 3; kk++)
+                    for (l = 0; l < DT_C; l++)
+                        for (mm = 0; mm < DT_U; mm++)
+                        {
+                            fmpz_poly_t P, Q;
+                            fmpz_poly_init(P); fmpz_poly_init(Q);
+                            for (i = 0; i < nt; i++)
+                                if (v[i].j == jj && v[i].k == kk && v[i].c[l][mm] != 0)
+                                    fmpz_poly_set_coeff_si(P, v[i].n, (slong) v[i].c[l][mm]);
+                            if (!fmpz_poly_is_zero(P))
+                            {
+                                if (!fmpz_poly_divides(Q, P, factor + pass))
+                                    flint_abort();    /* checked above */
+                                for (e = 0; e < fmpz_poly_length(Q); e++)
+                                {
+                                    slong c = fmpz_get_si(Q->coeffs + e);
+                                    if (c == 0)
+                                        continue;
+                                    for (i = 0; i < nw; i++)
+                                        if (w[i].n == e && w[i].j == jj && w[i].k == kk)
+                                            break;
+                                    if (i == nw)
+                                    {
+                                        w[nw].n = e; w[nw].j = jj; w[nw].k = kk;
+                                        nw++;
+                                    }
+                                    w[i].c[l][mm] += c;
+                                }
+                            }
+                            fmpz_poly_clear(P); fmpz_poly_clear(Q);
+                        }
+            flint_free(v);
+            v = w;
+            nt = nw;
+        }
+        d->t[pass] = v;
+        d->len[pass] = nt;
+    }
+}
+
+static void
+_compile_tables(void)
+{
+    /* self: NUM = n(n+1) NUM', DEN = (2n-1)(2n+3) DEN' (tools/derive_series.py
+       shows the factors); dividing them out saves four Horner steps a term,
+       the factor n(n+1)/((2n-1)(2n+3)) is applied in the block loop */
+    fmpz_poly_struct f[2];
+    fmpz_poly_init(f + 0); fmpz_poly_init(f + 1);
+    fmpz_poly_set_coeff_si(f + 0, 2, 1);
+    fmpz_poly_set_coeff_si(f + 0, 1, 1);      /* n^2 + n */
+    fmpz_poly_set_coeff_si(f + 1, 2, 4);
+    fmpz_poly_set_coeff_si(f + 1, 1, 4);
+    fmpz_poly_set_coeff_si(f + 1, 0, -3);     /* 4n^2 + 4n - 3 */
+    _compile_one(&_dtab[0], &capmob_table_u_self, f);
+    _compile_one(&_dtab[1], &capmob_table_u_ur, NULL);
+    _compile_one(&_dtab[2], &capmob_table_u_utheta, NULL);
+    fmpz_poly_clear(f + 0); fmpz_poly_clear(f + 1);
+}
+
+/* NUM and DEN of a table as polynomials in n at the point; returns 1 when
+   they are the self table's reduced NUM/(n(n+1)) and DEN/((2n-1)(2n+3)) */
+static int
+_coeffs(double complex *cn, int *dn, double complex *cd, int *dd, const capmob_series_table_t *t,
+        const dpar_t *P)
+{
+    const dtable_t *d;
+    double complex ap[4], bp[4];
+    double cu[DT_C][DT_U];
+    int pass, i, l, m;
+    pthread_once(&_dtab_once, _compile_tables);
+    d = t == &capmob_table_u_self ? &_dtab[0] : t == &capmob_table_u_ur ? &_dtab[1] : &_dtab[2];
+    ap[0] = bp[0] = 1;
+    for (i = 1; i < 4; i++)
+    {
+        ap[i] = P->ainf ? 1 : ap[i - 1] * P->alpha;
+        bp[i] = P->binf ? 1 : bp[i - 1] * P->alphaB;
+    }
+    for (l = 0; l < DT_C; l++)
+        for (m = 0; m < DT_U; m++)
+            cu[l][m] = (l ? P->C : 1) * (m == 0 ? 1 : m == 1 ? P->u : P->u * P->u);
+    for (pass = 0; pass < 2; pass++)
+    {
         double complex *c = pass ? cd : cn;
         int *deg = pass ? dd : dn;
         for (i = 0; i < MAXDEG; i++)
             c[i] = 0;
-        for (k = 0; k < len; k++)
+        for (i = 0; i < d->len[pass]; i++)
         {
-            /* the limits keep the monomials of top degree in that parameter */
-            if ((P->ainf && m[k].alpha != top_a) || (P->binf && m[k].alphaB != top_b))
+            const dtriple_t *e = d->t[pass] + i;
+            double r = 0;
+            /* the limits keep the monomials of top degree in that parameter;
+               a model without shear (bending) has no alpha (alphaB) terms */
+            if ((P->ainf && e->j != d->top_a) || (P->binf && e->k != d->top_b))
                 continue;
-            c[m[k].n] += (m[k].coef * cp[m[k].C] * up[m[k].x]) * (ap[m[k].alpha] * bp[m[k].alphaB]);
+            if ((e->j > 0 && !P->ainf && !P->shear) || (e->k > 0 && !P->binf && !P->bend))
+                continue;
+            for (l = 0; l < DT_C; l++)
+                for (m = 0; m < DT_U; m++)
+                    r += e->c[l][m] * cu[l][m];
+            c[e->n] += r * (ap[e->j] * bp[e->k]);
         }
         *deg = MAXDEG - 1;
         while (*deg > 0 && c[*deg] == 0)
             (*deg)--;
     }
+    return d->factored;
 }
 
 static double complex
@@ -113,19 +274,135 @@ _kval(const ksum_t *k)
     return (k->s[0] + k->c[0]) + I * (k->s[1] + k->c[1]);
 }
 
+/* The self series from n = 2 on, eight terms at a time (GCC vector
+   extensions, two groups of four lanes; target_clones builds an AVX2+FMA version
+   beside the baseline and picks one at load time).  Each lane runs its own
+   Horner chains for NUM and DEN (eight independent chains keep the FMA units
+   busy: one chain is latency-bound), z^n advances by z^8 per block and is
+   recomputed by pow every 64 terms (the products' rounding would grow like n
+   ulps over the 1e4-1e6 terms near the planar limit), and each lane sums
+   with Knuth's branch-free TwoSum.  Stops after a block below 2^-58 of the
+   sum, or at max_terms; returns the index past the last term summed,
+   and the last block's largest term. */
+typedef double v4d __attribute__((vector_size(32)));
+typedef long long v4di __attribute__((vector_size(32)));
+
+__attribute__((target_clones("arch=x86-64-v3", "default")))
+static long
+_self_blocks(double complex *sum, double *last, const double complex *cn, int dn,
+             const double complex *cd, int dd, int factored, double z, long max_terms)
+{
+    double nr[MAXDEG], ni[MAXDEG], dr[MAXDEG], di[MAXDEG];
+    v4d sr[2] = { { 0 }, { 0 } }, si[2] = { { 0 }, { 0 } }, er[2] = { { 0 }, { 0 } },
+        ei[2] = { { 0 }, { 0 } }, nv[2], zv[2], z8v;
+    double z4 = z * z * z * z, z8 = z4 * z4, tot, big = 0;
+    long n;
+    int i, k, g;
+    for (i = 0; i <= dn; i++)
+        nr[i] = creal(cn[i]), ni[i] = cimag(cn[i]);
+    for (i = 0; i <= dd; i++)
+        dr[i] = creal(cd[i]), di[i] = cimag(cd[i]);
+    z8v = (v4d) { z8, z8, z8, z8 };
+    zv[0] = (v4d) { z * z, z * z * z, z4, z4 * z };
+    zv[1] = zv[0] * z4;
+    nv[0] = (v4d) { 2, 3, 4, 5 };
+    nv[1] = (v4d) { 6, 7, 8, 9 };
+    for (n = 2; n + 7 <= max_terms; n += 8)
+    {
+        v4d ar[2], ai[2], br[2], bi[2], gr[2], gi[2];
+        if ((n & 63) == 2 && n > 2)
+        {
+            double p0 = pow(z, (double) n);
+            zv[0] = (v4d) { p0, p0 * z, p0 * z * z, p0 * z * z * z };
+            zv[1] = zv[0] * z4;
+        }
+        for (g = 0; g < 2; g++)
+        {
+            ar[g] = nr[dn] + (v4d) { 0 };
+            ai[g] = ni[dn] + (v4d) { 0 };
+            br[g] = dr[dd] + (v4d) { 0 };
+            bi[g] = di[dd] + (v4d) { 0 };
+        }
+        for (i = dn - 1; i >= 0; i--)
+            for (g = 0; g < 2; g++)
+            {
+                ar[g] = ar[g] * nv[g] + nr[i];
+                ai[g] = ai[g] * nv[g] + ni[i];
+            }
+        for (i = dd - 1; i >= 0; i--)
+            for (g = 0; g < 2; g++)
+            {
+                br[g] = br[g] * nv[g] + dr[i];
+                bi[g] = bi[g] * nv[g] + di[i];
+            }
+        for (g = 0; g < 2; g++)
+        {
+            /* num/den = num conj(den)/|den|^2, times z^n; then TwoSum per lane */
+            v4d f, t, bb, m2 = br[g] * br[g] + bi[g] * bi[g];
+            if (factored)             /* the factor n(n+1)/((2n-1)(2n+3)) divided out of the table */
+                f = (zv[g] * (nv[g] * (nv[g] + 1))) / (m2 * ((2 * nv[g] - 1) * (2 * nv[g] + 3)));
+            else
+                f = zv[g] / m2;
+            gr[g] = (ar[g] * br[g] + ai[g] * bi[g]) * f;
+            gi[g] = (ai[g] * br[g] - ar[g] * bi[g]) * f;
+            t = sr[g] + gr[g]; bb = t - sr[g]; er[g] += (sr[g] - (t - bb)) + (gr[g] - bb); sr[g] = t;
+            t = si[g] + gi[g]; bb = t - si[g]; ei[g] += (si[g] - (t - bb)) + (gi[g] - bb); si[g] = t;
+            zv[g] *= z8v;
+            nv[g] += 8;
+        }
+        {
+            /* the block's largest |re| + |im| against the sum's, in vector
+               operations (abs by the sign mask, max by a compare mask) */
+            const v4di absm = { INT64_MAX, INT64_MAX, INT64_MAX, INT64_MAX };
+            v4d a0 = (v4d) ((v4di) gr[0] & absm) + (v4d) ((v4di) gi[0] & absm);
+            v4d a1 = (v4d) ((v4di) gr[1] & absm) + (v4d) ((v4di) gi[1] & absm);
+            v4d sa = (v4d) ((v4di) sr[0] & absm) + (v4d) ((v4di) si[0] & absm)
+                   + (v4d) ((v4di) sr[1] & absm) + (v4d) ((v4di) si[1] & absm);
+            v4di m = a0 > a1;
+            v4d am = (v4d) ((m & (v4di) a0) | (~m & (v4di) a1));
+            big = am[0] > am[1] ? am[0] : am[1];
+            big = am[2] > big ? am[2] : big;
+            big = am[3] > big ? am[3] : big;
+            tot = (sa[0] + sa[1]) + (sa[2] + sa[3]);
+        }
+        if (zv[0][0] == 0)
+            break;
+        /* eight consecutive terms below 2^-58 of the sum: the terms decay
+           geometrically from here, so the rest is below 2^-55 of it */
+        if (big <= 0x1p-58 * tot && n > 4)
+        {
+            n += 8;
+            break;
+        }
+    }
+    {
+        /* the lanes, then their compensations */
+        double re = 0, im = 0, ce = 0, ci = 0;
+        for (g = 0; g < 2; g++)
+            for (k = 0; k < 4; k++)
+            {
+                re += sr[g][k]; im += si[g][k];
+                ce += er[g][k]; ci += ei[g][k];
+            }
+        *sum = (re + ce) + I * (im + ci);
+    }
+    *last = big;
+    return n;
+}
+
 static int
 _series(double complex *res, double *err, long *terms, int quantity, const dpar_t *P, long max_terms)
 {
     const capmob_series_table_t *t = quantity == CAPMOB_SELF ? &capmob_table_u_self
         : quantity == CAPMOB_UR ? &capmob_table_u_ur : &capmob_table_u_utheta;
     double complex cn[MAXDEG], cd[MAXDEG], g, prev = 0;
-    int dn, dd, small = 0;
+    int dn, dd, small = 0, factored;
     double z = t->j == 2 ? P->y : P->x, zn = 1, tail = 0;
     double Pm = 1, Pn = P->ct, dPm = 0, dPn = 1;       /* P_0, P_1, P'_0, P'_1 */
     ksum_t k;
     long n;
     memset(&k, 0, sizeof(k));
-    _coeffs(cn, &dn, cd, &dd, t, P);
+    factored = _coeffs(cn, &dn, cd, &dd, t, P);
     {
         /* mode 1 in closed form (the tables' limit forms are 0/0 there):
            A_0 = 0, E_1 = 2s x^3/(5(15+3s)), s = (1+2C) alpha (2x^3/15 for alpha = inf);
@@ -145,48 +422,13 @@ _series(double complex *res, double *err, long *terms, int quantity, const dpar_
     }
     if (quantity == CAPMOB_SELF)
     {
-        /* two terms an iteration: four independent Horner chains keep the
-           pipeline busy (the chains are latency-bound one at a time) */
-        for (n = 2; n + 1 <= max_terms; n += 2)
-        {
-            /* z^n by products, refreshed by pow every 64 terms: the products' rounding
-               would grow like n ulps over the 1e4-1e6 terms near the planar limit */
-            double n0 = (double) n, n1 = n0 + 1, z0 = (n & 63) == 0 ? pow(z, n0) : zn * z, z1 = z0 * z;
-            double complex a0 = cn[dn], b0 = cd[dd], a1 = cn[dn], b1 = cd[dd], g0, g1;
-            int i;
-            for (i = dn - 1; i >= 0; i--)
-            {
-                a0 = a0 * n0 + cn[i];
-                a1 = a1 * n1 + cn[i];
-            }
-            for (i = dd - 1; i >= 0; i--)
-            {
-                b0 = b0 * n0 + cd[i];
-                b1 = b1 * n1 + cd[i];
-            }
-            {
-                double r0 = creal(b0), i0 = cimag(b0), f0 = z0 / (r0 * r0 + i0 * i0);
-                double r1 = creal(b1), i1 = cimag(b1), f1 = z1 / (r1 * r1 + i1 * i1);
-                g0 = ((creal(a0) * r0 + cimag(a0) * i0) + I * (cimag(a0) * r0 - creal(a0) * i0)) * f0;
-                g1 = ((creal(a1) * r1 + cimag(a1) * i1) + I * (cimag(a1) * r1 - creal(a1) * i1)) * f1;
-            }
-            _kadd(&k, g0);
-            _kadd(&k, g1);
-            zn = z1;
-            g = g1;
-            if (zn == 0)
-                break;
-            if (fabs(creal(g0)) + fabs(cimag(g0)) + fabs(creal(g1)) + fabs(cimag(g1))
-                <= 0x1p-58 * (fabs(k.s[0]) + fabs(k.s[1])) && n > 4)
-            {
-                if (++small >= 2)
-                    break;
-            }
-            else
-                small = 0;
-            prev = g0;
-        }
-        n++;
+        double complex rest;
+        double big;
+        n = _self_blocks(&rest, &big, cn, dn, cd, dd, factored, z, max_terms);
+        _kadd(&k, rest);
+        g = big;
+        prev = big;
+        small = n < max_terms;
         goto finish;
     }
     for (n = 2; n <= max_terms; n++)

@@ -13,6 +13,9 @@ cat >"$d/s.ini" <<'INI'
 [scene]
 quantities = self
 digits = 30
+; the direct sum, which takes seconds here (the closed form would finish
+; before the kill)
+method = direct
 [grid]
 b = 1/1000, 1/2000
 h_over_b = 2
