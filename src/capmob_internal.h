@@ -2,6 +2,7 @@
 #ifndef CAPMOB_INTERNAL_H
 #define CAPMOB_INTERNAL_H
 
+#include <complex.h>
 #include "capmob.h"
 #include "acb_poly.h"
 #include "acb_hypgeom.h"
@@ -115,5 +116,13 @@ int _capmob_pair_pass(acb_t res, const capmob_params_t par, slong prec);
 int _capmob_planar_pass(acb_t res, const capmob_point_t p, slong prec);
 void _capmob_planar_shear(acb_t res, const arb_t b_over_h, const arb_t beta, slong prec);
 void _capmob_planar_bending(acb_t res, const arb_t b_over_h, const arb_t betaB, slong prec);
+
+/* The double engine's tail sum_{n>=N0} s^n z^n F(n) near z -> 1 by Euler-Maclaurin
+   (src/double_em.c); F = NUM/DEN from complex coefficients (factored: the
+   self table's n(n+1)/((2n-1)(2n+3)) divided out); an estimate in *err. */
+double complex _capmob_d_eexpint(int s, double complex z);
+int _capmob_d_em_tail(double complex *res, double *err, const double complex *cn, int dn,
+                      const double complex *cd, int dd, int factored, double z, double one_minus_z,
+                      int sign, long N0);
 
 #endif

@@ -26,12 +26,19 @@
 #include "flint/fmpz_poly.h"
 
 #define MAXDEG 24
+/* past this many direct terms (for 2^-55), the Euler-Maclaurin tail from n = EM_N0 */
+#define EM_THRESHOLD 1500
+#define EM_N0 26
+#ifndef CAPMOB_EM_TAIL
+#define CAPMOB_EM_TAIL _capmob_d_em_tail
+#endif
 
 typedef struct
 {
     double x, y, u, b, h, C, ct, st;
     double complex alpha, alphaB;
     int ainf, binf, shear, bend, pole, real;
+    int em_off;                 /* 1: the direct sum even near the planar limit */
 }
 dpar_t;
 
@@ -391,13 +398,14 @@ _self_blocks(double complex *sum, double *last, const double complex *cn, int dn
 }
 
 static int
-_series(double complex *res, double *err, long *terms, int quantity, const dpar_t *P, long max_terms)
+_series(double complex *res, double *err, long *terms, int quantity, const dpar_t *P, long max_terms_in)
 {
+    long max_terms = max_terms_in;
     const capmob_series_table_t *t = quantity == CAPMOB_SELF ? &capmob_table_u_self
         : quantity == CAPMOB_UR ? &capmob_table_u_ur : &capmob_table_u_utheta;
     double complex cn[MAXDEG], cd[MAXDEG], g, prev = 0;
-    int dn, dd, small = 0, factored;
-    double z = t->j == 2 ? P->y : P->x, zn = 1, tail = 0;
+    int dn, dd, small = 0, factored, em;
+    double z = t->j == 2 ? P->y : P->x, zn = 1, tail = 0, absum = 0;
     double Pm = 1, Pn = P->ct, dPm = 0, dPn = 1;       /* P_0, P_1, P'_0, P'_1 */
     ksum_t k;
     long n;
@@ -420,6 +428,12 @@ _series(double complex *res, double *err, long *terms, int quantity, const dpar_
         _kadd(&k, g);
         zn = z;
     }
+    /* near the planar limit: the first terms, then Euler-Maclaurin
+       (src/double_em.c), for self and for U_r at the poles */
+    em = !P->em_off && (quantity == CAPMOB_SELF || (quantity == CAPMOB_UR && P->pole))
+        && 38 / (-log1p(-(t->j == 2 ? P->u : P->h * P->x))) > EM_THRESHOLD;
+    if (em)
+        max_terms = EM_N0 - 1;
     if (quantity == CAPMOB_SELF)
     {
         double complex rest;
@@ -453,6 +467,7 @@ _series(double complex *res, double *err, long *terms, int quantity, const dpar_
             g = ((creal(nu_) * dr + cimag(nu_) * di) + I * (cimag(nu_) * dr - creal(nu_) * di)) * f;
         }
         _kadd(&k, g);
+        absum += fabs(creal(g)) + fabs(cimag(g));
         if (zn == 0)
             break;
         /* three terms running below 2^-58 of the sum (terms decay like z^n n^k);
@@ -468,6 +483,35 @@ _series(double complex *res, double *err, long *terms, int quantity, const dpar_
     }
 finish:
     *terms = n;
+    if (em)
+    {
+        double complex rest;
+        double eem;
+        int st = CAPMOB_EM_TAIL(&rest, &eem, cn, dn, cd, dd, factored, z,
+                                   t->j == 2 ? P->u : P->h * P->x, quantity == CAPMOB_SELF ? 1 : (P->ct > 0 ? 1 : -1),
+                                   EM_N0);
+        if (st == CAPMOB_ERR_INPUT)
+        {
+            /* a pole of F near the summation range: Euler-Maclaurin is not
+               safe there; sum directly (as far from the planar limit) */
+            dpar_t Q = *P;
+            Q.em_off = 1;
+            return _series(res, err, terms, quantity, &Q, max_terms_in);
+        }
+        _kadd(&k, rest);
+        *res = _kval(&k);
+        if (quantity == CAPMOB_SELF)
+        {
+            *res *= 0.75 * P->b;
+            eem *= 0.75 * P->b;
+        }
+        else
+            *res = -*res;
+        /* the head's rounding (a few ulps of each of its 25 terms, which cancel
+           at theta = pi: their sum of moduli counts) and the tail's estimate */
+        *err = 0x1p-52 * (16 * cabs(*res) + 8 * absum) + eem;
+        return st == CAPMOB_OK && isfinite(creal(*res)) && isfinite(cimag(*res)) ? CAPMOB_OK : CAPMOB_ERR_SINGULAR;
+    }
     {
         /* stopped by max_terms, not by convergence: estimate the rest as a
            geometric series from the last term, with the n^k growth of F,
@@ -490,9 +534,9 @@ finish:
     return isfinite(creal(*res)) && isfinite(cimag(*res)) ? CAPMOB_OK : CAPMOB_ERR_SINGULAR;
 }
 
-/* e^z E_s(z), |arg z| < pi */
-static double complex
-_eexpint(int s, double complex z)
+/* e^z E_s(z), |arg z| < pi (also used by src/double_em.c) */
+double complex
+_capmob_d_eexpint(int s, double complex z)
 {
     double complex r;
     int k;
@@ -682,7 +726,7 @@ capmob_d_eval(int quantity, const capmob_point_t p, double *err, long *terms, in
                 bB = cbrt(8 * fmpq_get_d(p->beta) * (1 + P.C) / (3 * fmpq_get_d(p->EB)));
         }
         if (sh)
-            r += -9.0 / 16 * bh * _eexpint(4, I * beta);
+            r += -9.0 / 16 * bh * _capmob_d_eexpint(4, I * beta);
         if (be)
             r += _planar_bending_q(bh, bB);
         e = 64 * 0x1p-53 * cabs(r);

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The double engine against every golden table (reference_data/), stiff cases
-# included: worst error at most 1e-13 relative to |z|, measured with capmob
-# verify (the tables are read, not values copied into this test).
+# and the planar-limit rows (b = 1e-6, 1e-8) included: worst error at most
+# 1e-13 relative to |z|, measured with capmob verify, and no value declined
+# (the tables are read, not values copied into this test).
 # Usage: double.sh PATH/TO/capmob SOURCE_DIR
 set -u
 capmob=$1 src=$2
@@ -15,7 +16,11 @@ for dir in "$src"/reference_data/*/; do
     fi
     for t in "$dir"/*.csv; do
         q=$(basename "$t")
-        if "$capmob" verify "$t" "$d/$name/$q" --rel-tol 1e-13 --declined-ok >"$d/out" 2>&1; then
+        # every value within 1e-13; --declined-ok so that a value the engine
+        # would refuse is reported as such (and checked to be honest), and
+        # then the count of declined values must be 0 as well
+        if "$capmob" verify "$t" "$d/$name/$q" --rel-tol 1e-13 --declined-ok >"$d/out" 2>&1 \
+            && grep -q "^declined: 0 values" "$d/out"; then
             pass=$((pass + 1)); echo "$name/$q: $(grep '^column' "$d/out" | sed 's/ at .*//' | tr '\n' ';') $(grep "^declined" "$d/out")"
         else
             fail=$((fail + 1)); echo "FAIL: $name/$q"; head -20 "$d/out"
