@@ -67,10 +67,10 @@ _bench_point(const char *b, const char *beta, const char *EB, slong digits, int 
 static void
 _bench_engines(int quick)
 {
-    static const char *bs[3] = { "1/10", "1/100", "1/1000" };
+    static const char *bs[4] = { "1/10", "1/100", "1/1000", "1/1000000" };
     int i;
     printf("\nengine,b,h,beta,digits,median_seconds,evals_per_second,rel_error_vs_certified,terms\n");
-    for (i = 0; i < 3; i++)
+    for (i = 0; i < 4; i++)
     {
         capmob_point_t p;
         capmob_tol_t tol;
@@ -90,7 +90,7 @@ _bench_engines(int quick)
         capmob_tol_set_digits(tol, 30);
         capmob_eval(ref, info, CAPMOB_SELF, p, tol);
         /* arb at 30 digits */
-        reps = quick ? 3 : (i == 2 ? 5 : 51);
+        reps = quick ? 3 : (i == 2 ? 21 : 51);
         for (r = 0; r < reps; r++)
         {
             double t0 = cli_now();
@@ -102,14 +102,21 @@ _bench_engines(int quick)
         printf("arb,%s,2b,1,30,%.3e,%.3g,certified (radius %.1e),%ld\n", bs[i], med, 1 / med,
                mag_get_d(arb_radref(acb_realref(ref))) / fabs(arf_get_d(arb_midref(acb_realref(ref)), ARF_RND_NEAR)),
                (long) info->terms);
-        /* mpfr at 30 digits (2 x 100 + 64 bits, as --engine mpfr) */
+        /* mpfr at 30 digits (2 x 100 + 64 bits, as --engine mpfr); it sums
+           directly, 3e7 terms at b = 1e-6: not run there */
         reps = quick ? 1 : (i == 2 ? 3 : 11);
+        if (i == 3)
+            reps = 0;
         for (r = 0; r < reps; r++)
         {
             double rad, t0 = cli_now();
             capmob_mpfr_eval(v, &rad, &terms, CAPMOB_SELF, p, 2 * 100 + 64);
             t[r] = cli_now() - t0;
         }
+        if (i == 3)
+            printf("mpfr,%s,2b,1,30,,,not run (direct sum: 3e7 terms),\n", bs[i]);
+        else
+        {
         qsort(t, reps, sizeof(double), _cmp);
         med = t[reps / 2];
         acb_sub(v, v, ref, 256);
@@ -123,6 +130,7 @@ _bench_engines(int quick)
             mag_clear(zm);
         }
         printf("mpfr,%s,2b,1,30,%.3e,%.3g,%.2e,%ld\n", bs[i], med, 1 / med, err, terms);
+        }
         /* double */
         {
             int n = quick ? 100 : (i == 0 ? 200000 : i == 1 ? 20000 : 2000), k;
