@@ -251,7 +251,7 @@ cmd_report(int argc, char **argv)
             arf_set_d(arb_midref(acb_realref(z)), creal(v));
             arf_set_d(arb_midref(acb_imagref(z)), cimag(v));
             err = _rel_error(z, ref);
-            printf("double,direct,1/%ld,16,%.3e,%.2e,%ld,53,error against arb%s\n", (long) bden[i], sec, err, terms,
+            printf("double,auto,1/%ld,16,%.3e,%.2e,%ld,53,error against arb%s\n", (long) bden[i], sec, err, terms,
                    st == CAPMOB_OK && est_err <= 1e-13 * cabs(v) ? ""
                    : " (its own estimate is above 1e-13: eval --engine double refuses)");
             if (tab != NULL)
