@@ -57,7 +57,7 @@ cmd_stability(int argc, char **argv)
             char in[512] = "";
             size_t used = 0;
             double acc, dbl_err = 0, mp_err = 0;
-            int out_of_reach;
+            int out_of_reach, dbl_ok;
             char engines[96], terms[48];
             scene_row_values(vals, rows + i, cols, nc);
             for (k = 0; k < nc; k++)
@@ -66,8 +66,13 @@ cmd_stability(int argc, char **argv)
             capmob_point_init(p);
             scene_row_point(p, rows + i, s.quantity[q], &s, msg, sizeof(msg));
             cli_eval_point(&row, s.quantity[q], p, &s.opts);
+            /* the MPFR engine sums directly; the double engine too, except for
+               self and U_r at the poles (Euler-Maclaurin near the planar limit) */
             out_of_reach = cli_direct_terms(p, s.quantity[q], s.opts.digits) > CLI_DIRECT_TERMS_MAX;
-            if (!out_of_reach)
+            dbl_ok = !out_of_reach || s.quantity[q] == CAPMOB_SELF
+                || (s.quantity[q] == CAPMOB_UR && p->has_theta
+                    && (fmpq_is_zero(p->theta) || (p->theta_pi && fmpq_is_one(p->theta))));
+            if (dbl_ok)
             {
                 /* the other engines' errors against the certified value, relative to |z| */
                 double complex dv;
@@ -81,7 +86,10 @@ cmd_stability(int argc, char **argv)
                 za = hypot(zr, zi);
                 dv = capmob_d_eval(s.quantity[q], p, &derr, &tt, &st);
                 dbl_err = za > 0 ? hypot(creal(dv) - zr, cimag(dv) - zi) / za : hypot(creal(dv), cimag(dv));
-                capmob_mpfr_eval(mv, &rad, &tt, s.quantity[q], p, 2 * (slong) (s.opts.digits * 3.33) + 64);
+                if (!out_of_reach)
+                    capmob_mpfr_eval(mv, &rad, &tt, s.quantity[q], p, 2 * (slong) (s.opts.digits * 3.33) + 64);
+                else
+                    acb_indeterminate(mv);
                 capmob_parse_rational(fq, row.re, m2, sizeof(m2));
                 arb_set_fmpq(acb_realref(ref), fq, 256);
                 capmob_parse_rational(fq, row.im, m2, sizeof(m2));
@@ -96,8 +104,11 @@ cmd_stability(int argc, char **argv)
                 }
                 acb_clear(mv); acb_clear(ref); fmpq_clear(fq);
             }
-            if (out_of_reach)
+            if (!dbl_ok)
                 snprintf(engines, sizeof(engines), "not run: %.1e terms | not run |",
+                         cli_direct_terms(p, s.quantity[q], s.opts.digits));
+            else if (out_of_reach)
+                snprintf(engines, sizeof(engines), "%.1e | not run: %.1e terms |", dbl_err,
                          cli_direct_terms(p, s.quantity[q], s.opts.digits));
             else
                 snprintf(engines, sizeof(engines), "%.1e | %.1e |", dbl_err, mp_err);

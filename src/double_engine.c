@@ -29,9 +29,6 @@
 /* past this many direct terms (for 2^-55), the Euler-Maclaurin tail from n = EM_N0 */
 #define EM_THRESHOLD 1500
 #define EM_N0 26
-#ifndef CAPMOB_EM_TAIL
-#define CAPMOB_EM_TAIL _capmob_d_em_tail
-#endif
 
 typedef struct
 {
@@ -487,7 +484,7 @@ finish:
     {
         double complex rest;
         double eem;
-        int st = CAPMOB_EM_TAIL(&rest, &eem, cn, dn, cd, dd, factored, z,
+        int st = _capmob_d_em_tail(&rest, &eem, cn, dn, cd, dd, factored, z,
                                    t->j == 2 ? P->u : P->h * P->x, quantity == CAPMOB_SELF ? 1 : (P->ct > 0 ? 1 : -1),
                                    EM_N0);
         if (st == CAPMOB_ERR_INPUT)

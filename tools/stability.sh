@@ -29,8 +29,9 @@ terms column says "(closed form)": the value comes from the partial-fraction
 sum of docs/fraction-sum.md, whose internal working precision is the bits
 column plus a guard for clustered poles; there "bits" is the caller's
 precision (91, or 182 after one doubling) and "lost" is not a loss of the
-method. The double and MPFR engines sum directly and are not run where that
-needs more than 2e6 terms.
+method. The MPFR engine sums directly and is not run where that needs more
+than 2e6 terms; nor is the double engine, except for self and ur at the poles,
+which it sums near the planar limit by Euler-Maclaurin (docs/double-engine.md).
 
 MD
 cat "$rows"
@@ -74,9 +75,11 @@ cat <<'MD'
 - ur and utheta away from the poles theta = 0, pi still use the direct sum
   near the planar limit (~ln(1/eps)/h terms): b = 1e-6 at theta = pi/2 takes
   minutes, so the scene has no such row (issue 6 notes).
-- The double and MPFR engines sum directly: past 2e6 terms (h < 2e-5 at 20
-  digits) they are not run here, and the double engine's own error estimate
-  makes `--engine double` refuse for h < 0.002 (docs/double-engine.md).
+- The MPFR engine sums directly: past 2e6 terms (h < 2e-5 at 20 digits) it
+  is not run here. The double engine reaches 1e-16..1e-15 on every planar row
+  (self, ur at the poles); ur and utheta elsewhere it still sums directly, and
+  its own error estimate makes `--engine double` refuse them for h < 0.002
+  (docs/double-engine.md).
 - Cramer's rule in the per-mode system loses about 3.5 log2(n) bits at mode n
   (docs/self-mobility.md); it shows in the direct sum near the planar limit
   (b = 1/1000 at 30 digits runs at 248 bits after one doubling).
