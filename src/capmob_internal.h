@@ -121,6 +121,17 @@ void _capmob_planar_bending(acb_t res, const arb_t b_over_h, const arb_t betaB, 
    (src/double_em.c); F = NUM/DEN from complex coefficients (factored: the
    self table's n(n+1)/((2n-1)(2n+3)) divided out); an estimate in *err. */
 double complex _capmob_d_eexpint(int s, double complex z);
+
+/* sum_i c_i x^i, complex coefficients, real x (Horner) */
+static inline double complex
+_capmob_d_horner(const double complex *c, int deg, double x)
+{
+    double complex s = c[deg];
+    int i;
+    for (i = deg - 1; i >= 0; i--)
+        s = s * x + c[i];
+    return s;
+}
 int _capmob_d_em_tail(double complex *res, double *err, const double complex *cn, int dn,
                       const double complex *cd, int dd, int factored, double z, double one_minus_z,
                       int sign, long N0);

@@ -62,6 +62,20 @@ _bench_point(const char *b, const char *beta, const char *EB, slong digits, int 
     return status;
 }
 
+/* |v - ref| / |ref| of a double complex against a certified value */
+static double
+_rel_err(double complex v, const acb_t ref)
+{
+    mag_t zm;
+    double e = hypot(creal(v) - arf_get_d(arb_midref(acb_realref(ref)), ARF_RND_NEAR),
+                     cimag(v) - arf_get_d(arb_midref(acb_imagref(ref)), ARF_RND_NEAR));
+    mag_init(zm);
+    acb_get_mag_lower(zm, ref);
+    e /= mag_get_d(zm);
+    mag_clear(zm);
+    return e;
+}
+
 /* the engines side by side: time per evaluation and error against the
    certified value, at b, h = 2b, beta = 1, C = 1 */
 static void
@@ -150,15 +164,7 @@ _bench_engines(int quick)
             }
             qsort(t, reps, sizeof(double), _cmp);
             med = t[reps / 2];
-            e = hypot(creal(dv) - arf_get_d(arb_midref(acb_realref(ref)), ARF_RND_NEAR),
-                      cimag(dv) - arf_get_d(arb_midref(acb_imagref(ref)), ARF_RND_NEAR));
-            {
-                mag_t zm;
-                mag_init(zm);
-                acb_get_mag_lower(zm, ref);
-                e /= mag_get_d(zm);
-                mag_clear(zm);
-            }
+            e = _rel_err(dv, ref);
             printf("double,%s,2b,1,16,%.3e,%.3g,%.2e,%ld%s\n", bs[i], med, 1 / med, e, terms, creal(acc) == 0.12345 ? " " : "");
             /* the C API for simulations, from doubles: capmob_d_self(b, h, C, alpha, alphaB) */
             {
@@ -174,15 +180,7 @@ _bench_engines(int quick)
                 qsort(t, reps, sizeof(double), _cmp);
                 med = t[reps / 2];
                 dv = capmob_d_self(bd, hd, 1.0, al, 0);
-                e = hypot(creal(dv) - arf_get_d(arb_midref(acb_realref(ref)), ARF_RND_NEAR),
-                          cimag(dv) - arf_get_d(arb_midref(acb_imagref(ref)), ARF_RND_NEAR));
-                {
-                    mag_t zm;
-                    mag_init(zm);
-                    acb_get_mag_lower(zm, ref);
-                    e /= mag_get_d(zm);
-                    mag_clear(zm);
-                }
+                e = _rel_err(dv, ref);
                 printf("double capmob_d_self,%s,2b,1,16,%.3e,%.3g,%.2e,%ld%s\n", bs[i], med, 1 / med, e, terms,
                        creal(acc) == 0.12345 ? " " : "");
             }

@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "cli.h"
+#include "output.h"
 
 static void
 _point(capmob_point_t p, const fmpq_t b, int model, const fmpq_t beta)
@@ -45,13 +46,7 @@ _plot(const char *png, const char *data)
     static const char *betas[3] = { "1/10", "1", "10" };
     FILE *g;
     int m, j;
-    if (system("command -v gnuplot >/dev/null 2>&1") != 0)
-    {
-        fprintf(stderr, "capmob: gnuplot is not installed: no PNG written (the table is complete)\n");
-        return;
-    }
-    g = popen("gnuplot", "w");
-    if (g == NULL)
+    if ((g = out_gnuplot_open()) == NULL)
         return;
     fprintf(g, "set terminal pngcairo size 1200,500 font 'sans,10'\n"
                "set output '%s'\n"
@@ -70,8 +65,7 @@ _plot(const char *png, const char *data)
                        "lc %d dt %d title '%s, beta = %s'", (m || j) ? ", " : "", data, 3 * m + j,
                     m + 1, j + 1, models[m], betas[j]);
     fprintf(g, "\nunset multiplot\n");
-    if (pclose(g) != 0)
-        fprintf(stderr, "capmob: gnuplot failed: %s may be incomplete\n", png);
+    out_gnuplot_close(g, png);
 }
 
 int
@@ -130,16 +124,8 @@ cmd_planar_study(int argc, char **argv)
             return 2;
         }
     }
-    if (png != NULL)
-    {
-        int fd = mkstemp(tmpname);
-        tab = fd >= 0 ? fdopen(fd, "w") : NULL;
-        if (tab == NULL)
-        {
-            fprintf(stderr, "capmob: error: cannot create a temporary file for the plot\n");
-            return 1;
-        }
-    }
+    if (png != NULL && (tab = out_temp_file(tmpname)) == NULL)
+        return 1;
     capmob_point_init(p); capmob_tol_init(tol); capmob_info_init(info);
     acb_init(zs); acb_init(zp);
     capmob_tol_set_digits(tol, digits);

@@ -18,6 +18,7 @@
 #include <string.h>
 #include <complex.h>
 #include "cli.h"
+#include "output.h"
 
 #define REPORT_MAX_TERMS 300000
 
@@ -95,13 +96,7 @@ static void
 _plot(const char *png, const char *data)
 {
     FILE *g;
-    if (system("command -v gnuplot >/dev/null 2>&1") != 0)
-    {
-        fprintf(stderr, "capmob: gnuplot is not installed: no PNG written (the table is complete)\n");
-        return;
-    }
-    g = popen("gnuplot", "w");
-    if (g == NULL)
+    if ((g = out_gnuplot_open()) == NULL)
         return;
     fprintf(g, "set terminal pngcairo size 1000,650 font 'sans,10'\n"
                "set output '%s'\n"
@@ -112,8 +107,7 @@ _plot(const char *png, const char *data)
                "set title 'self at h = 2b, beta = 1: error against run time'\n"
                "plot for [i=0:*] '%s' index i using 2:3 with linespoints title columnheader(1)\n",
             png, data);
-    if (pclose(g) != 0)
-        fprintf(stderr, "capmob: gnuplot failed: %s may be incomplete\n", png);
+    out_gnuplot_close(g, png);
 }
 
 int
@@ -145,16 +139,8 @@ cmd_report(int argc, char **argv)
             return f == stdout ? 0 : 2;
         }
     }
-    if (png != NULL)
-    {
-        int fd = mkstemp(tmpname);
-        tab = fd >= 0 ? fdopen(fd, "w") : NULL;
-        if (tab == NULL)
-        {
-            fprintf(stderr, "capmob: error: cannot create a temporary file for the plot\n");
-            return 1;
-        }
-    }
+    if (png != NULL && (tab = out_temp_file(tmpname)) == NULL)
+        return 1;
     capmob_point_init(p); capmob_info_init(info);
     acb_init(ref); acb_init(z);
     printf("engine,method,b,digits_asked,median_seconds,achieved_rel_error,terms,prec,note\n");

@@ -47,21 +47,11 @@ typedef struct
 }
 em_t;
 
-static double complex
-_horner(const double complex *c, int deg, double x)
-{
-    double complex s = c[deg];
-    int i;
-    for (i = deg - 1; i >= 0; i--)
-        s = s * x + c[i];
-    return s;
-}
-
 /* g(x) = e^{-tau x} F(x) */
 static double complex
 _g(const em_t *e, double x)
 {
-    double complex num = _horner(e->cn, e->dn, x), den = _horner(e->cd, e->dd, x);
+    double complex num = _capmob_d_horner(e->cn, e->dn, x), den = _capmob_d_horner(e->cd, e->dd, x);
     double w = exp(-e->tau * x), m = creal(den) * creal(den) + cimag(den) * cimag(den);
     if (e->factored)
         w *= x * (x + 1) / ((2 * x - 1) * (2 * x + 3));

@@ -239,16 +239,6 @@ _coeffs(double complex *cn, int *dn, double complex *cd, int *dd, const capmob_s
     return d->factored;
 }
 
-static double complex
-_horner(const double complex *c, int deg, double n)
-{
-    double complex s = c[deg];
-    int i;
-    for (i = deg - 1; i >= 0; i--)
-        s = s * n + c[i];
-    return s;
-}
-
 /* Neumaier's compensated sum, per component */
 typedef struct
 {
@@ -459,7 +449,7 @@ _series(double complex *res, double *err, long *terms, int quantity, const dpar_
         {
             /* num/den as num conj(den)/|den|^2: no call to the library's careful
                complex division, whose range protection is not needed here */
-            double complex nu_ = _horner(cn, dn, (double) n), de = _horner(cd, dd, (double) n);
+            double complex nu_ = _capmob_d_horner(cn, dn, (double) n), de = _capmob_d_horner(cd, dd, (double) n);
             double dr = creal(de), di = cimag(de), m2 = dr * dr + di * di, f = zn * w / m2;
             g = ((creal(nu_) * dr + cimag(nu_) * di) + I * (cimag(nu_) * dr - creal(nu_) * di)) * f;
         }

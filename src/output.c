@@ -111,3 +111,35 @@ out_mkdir(const char *dir, char *msg, size_t msglen)
         }
     return 0;
 }
+
+FILE *
+out_gnuplot_open(void)
+{
+    FILE *g;
+    if (system("command -v gnuplot >/dev/null 2>&1") != 0)
+    {
+        fprintf(stderr, "capmob: gnuplot is not installed: no PNG written (the table is complete)\n");
+        return NULL;
+    }
+    g = popen("gnuplot", "w");
+    if (g == NULL)
+        fprintf(stderr, "capmob: cannot start gnuplot: no PNG written (the table is complete)\n");
+    return g;
+}
+
+void
+out_gnuplot_close(FILE *g, const char *png)
+{
+    if (pclose(g) != 0)
+        fprintf(stderr, "capmob: gnuplot failed: %s may be incomplete\n", png);
+}
+
+FILE *
+out_temp_file(char *name_template)
+{
+    int fd = mkstemp(name_template);
+    FILE *f = fd >= 0 ? fdopen(fd, "w") : NULL;
+    if (f == NULL)
+        fprintf(stderr, "capmob: error: cannot create a temporary file (%s)\n", name_template);
+    return f;
+}

@@ -20,4 +20,14 @@ void out_date(char buf[32]);
 /* mkdir -p; 0 or -1 with a message */
 int out_mkdir(const char *dir, char *msg, size_t msglen);
 
+/* A pipe to gnuplot (an optional dependency), or NULL after saying on stderr
+   that no PNG is written; close it with out_gnuplot_close, which reports a
+   failed plot of png. */
+#include <stdio.h>
+FILE *out_gnuplot_open(void);
+/* A temporary file from a mkstemp template (rewritten in place), open for
+   writing; NULL after a message on stderr. */
+FILE *out_temp_file(char *name_template);
+void out_gnuplot_close(FILE *g, const char *png);
+
 #endif

@@ -44,6 +44,32 @@ set_bh(capmob_point_t p, slong den)
     fmpq_set_si(p->h, 2, den);
 }
 
+/* b = 1/den, h = 2b, C = 1 and the membrane of a model at beta (betaB) = 1:
+   0 shear, 1 bending, 2 both (EB = 1) */
+static void
+set_model(capmob_point_t p, slong den, int model)
+{
+    fmpq_t one;
+    fmpq_init(one);
+    fmpq_one(one);
+    set_bh(p, den);
+    fmpq_one(p->C);
+    p->alpha_inf = p->alphaB_inf = 0;
+    fmpq_zero(p->alpha_re); fmpq_zero(p->alpha_im);
+    fmpq_zero(p->alphaB_re); fmpq_zero(p->alphaB_im);
+    p->has_beta = p->has_EB = p->has_betaB = 0;
+    if (model == 0)
+        capmob_point_set_beta(p, one);
+    else if (model == 1)
+        capmob_point_set_betaB(p, one);
+    else
+    {
+        capmob_point_set_beta(p, one);
+        capmob_point_set_beta_EB(p, one, one);
+    }
+    fmpq_clear(one);
+}
+
 /* direct and fraction overlap, both certified to `digits` */
 static void
 check_overlap_q(int quantity, const capmob_point_t p, slong digits)
@@ -90,20 +116,7 @@ main(void)
     for (den = 100; den <= 10000; den *= 10)
         for (model = 0; model < 3; model++)
         {
-            set_bh(p, den);
-            fmpq_one(p->C);
-            p->alpha_inf = p->alphaB_inf = 0;
-            fmpq_zero(p->alpha_re); fmpq_zero(p->alpha_im);
-            fmpq_zero(p->alphaB_re); fmpq_zero(p->alphaB_im);
-            if (model == 0)
-                capmob_point_set_beta(p, one);
-            else if (model == 1)
-                capmob_point_set_betaB(p, one);
-            else
-            {
-                capmob_point_set_beta(p, one);
-                capmob_point_set_beta_EB(p, one, one);
-            }
+            set_model(p, den, model);
             /* 30 digits at 1e-2, 1e-3; 15 at 1e-4 (the direct sum's cost) */
             check_overlap(p, den < 10000 ? 30 : 15);
         }
@@ -124,20 +137,7 @@ main(void)
         for (model = 0; model < 3; model++)
             for (i = 0; i < 2; i++)
             {
-                set_bh(p, 2 * den);
-                fmpq_one(p->C);
-                p->alpha_inf = p->alphaB_inf = 0;
-                fmpq_zero(p->alpha_re); fmpq_zero(p->alpha_im);
-                fmpq_zero(p->alphaB_re); fmpq_zero(p->alphaB_im);
-                if (model == 0)
-                    capmob_point_set_beta(p, one);
-                else if (model == 1)
-                    capmob_point_set_betaB(p, one);
-                else
-                {
-                    capmob_point_set_beta(p, one);
-                    capmob_point_set_beta_EB(p, one, one);
-                }
+                set_model(p, 2 * den, model);
                 p->has_theta = 1;
                 fmpq_set_si(p->theta, i, 1);    /* 0, or 1 times pi */
                 p->theta_pi = i;
@@ -151,19 +151,7 @@ main(void)
         {
             acb_t lo, hi;
             acb_init(lo); acb_init(hi);
-            set_bh(p, 1000000);
-            p->alpha_inf = p->alphaB_inf = 0;
-            fmpq_zero(p->alpha_re); fmpq_zero(p->alpha_im);
-            fmpq_zero(p->alphaB_re); fmpq_zero(p->alphaB_im);
-            if (model == 0)
-                capmob_point_set_beta(p, one);
-            else if (model == 1)
-                capmob_point_set_betaB(p, one);
-            else
-            {
-                capmob_point_set_beta(p, one);
-                capmob_point_set_beta_EB(p, one, one);
-            }
+            set_model(p, 1000000, model);
             p->has_theta = 1;
             fmpq_set_si(p->theta, i, 1);
             p->theta_pi = i;
@@ -220,21 +208,7 @@ main(void)
         capmob_point_t q;
         arb_t d;
         capmob_point_init(q); arb_init(d);
-        set_bh(p, 100000000);
-        fmpq_one(p->C);
-        p->alpha_inf = p->alphaB_inf = 0;
-        fmpq_zero(p->alpha_re); fmpq_zero(p->alpha_im);
-        fmpq_zero(p->alphaB_re); fmpq_zero(p->alphaB_im);
-        p->has_beta = p->has_EB = p->has_betaB = 0;
-        if (model == 0)
-            capmob_point_set_beta(p, one);
-        else if (model == 1)
-            capmob_point_set_betaB(p, one);
-        else
-        {
-            capmob_point_set_beta(p, one);
-            capmob_point_set_beta_EB(p, one, one);
-        }
+        set_model(p, 100000000, model);
         CHECKP(eval_method(z, info, p, CAPMOB_METHOD_AUTO, 20) == CAPMOB_OK, p, "b = 1e-8");
         CHECKP(info->method == CAPMOB_METHOD_FRACTION, p, "auto did not take the closed form");
         CHECKP(test_eval(w, CAPMOB_PLANAR_SELF, p, 20) == CAPMOB_OK, p, "planar-self");
