@@ -397,7 +397,7 @@ _eval_usage(FILE *f)
         "  Numbers are exact decimals (0.1 = 1/10) or rationals (2/3).\n"
         "  --method  how self is summed: direct (the series, proved tail bound), fraction\n"
         "            (a few terms, the rest in closed form; cost independent of 1/(1-xi)),\n"
-        "            auto (default: fraction when the direct sum needs more than %d terms)\n"
+        "            auto (default: fraction when the direct sum needs more than %d terms, a fifth of that for ur)\n"
         "  Prints one CSV header row and one row; exit 0 only when the tolerance is met.\n",
         CAPMOB_FRACTION_THRESHOLD);
 }

@@ -58,7 +58,10 @@ _use_fraction(const capmob_point_t p, const capmob_tol_t tol, int quantity)
         return 1;
     if (tol->method == CAPMOB_METHOD_DIRECT)
         return 0;
-    return _direct_terms_guess(p, tol, j) > CAPMOB_FRACTION_THRESHOLD;
+    /* a U_r term (Lamb coefficients, one precision doubling) costs about five
+       self terms: the closed form pays off five times sooner */
+    return _direct_terms_guess(p, tol, j) > (quantity == CAPMOB_SELF ? CAPMOB_FRACTION_THRESHOLD
+                                             : CAPMOB_FRACTION_THRESHOLD / 5);
 }
 
 static int

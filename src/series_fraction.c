@@ -279,7 +279,7 @@ _capmob_series_fraction_sum(acb_t res, slong *terms, int quantity, const capmob_
     acb_t s, p, t, r, a, z;
     arb_t u, mom, xn, yN;
     slong d = 0, j, k, n, N0 = 0, wp, tries;
-    int status = CAPMOB_OK;
+    int status = CAPMOB_OK, zero_tail = 0;
 
     acb_poly_init(num); acb_poly_init(den); acb_poly_init(Q); acb_poly_init(R);
     acb_poly_init(dden);
@@ -306,8 +306,12 @@ _capmob_series_fraction_sum(acb_t res, slong *terms, int quantity, const capmob_
     d = acb_poly_degree(den);
     if (acb_poly_is_zero(num))
     {
-        acb_zero(res);                        /* no membrane: every term is 0 */
-        goto cleanup;
+        /* every term from n = 2 on is exactly 0 (no membrane; or U_r at
+           alpha = inf, where only mode 1 moves: the rigid capsule); the head
+           n = 1 still counts */
+        zero_tail = 1;
+        N0 = 2;
+        goto head;
     }
     if (d < 1 || acb_contains_zero(den->coeffs + d) || acb_poly_degree(num) - d > 4)
     {
@@ -351,6 +355,7 @@ _capmob_series_fraction_sum(acb_t res, slong *terms, int quantity, const capmob_
         goto cleanup;
     }
 
+head:
     /* the head, n < N0, term by term */
     arb_one(xn);
     for (n = 1; n < N0 && status == CAPMOB_OK; n++)
@@ -361,6 +366,8 @@ _capmob_series_fraction_sum(acb_t res, slong *terms, int quantity, const capmob_
     }
     if (status != CAPMOB_OK)
         goto cleanup;
+    if (zero_tail)
+        goto prefactor;
 
     /* the polynomial part: sum_j Q_j sum_{n>=N0} n^j z^n */
     acb_poly_divrem(Q, R, num, den, prec);
@@ -391,6 +398,7 @@ _capmob_series_fraction_sum(acb_t res, slong *terms, int quantity, const capmob_
     arb_pow_ui(yN, zr, N0, prec);
     acb_addmul_arb(s, p, yN, prec);
 
+prefactor:
     if (quantity == CAPMOB_SELF)
     {
         /* dmu/mu0 = (3b/4) sum g_n */

@@ -143,6 +143,22 @@ main(void)
                 p->theta_pi = i;
                 check_overlap_q(CAPMOB_UR, p, 20);
             }
+    /* ... and at the limits, where every mode n >= 2 of U_r vanishes at
+       alpha = inf (the rigid capsule) and the closed form is the head alone */
+    for (model = 0; model < 2; model++)
+        for (i = 0; i < 2; i++)
+        {
+            set_model(p, 10, 0);
+            if (model == 0)
+                p->alpha_inf = 1;
+            else
+                p->alphaB_inf = 1;
+            p->has_theta = 1;
+            fmpq_set_si(p->theta, i, 1);
+            p->theta_pi = i;
+            check_overlap_q(CAPMOB_UR, p, 30);
+        }
+
     /* ... and near the plane (h = 2e-6), where the poles of bending lie at
        Re rho ~ +1e5 (Lerch arguments with large negative real part at z = -x):
        two precisions must overlap */
