@@ -132,6 +132,25 @@ main(void)
         check_overlap(p, 20);
     }
 
+    /* alphaB = inf (self), and random membranes for U_r at the poles */
+    set_model(p, 1000, 0);
+    p->alphaB_inf = 1;
+    check_overlap(p, 30);
+    for (i = 0; i < test_iterations(8); i++)
+    {
+        model = (int) n_randint(st, 5);
+        test_rand_membrane(p, st, model, -3, 1, -6, 0);
+        test_rand_fmpq(p->C, st, 0, 3);
+        test_rand_fmpq(p->h, st, 0.002, 0.02);
+        p->has_theta = 1;
+        p->theta_pi = (int) n_randint(st, 2);
+        fmpq_set_si(p->theta, p->theta_pi, 1);
+        check_overlap_q(CAPMOB_UR, p, 20);
+    }
+    p->has_theta = 0;
+    p->theta_pi = 0;
+    fmpq_zero(p->theta);
+
     /* U_r at the poles theta = 0 and pi, h = 1e-2 and 1e-3 */
     for (den = 100; den <= 1000; den *= 10)
         for (model = 0; model < 3; model++)
