@@ -77,7 +77,8 @@ _check_worker(void *arg)
                 r.n++;
             }
         capmob_point_init(p);
-        if (j->s->opts.engine != 0 && scene_row_point(p, &r, j->quantity, j->s, msg, sizeof(msg)) == 0
+        if ((j->s->opts.engine != 0 || j->s->opts.tol->method == CAPMOB_METHOD_DIRECT)
+            && scene_row_point(p, &r, j->quantity, j->s, msg, sizeof(msg)) == 0
             && cli_direct_terms(p, j->quantity, j->s->opts.digits) > CLI_DIRECT_TERMS_MAX)
         {
             /* the MPFR engine sums directly: out of its reach (b -> 0) */
@@ -119,7 +120,7 @@ cmd_check(int argc, char **argv)
 {
     const char *dir = NULL;
     size_t every = 1, t, ntab;
-    int i, jobs = 1, ret = 2, failures = 0, engine = 0;
+    int i, jobs = 1, ret = 2, failures = 0, engine = 0, method = -1;
     char path[1100], msg[1400];
     json_object *man = NULL, *sc, *tl, *v;
     scene_t s;
@@ -129,11 +130,12 @@ cmd_check(int argc, char **argv)
     {
         if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))
         {
-            printf("usage: capmob check DIR [--every K] [--jobs N] [--engine arb|mpfr]\n"
+            printf("usage: capmob check DIR [--every K] [--jobs N] [--engine arb|mpfr] [--method direct|fraction]\n"
                    "  checks the tables of a capmob run against their manifest (SHA-256) and\n"
                    "  recomputes every K-th row (default every row): the balls must overlap;\n"
                    "  with --engine mpfr the rows are recomputed by the MPFR engine (a value\n"
-                   "  and an estimated radius) and must lie within the stored balls\n");
+                   "  and an estimated radius) and must lie within the stored balls; with\n"
+                   "  --method the Arb rows use that method (direct: rows past 2e6 terms skipped)\n");
             return 0;
         }
         if (!strcmp(argv[i], "--engine") && i + 1 < argc)
@@ -143,6 +145,22 @@ cmd_check(int argc, char **argv)
             else if (strcmp(argv[i + 1], "arb"))
             {
                 snprintf(msg, sizeof(msg), "option '--engine': '%s' is not arb or mpfr", argv[i + 1]);
+                goto error;
+            }
+            i++;
+            continue;
+        }
+        if (!strcmp(argv[i], "--method") && i + 1 < argc)
+        {
+            if (!strcmp(argv[i + 1], "direct"))
+                method = CAPMOB_METHOD_DIRECT;
+            else if (!strcmp(argv[i + 1], "fraction"))
+                method = CAPMOB_METHOD_FRACTION;
+            else if (!strcmp(argv[i + 1], "auto"))
+                method = CAPMOB_METHOD_AUTO;
+            else
+            {
+                snprintf(msg, sizeof(msg), "option '--method': '%s' is not auto, direct or fraction", argv[i + 1]);
                 goto error;
             }
             i++;
@@ -191,6 +209,8 @@ cmd_check(int argc, char **argv)
         if (scene_read_text(&s, label, text, strlen(text), msg, sizeof(msg)) != 0)
             goto error;
         s.opts.engine = engine;               /* mpfr: the second opinion, recomputed without Arb */
+        if (method >= 0)
+            s.opts.tol->method = method;      /* the other Arb method, as a second route */
     }
     ntab = json_object_array_length(tl);
     for (t = 0; t < ntab; t++)
@@ -247,7 +267,7 @@ cmd_check(int argc, char **argv)
         printf("%s: SHA-256 ok, %zu of %zu rows recomputed, %zu disagree%s%s", path, j.checked, tab.nrows,
                j.bad, j.bad ? ": first " : "", j.bad ? j.first_bad : "");
         if (j.skipped)
-            printf(" (%zu rows skipped: the direct sum of this engine would need more than %.0e terms)",
+            printf(" (%zu rows skipped: the direct sum would need more than %.0e terms)",
                    j.skipped, CLI_DIRECT_TERMS_MAX);
         printf("\n");
         failures += j.bad != 0;

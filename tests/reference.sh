@@ -3,8 +3,9 @@
 # manifest keeps the text of its scene, which must be the shipped
 # scenes/NAME.ini byte for byte (regenerate after changing a scene); every
 # table's SHA-256 matches the manifest; and a sample of rows (every 7th),
-# recomputed by this build, overlaps the stored balls (capmob check); and
-# every 11th row recomputed by the MPFR engine lies within them.
+# recomputed by this build, overlaps the stored balls (capmob check); every
+# 13th row recomputed by the direct sum (the other method) overlaps them too;
+# and every 11th row recomputed by the MPFR engine lies within them.
 # Usage: reference.sh PATH/TO/capmob SOURCE_DIR
 set -u
 capmob=$1 src=$2
@@ -23,6 +24,10 @@ for dir in "$src"/reference_data/*/; do
         fail=$((fail + 1)); echo "FAIL: reference_data/$name was made from another version of scenes/$name.ini: regenerate it"; fi
     if "$capmob" check "$dir" --every 7 --jobs 2 >"$log" 2>&1; then pass=$((pass + 1)); else
         fail=$((fail + 1)); echo "FAIL: capmob check $dir"; cat "$log"; fi
+    # the other Arb method: rows made by the closed form (docs/fraction-sum.md)
+    # recomputed by the direct sum with its tail bound, every 13th row
+    if "$capmob" check "$dir" --every 13 --jobs 2 --method direct >"$log" 2>&1; then pass=$((pass + 1)); else
+        fail=$((fail + 1)); echo "FAIL: capmob check $dir --method direct"; cat "$log"; fi
     # the second opinion: the MPFR engine (no Arb) on every 11th row
     if "$capmob" check "$dir" --every 11 --jobs 2 --engine mpfr >"$log" 2>&1; then pass=$((pass + 1)); else
         fail=$((fail + 1)); echo "FAIL: capmob check $dir --engine mpfr"; cat "$log"; fi
