@@ -52,16 +52,19 @@ static int
 _use_fraction(const capmob_point_t p, const capmob_tol_t tol, int quantity)
 {
     int j = quantity == CAPMOB_SELF ? 2 : 1;
-    if (!(quantity == CAPMOB_SELF || (quantity == CAPMOB_UR && _at_pole(p))))
-        return 0;                             /* no closed form (yet): direct */
+    if (!(quantity == CAPMOB_SELF || quantity == CAPMOB_UR || quantity == CAPMOB_UTHETA))
+        return 0;                             /* closed forms anyway */
     if (tol->method == CAPMOB_METHOD_FRACTION)
         return 1;
     if (tol->method == CAPMOB_METHOD_DIRECT)
         return 0;
     /* a U_r term (Lamb coefficients, one precision doubling) costs about five
-       self terms: the closed form pays off five times sooner */
-    return _direct_terms_guess(p, tol, j) > (quantity == CAPMOB_SELF ? CAPMOB_FRACTION_THRESHOLD
-                                             : CAPMOB_FRACTION_THRESHOLD / 5);
+       self terms: at the poles the closed form pays off five times sooner;
+       elsewhere it integrates once per pole (20-300 ms), five times later */
+    if (quantity == CAPMOB_SELF)
+        return _direct_terms_guess(p, tol, j) > CAPMOB_FRACTION_THRESHOLD;
+    return _direct_terms_guess(p, tol, j) > (_at_pole(p) ? CAPMOB_FRACTION_THRESHOLD / 5
+                                             : 5 * CAPMOB_FRACTION_THRESHOLD);
 }
 
 static int
@@ -206,9 +209,24 @@ capmob_eval_deformation(acb_t ur, acb_t ut, capmob_info_t info, const capmob_poi
         return status;
     if (_use_fraction(p, tol, CAPMOB_UR))
     {
-        /* at a pole U_theta is exactly 0 and U_r has a closed form */
-        acb_zero(ut);
-        return capmob_eval(ur, info, CAPMOB_UR, p, tol);
+        /* the closed form, one quantity at a time (at a pole U_theta is exactly 0) */
+        capmob_info_t it;
+        if (_at_pole(p))
+        {
+            acb_zero(ut);
+            return capmob_eval(ur, info, CAPMOB_UR, p, tol);
+        }
+        status = capmob_eval(ur, info, CAPMOB_UR, p, tol);
+        if (status != CAPMOB_OK)
+            return status;
+        capmob_info_init(it);
+        status = capmob_eval(ut, it, CAPMOB_UTHETA, p, tol);
+        info->terms = FLINT_MAX(info->terms, it->terms);
+        info->prec = FLINT_MAX(info->prec, it->prec);
+        if (status != CAPMOB_OK)
+            snprintf(info->reason, sizeof(info->reason), "%s", it->reason);
+        capmob_info_clear(it);
+        return status;
     }
     acb_init(res + 0); acb_init(res + 1); mag_init(tails + 0); mag_init(tails + 1);
     capmob_params_init(par);

@@ -24,6 +24,8 @@
 #include <math.h>
 #include <stdlib.h>
 #include "acb_dirichlet.h"
+#include "acb_calc.h"
+#include "arb_hypgeom.h"
 #include "capmob_internal.h"
 
 /* Encloses the roots of P, a polynomial of degree d >= 1 with ball
@@ -247,24 +249,320 @@ _fraction_polys(acb_poly_t num, acb_poly_t den, arb_t u, const capmob_series_tab
     _capmob_table_poly_var(den, tab->den, tab->den_len, par, top_a, top_b, u, wp);
 }
 
-/* term n < N0 of a series, without its prefactor: self, or U_r at a pole,
-   where P_n(cos theta) = (cos theta)^n = (+-1)^n */
+/* W_n of the deformation series at cos(theta) = c: P_n(c) for U_r,
+   dP_n/dtheta = -sin(theta) P_n'(c) for U_theta */
+static void
+_legendre_w(arb_t w, int quantity, slong n, const capmob_params_t par, slong prec)
+{
+    arb_t P, dP;
+    arb_init(P); arb_init(dP);
+    arb_hypgeom_legendre_p_ui(P, dP, n, par->cos_theta, prec);
+    if (quantity == CAPMOB_UR)
+        arb_swap(w, P);
+    else
+    {
+        arb_mul(w, dP, par->sin_theta, prec);
+        arb_neg(w, w);
+    }
+    arb_clear(P); arb_clear(dP);
+}
+
+/* term n < N0 of a series, without its prefactor: self, U_r
+   ((nu/2) a_n + n b_n) P_n, or U_theta ((n+3)/2 a_n + b_n) dP_n/dtheta */
 static int
 _head_term(acb_t g, int quantity, slong n, const capmob_params_t par, const arb_t xn, slong prec)
 {
     acb_t a, b;
+    arb_t w;
     int status;
     if (quantity == CAPMOB_SELF)
         return _capmob_self_term(g, n, par, xn, prec);
-    acb_init(a); acb_init(b);
+    acb_init(a); acb_init(b); arb_init(w);
     status = capmob_lamb_coeffs(a, b, n, par, xn, prec);
-    acb_mul_si(a, a, n * (n + 1), prec);
-    acb_mul_2exp_si(a, a, -1);
-    acb_addmul_si(a, b, n, prec);
-    if (n % 2 == 1 && arb_is_negative(par->cos_theta))
-        acb_neg(a, a);
-    acb_swap(g, a);
-    acb_clear(a); acb_clear(b);
+    if (quantity == CAPMOB_UR)
+    {
+        acb_mul_si(a, a, n * (n + 1), prec);
+        acb_mul_2exp_si(a, a, -1);
+        acb_addmul_si(a, b, n, prec);
+    }
+    else
+    {
+        acb_mul_si(a, a, n + 3, prec);
+        acb_mul_2exp_si(a, a, -1);
+        acb_add(a, a, b, prec);
+    }
+    _legendre_w(w, quantity, n, par, prec);
+    acb_mul_arb(g, a, w, prec);
+    acb_clear(a); acb_clear(b); arb_clear(w);
+    return status;
+}
+
+/* ---- the deformation away from the poles (docs/fraction-sum.md, "U_r and
+   U_theta at any theta") ----
+
+   K(w) = sum_{n>=N0} w^n W_n from the generating function
+   G(w) = sum_n w^n P_n(c) = 1/(sqrt(1 - w e^{i theta}) sqrt(1 - w e^{-i theta}))
+   (each factor has positive real part for |w| < 1: no branch to follow), with
+   sum_n w^n dP_n/dtheta = -sin(theta) w G^3, minus the head n < N0. */
+typedef struct
+{
+    int quantity;
+    slong N0;
+    const capmob_params_t *par;
+    acb_t eth, rho, dir;        /* e^{i theta}, the pole, e^{i psi} */
+    acb_ptr headw;              /* W_n, n < N0 */
+}
+kint_t;
+
+/* K(w) (order 0) */
+static int
+_kernel(acb_t res, const acb_t w, const kint_t *k, int analytic, slong prec)
+{
+    acb_t a, b, G, t;
+    slong n;
+    acb_init(a); acb_init(b); acb_init(G); acb_init(t);
+    acb_mul(a, w, k->eth, prec);
+    acb_sub_ui(a, a, 1, prec);
+    acb_neg(a, a);
+    acb_conj(t, k->eth);
+    acb_mul(b, w, t, prec);
+    acb_sub_ui(b, b, 1, prec);
+    acb_neg(b, b);
+    acb_rsqrt_analytic(a, a, analytic, prec);
+    acb_rsqrt_analytic(b, b, analytic, prec);
+    acb_mul(G, a, b, prec);
+    if (k->quantity == CAPMOB_UR)
+        acb_set(res, G);
+    else
+    {
+        acb_pow_ui(t, G, 3, prec);
+        acb_mul(t, t, w, prec);
+        acb_mul_arb(res, t, (*k->par)->sin_theta, prec);
+        acb_neg(res, res);
+    }
+    /* minus the head */
+    acb_one(t);
+    for (n = 0; n < k->N0; n++)
+    {
+        acb_submul(res, t, k->headw + n, prec);
+        acb_mul(t, t, w, prec);
+    }
+    acb_clear(a); acb_clear(b); acb_clear(G); acb_clear(t);
+    return 0;
+}
+
+/* the integrand e^{i psi} e^{rho u} K(x e^{-u}), u = v e^{i psi} */
+static int
+_pole_integrand(acb_ptr out, const acb_t v, void *param, slong order, slong prec)
+{
+    const kint_t *k = param;
+    acb_t u, w, e;
+    if (order > 1)
+        flint_abort();
+    acb_init(u); acb_init(w); acb_init(e);
+    acb_mul(u, v, k->dir, prec);
+    acb_neg(w, u);
+    acb_exp(w, w, prec);
+    acb_mul_arb(w, w, (*k->par)->x, prec);
+    _kernel(out, w, k, order != 0, prec);
+    acb_mul(e, k->rho, u, prec);
+    acb_exp(e, e, prec);
+    acb_mul(out, out, e, prec);
+    acb_mul(out, out, k->dir, prec);
+    acb_clear(u); acb_clear(w); acb_clear(e);
+    return 0;
+}
+
+/* T(rho) = sum_{n>=N0} x^n W_n/(n - rho)
+          = e^{i psi} int_0^inf e^{rho u} K(x e^{-u}) dv,  u = v e^{i psi},
+   valid when cos psi > 0 and sigma = N0 cos psi - Re(rho e^{i psi}) > 0 (each
+   term's integral converges to 1/(n - rho), and the sum converges absolutely);
+   psi is chosen to make sigma largest.  |K(w)| <= C_W |w|^N0/(1-|w|)^2 with
+   C_W = 1 (U_r, |P_n| <= 1) or N0 + 1 (U_theta, |dP_n/dtheta| <= n + 1/2 <= ...),
+   so the part beyond V is at most C_W x^N0 e^{-sigma V}/(sigma (1-x)^2). */
+static int
+_pole_sum(acb_t res, kint_t *k, slong prec)
+{
+    double re = arf_get_d(arb_midref(acb_realref(k->rho)), ARF_RND_NEAR);
+    double im = arf_get_d(arb_midref(acb_imagref(k->rho)), ARF_RND_NEAR);
+    double best = -1, bpsi = 0, V, sig;
+    arb_t psi, c, sn, t;
+    mag_t tol, tail;
+    int i, ok = 1;
+    for (i = -12; i <= 12; i++)
+    {
+        double ps = 1.3 * i / 12;
+        double sg = k->N0 * cos(ps) - (re * cos(ps) - im * sin(ps));
+        if (sg > best)
+            best = sg, bpsi = ps;
+    }
+    if (!(best > 0))
+        return 0;
+    arb_init(psi); arb_init(c); arb_init(sn); arb_init(t);
+    mag_init(tol); mag_init(tail);
+    arb_set_d(psi, bpsi);                     /* an exact dyadic angle */
+    arb_sin_cos(sn, c, psi, prec);
+    acb_set_arb_arb(k->dir, c, sn);
+    /* sigma, rigorously, from below */
+    acb_mul(res, k->rho, k->dir, prec);
+    arb_mul_si(t, c, k->N0, prec);
+    arb_sub(t, t, acb_realref(res), prec);
+    if (!arb_is_positive(t))
+        ok = 0;
+    else
+    {
+        acb_t a, b;
+        arb_t e;
+        mag_t sl, om;
+        acb_init(a); acb_init(b); arb_init(e);
+        mag_init(sl); mag_init(om);
+        sig = arf_get_d(arb_midref(t), ARF_RND_NEAR);
+        /* V: the bound beyond it below 2^-(prec+20) */
+        {
+            double omx = arf_get_d(arb_midref((*k->par)->h), ARF_RND_NEAR);  /* 1 - x ~ h */
+            V = ((prec + 20) * 0.6931471805599453 + log((double) k->N0 + 1) - 2 * log(omx / (1 + omx))
+                 - log(sig)) / sig;
+            if (!(V > 0))
+                V = 1 / sig;
+        }
+        arb_get_mag_lower(sl, t);
+        /* tail = C_W x^N0 e^{-sigma V} / (sigma (1 - x)^2), 1 - x = h x */
+        arb_set_d(e, V);
+        arb_mul(e, e, t, prec);
+        arb_neg(e, e);
+        arb_exp(e, e, prec);
+        arb_pow_ui(acb_realref(a), (*k->par)->x, k->N0, prec);
+        arb_mul(e, e, acb_realref(a), prec);
+        arb_mul(acb_realref(b), (*k->par)->h, (*k->par)->x, prec);
+        arb_sqr(acb_realref(b), acb_realref(b), prec);
+        arb_div(e, e, acb_realref(b), prec);
+        arb_div(e, e, t, prec);
+        if (k->quantity != CAPMOB_UR)
+            arb_mul_si(e, e, k->N0 + 1, prec);
+        arb_get_mag(tail, e);
+        /* the integral over [0, V] */
+        acb_zero(a);
+        acb_set_d(b, V);
+        mag_set_ui_2exp_si(tol, 1, -(prec + 20));
+        if (acb_calc_integrate(res, _pole_integrand, k, a, b, prec, tol, NULL, prec) != ARB_CALC_SUCCESS
+            || !acb_is_finite(res))
+            ok = 0;
+        acb_add_error_mag(res, tail);
+        acb_clear(a); acb_clear(b); arb_clear(e);
+        mag_clear(sl); mag_clear(om);
+    }
+    arb_clear(psi); arb_clear(c); arb_clear(sn); arb_clear(t);
+    mag_clear(tol); mag_clear(tail);
+    return ok;
+}
+
+/* sum_{n>=N0} n^j x^n W_n, j = 0, 1, from G and its derivative at w = x:
+   U_r: G, x G' = x (c - x) G^3;  U_theta: -s x G^3, -s x (G^3 + 3x (c - x) G^5) */
+static void
+_legendre_moment(acb_t res, int j, const kint_t *k, slong prec)
+{
+    const capmob_params_t *par = k->par;
+    acb_t G, w, t, G3;
+    arb_t cm;
+    slong n;
+    acb_init(G); acb_init(w); acb_init(t); acb_init(G3); arb_init(cm);
+    acb_set_arb(w, (*par)->x);
+    {
+        kint_t k0 = *k;
+        k0.N0 = 0;
+        k0.quantity = CAPMOB_UR;
+        _kernel(G, w, &k0, 0, prec);          /* G(x) */
+    }
+    arb_sub(cm, (*par)->cos_theta, (*par)->x, prec);   /* c - x */
+    acb_pow_ui(G3, G, 3, prec);
+    if (k->quantity == CAPMOB_UR)
+    {
+        if (j == 0)
+            acb_set(res, G);
+        else
+        {
+            acb_mul_arb(res, G3, cm, prec);
+            acb_mul_arb(res, res, (*par)->x, prec);
+        }
+    }
+    else
+    {
+        if (j == 0)
+            acb_mul_arb(res, G3, (*par)->x, prec);
+        else
+        {
+            acb_pow_ui(t, G, 5, prec);
+            acb_mul_arb(t, t, cm, prec);
+            acb_mul_arb(t, t, (*par)->x, prec);
+            acb_mul_ui(t, t, 3, prec);
+            acb_add(t, t, G3, prec);
+            acb_mul_arb(res, t, (*par)->x, prec);
+        }
+        acb_mul_arb(res, res, (*par)->sin_theta, prec);
+        acb_neg(res, res);
+    }
+    /* minus the head: n^j x^n W_n, n < N0 */
+    acb_one(t);
+    for (n = 0; n < k->N0; n++)
+    {
+        acb_t q;
+        acb_init(q);
+        acb_mul(q, t, k->headw + n, prec);
+        if (j == 1)
+            acb_mul_si(q, q, n, prec);
+        acb_sub(res, res, q, prec);
+        acb_mul_arb(t, t, (*par)->x, prec);
+        acb_clear(q);
+    }
+    acb_clear(G); acb_clear(w); acb_clear(t); acb_clear(G3); arb_clear(cm);
+}
+
+/* adds to s the tail sum_{n>=N0} x^n F(n) W_n of U_r or U_theta at any theta:
+   F = Q + R/DEN, R/DEN = sum_k r_k/(n - rho_k) */
+static int
+_deformation_tail(acb_t s, const acb_poly_t Q, const acb_poly_t R, const acb_poly_t den,
+                  acb_srcptr roots, slong d, int quantity, const capmob_params_t par, slong N0, slong prec)
+{
+    kint_t k;
+    acb_poly_t dden;
+    acb_t t, r;
+    arb_t w;
+    slong j, n;
+    int status = CAPMOB_OK;
+    if (acb_poly_length(Q) > 2)
+        return CAPMOB_ERR_SINGULAR;           /* moments of order 2 and more: not written */
+    k.quantity = quantity;
+    k.N0 = N0;
+    k.par = (const capmob_params_t *) par;
+    acb_init(k.eth); acb_init(k.rho); acb_init(k.dir);
+    k.headw = _acb_vec_init(N0);
+    acb_poly_init(dden); acb_init(t); acb_init(r); arb_init(w);
+    acb_set_arb_arb(k.eth, par->cos_theta, par->sin_theta);
+    for (n = 0; n < N0; n++)
+    {
+        _legendre_w(w, quantity, n, par, prec);
+        acb_set_arb(k.headw + n, w);
+    }
+    for (j = 0; j < acb_poly_length(Q); j++)
+    {
+        _legendre_moment(t, (int) j, &k, prec);
+        acb_addmul(s, t, Q->coeffs + j, prec);
+    }
+    acb_poly_derivative(dden, den, prec);
+    for (j = 0; j < d && status == CAPMOB_OK; j++)
+    {
+        acb_poly_evaluate(r, R, roots + j, prec);
+        acb_poly_evaluate(t, dden, roots + j, prec);
+        acb_div(r, r, t, prec);
+        acb_set(k.rho, roots + j);
+        if (!_pole_sum(t, &k, prec))
+            status = CAPMOB_ERR_SINGULAR;
+        else
+            acb_addmul(s, t, r, prec);
+    }
+    acb_clear(k.eth); acb_clear(k.rho); acb_clear(k.dir);
+    _acb_vec_clear(k.headw, N0);
+    acb_poly_clear(dden); acb_clear(t); acb_clear(r); arb_clear(w);
     return status;
 }
 
@@ -279,7 +577,7 @@ _capmob_series_fraction_sum(acb_t res, slong *terms, int quantity, const capmob_
     acb_t s, p, t, r, a, z;
     arb_t u, mom, xn, yN;
     slong d = 0, j, k, n, N0 = 0, wp, tries;
-    int status = CAPMOB_OK, zero_tail = 0;
+    int status = CAPMOB_OK, zero_tail = 0, legendre = 0;
 
     acb_poly_init(num); acb_poly_init(den); acb_poly_init(Q); acb_poly_init(R);
     acb_poly_init(dden);
@@ -287,11 +585,15 @@ _capmob_series_fraction_sum(acb_t res, slong *terms, int quantity, const capmob_
     arb_init(u); arb_init(mom); arb_init(xn); arb_init(yN);
     arb_init(zr); arb_init(one_minus_z);
 
-    /* self: sum_n y^n F(n) times 3b/4; U_r at theta = 0 or pi: -sum_n (+-x)^n F(n) */
+    /* self: sum_n y^n F(n) times 3b/4; U_r at theta = 0 or pi: -sum_n (+-x)^n F(n);
+       U_r, U_theta elsewhere: -sum_n x^n F(n) W_n (the pole integrals below) */
+    legendre = quantity != CAPMOB_SELF && !par->theta_pole;
     if (quantity == CAPMOB_SELF)
         tab = &capmob_table_u_self;
-    else if (quantity == CAPMOB_UR && par->theta_pole)
+    else if (quantity == CAPMOB_UR)
         tab = &capmob_table_u_ur;
+    else if (quantity == CAPMOB_UTHETA && !par->theta_pole)
+        tab = &capmob_table_u_utheta;
     else
     {
         status = CAPMOB_ERR_INPUT;
@@ -371,6 +673,12 @@ head:
 
     /* the polynomial part: sum_j Q_j sum_{n>=N0} n^j z^n */
     acb_poly_divrem(Q, R, num, den, prec);
+    if (legendre)
+    {
+        if (_deformation_tail(s, Q, R, den, roots, d, quantity, par, N0, prec) != CAPMOB_OK)
+            status = CAPMOB_ERR_SINGULAR;
+        goto prefactor;
+    }
     for (j = 0; j < acb_poly_length(Q); j++)
     {
         _capmob_sum_nk_geom(mom, zr, one_minus_z, N0, j, prec);

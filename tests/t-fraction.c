@@ -202,6 +202,20 @@ main(void)
     p->theta_pi = 0;
     fmpq_zero(p->theta);
 
+    /* U_r and U_theta at any theta (the pole integrals), h = 1e-2 */
+    for (model = 0; model < 3; model++)
+        for (i = 0; i < 2; i++)
+        {
+            set_model(p, 200, model);
+            p->has_theta = 1;
+            p->theta_pi = 0;
+            fmpq_set_si(p->theta, 1, i == 0 ? 1 : 100);     /* theta = 1 and 1/100 */
+            check_overlap_q(CAPMOB_UR, p, 20);
+            check_overlap_q(CAPMOB_UTHETA, p, 20);
+        }
+    p->has_theta = 0;
+    fmpq_zero(p->theta);
+
     /* alpha = inf: the paper's hardSphere, far past the direct sum's reach */
     for (den = 10; den <= 10000000; den *= 10)
     {
