@@ -200,13 +200,15 @@ int capmob_mpfr_eval(acb_t res, double *rad, long *terms, int quantity, const ca
 double complex capmob_d_eval(int quantity, const capmob_point_t p, double *err, long *terms, int *status);
 double complex capmob_d_self(double b, double h, double C, double complex alpha, double complex alphaB);
 
-/* How self (and ur at theta = 0, pi) is summed: the direct series with a
+/* How self, ur and utheta are summed: the direct series with a
    proved tail bound (docs/tail-bound.md), or the first terms and the rest in
    closed form by partial fractions and Lerch transcendents
    (docs/fraction-sum.md), whose cost does not grow as xi -> 1.  AUTO takes the
    direct sum when it needs fewer than CAPMOB_FRACTION_THRESHOLD terms (a fifth
-   of that for ur), else the closed form, and falls back to the direct sum if
-   the closed form cannot be certified.  Other quantities: direct. */
+   of that for ur at theta = 0, pi, five times that for ur and utheta
+   elsewhere, where the closed form integrates once per pole), else the closed
+   form, and falls back to the direct sum if the closed form cannot be
+   certified.  Other quantities have closed forms anyway. */
 enum { CAPMOB_METHOD_AUTO = 0, CAPMOB_METHOD_DIRECT = 1, CAPMOB_METHOD_FRACTION = 2 };
 #define CAPMOB_FRACTION_THRESHOLD 1000
 

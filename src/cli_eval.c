@@ -395,9 +395,9 @@ _eval_usage(FILE *f)
         "            beta (shear, reduced frequency) or alpha (re,im or inf),\n"
         "            EB (with beta: bending too), betaB or alphaB (re,im or inf)\n"
         "  Numbers are exact decimals (0.1 = 1/10) or rationals (2/3).\n"
-        "  --method  how self is summed: direct (the series, proved tail bound), fraction\n"
+        "  --method  how self, ur, utheta are summed: direct (the series, proved tail bound), fraction\n"
         "            (a few terms, the rest in closed form; cost independent of 1/(1-xi)),\n"
-        "            auto (default: fraction when the direct sum needs more than %d terms, a fifth of that for ur)\n"
+        "            auto (default: fraction past %d direct terms for self; ur, utheta: docs/fraction-sum.md)\n"
         "  Prints one CSV header row and one row; exit 0 only when the tolerance is met.\n",
         CAPMOB_FRACTION_THRESHOLD);
 }

@@ -72,9 +72,12 @@ cat <<'MD'
 
 ## Known limits (not fixed here)
 
-- ur and utheta away from the poles theta = 0, pi still use the direct sum
-  near the planar limit (~ln(1/eps)/h terms): b = 1e-6 at theta = pi/2 takes
-  minutes, so the scene has no such row (issue 6 notes).
+- ur and utheta away from the poles theta = 0, pi near the planar limit use
+  the closed form with one integral per pole (docs/fraction-sum.md): 20-70 ms
+  for ur, 20-330 ms for utheta at b = 1e-6 and 30 digits (the dearest at theta
+  ~ h). The scene has no such rows because the double engine, which the golden
+  tables are also checked against, still sums them directly there and refuses
+  them (docs/double-engine.md).
 - The MPFR engine sums directly: past 2e6 terms (h < 2e-5 at 20 digits) it
   is not run here. The double engine reaches 1e-16..1e-15 on every planar row
   (self, ur at the poles); ur and utheta elsewhere it still sums directly, and
