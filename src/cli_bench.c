@@ -62,6 +62,43 @@ _bench_point(const char *b, const char *beta, const char *EB, slong digits, int 
     return status;
 }
 
+/* median seconds of ur or utheta at h, theta, beta = 1 (shear), 30 digits */
+static int
+_bench_deformation(int quantity, const char *h, const char *theta, int method, int reps,
+                   double *median, slong *terms)
+{
+    capmob_point_t p;
+    capmob_tol_t tol;
+    capmob_info_t info;
+    fmpq_t q;
+    acb_t z;
+    double t[64];
+    char msg[200];
+    int r, status = CAPMOB_OK;
+    capmob_point_init(p); capmob_tol_init(tol); capmob_info_init(info);
+    fmpq_init(q); acb_init(z);
+    capmob_parse_rational(p->h, h, msg, sizeof(msg));
+    fmpq_div_2exp(p->b, p->h, 1);
+    fmpq_one(q);
+    capmob_point_set_beta(p, q);
+    p->has_theta = 1;
+    capmob_parse_rational(p->theta, theta, msg, sizeof(msg));
+    tol->method = method;
+    reps = FLINT_MIN(reps, 64);
+    for (r = 0; r < reps && status == CAPMOB_OK; r++)
+    {
+        double t0 = cli_now();
+        status = capmob_eval(z, info, quantity, p, tol);
+        t[r] = cli_now() - t0;
+    }
+    qsort(t, r, sizeof(double), _cmp);
+    *median = t[r / 2];
+    *terms = info->terms;
+    capmob_point_clear(p); capmob_tol_clear(tol); capmob_info_clear(info);
+    fmpq_clear(q); acb_clear(z);
+    return status;
+}
+
 /* |v - ref| / |ref| of a double complex against a certified value */
 static double
 _rel_err(double complex v, const acb_t ref)
@@ -239,6 +276,32 @@ cmd_bench(int argc, char **argv)
                cases[i].EB ? cases[i].EB : "0", (long) cases[i].digits, mname[cases[i].method], (long) terms,
                (long) prec, med, reps);
         fflush(stdout);
+    }
+    {
+        /* the deformation near the plane: the direct sum at h = 1/5 (auto), the
+           closed form at h = 2e-6, where the direct sum would need 3e7 terms */
+        static const struct { int q; const char *h, *theta; int method, reps; } dc[] = {
+            { CAPMOB_UR, "1/5", "1", CAPMOB_METHOD_AUTO, 21 },
+            { CAPMOB_UR, "2/1000000", "1", CAPMOB_METHOD_AUTO, 11 },
+            { CAPMOB_UR, "2/1000000", "0", CAPMOB_METHOD_AUTO, 11 },
+            { CAPMOB_UTHETA, "1/5", "1", CAPMOB_METHOD_AUTO, 21 },
+            { CAPMOB_UTHETA, "2/1000000", "1", CAPMOB_METHOD_AUTO, 11 },
+        };
+        printf("\nquantity,h,theta,beta,digits,method,terms,median_seconds,runs\n");
+        for (i = 0; i < sizeof(dc) / sizeof(dc[0]); i++)
+        {
+            double med;
+            slong terms;
+            int reps = quick ? 1 : dc[i].reps;
+            if (_bench_deformation(dc[i].q, dc[i].h, dc[i].theta, dc[i].method, reps, &med, &terms) != CAPMOB_OK)
+            {
+                fprintf(stderr, "capmob: bench deformation case %zu failed\n", i + 1);
+                return 1;
+            }
+            printf("%s,%s,%s,1,30,%s,%ld,%.3e,%d\n", capmob_quantity_name(dc[i].q), dc[i].h, dc[i].theta,
+                   terms > 1 ? "direct" : "fraction", (long) terms, med, reps);
+            fflush(stdout);
+        }
     }
     _bench_engines(quick);
     return 0;
