@@ -297,6 +297,8 @@ _head_term(acb_t g, int quantity, slong n, const capmob_params_t par, const arb_
     return status;
 }
 
+#define PSI_MAX 1.45             /* the steepest ray: 83 degrees off the real axis */
+
 /* ---- the deformation away from the poles (docs/fraction-sum.md, "U_r and
    U_theta at any theta") ----
 
@@ -391,7 +393,7 @@ _pole_sum(acb_t res, kint_t *k, slong prec)
     int i, ok = 1;
     for (i = -12; i <= 12; i++)
     {
-        double ps = 1.3 * i / 12;
+        double ps = PSI_MAX * i / 12;
         double sg = k->N0 * cos(ps) - (re * cos(ps) - im * sin(ps));
         if (sg > best)
             best = sg, bpsi = ps;
@@ -444,9 +446,17 @@ _pole_sum(acb_t res, kint_t *k, slong prec)
         acb_zero(a);
         acb_set_d(b, V);
         mag_set_ui_2exp_si(tol, 1, -(prec + 20));
-        if (acb_calc_integrate(res, _pole_integrand, k, a, b, prec, tol, NULL, prec) != ARB_CALC_SUCCESS
-            || !acb_is_finite(res))
-            ok = 0;
+        {
+            /* a budget: an integrand that is hard here (a pole the ray passes
+               close by, many turns of e^{rho u}) makes the pass fail and the
+               caller fall back to the direct sum, rather than crawl */
+            acb_calc_integrate_opt_t opt;
+            acb_calc_integrate_opt_init(opt);
+            opt->eval_limit = 20000;
+            if (acb_calc_integrate(res, _pole_integrand, k, a, b, prec, tol, opt, prec) != ARB_CALC_SUCCESS
+                || !acb_is_finite(res))
+                ok = 0;
+        }
         acb_add_error_mag(res, tail);
         acb_clear(a); acb_clear(b); arb_clear(e);
         mag_clear(sl); mag_clear(om);
@@ -515,6 +525,41 @@ _legendre_moment(acb_t res, int j, const kint_t *k, slong prec)
         acb_clear(q);
     }
     acb_clear(G); acb_clear(w); acb_clear(t); acb_clear(G3); arb_clear(cm);
+}
+
+/* The pole integrals need, for every pole, an angle psi (|psi| <= PSI_MAX)
+   with sigma = N0 cos psi - Re(rho e^{i psi}) > 0 (see _pole_sum), and a
+   sigma that is not small against |rho - N0|: a pole near the positive real
+   axis beyond N0 has none, so N0 moves past it; at most max_N0, else -1 (the
+   caller falls back). */
+#define MAX_N0_LEGENDRE 20000
+static slong
+_legendre_N0(acb_srcptr roots, slong d, slong N0, slong max_N0)
+{
+    slong k;
+    int i;
+    for (k = 0; k < d; k++)
+    {
+        double re = arf_get_d(arb_midref(acb_realref(roots + k)), ARF_RND_NEAR);
+        double im = arf_get_d(arb_midref(acb_imagref(roots + k)), ARF_RND_NEAR);
+        double best = -1, mod = hypot(re - N0, im);
+        for (i = -12; i <= 12; i++)
+        {
+            double ps = PSI_MAX * i / 12;
+            double sg = N0 * cos(ps) - (re * cos(ps) - im * sin(ps));
+            best = sg > best ? sg : best;
+        }
+        /* the decay sigma must be a fair part of |rho - N0|, the rate at which
+           e^{rho u} turns along the ray: else the integrand oscillates many
+           times over its decay length and the quadrature crawls */
+        if (best < 1 || best < 0.2 * mod)
+        {
+            if (!(re + 2 < max_N0))
+                return -1;
+            N0 = FLINT_MAX(N0, (slong) ceil(re) + 2);
+        }
+    }
+    return N0;
 }
 
 /* adds to s the tail sum_{n>=N0} x^n F(n) W_n of U_r or U_theta at any theta:
@@ -654,6 +699,11 @@ _capmob_series_fraction_sum(acb_t res, slong *terms, int quantity, const capmob_
     if ((N0 = _choose_N0(roots, d, MAX_N0)) < 2)
     {
         status = CAPMOB_ERR_SINGULAR;
+        goto cleanup;
+    }
+    if (legendre && (N0 = _legendre_N0(roots, d, N0, MAX_N0_LEGENDRE)) < 2)
+    {
+        status = CAPMOB_ERR_SINGULAR;         /* a pole far out near the real axis: direct sum */
         goto cleanup;
     }
 

@@ -213,6 +213,33 @@ main(void)
             check_overlap_q(CAPMOB_UR, p, 20);
             check_overlap_q(CAPMOB_UTHETA, p, 20);
         }
+    /* ... and at random physical membranes (alpha, alphaB on the negative
+       imaginary axis, as from beta and EB; limits included), C, h and theta.
+       (Away from that axis poles can sit near the positive real axis, where
+       the rotated integrals do not apply: the pass then fails and auto falls
+       back to the direct sum; docs/fraction-sum.md.) */
+    for (i = 0; i < test_iterations(8); i++)
+    {
+        model = (int) n_randint(st, 5);
+        test_rand_membrane(p, st, model, -3, 1, -6, 0);
+        fmpq_zero(p->alpha_re);
+        fmpq_zero(p->alphaB_re);
+        if (fmpq_sgn(p->alpha_im) > 0)
+            fmpq_neg(p->alpha_im, p->alpha_im);
+        if (fmpq_sgn(p->alphaB_im) > 0)
+            fmpq_neg(p->alphaB_im, p->alphaB_im);
+        if (model != 2 && fmpq_is_zero(p->alpha_im))
+            fmpq_set_si(p->alpha_im, -1, 10);
+        if (model != 1 && fmpq_is_zero(p->alphaB_im))
+            fmpq_set_si(p->alphaB_im, -1, 1000);
+        test_rand_fmpq(p->C, st, 0, 3);
+        test_rand_fmpq(p->h, st, 0.005, 0.02);
+        fmpq_div_2exp(p->b, p->h, 1);
+        p->has_theta = 1;
+        p->theta_pi = 0;
+        test_rand_fmpq(p->theta, st, 0.05, 3.1);
+        check_overlap_q(n_randint(st, 2) ? CAPMOB_UR : CAPMOB_UTHETA, p, 15);
+    }
     p->has_theta = 0;
     fmpq_zero(p->theta);
 
