@@ -136,6 +136,13 @@ int capmob_mode_solve(acb_t A, acb_t E, slong n, const capmob_params_t par,
 int capmob_lamb_coeffs(acb_t a, acb_t b, slong n, const capmob_params_t par,
                        const arb_t xn, slong prec);
 
+/* The mode-n coefficients of the membrane velocity before the Legendre
+   factor: cr = n(n+1)/2 a_n + n b_n (U_r, times P_n) and
+   ct = (n+3)/2 a_n + b_n (U_theta, times dP_n/dtheta).  Status as
+   capmob_lamb_coeffs. */
+int capmob_deformation_coeffs(acb_t cr, acb_t ct, slong n, const capmob_params_t par,
+                              const arb_t xn, slong prec);
+
 /* The displacement in the paper's natural scale, u kappaS/K = U 3 alpha/(16 pi),
    from the membrane velocity U (ur or utheta).  Returns 0 (u untouched) when
    it is not defined: alpha = inf or alpha = 0. */

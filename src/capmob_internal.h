@@ -133,7 +133,7 @@ _capmob_d_horner(const double complex *c, int deg, double x)
     return s;
 }
 int _capmob_d_em_tail(double complex *res, double *err, const double complex *cn, int dn,
-                      const double complex *cd, int dd, int factored, double z, double one_minus_z,
+                      const double complex *cd, int dd, int factored, double one_minus_z,
                       int sign, long N0);
 
 #endif

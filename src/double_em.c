@@ -278,7 +278,7 @@ _em_corrections(double *last, const double complex *cg, int q)
 
 int
 _capmob_d_em_tail(double complex *res, double *err, const double complex *cn, int dn,
-                  const double complex *cd, int dd, int factored, double z, double one_minus_z,
+                  const double complex *cd, int dd, int factored, double one_minus_z,
                   int sign, long N0)
 {
     em_t e;
@@ -288,7 +288,6 @@ _capmob_d_em_tail(double complex *res, double *err, const double complex *cn, in
         return CAPMOB_ERR_INPUT;
     e.cn = cn; e.cd = cd; e.dn = dn; e.dd = dd; e.factored = factored;
     e.tau = -log1p(-one_minus_z);             /* -ln z, accurate for z near 1 */
-    (void) z;
     /* Euler-Maclaurin needs F analytic well around [N0, inf): its remainder
        grows like e^{-2 pi d} for a pole at distance d from that ray (and a
        pole near it would make the Taylor data at N0 poor).  A pole within

@@ -474,7 +474,7 @@ finish:
     {
         double complex rest;
         double eem;
-        int st = _capmob_d_em_tail(&rest, &eem, cn, dn, cd, dd, factored, z,
+        int st = _capmob_d_em_tail(&rest, &eem, cn, dn, cd, dd, factored,
                                    t->j == 2 ? P->u : P->h * P->x, quantity == CAPMOB_SELF ? 1 : (P->ct > 0 ? 1 : -1),
                                    EM_N0);
         if (st == CAPMOB_ERR_INPUT)

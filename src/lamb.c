@@ -42,3 +42,21 @@ capmob_lamb_coeffs(acb_t a, acb_t b, slong n, const capmob_params_t par,
     acb_clear(A); acb_clear(E); acb_clear(t); arb_clear(u);
     return status;
 }
+
+int
+capmob_deformation_coeffs(acb_t cr, acb_t ct, slong n, const capmob_params_t par,
+                          const arb_t xn, slong prec)
+{
+    acb_t a, b;
+    int status;
+    acb_init(a); acb_init(b);
+    status = capmob_lamb_coeffs(a, b, n, par, xn, prec);
+    acb_mul_si(cr, a, n * (n + 1), prec);
+    acb_mul_2exp_si(cr, cr, -1);
+    acb_addmul_si(cr, b, n, prec);
+    acb_mul_si(ct, a, n + 3, prec);
+    acb_mul_2exp_si(ct, ct, -1);
+    acb_add(ct, ct, b, prec);
+    acb_clear(a); acb_clear(b);
+    return status;
+}

@@ -75,29 +75,20 @@ static int
 _deformation_term(acb_t g, int quantity, slong n, const capmob_params_t par,
                   const arb_t xn, const legendre_t *L, slong prec)
 {
-    acb_t a, b;
+    acb_t cr, ct;
     arb_t w;
     int status;
-    acb_init(a); acb_init(b); arb_init(w);
-    status = capmob_lamb_coeffs(a, b, n, par, xn, prec);
+    acb_init(cr); acb_init(ct); arb_init(w);
+    status = capmob_deformation_coeffs(cr, ct, n, par, xn, prec);
     if (quantity == CAPMOB_UR)
-    {
-        acb_mul_si(a, a, n * (n + 1), prec);
-        acb_mul_2exp_si(a, a, -1);
-        acb_mul_si(b, b, n, prec);
-        acb_add(g, a, b, prec);
-        acb_mul_arb(g, g, L->P, prec);
-    }
+        acb_mul_arb(g, cr, L->P, prec);
     else
     {
-        acb_mul_si(a, a, n + 3, prec);
-        acb_mul_2exp_si(a, a, -1);
-        acb_add(g, a, b, prec);
         arb_mul(w, par->sin_theta, L->dP, prec);
         arb_neg(w, w);
-        acb_mul_arb(g, g, w, prec);
+        acb_mul_arb(g, ct, w, prec);
     }
-    acb_clear(a); acb_clear(b); arb_clear(w);
+    acb_clear(cr); acb_clear(ct); arb_clear(w);
     return status;
 }
 
@@ -215,26 +206,18 @@ static int
 _deformation_terms(acb_t gr, acb_t gt, slong n, const capmob_params_t par, const arb_t xn,
                    legendre_t *L, slong prec)
 {
-    acb_t a, b, t;
+    acb_t cr, ct;
     arb_t w;
     int status;
     if (n >= 2)
         _legendre_next(L, n - 1, par->cos_theta, prec);
-    acb_init(a); acb_init(b); acb_init(t); arb_init(w);
-    status = capmob_lamb_coeffs(a, b, n, par, xn, prec);
-    /* U_r: (nu/2 a_n + n b_n) P_n */
-    acb_mul_si(t, a, n * (n + 1), prec);
-    acb_mul_2exp_si(t, t, -1);
-    acb_addmul_si(t, b, n, prec);
-    acb_mul_arb(gr, t, L->P, prec);
-    /* U_theta: ((n+3)/2 a_n + b_n) dP_n/dtheta */
-    acb_mul_si(t, a, n + 3, prec);
-    acb_mul_2exp_si(t, t, -1);
-    acb_add(t, t, b, prec);
+    acb_init(cr); acb_init(ct); arb_init(w);
+    status = capmob_deformation_coeffs(cr, ct, n, par, xn, prec);
+    acb_mul_arb(gr, cr, L->P, prec);              /* U_r: cr P_n */
     arb_mul(w, par->sin_theta, L->dP, prec);
     arb_neg(w, w);
-    acb_mul_arb(gt, t, w, prec);
-    acb_clear(a); acb_clear(b); acb_clear(t); arb_clear(w);
+    acb_mul_arb(gt, ct, w, prec);                 /* U_theta: ct dP_n/dtheta */
+    acb_clear(cr); acb_clear(ct); arb_clear(w);
     return status;
 }
 

@@ -145,7 +145,7 @@ _lerch_phi_1(acb_t res, const acb_t z, const acb_t a, slong prec)
             mag_one(u);
             mag_div(u, u, s);                 /* 1/s, upwards */
             mag_mul(M, u, u);
-            mag_set_d(r, 3.1415926535897935); /* > pi */
+            mag_set_ui_2exp_si(r, 13, -2);    /* 13/4 > pi, exactly */
             mag_mul(u, u, r);
             mag_add(M, M, u);
             mag_clear(u);
@@ -272,28 +272,16 @@ _legendre_w(arb_t w, int quantity, slong n, const capmob_params_t par, slong pre
 static int
 _head_term(acb_t g, int quantity, slong n, const capmob_params_t par, const arb_t xn, slong prec)
 {
-    acb_t a, b;
+    acb_t cr, ct;
     arb_t w;
     int status;
     if (quantity == CAPMOB_SELF)
         return _capmob_self_term(g, n, par, xn, prec);
-    acb_init(a); acb_init(b); arb_init(w);
-    status = capmob_lamb_coeffs(a, b, n, par, xn, prec);
-    if (quantity == CAPMOB_UR)
-    {
-        acb_mul_si(a, a, n * (n + 1), prec);
-        acb_mul_2exp_si(a, a, -1);
-        acb_addmul_si(a, b, n, prec);
-    }
-    else
-    {
-        acb_mul_si(a, a, n + 3, prec);
-        acb_mul_2exp_si(a, a, -1);
-        acb_add(a, a, b, prec);
-    }
+    acb_init(cr); acb_init(ct); arb_init(w);
+    status = capmob_deformation_coeffs(cr, ct, n, par, xn, prec);
     _legendre_w(w, quantity, n, par, prec);
-    acb_mul_arb(g, a, w, prec);
-    acb_clear(a); acb_clear(b); arb_clear(w);
+    acb_mul_arb(g, quantity == CAPMOB_UR ? cr : ct, w, prec);
+    acb_clear(cr); acb_clear(ct); arb_clear(w);
     return status;
 }
 
@@ -415,9 +403,7 @@ _pole_sum(acb_t res, kint_t *k, slong prec)
     {
         acb_t a, b;
         arb_t e;
-        mag_t sl, om;
         acb_init(a); acb_init(b); arb_init(e);
-        mag_init(sl); mag_init(om);
         sig = arf_get_d(arb_midref(t), ARF_RND_NEAR);
         /* V: the bound beyond it below 2^-(prec+20) */
         {
@@ -427,7 +413,6 @@ _pole_sum(acb_t res, kint_t *k, slong prec)
             if (!(V > 0))
                 V = 1 / sig;
         }
-        arb_get_mag_lower(sl, t);
         /* tail = C_W x^N0 e^{-sigma V} / (sigma (1 - x)^2), 1 - x = h x */
         arb_set_d(e, V);
         arb_mul(e, e, t, prec);
@@ -459,7 +444,6 @@ _pole_sum(acb_t res, kint_t *k, slong prec)
         }
         acb_add_error_mag(res, tail);
         acb_clear(a); acb_clear(b); arb_clear(e);
-        mag_clear(sl); mag_clear(om);
     }
     arb_clear(psi); arb_clear(c); arb_clear(sn); arb_clear(t);
     mag_clear(tol); mag_clear(tail);
