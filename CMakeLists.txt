@@ -89,8 +89,11 @@ endif()
 # --- library and tool ----------------------------------------------------
 add_library(capmob
   src/point.c src/mode_solve.c src/self_sum.c src/self_term.c src/series_fraction.c src/series_tail.c src/series_tables.c
-  src/table_poly.c src/tol.c src/series.c src/eval.c src/lamb.c src/pair.c src/planar.c src/displacement.c src/term_count.c src/physical.c src/peaks.c src/mpfr_engine.c src/double_engine.c src/double_em.c
+  src/table_poly.c src/tol.c src/series.c src/eval.c src/lamb.c src/pair.c src/planar.c src/displacement.c src/term_count.c src/physical.c src/peaks.c src/mpfr_engine.c src/double_engine.c src/double_em.c src/double_planar.c
   src/parse_number.c src/format.c src/version.c)
+# the closed-form tail's complex products and transforms see finite values only
+# (its result is checked with isfinite): no C99 Annex G inf/nan recovery
+set_source_files_properties(src/double_planar.c PROPERTIES COMPILE_OPTIONS "-fcx-limited-range")
 target_include_directories(capmob PUBLIC include ${ARB_INCLUDE_DIR} ${FLINT_INCLUDE_DIR}
                            ${MPC_INCLUDE_DIR} ${MPFR_INCLUDE_DIR} ${GMP_INCLUDE_DIR}
                            PRIVATE src)

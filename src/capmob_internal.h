@@ -132,6 +132,22 @@ _capmob_d_horner(const double complex *c, int deg, double x)
         s = s * x + c[i];
     return s;
 }
+/* the degree limit of the double engine's near-planar tails: NUM and DEN
+   arrays of EM_MAXDEG + 4 coefficients */
+#define EM_MAXDEG 24
+void _capmob_d_full_polys(double complex *num, int *dn, double complex *den, int *dd,
+                          const double complex *cn, int dn_in, const double complex *cd, int dd_in,
+                          int factored);
+/* the same tail in closed form (src/double_planar.c): CAPMOB_ERR_INPUT when
+   its conditions (poles in two well-separated groups, z close to 1) fail */
+int _capmob_d_planar_tail(double complex *res, double *err, const double complex *cn, int dn,
+                          const double complex *cd, int dd, int factored, double one_minus_z,
+                          int sign, long N0);
+/* tests and benchmark: 0 closed form (default), 1 Euler-Maclaurin, 2 direct */
+void _capmob_d_set_tail_method(int method);
+/* which tail the last near-planar evaluation in this thread took */
+enum { CAPMOB_D_TAIL_DIRECT = 0, CAPMOB_D_TAIL_EM = 1, CAPMOB_D_TAIL_CLOSED = 2 };
+int _capmob_d_last_tail(void);
 int _capmob_d_em_tail(double complex *res, double *err, const double complex *cn, int dn,
                       const double complex *cd, int dd, int factored, double one_minus_z,
                       int sign, long N0);

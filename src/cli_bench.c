@@ -8,6 +8,7 @@
 #include <math.h>
 #include <complex.h>
 #include "cli.h"
+#include "capmob_internal.h"
 
 static int
 _cmp(const void *a, const void *b)
@@ -228,6 +229,82 @@ _bench_engines(int quick)
     }
 }
 
+/* The double engine near the planar limit, side by side in one run: the
+   closed-form tail (src/double_planar.c, the default) and the Euler-Maclaurin
+   tail (src/double_em.c) through capmob_d_self, for shear (beta = 1),
+   bending (betaB = 1) and both (beta = 1, EB = 1) at h = 2b, C = 1; b = 1/10
+   sums directly.  Median microseconds per call, the ratio to b = 1/10 of the
+   same model, and the error against the certified value. */
+static void
+_bench_double_planar(int quick)
+{
+    static const char *bs[] = { "1/10", "1/1000", "1/1000000", "1/100000000" };
+    static const char *mname[] = { "shear", "bending", "both" };
+    double t[7], base[3] = { 0, 0, 0 };
+    int model, i, tail, r, k, reps = quick ? 3 : 7;
+    printf("\ndouble near the planar limit: model,b,tail,median_seconds,ratio_to_b_1/10,rel_error\n");
+    for (model = 0; model < 3; model++)
+        for (i = 0; i < 4; i++)
+            for (tail = 0; tail < (i == 0 ? 1 : 2); tail++)
+            {
+                capmob_point_t p;
+                capmob_tol_t tol;
+                capmob_info_t info;
+                acb_t ref;
+                fmpq_t one;
+                double bd, hd, med, e;
+                double complex al = 0, ab = 0, v = 0, acc = 0;
+                int n = quick ? 200 : 20000;
+                capmob_point_init(p); capmob_tol_init(tol); capmob_info_init(info);
+                acb_init(ref); fmpq_init(one);
+                fmpq_one(one);
+                fmpq_set_str(p->b, bs[i], 10);
+                fmpq_mul_ui(p->h, p->b, 2);
+                fmpq_one(p->C);
+                if (model != 1)
+                    capmob_point_set_beta(p, one);
+                if (model == 1)
+                    capmob_point_set_betaB(p, one);
+                if (model == 2)
+                    capmob_point_set_beta_EB(p, one, one);
+                capmob_tol_set_digits(tol, 20);
+                if (capmob_eval(ref, info, CAPMOB_SELF, p, tol) != CAPMOB_OK)
+                {
+                    printf("%s,%s,,failed: %s\n", mname[model], bs[i], info->reason);
+                    continue;
+                }
+                bd = fmpq_get_d(p->b);
+                hd = 2 * bd;
+                if (model != 1)
+                    al = -4 * I * hd;                   /* -4iBh/beta */
+                if (model == 1)
+                    ab = -32 * I * hd * hd * hd;        /* -32i h^3/betaB^3 */
+                if (model == 2)
+                    ab = -6 * I * hd * hd * hd;         /* -6iB EB h^3/beta */
+                _capmob_d_set_tail_method(tail);
+                for (r = 0; r < reps; r++)
+                {
+                    double t0 = cli_now();
+                    for (k = 0; k < n; k++)
+                        acc += capmob_d_self(bd, hd, 1.0, al * (1 + 1e-12 * k), ab * (1 + 1e-12 * k));
+                    t[r] = (cli_now() - t0) / n;
+                }
+                v = capmob_d_self(bd, hd, 1.0, al, ab);
+                _capmob_d_set_tail_method(0);
+                qsort(t, reps, sizeof(double), _cmp);
+                med = t[reps / 2];
+                if (i == 0)
+                    base[model] = med;
+                e = _rel_err(v, ref);
+                printf("%s,%s,%s,%.3e,%.2f,%.2e%s\n", mname[model], bs[i],
+                       i == 0 ? "direct" : tail == 0 ? "closed form" : "Euler-Maclaurin", med, med / base[model], e,
+                       creal(acc) == 0.12345 ? " " : "");
+                fflush(stdout);
+                capmob_point_clear(p); capmob_tol_clear(tol); capmob_info_clear(info);
+                acb_clear(ref); fmpq_clear(one);
+            }
+}
+
 int
 cmd_bench(int argc, char **argv)
 {
@@ -304,5 +381,6 @@ cmd_bench(int argc, char **argv)
         }
     }
     _bench_engines(quick);
+    _bench_double_planar(quick);
     return 0;
 }

@@ -29,7 +29,6 @@
 
 #define EM_K 9                  /* Bernoulli corrections */
 #define EM_ORDER (2 * EM_K)     /* Taylor coefficients c_0 .. c_{2K-1} */
-#define EM_MAXDEG 24
 
 /* B_2k / (2k), k = 1..9 */
 static const double em_b2k[EM_K] = {
@@ -71,33 +70,36 @@ _taylor_shift(double complex *out, const double complex *c, int d, double a)
             out[j] += a * out[j + 1];
 }
 
-/* NUM and DEN with the factors multiplied back (degrees in *dn, *dd) */
-static void
-_full_polys(double complex *num, int *dn, double complex *den, int *dd, const em_t *e)
+/* NUM and DEN with the factors multiplied back (degrees in *dn, *dd); the
+   arrays hold EM_MAXDEG + 4 coefficients (also used by src/double_planar.c) */
+void
+_capmob_d_full_polys(double complex *num, int *dn, double complex *den, int *dd,
+                     const double complex *cn, int dn_in, const double complex *cd, int dd_in,
+                     int factored)
 {
     int i;
     memset(num, 0, sizeof(double complex) * (EM_MAXDEG + 4));
     memset(den, 0, sizeof(double complex) * (EM_MAXDEG + 4));
-    *dn = e->dn;
-    *dd = e->dd;
-    if (!e->factored)
+    *dn = dn_in;
+    *dd = dd_in;
+    if (!factored)
     {
-        for (i = 0; i <= e->dn; i++)
-            num[i] = e->cn[i];
-        for (i = 0; i <= e->dd; i++)
-            den[i] = e->cd[i];
+        for (i = 0; i <= dn_in; i++)
+            num[i] = cn[i];
+        for (i = 0; i <= dd_in; i++)
+            den[i] = cd[i];
         return;
     }
-    for (i = 0; i <= e->dn; i++)
+    for (i = 0; i <= dn_in; i++)
     {
-        num[i + 1] += e->cn[i];               /* n(n+1) */
-        num[i + 2] += e->cn[i];
+        num[i + 1] += cn[i];                  /* n(n+1) */
+        num[i + 2] += cn[i];
     }
-    for (i = 0; i <= e->dd; i++)
+    for (i = 0; i <= dd_in; i++)
     {
-        den[i] += -3 * e->cd[i];              /* (2n-1)(2n+3) = 4n^2 + 4n - 3 */
-        den[i + 1] += 4 * e->cd[i];
-        den[i + 2] += 4 * e->cd[i];
+        den[i] += -3 * cd[i];                 /* (2n-1)(2n+3) = 4n^2 + 4n - 3 */
+        den[i + 1] += 4 * cd[i];
+        den[i + 2] += 4 * cd[i];
     }
     *dn += 2;
     *dd += 2;
@@ -111,7 +113,7 @@ _g_taylor(double complex *cg, const em_t *e, double a, int order)
     double complex num[EM_MAXDEG + 4], den[EM_MAXDEG + 4], N[EM_MAXDEG + 4], D[EM_MAXDEG + 4];
     double complex q[EM_ORDER], ex[EM_ORDER];
     int dn, dd, i, j;
-    _full_polys(num, &dn, den, &dd, e);
+    _capmob_d_full_polys(num, &dn, den, &dd, e->cn, e->dn, e->cd, e->dd, e->factored);
     _taylor_shift(N, num, dn, a);
     _taylor_shift(D, den, dd, a);
     for (i = 0; i < order; i++)

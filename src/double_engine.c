@@ -30,6 +30,26 @@
 #define EM_THRESHOLD 1500
 #define EM_N0 26
 
+/* which tail near the planar limit: 0 the closed form (falling back to
+   Euler-Maclaurin), 1 Euler-Maclaurin only, 2 the direct sum; set by the
+   benchmark and the tests, before any evaluation (not thread-safe) */
+static int _tail_method = 0;
+
+void
+_capmob_d_set_tail_method(int method)
+{
+    _tail_method = method;
+}
+
+/* the tail the last near-planar evaluation of this thread used (tests) */
+static __thread int _last_tail = 0;
+
+int
+_capmob_d_last_tail(void)
+{
+    return _last_tail;
+}
+
 typedef struct
 {
     double x, y, u, b, h, C, ct, st;
@@ -417,10 +437,12 @@ _series(double complex *res, double *err, long *terms, int quantity, const dpar_
     }
     /* near the planar limit: the first terms, then Euler-Maclaurin
        (src/double_em.c), for self and for U_r at the poles */
-    em = !P->em_off && (quantity == CAPMOB_SELF || (quantity == CAPMOB_UR && P->pole))
+    em = !P->em_off && _tail_method != 2 && (quantity == CAPMOB_SELF || (quantity == CAPMOB_UR && P->pole))
         && 38 / (-log1p(-(t->j == 2 ? P->u : P->h * P->x))) > EM_THRESHOLD;
     if (em)
         max_terms = EM_N0 - 1;
+    else
+        _last_tail = CAPMOB_D_TAIL_DIRECT;
     if (quantity == CAPMOB_SELF)
     {
         double complex rest;
@@ -474,15 +496,25 @@ finish:
     {
         double complex rest;
         double eem;
-        int st = _capmob_d_em_tail(&rest, &eem, cn, dn, cd, dd, factored,
-                                   t->j == 2 ? P->u : P->h * P->x, quantity == CAPMOB_SELF ? 1 : (P->ct > 0 ? 1 : -1),
-                                   EM_N0);
+        double omz = t->j == 2 ? P->u : P->h * P->x;
+        int sign = quantity == CAPMOB_SELF ? 1 : (P->ct > 0 ? 1 : -1);
+        /* the closed form first (src/double_planar.c), Euler-Maclaurin where
+           its conditions fail */
+        int st = _tail_method == 1 ? CAPMOB_ERR_INPUT
+            : _capmob_d_planar_tail(&rest, &eem, cn, dn, cd, dd, factored, omz, sign, EM_N0);
+        _last_tail = CAPMOB_D_TAIL_CLOSED;
+        if (st == CAPMOB_ERR_INPUT)
+        {
+            st = _capmob_d_em_tail(&rest, &eem, cn, dn, cd, dd, factored, omz, sign, EM_N0);
+            _last_tail = CAPMOB_D_TAIL_EM;
+        }
         if (st == CAPMOB_ERR_INPUT)
         {
             /* a pole of F near the summation range: Euler-Maclaurin is not
                safe there; sum directly (as far from the planar limit) */
             dpar_t Q = *P;
             Q.em_off = 1;
+            _last_tail = CAPMOB_D_TAIL_DIRECT;
             return _series(res, err, terms, quantity, &Q, max_terms_in);
         }
         _kadd(&k, rest);
@@ -521,23 +553,78 @@ finish:
     return isfinite(creal(*res)) && isfinite(cimag(*res)) ? CAPMOB_OK : CAPMOB_ERR_SINGULAR;
 }
 
-/* e^z E_s(z), |arg z| < pi (also used by src/double_em.c) */
+/* 1/(k k!) in long double, for the power series of E_1 */
+static long double _e1_coef[64];
+static double _e1_coefd[64];
+static pthread_once_t _e1_once = PTHREAD_ONCE_INIT;
+
+static void
+_e1_init(void)
+{
+    long double f = 1;
+    int k;
+    for (k = 1; k < 64; k++)
+    {
+        f *= k;
+        _e1_coef[k] = 1 / (k * f);
+        _e1_coefd[k] = (double) _e1_coef[k];
+    }
+}
+
+/* e^z E_s(z), |arg z| < pi (also used by src/double_em.c, double_planar.c) */
 double complex
 _capmob_d_eexpint(int s, double complex z)
 {
     double complex r;
     int k;
-    if (cabs(z) < 2.0)
+    double m2 = creal(z) * creal(z) + cimag(z) * cimag(z);
+    if (s == 1 && m2 >= (creal(z) > 0 ? 1.0 : 9.0) && (m2 < 16.0 || (creal(z) <= 0 && m2 < 144.0)))
     {
-        /* E_1 = -gamma - log z - sum (-z)^k/(k k!), then E_{k+1} = (e^-z - z E_k)/k */
-        double complex sum = 0, term = -z, e1;
-        for (k = 1; k < 200; k++)
+        /* The power series in long double for 1 <= |z| < 4 (Re z > 0) and
+           3 <= |z| < 12 (Re z <= 0); in double below (within 1e-15 there,
+           the fast path of every physical membrane).  For Re z > 0 it
+           cancels (-gamma - log z against the sum) by up to e^{Re z}, for
+           Re z < 0 its terms grow like e^{|z|}/|z|
+           before they fall, and 11 extra bits cover both there.  The
+           continued fraction loses up to 2e-14 at |z| ~ 1.5 and far more
+           next to the negative axis; it keeps Re z > 0 beyond |z| = 4, where
+           it stays within 3e-15 (measured against mpmath,
+           docs/double-engine.md). */
+        long double complex zl = z, w = -zl, sum = 0, e1;
+        double r = sqrt(m2), t = 1;
+        int K = 1;
+        pthread_once(&_e1_once, _e1_init);
+        /* terms |z|^k/(k k!): stop past 1e-22 (below 1e-17 of the result,
+           which is at least e^{-4}/4 here) */
+        while (K < 63 && (t > 1e-22 || K < r))
         {
-            sum += term / k;
-            term *= -z / (k + 1);
-            if (cabs(term) < 1e-18 * cabs(sum))
-                break;
+            K++;
+            t *= r / K;
         }
+        for (k = K; k >= 1; k--)                /* Horner in w = -z */
+            sum = (sum + _e1_coef[k]) * w;
+        /* log z in long double (it cancels against the sum); e^z in double
+           (it multiplies the result) */
+        e1 = -0.577215664901532860606512090082402431L
+            - (0.5L * logl((long double) creal(z) * creal(z) + (long double) cimag(z) * cimag(z))
+               + I * atan2l(cimag(z), creal(z))) - sum;
+        return (double complex) e1 * cexp(z);
+    }
+    if (m2 < (s == 1 ? 9.0 : 4.0))
+    {
+        /* E_1 = -gamma - log z - sum (-z)^k/(k k!) (Horner, in double), then
+           E_{k+1} = (e^-z - z E_k)/k */
+        double complex w = -z, sum = 0, e1;
+        double rr = sqrt(m2), t = 1;
+        int K = 1;
+        pthread_once(&_e1_once, _e1_init);
+        while (K < 63 && (t > 1e-19 || K < rr))
+        {
+            K++;
+            t *= rr / K;
+        }
+        for (k = K; k >= 1; k--)
+            sum = (sum + _e1_coefd[k]) * w;
         e1 = -0.57721566490153286061 - clog(z) - sum;
         r = e1 * cexp(z);
         for (k = 1; k < s; k++)
@@ -556,7 +643,7 @@ _capmob_d_eexpint(int s, double complex z)
             C = bk + ak / C;
             del = C * D;
             f *= del;
-            if (cabs(del - 1) < 1e-17)
+            if (fabs(creal(del) - 1) + fabs(cimag(del)) < 1e-17)
                 break;
         }
         return 1.0 / f;

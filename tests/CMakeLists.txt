@@ -34,3 +34,4 @@ add_test(NAME sanitizers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers.sh ${CMA
 set_tests_properties(kill valgrind fuzz sanitizers PROPERTIES LABELS hardening)
 set_tests_properties(sanitizers PROPERTIES TIMEOUT 1200)
 add_test(NAME double-engine COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/double.sh $<TARGET_FILE:capmob_cli> ${CMAKE_SOURCE_DIR})
+capmob_test(t-double-planar)

@@ -1,0 +1,624 @@
+/* The double engine near the planar limit, in closed form: the tail
+
+       T = sum_{n>=N0} z^n F(n),   z = e^{-tau} close to 1, F = NUM/DEN,
+
+   at a cost that depends neither on 1/(1 - z) nor on how closely the poles of
+   F cluster (docs/double-engine.md, "The closed-form tail").
+
+   Near the plane the poles of F fall into two groups: a few small ones near
+   1/2, -1/2, -3/2 (in pairs that nearly coincide, so partial fractions over
+   them would cancel), and a few large ones at |rho| ~ 1/h.  With P the
+   polynomial part of F,
+
+       F(n) = P(n) + sum_{large rho} c_rho / (n - rho) + S(n),
+       S(n) = sum_{m>=0} mu_m n^{-m-1}   (|n| beyond the small poles),
+
+   and every piece sums in closed form:
+     - P:      sum_{n>=N0} z^n n^j from Li_{-j}(z), rational in z;
+     - rho:    sum_{n>=N0} z^n/(n - rho) from E_1 and an asymptotic series in
+               1/(N0 - rho) (|N0 - rho| >= 40);
+     - S:      Phi_s(tau) = sum_{n>=N0} e^{-tau n} n^{-s}, a power series in
+               tau plus tau^{s-1} ln tau, with constant coefficients (Hurwitz
+               zeta, Bernoulli polynomials at -25) computed once in Arb.
+   One contour |w| = R between the groups gives both the small poles' power
+   sums (hence their polynomial, hence the large poles' polynomial by exact
+   division, whose roots are well separated) and the Laurent coefficients
+   mu_m of S, as discrete Fourier sums; no small pole is ever located.
+
+   For s = -1 (U_r at theta = pi) the even/odd split of the Euler-Maclaurin
+   tail (src/double_em.c) is already constant-time: only s = +1 is here.
+   An estimate, not a bound, like the rest of the double engine. */
+
+#include <complex.h>
+#include <math.h>
+#include <string.h>
+#include <pthread.h>
+#include "capmob_internal.h"
+
+#define PT_N0 26        /* the first index of the tail (the tables are for it) */
+#define PT_M 32         /* contour points */
+#define PT_R 20.0       /* contour radius: small poles below 5, large beyond 68 */
+#define PT_S 24         /* Laurent terms of S: (5/26)^24 < 1e-17 */
+#define PT_K 20         /* powers of tau in Phi_s: (26 tau)^k/(k k!) at tau <= 0.03 */
+#define PT_W 12         /* terms of the large-pole asymptotic series: 11!/(2 pi 40)^11 < 1e-18 */
+#define PT_H 10         /* powers of tau in h^(k)(tau): (tau/(2 pi))^10 C(21,10) < 1e-17 */
+#define PT_PSI 16       /* powers of 1/a in ln(a - 1) - psi(a) */
+#define PT_TAU_MAX 0.03
+#define PT_RHO_MIN 68.0  /* (R/68)^M < 1e-17 */
+#define PT_DEG_SMALL_MAX 8
+
+typedef struct
+{
+    double phi_a[PT_K + 1][PT_S + 1];   /* Phi_s(t) = sum_k phi_a[k][s] t^k + phi_l[s] t^{s-1} ln t */
+    double hbc[PT_W][PT_H];             /* h^(k)(t)/k! = sum_i hbc[k][i] t^i */
+    double inv[48];                     /* 1/i */
+    double phi_l[PT_S + 1];
+    double hb[PT_W + PT_K + 2];         /* h(u) = 1/(e^u - 1) - 1/u = sum_j hb[j] u^j */
+    double psi[PT_PSI + 1];             /* ln(1 - w) + w/2 + sum_k B_2k w^2k/(2k) = sum_j psi[j] w^j */
+    double fact[PT_W + 1];
+    double complex root1[PT_M];         /* e^{2 pi i j/M} */
+    double rpow[PT_S + EM_MAXDEG + 6];  /* R^j */
+}
+pt_tables_t;
+
+static pt_tables_t pt;
+static pthread_once_t pt_once = PTHREAD_ONCE_INIT;
+
+/* The constants, once, in Arb at 192 bits and rounded to double.
+   Phi_s(t) = sum_{m>=0} e^{-t(m+c)} (m+c)^{-s}, c = N0:
+     Phi_1(t) = -gamma - psi(c) - ln t - sum_{k>=1} B_k(1-c) t^k/(k k!),
+   from int_t^inf e^{(1-c)u}/(e^u - 1) du and the Bernoulli generating
+   function; -gamma - psi(c) = -H_{c-1}.  For s >= 2, Phi_s(t) = zeta(s, c)
+   - int_0^t Phi_{s-1}, and int_0^t u^k ln u du = t^{k+1} ln t/(k+1)
+   - t^{k+1}/(k+1)^2 (docs/double-engine.md). */
+static void
+_pt_init(void)
+{
+    const slong prec = 192;
+    arb_t t, u, c, one_minus_c;
+    arb_ptr A[PT_S + 1], L;
+    int s, k, j;
+    arb_init(t); arb_init(u); arb_init(c); arb_init(one_minus_c);
+    L = _arb_vec_init(PT_S + 1);
+    for (s = 0; s <= PT_S; s++)
+        A[s] = _arb_vec_init(PT_K + 1);
+    arb_set_ui(c, PT_N0);
+    arb_sub_ui(one_minus_c, c, 1, prec);
+    arb_neg(one_minus_c, one_minus_c);
+    /* s = 1 */
+    arb_zero(t);
+    for (j = 1; j < PT_N0; j++)
+    {
+        arb_set_ui(u, j);
+        arb_inv(u, u, prec);
+        arb_add(t, t, u, prec);
+    }
+    arb_neg(A[1] + 0, t);
+    for (k = 1; k <= PT_K; k++)
+    {
+        arb_bernoulli_poly_ui(t, k, one_minus_c, prec);
+        arb_fac_ui(u, k, prec);
+        arb_mul_ui(u, u, k, prec);
+        arb_div(t, t, u, prec);
+        arb_neg(A[1] + k, t);
+    }
+    arb_set_si(L + 1, -1);
+    for (s = 2; s <= PT_S; s++)
+    {
+        arb_set_ui(u, s);
+        arb_hurwitz_zeta(A[s] + 0, u, c, prec);
+        for (k = 1; k <= PT_K; k++)
+        {
+            arb_div_ui(A[s] + k, A[s - 1] + k - 1, k, prec);
+            arb_neg(A[s] + k, A[s] + k);
+        }
+        /* the logarithmic term of Phi_{s-1}: L t^{s-2} ln t */
+        arb_div_ui(L + s, L + s - 1, s - 1, prec);
+        arb_neg(L + s, L + s);
+        if (s - 1 <= PT_K)
+        {
+            arb_div_ui(t, L + s - 1, (ulong) (s - 1) * (s - 1), prec);
+            arb_add(A[s] + s - 1, A[s] + s - 1, t, prec);
+        }
+    }
+    for (s = 1; s <= PT_S; s++)
+    {
+        for (k = 0; k <= PT_K; k++)
+            pt.phi_a[k][s] = arf_get_d(arb_midref(A[s] + k), ARF_RND_NEAR);
+        pt.phi_l[s] = arf_get_d(arb_midref(L + s), ARF_RND_NEAR);
+    }
+    /* h(u) = sum_{j>=0} B_{j+1} u^j/(j+1)! */
+    for (j = 0; j < PT_W + PT_K + 2; j++)
+    {
+        arb_bernoulli_ui(t, j + 1, prec);
+        arb_fac_ui(u, j + 1, prec);
+        arb_div(t, t, u, prec);
+        pt.hb[j] = arf_get_d(arb_midref(t), ARF_RND_NEAR);
+    }
+    /* h shifted: h^(k)(t)/k! = sum_{j>=k} hb[j] C(j,k) t^{j-k} */
+    for (k = 0; k < PT_W; k++)
+    {
+        double binom = 1;
+        for (j = 0; j < PT_H; j++)
+        {
+            pt.hbc[k][j] = pt.hb[k + j] * binom;
+            binom = binom * (k + j + 1) / (j + 1);
+        }
+    }
+    /* ln(1 - w) + w/2 + sum_k B_2k w^{2k}/(2k): -w^j/j, plus B_j/j for even j */
+    pt.psi[0] = 0;
+    for (j = 1; j <= PT_PSI; j++)
+    {
+        arb_set_si(t, -1);
+        if (j == 1)
+            arb_set_d(t, -0.5);
+        else if (j % 2 == 0)
+        {
+            arb_bernoulli_ui(u, j, prec);
+            arb_sub_ui(t, u, 1, prec);
+        }
+        arb_div_ui(t, t, j, prec);
+        pt.psi[j] = arf_get_d(arb_midref(t), ARF_RND_NEAR);
+    }
+    for (j = 1; j < 48; j++)
+        pt.inv[j] = 1.0 / j;
+    pt.fact[0] = 1;
+    for (j = 1; j <= PT_W; j++)
+        pt.fact[j] = pt.fact[j - 1] * j;
+    pt.rpow[0] = 1;
+    for (j = 1; j < PT_S + EM_MAXDEG + 6; j++)
+        pt.rpow[j] = pt.rpow[j - 1] * PT_R;
+    for (j = 0; j < PT_M; j++)
+    {
+        double th = 2 * M_PI * j / PT_M;
+        pt.root1[j] = cos(th) + I * sin(th);
+    }
+    for (s = 0; s <= PT_S; s++)
+        _arb_vec_clear(A[s], PT_K + 1);
+    _arb_vec_clear(L, PT_S + 1);
+    arb_clear(t); arb_clear(u); arb_clear(c); arb_clear(one_minus_c);
+}
+
+/* a/b without the library's careful division (no range protection needed
+   here), and |re| + |im| for sizes that only feed estimates and tests */
+static inline double complex
+_cdiv(double complex a, double complex b)
+{
+    double m = creal(b) * creal(b) + cimag(b) * cimag(b);
+    return a * conj(b) * (1 / m);
+}
+
+static inline double
+_l1(double complex z)
+{
+    return fabs(creal(z)) + fabs(cimag(z));
+}
+
+static inline double
+_norm2(double complex z)
+{
+    return creal(z) * creal(z) + cimag(z) * cimag(z);
+}
+
+static double complex
+_horner_c(const double complex *c, int d, double complex x)
+{
+    double complex s = c[d];
+    int i;
+    for (i = d - 1; i >= 0; i--)
+        s = s * x + c[i];
+    return s;
+}
+
+/* X_k = sum_j x_j e^{2 pi i jk/M}, in place: radix 2, decimation in time */
+static void
+_fft(double complex *x)
+{
+    int i, j, len, k;
+    for (i = 1, j = 0; i < PT_M; i++)
+    {
+        int bit = PT_M >> 1;
+        for (; j & bit; bit >>= 1)
+            j ^= bit;
+        j ^= bit;
+        if (i < j)
+        {
+            double complex t = x[i];
+            x[i] = x[j];
+            x[j] = t;
+        }
+    }
+    for (len = 2; len <= PT_M; len <<= 1)
+    {
+        int step = PT_M / len;
+        for (i = 0; i < PT_M; i += len)
+            for (k = 0; k < len / 2; k++)
+            {
+                double complex u = x[i + k], v = x[i + k + len / 2] * pt.root1[k * step];
+                x[i + k] = u + v;
+                x[i + k + len / 2] = u - v;
+            }
+    }
+}
+
+/* the roots of the large-pole polynomial q (degree d, well separated):
+   closed forms for d <= 2, Durand-Kerner otherwise; 0 if it does not settle */
+static int
+_large_roots(double complex *r, const double complex *q, int d)
+{
+    int i, j, it;
+    if (d == 1)
+    {
+        r[0] = -q[0] / q[1];
+        return 1;
+    }
+    if (d == 2)
+    {
+        double complex disc = csqrt(q[1] * q[1] - 4 * q[2] * q[0]);
+        double complex t = creal(conj(q[1]) * disc) >= 0 ? -(q[1] + disc) / 2 : -(q[1] - disc) / 2;
+        if (t == 0)
+            return 0;
+        r[0] = t / q[2];                      /* no cancellation in either root */
+        r[1] = q[0] / t;
+        return 1;
+    }
+    {
+        double R = 0, worst = 1;
+        for (i = 0; i < d; i++)
+        {
+            double t = pow(cabs(q[i] / q[d]), 1.0 / (d - i));
+            R = t > R ? t : R;
+        }
+        for (i = 0; i < d; i++)
+            r[i] = R * cexp(I * (0.4 + 2 * M_PI * i / d));
+        for (it = 0; it < 200 && worst > 1e-15; it++)
+        {
+            worst = 0;
+            for (i = 0; i < d; i++)
+            {
+                double complex p = _horner_c(q, d, r[i]), den = q[d], dz;
+                for (j = 0; j < d; j++)
+                    if (j != i)
+                        den *= r[i] - r[j];
+                dz = _cdiv(p, den);
+                r[i] -= dz;
+                if (_l1(dz) > worst * _l1(r[i]))
+                    worst = _l1(dz) / _l1(r[i]);
+            }
+        }
+        return worst <= 1e-15;
+    }
+}
+
+/* sum_{n>=N0} e^{-tau n}/(n - rho) for one large pole, a = N0 - rho,
+   c = a - 1, z = c tau, from sum_{m>=0} e^{-tau(m+a)}/(m+a)
+   = int_tau^inf e^{-cu} (1/u + h(u)) du = E_1(z) + int_tau^inf e^{-cu} h(u) du:
+     Re c > 0: Watson's lemma on the last integral, e^{-z} sum_k h^(k)(tau)/c^{k+1}
+               (h is analytic for |Im u| < 2 pi, so the terms fall like k!/(2 pi |c|)^k);
+     Re c <= 0: int_0^inf e^{-cu} h = ln(a-1) - psi(a) (Binet), minus int_0^tau,
+               the latter from the first terms of h (|tau| <= 0.03).
+   *last: the size of the last term used. */
+static double complex
+_large_pole_sum(double *last, double complex rho, double tau, const double *hk)
+{
+    double complex a = PT_N0 - rho, c = a - 1, z = c * tau;
+    double complex e1 = _capmob_d_eexpint(1, z);   /* e^z E_1(z) */
+    double scale = exp(-(PT_N0 - 1) * tau);
+    if (creal(c) > 0)
+    {
+        double complex w = 1 / c, s = 0;
+        int k;
+        for (k = PT_W - 1; k >= 0; k--)
+            s = s * w + pt.fact[k] * hk[k];
+        s *= w;
+        double w2 = creal(w) * creal(w) + cimag(w) * cimag(w), w16 = w2 * w2;
+        w16 *= w16;
+        w16 *= w16;                            /* |w|^16 */
+        *last = fabs(pt.fact[PT_W - 1] * hk[PT_W - 1]) * w16;
+        return scale * (e1 + s);
+    }
+    else
+    {
+        /* ln(a - 1) - psi(a) = ln(1 - 1/a) + 1/(2a) + sum_k B_2k/(2k a^2k) */
+        double complex w = 1 / a, lp = 0, J[8], ez, t, in = 0;
+        int j, k;
+        for (j = PT_PSI; j >= 1; j--)
+            lp = (lp + pt.psi[j]) * w;
+        /* J_j = int_0^tau e^{-cu} u^j du, j <= 7 */
+        ez = cexp(-z);
+        if (_norm2(z) <= 4)
+        {
+            for (j = 0; j < 8; j++)
+                J[j] = 0;
+            t = 1;
+            for (k = 0; k < 40; k++)
+            {
+                for (j = 0; j < 8; j++)
+                    J[j] += t * pt.inv[j + k + 1];
+                t *= -z * pt.inv[k + 1];
+                if (_l1(t) < 1e-18)
+                    break;
+            }
+            for (j = 0, t = tau; j < 8; j++, t *= tau)
+                J[j] *= t;
+        }
+        else
+        {
+            J[0] = (1 - ez) / c;
+            for (j = 1, t = tau; j < 8; j++, t *= tau)
+                J[j] = (j * J[j - 1] - t * ez) / c;
+        }
+        for (j = 0; j < 8; j++)
+            in += pt.hb[j] * J[j];
+        double w2 = creal(w) * creal(w) + cimag(w) * cimag(w), w16 = w2 * w2, t3 = tau * tau * tau;
+        w16 *= w16;
+        w16 *= w16;                            /* |w|^16 */
+        *last = fabs(pt.psi[PT_PSI]) * w16 + fabs(pt.hb[8]) * t3 * t3 * t3 * _l1(ez);
+        return scale * e1 + cexp(-tau * rho) * (lp - in);
+    }
+}
+
+int
+_capmob_d_planar_tail(double complex *res, double *err, const double complex *cn, int dn_in,
+                      const double complex *cd, int dd_in, int factored, double one_minus_z,
+                      int sign, long N0)
+{
+    double complex num[EM_MAXDEG + 4], den[EM_MAXDEG + 4], P[EM_MAXDEG + 4], rem[EM_MAXDEG + 4];
+    double complex Dz[PT_M], Sz[PT_M], ps[EM_MAXDEG + 4], e[EM_MAXDEG + 4], qs[EM_MAXDEG + 4];
+    double complex ql[EM_MAXDEG + 4], rho[EM_MAXDEG], cres[EM_MAXDEG], mu[PT_S];
+    double complex Ppart = 0, Lpart = 0, Spart = 0;
+    double tau, x, om, hk[PT_W], mag = 0, trunc = 0, rho_min = INFINITY, lt;
+    int dn, dd, dp, dr, ns, nl, i, j, k, m;
+    if (sign != 1 || N0 != PT_N0 || dn_in > EM_MAXDEG - 2 || dd_in > EM_MAXDEG - 2)
+        return CAPMOB_ERR_INPUT;
+    tau = -log1p(-one_minus_z);
+    if (!(tau > 0 && tau <= PT_TAU_MAX))
+        return CAPMOB_ERR_INPUT;
+    pthread_once(&pt_once, _pt_init);
+    _capmob_d_full_polys(num, &dn, den, &dd, cn, dn_in, cd, dd_in, factored);
+    if (dd < 1)
+        return CAPMOB_ERR_INPUT;
+
+    /* polynomial part: NUM = P DEN + rem, deg rem < deg DEN */
+    memcpy(rem, num, sizeof(num));
+    dp = dn - dd;
+    if (dp > 4)
+        return CAPMOB_ERR_INPUT;
+    for (i = dp; i >= 0; i--)
+    {
+        P[i] = rem[i + dd] / den[dd];
+        for (j = 0; j <= dd; j++)
+            rem[i + j] -= P[i] * den[j];
+    }
+    dr = dd - 1;
+
+    /* the contour w_j = R e^{2 pi i j/M}: DEN, DEN' and rem there by three
+       transforms of their scaled coefficients; DEN'/DEN gives the small
+       poles' power sums p_q = (1/M) sum_j w_j^{q+1} DEN'/DEN(w_j), rem/DEN
+       the Laurent coefficients of S (below), each one more transform */
+    {
+        double complex fd[PT_M], fd1[PT_M];
+        memset(fd, 0, sizeof(fd));
+        memset(fd1, 0, sizeof(fd1));
+        memset(Sz, 0, sizeof(Sz));
+        for (i = 0; i <= dd; i++)
+        {
+            fd[i] = den[i] * pt.rpow[i];
+            if (i > 0)
+                fd1[i - 1] = i * den[i] * pt.rpow[i - 1];
+            if (i <= dr)
+                Sz[i] = rem[i] * pt.rpow[i];
+        }
+        _fft(fd);
+        _fft(fd1);
+        _fft(Sz);
+        for (j = 0; j < PT_M; j++)
+        {
+            if (fd[j] == 0)
+                return CAPMOB_ERR_INPUT;
+            Dz[j] = _cdiv(fd1[j], fd[j]);
+            Sz[j] = _cdiv(Sz[j], fd[j]);
+        }
+        _fft(Dz);
+        for (k = 0; k <= dd; k++)
+            ps[k] = Dz[(k + 1) % PT_M] * (pt.rpow[k + 1] / PT_M);
+    }
+    ns = (int) lround(creal(ps[0]));
+    if (fabs(creal(ps[0]) - ns) > 1e-6 || fabs(cimag(ps[0])) > 1e-6 || ns < 0 || ns > PT_DEG_SMALL_MAX)
+        return CAPMOB_ERR_INPUT;
+    nl = dd - ns;
+    /* Newton's identities: the small poles' monic polynomial, ascending */
+    e[0] = 1;
+    for (k = 1; k <= ns; k++)
+    {
+        double complex s = 0;
+        for (i = 1; i <= k; i++)
+            s += (i % 2 ? 1 : -1) * e[k - i] * ps[i];
+        e[k] = s / k;
+    }
+    for (k = 0; k <= ns; k++)
+        qs[ns - k] = (k % 2 ? -1 : 1) * e[k];
+    /* Fujiwara's bound on the small poles, about their mean (they sit near
+       1/2, -1/2, -3/2: about -1/2 they are within 1, about 0 the bound would
+       be 2 |sum| = 7): below 5, for the contour at 20 */
+    if (ns > 0)
+    {
+        double complex sh[PT_DEG_SMALL_MAX + 1], cm = e[1] / ns;
+        for (k = 0; k <= ns; k++)
+            sh[k] = qs[k];
+        for (i = 0; i < ns; i++)               /* sh(t) = qs(t + cm), by synthetic division */
+            for (j = ns - 1; j >= i; j--)
+                sh[j] += cm * sh[j + 1];
+        /* 2 max_k |sh_{ns-k}|^{1/k} (the last halved) + |cm| <= 5, as powers */
+        double g = (5 - cabs(cm)) / 2, gk = 1;
+        for (k = 1; k <= ns && g > 0; k++)
+        {
+            gk *= g;
+            if (_norm2(sh[ns - k]) > (k == ns ? 4 : 1) * gk * gk)
+                g = -1;
+        }
+        if (g <= 0)
+            return CAPMOB_ERR_INPUT;
+    }
+    /* DEN / (small poles' polynomial), exactly in theory: the large poles */
+    {
+        double complex r2[EM_MAXDEG + 4];
+        double rmax = 0, dmax = 0;
+        memcpy(r2, den, sizeof(den));
+        for (i = nl; i >= 0; i--)
+        {
+            ql[i] = r2[i + ns];
+            for (j = 0; j < ns; j++)
+                r2[i + j] -= ql[i] * qs[j];
+            r2[i + ns] = 0;
+        }
+        for (i = 0; i <= dd; i++)
+            dmax = _l1(den[i]) > dmax ? _l1(den[i]) : dmax;
+        for (i = 0; i < ns; i++)
+            rmax = _l1(r2[i]) > rmax ? _l1(r2[i]) : rmax;
+        if (!(rmax <= 1e-8 * dmax))
+            return CAPMOB_ERR_INPUT;
+    }
+    if (nl > 0 && !_large_roots(rho, ql, nl))
+        return CAPMOB_ERR_INPUT;
+    for (i = 0; i < nl; i++)
+    {
+        /* polish on the full DEN, then the residue of rem/DEN, in long
+           double: near the plane the large-pole and polynomial parts cancel
+           to about 1/20 of their size, so their errors count 20 times */
+        long double complex r = rho[i], d, d1, v;
+        for (k = 0; k < 3; k++)
+        {
+            d = den[dd]; d1 = 0;
+            for (j = dd - 1; j >= 0; j--)
+            {
+                d1 = d1 * r + d;
+                d = d * r + den[j];
+            }
+            if (k < 2)
+                r -= d / d1;
+        }
+        v = rem[dr];
+        for (j = dr - 1; j >= 0; j--)
+            v = v * r + rem[j];
+        rho[i] = (double complex) r;
+        cres[i] = (double complex) (v / d1);
+        rho_min = _norm2(rho[i]) < rho_min ? _norm2(rho[i]) : rho_min;
+        {
+            /* the asymptotic series needs |N0 - rho| >= 40, and E_1 its
+               argument off the negative real axis (|arg| < 0.95 pi) */
+            double complex a = PT_N0 - rho[i];
+            double complex c = a - 1;
+            if (!(_norm2(a) >= 40 * 40) || (creal(c) < 0 && fabs(cimag(c)) < 0.16 * -creal(c)))
+                return CAPMOB_ERR_INPUT;
+        }
+    }
+    /* the contour's aliasing: (5/R)^M = 5e-20 and (R/rho_min)^M below 1e-17 */
+    if (nl > 0 && !(rho_min > PT_RHO_MIN * PT_RHO_MIN))          /* rho_min: squared */
+        return CAPMOB_ERR_INPUT;
+
+    /* S = rem/DEN - sum_rho c/(w - rho): its Laurent coefficients
+       mu_m = (1/M) sum_j S(w_j) w_j^{m+1}.  Each large pole adds to the
+       transform of rem/DEN exactly (1/M) sum_j w_j^q c/(w_j - rho)
+       = -c rho^{q-1} t/(1 - t), t = (R/rho)^M (expand 1/(w - rho) in w/rho;
+       only the powers w^{lM - q} survive the sum), so it is taken off in
+       closed form rather than at every w_j. */
+    _fft(Sz);
+    for (m = 0; m < PT_S; m++)
+        mu[m] = Sz[m + 1] * (pt.rpow[m + 1] / PT_M);
+    for (i = 0; i < nl; i++)
+    {
+        double complex t = PT_R / rho[i], f, rp;
+        for (k = 0; k < 5; k++)               /* t^32 */
+            t *= t;
+        f = cres[i] * t / (1 - t);
+        for (m = 0, rp = 1; m < PT_S; m++, rp *= rho[i])
+            mu[m] += f * rp;
+    }
+
+    /* S: sum_m mu_m Phi_{m+1}(tau) */
+    {
+        /* all Phi_s at once, Horner in tau across s (independent chains) */
+        double lnt = log(tau), tp = 1, ph[PT_S + 1], q = 1;
+        int kmax = 0;
+        /* the coefficients of tau^k fall like 26^k/k! of the first: stop
+           where (26 tau)^k/k! < 1e-20 */
+        while (kmax < PT_K && q > 1e-20)
+        {
+            kmax++;
+            q *= PT_N0 * tau * pt.inv[kmax];
+        }
+        for (m = 1; m <= PT_S; m++)
+            ph[m] = pt.phi_a[kmax][m];
+        for (k = kmax - 1; k >= 0; k--)
+            for (m = 1; m <= PT_S; m++)
+                ph[m] = ph[m] * tau + pt.phi_a[k][m];
+        for (m = 0; m < PT_S; m++)
+        {
+            double f = ph[m + 1] + pt.phi_l[m + 1] * tp * lnt;
+            tp *= tau;
+            Spart += mu[m] * f;
+            mag += _l1(mu[m]) * fabs(f);
+            if (m == PT_S - 1)
+                trunc += _l1(mu[m]) * fabs(f);
+        }
+    }
+    /* P: sum_{n>=N0} x^n n^j = x^N0 sum_i C(j,i) N0^{j-i} Li_{-i}(x) */
+    x = exp(-tau);
+    om = -expm1(-tau);
+    if (dp >= 0)
+    {
+        double Li[5], xn = exp(-tau * PT_N0);
+        Li[0] = 1 / om;
+        Li[1] = x / (om * om);
+        Li[2] = x * (1 + x) / (om * om * om);
+        Li[3] = x * (1 + x * (4 + x)) / (om * om * om * om);
+        Li[4] = x * (1 + x * (11 + x * (11 + x))) / (om * om * om * om * om);
+        for (j = 0; j <= dp; j++)
+        {
+            double s = 0, binom = 1, np = 1;
+            /* sum_i C(j,i) N0^{j-i} Li_i, i from j down to 0 */
+            for (i = j; i >= 0; i--)
+            {
+                s += binom * np * Li[i];
+                binom = binom * i / (j - i + 1);
+                np *= PT_N0;
+            }
+            Ppart += P[j] * (xn * s);
+            mag += _l1(P[j]) * xn * s;
+        }
+    }
+    /* the large poles */
+    if (nl > 0)
+    {
+        /* h^(k)(tau)/k!: the Bernoulli series of h shifted to tau */
+        for (k = 0; k < PT_W; k++)
+        {
+            double v = 0;
+            for (j = PT_H - 1; j >= 0; j--)
+                v = v * tau + pt.hbc[k][j];
+            hk[k] = v;
+        }
+        for (i = 0; i < nl; i++)
+        {
+            double complex v = cres[i] * _large_pole_sum(&lt, rho[i], tau, hk);
+            Lpart += v;
+            mag += _l1(v);
+            trunc += _l1(cres[i]) * lt;
+        }
+    }
+    *res = Ppart + Lpart + Spart;
+    /* The pieces cancel when a large pole lies far beyond 1/tau (its partial
+       fraction and the polynomial part then agree over the whole range
+       n < 1/tau that the sum sees): at |rho| tau = 7 to 1/150 of their size,
+       and the errors of NUM's and DEN's coefficients (a few ulps each)
+       count that many times.  Past a cancellation of 1/8, decline (the
+       Euler-Maclaurin tail takes it).  Measured at random membranes
+       (tests/t-double-planar.c, 700 points), the actual error stays below
+       2^-50 of the pieces' moduli; counted as 2^-48, so that the estimate
+       stays below 3e-14 of the tail. */
+    if (!(_l1(*res) * 8 >= mag))
+        return CAPMOB_ERR_INPUT;
+    *err = 0x1p-48 * mag + trunc;
+    return isfinite(creal(*res)) && isfinite(cimag(*res)) && isfinite(*err) ? CAPMOB_OK : CAPMOB_ERR_SINGULAR;
+}
