@@ -140,6 +140,11 @@ void _capmob_d_full_polys(double complex *num, int *dn, double complex *den, int
                           int factored);
 /* the same tail in closed form (src/double_planar.c): CAPMOB_ERR_INPUT when
    its conditions (poles in two well-separated groups, z close to 1) fail */
+/* sum_{n>=2} x^n w_n F(n) for U_r (w_n = P_n(c)) and U_theta (w_n = -s P_n'(c))
+   away from the poles, near the plane (src/double_planar.c); omx = 1 - x */
+int _capmob_d_planar_legendre(double complex *res, double *err, const double complex *cn, int dn,
+                              const double complex *cd, int dd, int factored, double omx,
+                              double c, double s, int utheta);
 int _capmob_d_planar_tail(double complex *res, double *err, const double complex *cn, int dn,
                           const double complex *cd, int dd, int factored, double one_minus_z,
                           int sign, long N0);

@@ -443,6 +443,25 @@ _series(double complex *res, double *err, long *terms, int quantity, const dpar_
         max_terms = EM_N0 - 1;
     else
         _last_tail = CAPMOB_D_TAIL_DIRECT;
+    if (!P->em_off && _tail_method == 0 && quantity != CAPMOB_SELF && !P->pole
+        && 38 / (-log1p(-P->h * P->x)) > EM_THRESHOLD)
+    {
+        /* U_r, U_theta away from the poles near the plane: the whole series
+           n >= 2 in closed form (src/double_planar.c), or directly if it
+           declines */
+        double complex rest;
+        double e2;
+        if (_capmob_d_planar_legendre(&rest, &e2, cn, dn, cd, dd, factored, P->h * P->x, P->ct, P->st,
+                                      quantity == CAPMOB_UTHETA) == CAPMOB_OK)
+        {
+            _kadd(&k, rest);
+            *res = -_kval(&k);
+            *err = e2 + 0x1p-52 * 4 * cabs(*res);
+            *terms = 26;
+            _last_tail = CAPMOB_D_TAIL_CLOSED;
+            return isfinite(creal(*res)) && isfinite(cimag(*res)) ? CAPMOB_OK : CAPMOB_ERR_SINGULAR;
+        }
+    }
     if (quantity == CAPMOB_SELF)
     {
         double complex rest;

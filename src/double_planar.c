@@ -358,21 +358,28 @@ _large_pole_sum(double *last, double complex rho, double tau, const double *hk)
     }
 }
 
-int
-_capmob_d_planar_tail(double complex *res, double *err, const double complex *cn, int dn_in,
-                      const double complex *cd, int dd_in, int factored, double one_minus_z,
-                      int sign, long N0)
+/* F = NUM/DEN = P + sum_{large rho} c_rho/(n - rho) + S, S(n) = sum_m mu_m n^{-m-1}:
+   the split near the planar limit (see the top of this file) */
+typedef struct
 {
     double complex num[EM_MAXDEG + 4], den[EM_MAXDEG + 4], P[EM_MAXDEG + 4], rem[EM_MAXDEG + 4];
+    double complex rho[EM_MAXDEG], cres[EM_MAXDEG], mu[PT_S];
+    int dn, dd, dp, dr, ns, nl;
+}
+pt_split_t;
+
+/* CAPMOB_ERR_INPUT when the poles do not fall into the two groups */
+static int
+_pt_split(pt_split_t *sp, const double complex *cn, int dn_in, const double complex *cd, int dd_in,
+          int factored)
+{
+    double complex *num = sp->num, *den = sp->den, *P = sp->P, *rem = sp->rem, *rho = sp->rho,
+        *cres = sp->cres, *mu = sp->mu;
     double complex Dz[PT_M], Sz[PT_M], ps[EM_MAXDEG + 4], e[EM_MAXDEG + 4], qs[EM_MAXDEG + 4];
-    double complex ql[EM_MAXDEG + 4], rho[EM_MAXDEG], cres[EM_MAXDEG], mu[PT_S];
-    double complex Ppart = 0, Lpart = 0, Spart = 0;
-    double tau, x, om, hk[PT_W], mag = 0, trunc = 0, rho_min = INFINITY, lt;
+    double complex ql[EM_MAXDEG + 4];
+    double rho_min = INFINITY;
     int dn, dd, dp, dr, ns, nl, i, j, k, m;
-    if (sign != 1 || N0 != PT_N0 || dn_in > EM_MAXDEG - 2 || dd_in > EM_MAXDEG - 2)
-        return CAPMOB_ERR_INPUT;
-    tau = -log1p(-one_minus_z);
-    if (!(tau > 0 && tau <= PT_TAU_MAX))
+    if (dn_in > EM_MAXDEG - 2 || dd_in > EM_MAXDEG - 2)
         return CAPMOB_ERR_INPUT;
     pthread_once(&pt_once, _pt_init);
     _capmob_d_full_polys(num, &dn, den, &dd, cn, dn_in, cd, dd_in, factored);
@@ -380,7 +387,7 @@ _capmob_d_planar_tail(double complex *res, double *err, const double complex *cn
         return CAPMOB_ERR_INPUT;
 
     /* polynomial part: NUM = P DEN + rem, deg rem < deg DEN */
-    memcpy(rem, num, sizeof(num));
+    memcpy(rem, num, sizeof(sp->num));
     dp = dn - dd;
     if (dp > 4)
         return CAPMOB_ERR_INPUT;
@@ -464,7 +471,7 @@ _capmob_d_planar_tail(double complex *res, double *err, const double complex *cn
     {
         double complex r2[EM_MAXDEG + 4];
         double rmax = 0, dmax = 0;
-        memcpy(r2, den, sizeof(den));
+        memcpy(r2, den, sizeof(sp->den));
         for (i = nl; i >= 0; i--)
         {
             ql[i] = r2[i + ns];
@@ -504,14 +511,6 @@ _capmob_d_planar_tail(double complex *res, double *err, const double complex *cn
         rho[i] = (double complex) r;
         cres[i] = (double complex) (v / d1);
         rho_min = _norm2(rho[i]) < rho_min ? _norm2(rho[i]) : rho_min;
-        {
-            /* the asymptotic series needs |N0 - rho| >= 40, and E_1 its
-               argument off the negative real axis (|arg| < 0.95 pi) */
-            double complex a = PT_N0 - rho[i];
-            double complex c = a - 1;
-            if (!(_norm2(a) >= 40 * 40) || (creal(c) < 0 && fabs(cimag(c)) < 0.16 * -creal(c)))
-                return CAPMOB_ERR_INPUT;
-        }
     }
     /* the contour's aliasing: (5/R)^M = 5e-20 and (R/rho_min)^M below 1e-17 */
     if (nl > 0 && !(rho_min > PT_RHO_MIN * PT_RHO_MIN))          /* rho_min: squared */
@@ -534,6 +533,39 @@ _capmob_d_planar_tail(double complex *res, double *err, const double complex *cn
         f = cres[i] * t / (1 - t);
         for (m = 0, rp = 1; m < PT_S; m++, rp *= rho[i])
             mu[m] += f * rp;
+    }
+
+    sp->dn = dn; sp->dd = dd; sp->dp = dp; sp->dr = dr; sp->ns = ns; sp->nl = nl;
+    return CAPMOB_OK;
+}
+
+int
+_capmob_d_planar_tail(double complex *res, double *err, const double complex *cn, int dn_in,
+                      const double complex *cd, int dd_in, int factored, double one_minus_z,
+                      int sign, long N0)
+{
+    pt_split_t sp;
+    const double complex *P = sp.P, *rho = sp.rho, *cres = sp.cres, *mu = sp.mu;
+    double complex Ppart = 0, Lpart = 0, Spart = 0;
+    double tau, x, om, hk[PT_W], mag = 0, trunc = 0, lt;
+    int dp, nl, i, j, k, m;
+    if (sign != 1 || N0 != PT_N0)
+        return CAPMOB_ERR_INPUT;
+    tau = -log1p(-one_minus_z);
+    if (!(tau > 0 && tau <= PT_TAU_MAX))
+        return CAPMOB_ERR_INPUT;
+    if (_pt_split(&sp, cn, dn_in, cd, dd_in, factored) != CAPMOB_OK)
+        return CAPMOB_ERR_INPUT;
+    dp = sp.dp;
+    nl = sp.nl;
+    for (i = 0; i < nl; i++)
+    {
+        /* the asymptotic series needs |N0 - rho| >= 40, and E_1 its
+           argument off the negative real axis (|arg| < 0.95 pi) */
+        double complex a = PT_N0 - rho[i];
+        double complex c = a - 1;
+        if (!(_norm2(a) >= 40 * 40) || (creal(c) < 0 && fabs(cimag(c)) < 0.16 * -creal(c)))
+            return CAPMOB_ERR_INPUT;
     }
 
     /* S: sum_m mu_m Phi_{m+1}(tau) */
@@ -619,6 +651,215 @@ _capmob_d_planar_tail(double complex *res, double *err, const double complex *cn
        stays below 3e-14 of the tail. */
     if (!(_l1(*res) * 8 >= mag))
         return CAPMOB_ERR_INPUT;
+    *err = 0x1p-48 * mag + trunc;
+    return isfinite(creal(*res)) && isfinite(cimag(*res)) && isfinite(*err) ? CAPMOB_OK : CAPMOB_ERR_SINGULAR;
+}
+
+/* U_r and U_theta away from the poles: the whole series
+
+       T = sum_{n>=2} x^n w_n F(n),  w_n = P_n(cos theta) (U_r) or
+       -sin theta P_n'(cos theta) (U_theta),  x = 1/(1 + h) close to 1,
+
+   with no head/tail split of F (the terms grow like n^{3/2} up to n ~ 1/h
+   and cancel by oscillation: any split at a fixed index leaves two large
+   sums).  With the same split F = P + sum_rho c/(n - rho) + S:
+     - P and the large poles, F_L = P + sum c/(n - rho), by the moments
+       M_k = sum_{n>=0} n^k x^n w_n = k! [s^k] G(x e^s) of the generating
+       function G(y) = sum y^n w_n = (1 - 2cy + y^2)^{-1/2} (U_theta:
+       -sin theta y (1 - 2cy + y^2)^{-3/2}):
+       sum_n x^n w_n F_L(n) ~ sum_k t_k M_k, t_k = P_k - sum c rho^{-k-1},
+       an asymptotic series whose terms fall like k!/(|rho| |tau + i theta|)^k
+       and whose remainder is like e^{-theta d(rho)}, d the distance from rho
+       to [0, inf) (the pole's contribution after the sum is turned into a
+       contour integral on the side where e^{+-i n theta} decays);
+     - S from n = 2 to 25 term by term, and from 26 on as
+       int_0^inf s(u) G_26(x e^{-u}) du, s(u) = sum_m mu_m u^m/m! (S is its
+       Laplace transform; exponential type at most 5) and G_26 the generating
+       function less its first 26 terms, by Gauss-Legendre on panels that
+       double from the scale |tau + i theta| of G's singularity.
+   Declines (the caller sums directly) where theta d(rho) or |rho| |tau + i theta|
+   is below 45, that is for theta below about 90 h. */
+
+#define PL_K 48         /* moments */
+#define PL_HEAD 26      /* S term by term below this index */
+
+/* Gauss-Legendre, 16 points on [-1, 1] (the positive half) */
+static const double gl16_x[8] = {
+    0.0950125098376374, 0.2816035507792589, 0.4580167776572274, 0.6178762444026438,
+    0.7554044083550030, 0.8656312023878318, 0.9445750230732326, 0.9894009349916499 };
+static const double gl16_w[8] = {
+    0.1894506104550685, 0.1826034150449236, 0.1691565193950025, 0.1495959888165767,
+    0.1246289712555339, 0.0951585116824928, 0.0622535239386479, 0.0271524594117541 };
+
+/* G(y) for real 0 < y < 1, with 1 - 2cy + y^2 = (1 - y)^2 + 2y(1 - c) */
+static double
+_gen(double y, double omc, double s, int utheta)
+{
+    double q = (1 - y) * (1 - y) + 2 * y * omc;
+    return utheta ? -s * y / (q * sqrt(q)) : 1 / sqrt(q);
+}
+
+int
+_capmob_d_planar_legendre(double complex *res, double *err, const double complex *cn, int dn_in,
+                          const double complex *cd, int dd_in, int factored, double omx,
+                          double c, double s, int utheta)
+{
+    pt_split_t sp;
+    const double complex *P = sp.P, *rho = sp.rho, *cres = sp.cres, *mu = sp.mu;
+    double x = 1 - omx, tau = -log1p(-omx), omc = c > 0 ? s * s / (1 + c) : 1 - c;
+    double theta = atan2(s, c), dsing = hypot(tau, theta), w[PL_HEAD], mag = 0, trunc = 0;
+    double Q[PL_K + 1], F[PL_K + 1], M[PL_K + 1], fact = 1;
+    double complex FL = 0, Shead = 0, Stail = 0;
+    int i, j, k, K;
+    if (!(omx > 0 && tau <= PT_TAU_MAX && s > 0))
+        return CAPMOB_ERR_INPUT;
+    if (_pt_split(&sp, cn, dn_in, cd, dd_in, factored) != CAPMOB_OK)
+        return CAPMOB_ERR_INPUT;
+    for (i = 0; i < sp.nl; i++)
+    {
+        double d = creal(rho[i]) <= 0 ? cabs(rho[i]) : fabs(cimag(rho[i]));
+        if (!(d * theta >= 45 && cabs(rho[i]) * dsing >= 45))
+            return CAPMOB_ERR_INPUT;
+    }
+
+    /* the moments: G(x e^s) as a power series in s; Q = 1 - 2c x e^s + x^2 e^{2s} */
+    {
+        double f = 1, p2 = 1, alpha = utheta ? -1.5 : -0.5;
+        Q[0] = omx * omx + 2 * x * omc;
+        Q[1] = 2 * x * (omc - omx);
+        for (k = 2; k <= PL_K; k++)
+        {
+            f *= k;
+            p2 = 1;
+            for (j = 0; j < k; j++)
+                p2 *= 2;
+            Q[k] = x * (x * p2 - 2 * c) / f;
+        }
+        /* Q^alpha: k Q_0 F_k = sum_{j=1}^k ((alpha + 1) j - k) Q_j F_{k-j} */
+        F[0] = pow(Q[0], alpha);
+        for (k = 1; k <= PL_K; k++)
+        {
+            double t = 0;
+            for (j = 1; j <= k; j++)
+                t += ((alpha + 1) * j - k) * Q[j] * F[k - j];
+            F[k] = t / (k * Q[0]);
+        }
+        if (utheta)
+        {
+            /* times -s x e^s */
+            double G[PL_K + 1];
+            for (k = 0; k <= PL_K; k++)
+            {
+                double t = 0, ik = 1;
+                for (j = 0; j <= k; j++)
+                {
+                    t += F[k - j] * ik;
+                    ik /= j + 1;
+                }
+                G[k] = -s * x * t;
+            }
+            memcpy(F, G, sizeof(F));
+        }
+        for (k = 0; k <= PL_K; k++)
+        {
+            M[k] = F[k] * fact;
+            fact *= k + 1;
+        }
+    }
+    /* sum_n x^n w_n F_L(n) ~ sum_k t_k M_k, until the terms fall below 2^-60 */
+    {
+        double complex rinv[EM_MAXDEG], rp[EM_MAXDEG];
+        int small = 0;
+        for (i = 0; i < sp.nl; i++)
+        {
+            rinv[i] = 1 / rho[i];
+            rp[i] = cres[i] * rinv[i];        /* c rho^{-k-1} at k = 0 */
+        }
+        for (K = 0; K <= PL_K; K++)
+        {
+            double complex t = K <= sp.dp ? P[K] : 0, v;
+            double tm = K <= sp.dp ? _l1(P[K]) : 0;
+            for (i = 0; i < sp.nl; i++)
+            {
+                t -= rp[i];
+                tm += _l1(rp[i]);
+                rp[i] *= rinv[i];
+            }
+            v = t * M[K];
+            FL += v;
+            trunc = _l1(v);
+            mag += tm * fabs(M[K]);
+            if (K > sp.dp && _l1(v) < 0x1p-60 * _l1(FL))
+            {
+                if (++small >= 2)
+                    break;
+            }
+            else
+                small = 0;
+        }
+        if (K > PL_K)
+            return CAPMOB_ERR_INPUT;          /* the asymptotic series did not settle */
+    }
+    /* the moments start at n = 0, the series at n = 2 */
+    {
+        double w0 = utheta ? 0 : 1, w1 = utheta ? -s : c;
+        for (j = 0; j < 2; j++)
+        {
+            double complex fl = sp.dp >= 0 ? _capmob_d_horner(P, sp.dp, (double) j) : 0;
+            for (i = 0; i < sp.nl; i++)
+                fl += cres[i] / (j - rho[i]);
+            FL -= (j ? x * w1 : w0) * fl;
+            mag += fabs(j ? x * w1 : w0) * _l1(fl);
+        }
+    }
+    /* w_n for n < 26, and S from 2 to 25 term by term */
+    {
+        double pm = 1, pn = c, dpm = 0, dpn = 1, xn = x;
+        w[0] = utheta ? 0 : 1;
+        w[1] = utheta ? -s : c;
+        for (j = 2; j < PL_HEAD; j++)
+        {
+            double p = ((2 * j - 1) * c * pn - (j - 1) * pm) / j, dp_ = dpm + (2 * j - 1) * pn;
+            double complex sv = _capmob_d_horner(sp.rem, sp.dr, (double) j) / _capmob_d_horner(sp.den, sp.dd, (double) j);
+            pm = pn; pn = p; dpm = dpn; dpn = dp_;
+            w[j] = utheta ? -s * dpn : pn;
+            xn *= x;
+            for (i = 0; i < sp.nl; i++)
+                sv -= cres[i] / (j - rho[i]);
+            Shead += xn * w[j] * sv;
+            mag += xn * fabs(w[j]) * _l1(sv);
+        }
+    }
+    /* S from 26 on: int_0^U s(u) G_26(x e^{-u}) du, the integrand below
+       e^{5u} (x e^{-u})^26: U = 2.2 leaves e^{-46} */
+    {
+        double a = 0, width = dsing < 0.5 ? dsing : 0.5, U = 2.2, ifact[PT_S];
+        ifact[0] = 1;
+        for (k = 1; k < PT_S; k++)
+            ifact[k] = ifact[k - 1] / k;
+        while (a < U)
+        {
+            double b = a + width < U ? a + width : U, cm = (a + b) / 2, hw = (b - a) / 2;
+            int q;
+            for (q = 0; q < 16; q++)
+            {
+                double u = cm + hw * (q < 8 ? gl16_x[q] : -gl16_x[q - 8]), wt = hw * gl16_w[q % 8];
+                double y = x * exp(-u), head = 0, gv;
+                double complex su = 0;
+                for (j = PL_HEAD - 1; j >= 0; j--)
+                    head = head * y + w[j];
+                gv = _gen(y, omc, s, utheta) - head;
+                for (k = PT_S - 1; k >= 0; k--)
+                    su = su * u + mu[k] * ifact[k];
+                Stail += wt * gv * su;
+                mag += wt * fabs(gv) * _l1(su);
+            }
+            a = b;
+            width *= 2;
+        }
+    }
+    *res = FL + Shead + Stail;
+    trunc *= 4;                               /* the last moment terms used */
     *err = 0x1p-48 * mag + trunc;
     return isfinite(creal(*res)) && isfinite(cimag(*res)) && isfinite(*err) ? CAPMOB_OK : CAPMOB_ERR_SINGULAR;
 }

@@ -282,7 +282,7 @@ _handler(void *user, const char *section, const char *name, const char *value)
                 if (!strcmp(s->grid[i].name, section))
                     return _fail(c, "section [%s] appears twice", section, "");
             if (s->ngrids >= SCENE_MAX_GRIDS)
-                return _fail(c, "too many grid sections (at most 8)", "", "");
+                return _fail(c, "too many grid sections (at most 16)", "", "");
             snprintf(s->grid[s->ngrids].name, sizeof(s->grid[0].name), "%s", section);
             s->ngrids++;
         }

@@ -7,7 +7,7 @@
 #include "cli.h"
 
 #define SCENE_MAX_KEYS 16
-#define SCENE_MAX_GRIDS 8
+#define SCENE_MAX_GRIDS 16
 #define SCENE_MAX_COLS 24
 
 /* one grid: keys with their value lists, the last key varying fastest */

@@ -104,8 +104,21 @@ set_point(capmob_point_t p, slong den, const fmpq_t hf, const fmpq_t C, int mode
 
 static double worst_rel = 0, worst_cover = 0;
 
-static long taken_closed = 0, taken_em = 0;
+static long taken_closed = 0, taken_em = 0, declined_direct = 0, refused = 0, offpole = 0;
 
+static int
+at_pole(const capmob_point_t p)
+{
+    return !p->has_theta || p->theta_pi || fmpq_is_zero(p->theta);
+}
+
+/* The double engine at p against the certified Arb value.  must_close: the
+   closed-form tail must be taken and meet 1e-13 by its own estimate.  Always:
+   the estimate covers the actual error.  At the poles (self, ur at theta = 0)
+   the estimate is below 1e-13 wherever a tail is taken, and Euler-Maclaurin
+   agrees; away from them the closed form may decline (the direct sum then
+   refuses by its estimate) or report more than 1e-13 where its pieces cancel:
+   counted, and bounded in main. */
 static void
 check_against_arb(int quantity, const capmob_point_t p, int must_close)
 {
@@ -129,35 +142,56 @@ check_against_arb(int quantity, const capmob_point_t p, int must_close)
         tail = _capmob_d_last_tail();
         e = cabs(d - ref) / cabs(ref);
         CHECKP(s2 == CAPMOB_OK, p, "double status %d", s2);
+        CHECKP(cabs(d - ref) <= err, p, "estimate %.3g below the actual error %.3g (quantity %d, tail %d, relative %.3g)",
+               err, cabs(d - ref), quantity, tail, e);
         if (must_close)
+        {
             CHECKP(tail == CAPMOB_D_TAIL_CLOSED, p, "the closed-form tail was not taken (%d)", tail);
-        else
+            CHECKP(err <= 1e-13 * cabs(ref), p, "estimate %.3g above 1e-13 relative", err / cabs(ref));
+        }
+        else if (at_pole(p))
+        {
             CHECKP(tail != CAPMOB_D_TAIL_DIRECT, p, "neither tail was taken");
+            CHECKP(err <= 1e-13 * cabs(ref), p, "estimate %.3g above 1e-13 relative", err / cabs(ref));
+        }
+        if (!at_pole(p))
+        {
+            offpole++;
+            declined_direct += tail == CAPMOB_D_TAIL_DIRECT;
+            refused += tail == CAPMOB_D_TAIL_CLOSED && err > 1e-13 * cabs(ref);
+        }
         taken_closed += tail == CAPMOB_D_TAIL_CLOSED;
         taken_em += tail == CAPMOB_D_TAIL_EM;
-        CHECKP(e < 1e-13, p, "double relative error %.3g", e);
-        CHECKP(cabs(d - ref) <= err, p, "estimate %.3g below the actual error %.3g (quantity %d, tail %d, relative %.3g)", err, cabs(d - ref), quantity, tail, e);
-        CHECKP(err <= 1e-13 * cabs(ref), p, "estimate %.3g above 1e-13 relative", err / cabs(ref));
-        worst_rel = e > worst_rel ? e : worst_rel;
-        if (err > 0 && cabs(d - ref) / err > worst_cover)
+        if (tail != CAPMOB_D_TAIL_DIRECT)
         {
-            worst_cover = cabs(d - ref) / err;
-            if (getenv("TDP_VERBOSE"))
+            worst_rel = e > worst_rel ? e : worst_rel;
+            if (err > 0 && cabs(d - ref) / err > worst_cover)
             {
-                printf("new worst error/estimate %.3g (tail %d, quantity %d, rel %.3g) at ", worst_cover, tail, quantity, e);
-                test_print_point(p);
-                printf("\n");
+                worst_cover = cabs(d - ref) / err;
+                if (getenv("TDP_VERBOSE"))
+                {
+                    printf("new worst error/estimate %.3g (tail %d, quantity %d, rel %.3g) at ", worst_cover, tail,
+                           quantity, e);
+                    test_print_point(p);
+                    printf("\n");
+                }
             }
         }
-        /* the second method: Euler-Maclaurin */
-        _capmob_d_set_tail_method(1);
-        dem = capmob_d_eval(quantity, p, &eem, &terms, &s2);
-        _capmob_d_set_tail_method(0);
-        e2 = cabs(dem - ref) / cabs(ref);
-        CHECKP(_capmob_d_last_tail() == CAPMOB_D_TAIL_EM, p, "Euler-Maclaurin not taken");
-        CHECKP(e2 < 1e-13, p, "Euler-Maclaurin relative error %.3g", e2);
         if (getenv("TDP_VERBOSE"))
-            printf("q %d rel %.3g est %.3g em %.3g h %.3g\n", quantity, e, err / cabs(ref), e2, fmpq_get_d(p->h));
+            printf("q %d theta %.3g tail %d rel %.3g est %.3g h %.3g\n", quantity,
+                   p->has_theta ? fmpq_get_d(p->theta) + 3.14159265358979 * p->theta_pi : -1, tail, e,
+                   err / cabs(ref), fmpq_get_d(p->h));
+        /* the second method at the poles: Euler-Maclaurin (away from them
+           the Arb value is the only reference) */
+        if (at_pole(p))
+        {
+            _capmob_d_set_tail_method(1);
+            dem = capmob_d_eval(quantity, p, &eem, &terms, &s2);
+            _capmob_d_set_tail_method(0);
+            e2 = cabs(dem - ref) / cabs(ref);
+            CHECKP(_capmob_d_last_tail() == CAPMOB_D_TAIL_EM, p, "Euler-Maclaurin not taken");
+            CHECKP(e2 < 1e-13, p, "Euler-Maclaurin relative error %.3g", e2);
+        }
     }
     acb_clear(z); capmob_info_clear(info); capmob_tol_clear(tol);
 }
@@ -214,6 +248,15 @@ main(void)
                 p->has_theta = 1;
                 p->theta_pi = 0;
                 check_against_arb(CAPMOB_UR, p, 1);
+                if (k > 0)
+                {
+                    /* away from the poles, b <= 1e-5 (theta d(rho) >= 45) */
+                    fmpq_set_si(p->theta, 1, 1);
+                    check_against_arb(CAPMOB_UR, p, 1);
+                    check_against_arb(CAPMOB_UTHETA, p, 1);
+                    fmpq_set_si(p->theta, 3, 10);
+                    check_against_arb(CAPMOB_UTHETA, p, 1);
+                }
             }
     }
 
@@ -237,9 +280,16 @@ main(void)
         p->has_theta = 1;
         p->theta_pi = 0;
         check_against_arb(CAPMOB_UR, p, 0);
+        /* away from the poles: theta in [0.05, 3] */
+        test_rand_fmpq(p->theta, st, 0.05, 3);
+        check_against_arb(CAPMOB_UR, p, 0);
+        check_against_arb(CAPMOB_UTHETA, p, 0);
     }
-    printf("closed form %ld, Euler-Maclaurin %ld; worst relative error %.3g, worst error/estimate %.3g\n",
-           taken_closed, taken_em, worst_rel, worst_cover);
+    printf("closed form %ld, Euler-Maclaurin %ld; worst relative error %.3g, worst error/estimate %.3g;\n"
+           "away from the poles: %ld points, %ld declined to the direct sum, %ld with an estimate above 1e-13\n",
+           taken_closed, taken_em, worst_rel, worst_cover, offpole, declined_direct, refused);
+    CHECK(4 * (declined_direct + refused) <= offpole, "away from the poles, %ld of %ld points not within 1e-13",
+          declined_direct + refused, offpole);
 
     fmpq_clear(hf); fmpq_clear(C); fmpq_clear(beta); fmpq_clear(EB);
     capmob_point_clear(p);
