@@ -227,7 +227,9 @@ cmd_report(int argc, char **argv)
             double complex v = 0;
             double t0, sec, err, est_err = 0;
             long terms = 0;
-            int st, n = quick ? 3 : (est > REPORT_MAX_TERMS ? 3 : 1000), r;
+            int st, n = quick ? 3 : 1000, r;
+            /* one call first: the engine's tables are made on first use */
+            v = capmob_d_eval(CAPMOB_SELF, p, NULL, &terms, &st);
             t0 = cli_now();
             for (r = 0; r < n; r++)
                 v = capmob_d_eval(CAPMOB_SELF, p, NULL, &terms, &st);
