@@ -99,6 +99,10 @@ void _capmob_sum_nk_geom(arb_t res, const arb_t z, const arb_t one_minus_z, ulon
    this precision or lie too close to the summation range. */
 int _capmob_series_fraction_sum(acb_t res, slong *terms, int quantity, const capmob_params_t par,
                                 slong prec);
+/* the same, declining (CAPMOB_ERR_SINGULAR) when the guard for clustered poles
+   would exceed guard_max bits */
+int _capmob_series_fraction_sum_capped(acb_t res, slong *terms, int quantity, const capmob_params_t par,
+                                       slong guard_max, slong prec);
 
 /* A lower bound of max(abs_tol, rel_tol |z|) for z in res. */
 void _capmob_tol_threshold(mag_t thr, const acb_t res, const capmob_tol_t tol, slong prec);

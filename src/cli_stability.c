@@ -67,11 +67,15 @@ cmd_stability(int argc, char **argv)
             scene_row_point(p, rows + i, s.quantity[q], &s, msg, sizeof(msg));
             cli_eval_point(&row, s.quantity[q], p, &s.opts);
             /* the MPFR engine sums directly; the double engine too, except for
-               self and U_r at the poles (Euler-Maclaurin near the planar limit) */
+               self and U_r at the poles (closed form or Euler-Maclaurin near
+               the planar limit) and U_r, U_theta away from them for
+               theta >= 100 h (closed form; below, it would sum directly) */
             out_of_reach = cli_direct_terms(p, s.quantity[q], s.opts.digits) > CLI_DIRECT_TERMS_MAX;
             dbl_ok = !out_of_reach || s.quantity[q] == CAPMOB_SELF
                 || (s.quantity[q] == CAPMOB_UR && p->has_theta
-                    && (fmpq_is_zero(p->theta) || (p->theta_pi && fmpq_is_one(p->theta))));
+                    && (fmpq_is_zero(p->theta) || (p->theta_pi && fmpq_is_one(p->theta))))
+                || ((s.quantity[q] == CAPMOB_UR || s.quantity[q] == CAPMOB_UTHETA) && p->has_theta
+                    && !p->theta_pi && fmpq_get_d(p->theta) >= 100 * fmpq_get_d(p->h));
             if (dbl_ok)
             {
                 /* the other engines' errors against the certified value, relative to |z| */

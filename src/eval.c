@@ -46,6 +46,9 @@ _at_pole(const capmob_point_t p)
 /* Past this many terms the direct sum is no fallback for a closed form that
    failed: higher precision is tried instead. */
 #define CAPMOB_FRACTION_FALLBACK 1000000
+/* Up to this many terms the direct sum is cheap enough to prefer over a
+   closed form that needs a large guard for clustered poles. */
+#define CAPMOB_FRACTION_CHEAP_DIRECT 100000
 
 /* Whether a self evaluation takes the closed form (docs/fraction-sum.md). */
 static int
@@ -122,7 +125,13 @@ capmob_eval(acb_t res, capmob_info_t info, int quantity, const capmob_point_t p,
         info->method = fraction ? CAPMOB_METHOD_FRACTION : CAPMOB_METHOD_DIRECT;
         if (fraction)
         {
-            status = _capmob_series_fraction_sum(res, &info->terms, quantity, par, prec);
+            /* auto, and a direct sum of at most 1e5 terms: not worth a
+               cluster guard of more than 4 prec + 128 bits (alphaB -> 0 at
+               h = 1/5 once cost 4-6 s at 5824 bits against milliseconds) */
+            slong gmax = tol->method == CAPMOB_METHOD_AUTO
+                && _direct_terms_guess(p, tol, quantity == CAPMOB_SELF ? 2 : 1) <= CAPMOB_FRACTION_CHEAP_DIRECT
+                ? 4 * prec + 128 : WORD_MAX;
+            status = _capmob_series_fraction_sum_capped(res, &info->terms, quantity, par, gmax, prec);
             mag_zero(info->tail);
             if (status != CAPMOB_OK && tol->method == CAPMOB_METHOD_AUTO
                 && _direct_terms_guess(p, tol, quantity == CAPMOB_SELF ? 2 : 1) < CAPMOB_FRACTION_FALLBACK)
@@ -141,6 +150,17 @@ capmob_eval(acb_t res, capmob_info_t info, int quantity, const capmob_point_t p,
 
         if (status == CAPMOB_OK && capmob_tol_met(res, tol, prec))
             break;
+        if (fraction && tol->method == CAPMOB_METHOD_AUTO && prec >= 4 * _start_prec(tol)
+            && _direct_terms_guess(p, tol, quantity == CAPMOB_SELF ? 2 : 1) <= CAPMOB_FRACTION_CHEAP_DIRECT)
+        {
+            /* the closed form still short of the tolerance after two
+               doublings while the direct sum is cheap (alphaB -> 0 at
+               h = 1/5 once went on to 5824 bits and 5 s): take the direct sum
+               from the starting precision */
+            fraction = 0;
+            prec = _start_prec(tol);
+            continue;
+        }
         if (status == CAPMOB_ERR_TOLERANCE && !mag_is_finite(info->tail))
         {
             snprintf(info->reason, sizeof(info->reason),

@@ -599,6 +599,13 @@ int
 _capmob_series_fraction_sum(acb_t res, slong *terms, int quantity, const capmob_params_t par,
                             slong prec)
 {
+    return _capmob_series_fraction_sum_capped(res, terms, quantity, par, WORD_MAX, prec);
+}
+
+int
+_capmob_series_fraction_sum_capped(acb_t res, slong *terms, int quantity, const capmob_params_t par,
+                                   slong guard_max, slong prec)
+{
     const capmob_series_table_t *tab;
     arb_t zr, one_minus_z;
     acb_poly_t num, den, Q, R, dden;
@@ -651,7 +658,17 @@ _capmob_series_fraction_sum(acb_t res, slong *terms, int quantity, const capmob_
     }
     roots = _acb_vec_init(d);
     acb_poly_find_roots(roots, den, NULL, 4 * prec, prec);
-    wp = prec + _cluster_guard(roots, d) + 16;
+    {
+        slong guard = _cluster_guard(roots, d);
+        if (guard > guard_max)
+        {
+            /* poles that nearly coincide (alphaB -> 0: 4 log2(1/delta) in the
+               thousands of bits) and a caller with a cheap direct sum: decline */
+            status = CAPMOB_ERR_SINGULAR;
+            goto cleanup;
+        }
+        wp = prec + guard + 16;
+    }
     for (tries = 0; ; tries++)
     {
         _fraction_polys(num, den, u, tab, par, wp);

@@ -196,16 +196,37 @@ check_against_arb(int quantity, const capmob_point_t p, int must_close)
     acb_clear(z); capmob_info_clear(info); capmob_tol_clear(tol);
 }
 
+/* self and U_r at theta = 0 at p, then (if theta_off > 0) U_r and U_theta
+   at theta_off and U_theta at theta_off2 */
+static void
+check_point(capmob_point_t p, int must_close, const fmpq_t theta_off, const fmpq_t theta_off2)
+{
+    p->has_theta = 0;
+    check_against_arb(CAPMOB_SELF, p, must_close);
+    fmpq_zero(p->theta);
+    p->has_theta = 1;
+    p->theta_pi = 0;
+    check_against_arb(CAPMOB_UR, p, must_close);
+    if (fmpq_sgn(theta_off) > 0)
+    {
+        fmpq_set(p->theta, theta_off);
+        check_against_arb(CAPMOB_UR, p, must_close);
+        check_against_arb(CAPMOB_UTHETA, p, must_close);
+        fmpq_set(p->theta, theta_off2);
+        check_against_arb(CAPMOB_UTHETA, p, must_close);
+    }
+}
+
 int
 main(void)
 {
     flint_rand_t st;
     capmob_point_t p;
-    fmpq_t hf, C, beta, EB;
+    fmpq_t hf, C, beta, EB, th1, th2;
     int i, n;
     flint_randinit(st);
     capmob_point_init(p);
-    fmpq_init(hf); fmpq_init(C); fmpq_init(beta); fmpq_init(EB);
+    fmpq_init(hf); fmpq_init(C); fmpq_init(beta); fmpq_init(EB); fmpq_init(th1); fmpq_init(th2);
 
     /* synthetic tails */
     {
@@ -242,21 +263,15 @@ main(void)
             for (model = 0; model < 3; model++)
             {
                 set_point(p, dens[k], hf, C, model, beta, EB);
-                p->has_theta = 0;
-                check_against_arb(CAPMOB_SELF, p, 1);
-                fmpq_zero(p->theta);
-                p->has_theta = 1;
-                p->theta_pi = 0;
-                check_against_arb(CAPMOB_UR, p, 1);
+                /* away from the poles for b <= 1e-5 (theta d(rho) >= 45) */
                 if (k > 0)
                 {
-                    /* away from the poles, b <= 1e-5 (theta d(rho) >= 45) */
-                    fmpq_set_si(p->theta, 1, 1);
-                    check_against_arb(CAPMOB_UR, p, 1);
-                    check_against_arb(CAPMOB_UTHETA, p, 1);
-                    fmpq_set_si(p->theta, 3, 10);
-                    check_against_arb(CAPMOB_UTHETA, p, 1);
+                    fmpq_set_si(th1, 1, 1);
+                    fmpq_set_si(th2, 3, 10);
                 }
+                else
+                    fmpq_zero(th1);
+                check_point(p, 1, th1, th2);
             }
     }
 
@@ -274,16 +289,10 @@ main(void)
         test_rand_fmpq(EB, st, -3, 3);
         fmpq_set_si(EB, (slong) (1000 * pow(10.0, fmpq_get_d(EB))) + 1, 1000);
         set_point(p, den, hf, C, model, beta, EB);
-        p->has_theta = 0;
-        check_against_arb(CAPMOB_SELF, p, 0);
-        fmpq_zero(p->theta);
-        p->has_theta = 1;
-        p->theta_pi = 0;
-        check_against_arb(CAPMOB_UR, p, 0);
         /* away from the poles: theta in [0.05, 3] */
-        test_rand_fmpq(p->theta, st, 0.05, 3);
-        check_against_arb(CAPMOB_UR, p, 0);
-        check_against_arb(CAPMOB_UTHETA, p, 0);
+        test_rand_fmpq(th1, st, 0.05, 3);
+        test_rand_fmpq(th2, st, 0.05, 3);
+        check_point(p, 0, th1, th2);
     }
     printf("closed form %ld, Euler-Maclaurin %ld; worst relative error %.3g, worst error/estimate %.3g;\n"
            "away from the poles: %ld points, %ld declined to the direct sum, %ld with an estimate above 1e-13\n",
@@ -291,7 +300,7 @@ main(void)
     CHECK(4 * (declined_direct + refused) <= offpole, "away from the poles, %ld of %ld points not within 1e-13",
           declined_direct + refused, offpole);
 
-    fmpq_clear(hf); fmpq_clear(C); fmpq_clear(beta); fmpq_clear(EB);
+    fmpq_clear(hf); fmpq_clear(C); fmpq_clear(beta); fmpq_clear(EB); fmpq_clear(th1); fmpq_clear(th2);
     capmob_point_clear(p);
     flint_randclear(st);
     return test_finish();

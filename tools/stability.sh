@@ -30,8 +30,9 @@ sum of docs/fraction-sum.md, whose internal working precision is the bits
 column plus a guard for clustered poles; there "bits" is the caller's
 precision (91, or 182 after one doubling) and "lost" is not a loss of the
 method. The MPFR engine sums directly and is not run where that needs more
-than 2e6 terms; nor is the double engine, except for self and ur at the poles,
-which it sums near the planar limit by Euler-Maclaurin (docs/double-engine.md).
+than 2e6 terms. The double engine is run on every planar row: near the plane
+it sums self and ur at the poles, and ur and utheta away from them, in closed
+form (docs/double-engine.md).
 
 MD
 cat "$rows"
@@ -59,30 +60,35 @@ cat <<'MD'
   n(n+1)/2 a_n + n b_n cancels against the size of a_n and b_n, on top of the
   loss of Cramer's rule. The results are certified all the same (a few ms a
   point); a formulation without that cancellation is left for later.
-- utheta is evaluated here at the poles theta = 0 and pi only, where it is an
-  exact zero (no terms); elsewhere it behaves as ur (tests/t-deformation.c).
+- utheta at the poles theta = 0 and pi is an exact zero (no terms); away
+  from them (theta = 0.3, 1, 2 near the plane) it behaves as ur.
+- A tiny bending modulus at h = 1/5 (ur at theta = 0, alphaB = 0,-1e-12): the
+  closed form, which auto prefers past 200 direct terms at the poles, lost
+  thousands of bits to its clustered poles (5.7 s at 5824 bits); auto now
+  takes the direct sum when the closed form is still short after two
+  precision doublings and the direct sum needs at most 1e5 terms (0.16 s).
 
 - b = 1e-6 and 1e-8 at h = 2b (shear, bending, both with E_B from 1e-6 to
-  1e6; self, pair, ur at the poles, utheta): every case is certified to 20
-  digits in at most 75 ms with the closed form. The dearest are a tiny
-  bending modulus (beta = 1, EB = 1e-6: 728 bits, 74 ms at b = 1e-8) and
-  bending at low frequency: their poles come in pairs at distance ~|alphaB|,
-  and the cancellation between the pair's residues is paid in precision
-  (docs/fraction-sum.md, "Clusters").
+  1e6; self, pair, ur and utheta at the poles and at theta = 0.3, 1, 2):
+  every case is certified to 20 digits with the closed form, self in at most
+  75 ms, ur and utheta off the poles in 10-200 ms (one integral per pole,
+  docs/fraction-sum.md). The dearest self cases are a tiny bending modulus
+  (beta = 1, EB = 1e-6: 728 bits at b = 1e-8) and bending at low frequency:
+  their poles come in pairs at distance ~|alphaB|, and the cancellation
+  between the pair's residues is paid in precision (docs/fraction-sum.md,
+  "Clusters").
 
 ## Known limits (not fixed here)
 
-- ur and utheta away from the poles theta = 0, pi near the planar limit use
-  the closed form with one integral per pole (docs/fraction-sum.md): 20-70 ms
-  for ur, 20-330 ms for utheta at b = 1e-6 and 30 digits (the dearest at theta
-  ~ h). The scene has no such rows because the double engine, which the golden
-  tables are also checked against, still sums them directly there and refuses
-  them (docs/double-engine.md).
+- ur and utheta at theta of the order of h near the planar limit: the pole
+  integrals of the closed form cost up to 0.3 s at b = 1e-6 and 30 digits
+  (docs/fraction-sum.md), and the double engine declines there (below
+  theta ~ 90 h its asymptotic series does not converge far enough) and, summing
+  directly, refuses by its estimate.
 - The MPFR engine sums directly: past 2e6 terms (h < 2e-5 at 20 digits) it
-  is not run here. The double engine reaches 1e-16..1e-15 on every planar row
-  (self, ur at the poles); ur and utheta elsewhere it still sums directly, and
-  its own error estimate makes `--engine double` refuse them for h < 0.002
-  (docs/double-engine.md).
+  is not run here. The double engine is: it reaches 1e-16..1e-15 on every
+  planar row (docs/double-engine.md: closed forms for self, ur at the poles,
+  and ur, utheta away from them).
 - Cramer's rule in the per-mode system loses about 3.5 log2(n) bits at mode n
   (docs/self-mobility.md); it shows in the direct sum near the planar limit
   (b = 1/1000 at 30 digits runs at 248 bits after one doubling).
