@@ -305,6 +305,68 @@ _bench_double_planar(int quick)
             }
 }
 
+/* The double engine's U_r and U_theta near the plane (capmob_d_eval, exact
+   point in): h = 1/5 sums directly, h = 2e-6 takes the closed forms (at the
+   poles the tail, elsewhere the whole series); beta = 1, C = 1. */
+static void
+_bench_double_deformation(int quick)
+{
+    static const char *hs[] = { "1/5", "2/1000000" };
+    static const struct { int q; const char *theta; int pi; } qs[] = {
+        { CAPMOB_UR, "1", 0 }, { CAPMOB_UTHETA, "1", 0 }, { CAPMOB_UR, "0", 0 }, { CAPMOB_UR, "1", 1 },
+    };
+    double t[7], base = 0;
+    int iq, i, r, k, reps = quick ? 3 : 7, n = quick ? 100 : 5000;
+    printf("\ndouble deformation: quantity,theta,h,median_seconds,ratio_to_h_1/5,rel_error\n");
+    for (iq = 0; iq < 4; iq++)
+        for (i = 0; i < 2; i++)
+        {
+            capmob_point_t p;
+            capmob_tol_t tol;
+            capmob_info_t info;
+            acb_t ref;
+            fmpq_t one;
+            double complex v = 0, acc = 0;
+            double med, err;
+            long terms;
+            int st;
+            capmob_point_init(p); capmob_tol_init(tol); capmob_info_init(info);
+            acb_init(ref); fmpq_init(one);
+            fmpq_one(one);
+            fmpq_set_str(p->h, hs[i], 10);
+            fmpq_one(p->C);
+            capmob_point_set_beta(p, one);
+            p->has_theta = 1;
+            fmpq_set_str(p->theta, qs[iq].theta, 10);
+            p->theta_pi = qs[iq].pi;
+            capmob_tol_set_digits(tol, 20);
+            if (capmob_eval(ref, info, qs[iq].q, p, tol) != CAPMOB_OK)
+                printf("%s,%s,%s,failed: %s\n", capmob_quantity_name(qs[iq].q), qs[iq].pi ? "pi" : qs[iq].theta,
+                       hs[i], info->reason);
+            else
+            {
+                v = capmob_d_eval(qs[iq].q, p, &err, &terms, &st);   /* tables made on first use */
+                for (r = 0; r < reps; r++)
+                {
+                    double t0 = cli_now();
+                    for (k = 0; k < n; k++)
+                        acc += capmob_d_eval(qs[iq].q, p, &err, &terms, &st);
+                    t[r] = (cli_now() - t0) / n;
+                }
+                qsort(t, reps, sizeof(double), _cmp);
+                med = t[reps / 2];
+                if (i == 0)
+                    base = med;
+                printf("%s,%s,%s,%.3e,%.2f,%.2e%s\n", capmob_quantity_name(qs[iq].q),
+                       qs[iq].pi ? "pi" : qs[iq].theta, hs[i], med, med / base, _rel_err(v, ref),
+                       creal(acc) == 0.12345 ? " " : "");
+            }
+            fflush(stdout);
+            capmob_point_clear(p); capmob_tol_clear(tol); capmob_info_clear(info);
+            acb_clear(ref); fmpq_clear(one);
+        }
+}
+
 int
 cmd_bench(int argc, char **argv)
 {
@@ -382,5 +444,6 @@ cmd_bench(int argc, char **argv)
     }
     _bench_engines(quick);
     _bench_double_planar(quick);
+    _bench_double_deformation(quick);
     return 0;
 }

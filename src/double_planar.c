@@ -27,7 +27,9 @@
 
    For s = -1 (U_r at theta = pi) the even/odd split of the Euler-Maclaurin
    tail (src/double_em.c) is already constant-time: only s = +1 is here.
-   An estimate, not a bound, like the rest of the double engine. */
+   U_r and U_theta away from the poles reuse the split with the moments of
+   the Legendre generating function (_capmob_d_planar_legendre, at the end).
+   Estimates, not bounds, like the rest of the double engine. */
 
 #include <complex.h>
 #include <math.h>
@@ -708,9 +710,9 @@ _capmob_d_planar_legendre(double complex *res, double *err, const double complex
     const double complex *P = sp.P, *rho = sp.rho, *cres = sp.cres, *mu = sp.mu;
     double x = 1 - omx, tau = -log1p(-omx), omc = c > 0 ? s * s / (1 + c) : 1 - c;
     double theta = atan2(s, c), dsing = hypot(tau, theta), w[PL_HEAD], mag = 0, trunc = 0;
-    double Q[PL_K + 1], F[PL_K + 1], M[PL_K + 1], fact = 1;
+    double Q[PL_K + 1], F[PL_K + 1], M[PL_K + 1], fact = 1, lam = INFINITY;
     double complex FL = 0, Shead = 0, Stail = 0;
-    int i, j, k, K;
+    int i, j, k, K, kmax;
     if (!(omx > 0 && tau <= PT_TAU_MAX && s > 0))
         return CAPMOB_ERR_INPUT;
     if (_pt_split(&sp, cn, dn_in, cd, dd_in, factored) != CAPMOB_OK)
@@ -720,6 +722,18 @@ _capmob_d_planar_legendre(double complex *res, double *err, const double complex
         double d = creal(rho[i]) <= 0 ? cabs(rho[i]) : fabs(cimag(rho[i]));
         if (!(d * theta >= 45 && cabs(rho[i]) * dsing >= 45))
             return CAPMOB_ERR_INPUT;
+        lam = cabs(rho[i]) * dsing < lam ? cabs(rho[i]) * dsing : lam;
+    }
+    /* the moments needed: the terms fall like k!/lam^k; three past 2^-62 */
+    {
+        double t = 1;
+        kmax = 0;
+        while (kmax < PL_K - 3 && (t > 0x1p-62 || kmax <= sp.dp + 1))
+        {
+            kmax++;
+            t *= kmax / lam;
+        }
+        kmax += 3;
     }
 
     /* the moments: G(x e^s) as a power series in s; Q = 1 - 2c x e^s + x^2 e^{2s} */
@@ -727,7 +741,7 @@ _capmob_d_planar_legendre(double complex *res, double *err, const double complex
         double f = 1, p2 = 1, alpha = utheta ? -1.5 : -0.5;
         Q[0] = omx * omx + 2 * x * omc;
         Q[1] = 2 * x * (omc - omx);
-        for (k = 2; k <= PL_K; k++)
+        for (k = 2; k <= kmax; k++)
         {
             f *= k;
             p2 = 1;
@@ -737,7 +751,7 @@ _capmob_d_planar_legendre(double complex *res, double *err, const double complex
         }
         /* Q^alpha: k Q_0 F_k = sum_{j=1}^k ((alpha + 1) j - k) Q_j F_{k-j} */
         F[0] = pow(Q[0], alpha);
-        for (k = 1; k <= PL_K; k++)
+        for (k = 1; k <= kmax; k++)
         {
             double t = 0;
             for (j = 1; j <= k; j++)
@@ -748,7 +762,7 @@ _capmob_d_planar_legendre(double complex *res, double *err, const double complex
         {
             /* times -s x e^s */
             double G[PL_K + 1];
-            for (k = 0; k <= PL_K; k++)
+            for (k = 0; k <= kmax; k++)
             {
                 double t = 0, ik = 1;
                 for (j = 0; j <= k; j++)
@@ -760,7 +774,7 @@ _capmob_d_planar_legendre(double complex *res, double *err, const double complex
             }
             memcpy(F, G, sizeof(F));
         }
-        for (k = 0; k <= PL_K; k++)
+        for (k = 0; k <= kmax; k++)
         {
             M[k] = F[k] * fact;
             fact *= k + 1;
@@ -775,7 +789,7 @@ _capmob_d_planar_legendre(double complex *res, double *err, const double complex
             rinv[i] = 1 / rho[i];
             rp[i] = cres[i] * rinv[i];        /* c rho^{-k-1} at k = 0 */
         }
-        for (K = 0; K <= PL_K; K++)
+        for (K = 0; K <= kmax; K++)
         {
             double complex t = K <= sp.dp ? P[K] : 0, v;
             double tm = K <= sp.dp ? _l1(P[K]) : 0;
@@ -797,7 +811,7 @@ _capmob_d_planar_legendre(double complex *res, double *err, const double complex
             else
                 small = 0;
         }
-        if (K > PL_K)
+        if (K > kmax)
             return CAPMOB_ERR_INPUT;          /* the asymptotic series did not settle */
     }
     /* the moments start at n = 0, the series at n = 2 */
