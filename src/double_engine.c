@@ -597,10 +597,10 @@ _capmob_d_eexpint(int s, double complex z)
     double complex r;
     int k;
     double m2 = creal(z) * creal(z) + cimag(z) * cimag(z);
-    if (s == 1 && m2 >= (creal(z) > 0 ? 1.0 : 9.0) && (m2 < 16.0 || (creal(z) <= 0 && m2 < 144.0)))
+    if (s == 1 && m2 >= (creal(z) > 0 ? 1.44 : 9.0) && (m2 < 16.0 || (creal(z) <= 0 && m2 < 144.0)))
     {
-        /* The power series in long double for 1 <= |z| < 4 (Re z > 0) and
-           3 <= |z| < 12 (Re z <= 0); in double below (within 1e-15 there,
+        /* The power series in long double for 1.2 <= |z| < 4 (Re z > 0) and
+           3 <= |z| < 12 (Re z <= 0); in double below (within 1.2e-15 there,
            the fast path of every physical membrane).  For Re z > 0 it
            cancels (-gamma - log z against the sum) by up to e^{Re z}, for
            Re z < 0 its terms grow like e^{|z|}/|z|
@@ -629,7 +629,7 @@ _capmob_d_eexpint(int s, double complex z)
                + I * atan2l(cimag(z), creal(z))) - sum;
         return (double complex) e1 * cexp(z);
     }
-    if (m2 < (s == 1 ? 9.0 : 4.0))
+    if (m2 < (s != 1 ? 4.0 : creal(z) > 0 ? 1.44 : 9.0))
     {
         /* E_1 = -gamma - log z - sum (-z)^k/(k k!) (Horner, in double), then
            E_{k+1} = (e^-z - z E_k)/k */

@@ -326,31 +326,40 @@ _large_pole_sum(double *last, double complex rho, double tau, const double *hk)
         int j, k;
         for (j = PT_PSI; j >= 1; j--)
             lp = (lp + pt.psi[j]) * w;
-        /* J_j = int_0^tau e^{-cu} u^j du, j <= 7 */
+        /* J_j = int_0^tau e^{-cu} u^j du for the j that count: h_j tau^j
+           above 1e-18 (j <= 7 at tau = 0.03, j <= 3 at tau = 4e-6) */
+        int jm = 1;
+        double tj = tau;
+        for (j = 2; j <= 7; j++)              /* h_j = 0 for even j >= 2 */
+        {
+            tj *= tau;
+            if (fabs(pt.hb[j]) * tj > 1e-18)
+                jm = j;
+        }
         ez = cexp(-z);
         if (_norm2(z) <= 4)
         {
-            for (j = 0; j < 8; j++)
+            for (j = 0; j <= jm; j++)
                 J[j] = 0;
             t = 1;
             for (k = 0; k < 40; k++)
             {
-                for (j = 0; j < 8; j++)
+                for (j = 0; j <= jm; j++)
                     J[j] += t * pt.inv[j + k + 1];
                 t *= -z * pt.inv[k + 1];
                 if (_l1(t) < 1e-18)
                     break;
             }
-            for (j = 0, t = tau; j < 8; j++, t *= tau)
+            for (j = 0, t = tau; j <= jm; j++, t *= tau)
                 J[j] *= t;
         }
         else
         {
-            J[0] = (1 - ez) / c;
-            for (j = 1, t = tau; j < 8; j++, t *= tau)
-                J[j] = (j * J[j - 1] - t * ez) / c;
+            J[0] = _cdiv(1 - ez, c);
+            for (j = 1, t = tau; j <= jm; j++, t *= tau)
+                J[j] = _cdiv(j * J[j - 1] - t * ez, c);
         }
-        for (j = 0; j < 8; j++)
+        for (j = 0; j <= jm; j++)
             in += pt.hb[j] * J[j];
         double w2 = creal(w) * creal(w) + cimag(w) * cimag(w), w16 = w2 * w2, t3 = tau * tau * tau;
         w16 *= w16;
@@ -492,11 +501,12 @@ _pt_split(pt_split_t *sp, const double complex *cn, int dn_in, const double comp
         return CAPMOB_ERR_INPUT;
     for (i = 0; i < nl; i++)
     {
-        /* polish on the full DEN, then the residue of rem/DEN, in long
-           double: near the plane the large-pole and polynomial parts cancel
-           to about 1/20 of their size, so their errors count 20 times */
-        long double complex r = rho[i], d, d1, v;
-        for (k = 0; k < 3; k++)
+        /* polish on the full DEN (one Newton step: the roots of the
+           well-separated large-pole polynomial are already good to 1e-15),
+           then the residue of rem/DEN.  Long double here was measured to buy
+           nothing: the pieces' errors come from NUM's and DEN's coefficients. */
+        double complex r = rho[i], d, d1, v;
+        for (k = 0; k < 2; k++)
         {
             d = den[dd]; d1 = 0;
             for (j = dd - 1; j >= 0; j--)
@@ -504,14 +514,14 @@ _pt_split(pt_split_t *sp, const double complex *cn, int dn_in, const double comp
                 d1 = d1 * r + d;
                 d = d * r + den[j];
             }
-            if (k < 2)
-                r -= d / d1;
+            if (k == 0)
+                r -= _cdiv(d, d1);
         }
         v = rem[dr];
         for (j = dr - 1; j >= 0; j--)
             v = v * r + rem[j];
-        rho[i] = (double complex) r;
-        cres[i] = (double complex) (v / d1);
+        rho[i] = r;
+        cres[i] = _cdiv(v, d1);
         rho_min = _norm2(rho[i]) < rho_min ? _norm2(rho[i]) : rho_min;
     }
     /* the contour's aliasing: (5/R)^M = 5e-20 and (R/rho_min)^M below 1e-17 */
