@@ -100,9 +100,10 @@ void _capmob_sum_nk_geom(arb_t res, const arb_t z, const arb_t one_minus_z, ulon
 int _capmob_series_fraction_sum(acb_t res, slong *terms, int quantity, const capmob_params_t par,
                                 slong prec);
 /* the same, declining (CAPMOB_ERR_SINGULAR) when the guard for clustered poles
-   would exceed guard_max bits */
+   would exceed guard_max bits; with the point pt (or NULL), the parameters are
+   recomputed at the working precision */
 int _capmob_series_fraction_sum_capped(acb_t res, slong *terms, int quantity, const capmob_params_t par,
-                                       slong guard_max, slong prec);
+                                       const capmob_point_struct *pt, slong guard_max, slong prec);
 
 /* A lower bound of max(abs_tol, rel_tol |z|) for z in res. */
 void _capmob_tol_threshold(mag_t thr, const acb_t res, const capmob_tol_t tol, slong prec);

@@ -131,7 +131,7 @@ capmob_eval(acb_t res, capmob_info_t info, int quantity, const capmob_point_t p,
             slong gmax = tol->method == CAPMOB_METHOD_AUTO
                 && _direct_terms_guess(p, tol, quantity == CAPMOB_SELF ? 2 : 1) <= CAPMOB_FRACTION_CHEAP_DIRECT
                 ? 4 * prec + 128 : WORD_MAX;
-            status = _capmob_series_fraction_sum_capped(res, &info->terms, quantity, par, gmax, prec);
+            status = _capmob_series_fraction_sum_capped(res, &info->terms, quantity, par, p, gmax, prec);
             mag_zero(info->tail);
             if (status != CAPMOB_OK && tol->method == CAPMOB_METHOD_AUTO
                 && _direct_terms_guess(p, tol, quantity == CAPMOB_SELF ? 2 : 1) < CAPMOB_FRACTION_FALLBACK)

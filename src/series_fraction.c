@@ -599,13 +599,14 @@ int
 _capmob_series_fraction_sum(acb_t res, slong *terms, int quantity, const capmob_params_t par,
                             slong prec)
 {
-    return _capmob_series_fraction_sum_capped(res, terms, quantity, par, WORD_MAX, prec);
+    return _capmob_series_fraction_sum_capped(res, terms, quantity, par, NULL, WORD_MAX, prec);
 }
 
 int
 _capmob_series_fraction_sum_capped(acb_t res, slong *terms, int quantity, const capmob_params_t par,
-                                   slong guard_max, slong prec)
+                                   const capmob_point_struct *pt, slong guard_max, slong prec)
 {
+    capmob_params_t parw;
     const capmob_series_table_t *tab;
     arb_t zr, one_minus_z;
     acb_poly_t num, den, Q, R, dden;
@@ -620,6 +621,7 @@ _capmob_series_fraction_sum_capped(acb_t res, slong *terms, int quantity, const 
     acb_init(s); acb_init(p); acb_init(t); acb_init(r); acb_init(a); acb_init(z);
     arb_init(u); arb_init(mom); arb_init(xn); arb_init(yN);
     arb_init(zr); arb_init(one_minus_z);
+    capmob_params_init(parw);
 
     /* self: sum_n y^n F(n) times 3b/4; U_r at theta = 0 or pi: -sum_n (+-x)^n F(n);
        U_r, U_theta elsewhere: -sum_n x^n F(n) W_n (the pole integrals below) */
@@ -671,6 +673,16 @@ _capmob_series_fraction_sum_capped(acb_t res, slong *terms, int quantity, const 
     }
     for (tries = 0; ; tries++)
     {
+        if (pt != NULL)
+        {
+            /* the point's parameters as balls at the working precision: at
+               the caller's, their radii (2^-prec) would bound the roots of a
+               near-double pole pair to about 2^-prec/delta, whatever the
+               guard, and the residues to 2^-prec/delta^2 (measured: utheta
+               at theta = 0.1, h = 2e-6 needed a second pass for that) */
+            capmob_params_set_point(parw, pt, wp);
+            par = parw;
+        }
         _fraction_polys(num, den, u, tab, par, wp);
         if (acb_poly_degree(den) == d && _isolate_roots(roots, den, 1, wp))
             break;
@@ -780,6 +792,7 @@ cleanup:
         _acb_vec_clear(roots, d);
     acb_poly_clear(num); acb_poly_clear(den); acb_poly_clear(Q); acb_poly_clear(R);
     acb_poly_clear(dden);
+    capmob_params_clear(parw);
     acb_clear(s); acb_clear(p); acb_clear(t); acb_clear(r); acb_clear(a); acb_clear(z);
     arb_clear(u); arb_clear(mom); arb_clear(xn); arb_clear(yN);
     arb_clear(zr); arb_clear(one_minus_z);
