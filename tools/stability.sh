@@ -55,8 +55,9 @@ cat <<'MD'
   terms at 150-190); h = 1.001 b (h = 0.1001) needs 301 terms, h = 100 only 13;
   alpha = 0,-1e-12 gives values of order 1e-13, certified to 20 digits relative
   to them.
-- ur needs one doubling (182 bits) in about half the cases and then shows
-  about 105 bits between working precision and accuracy: the combination
+- ur needs one doubling (182 bits) in 16 of 124 cases (|alpha| = 1e6, 1e12 at
+  h = 1/5, EB = 1e-6, betaB = 10 near the plane) and then shows about 105 bits
+  between working precision and accuracy: the combination
   n(n+1)/2 a_n + n b_n cancels against the size of a_n and b_n, on top of the
   loss of Cramer's rule. The results are certified all the same (a few ms a
   point); a formulation without that cancellation is left for later.
@@ -71,12 +72,13 @@ cat <<'MD'
 - b = 1e-6 and 1e-8 at h = 2b (shear, bending, both with E_B from 1e-6 to
   1e6; self, pair, ur and utheta at the poles and at theta = 0.3, 1, 2):
   every case is certified to 20 digits with the closed form, self in at most
-  75 ms, ur and utheta off the poles in 10-200 ms (one integral per pole,
-  docs/fraction-sum.md). The dearest self cases are a tiny bending modulus
-  (beta = 1, EB = 1e-6: 728 bits at b = 1e-8) and bending at low frequency:
-  their poles come in pairs at distance ~|alphaB|, and the cancellation
-  between the pair's residues is paid in precision (docs/fraction-sum.md,
-  "Clusters").
+  60 ms, ur and utheta off the poles in 10-250 ms (one integral per pole,
+  docs/fraction-sum.md). The dearest are a tiny bending modulus (EB = 1e-6:
+  364 bits, 46 ms for self at b = 1e-6) and bending at low frequency: their
+  poles come in pairs at distance ~|alphaB|, and the cancellation between the
+  pair's residues is paid in precision (docs/fraction-sum.md, "Clusters").
+  Since the closed form recomputes the point's parameters at its working
+  precision, 2 self cases (of 41) need a second pass, where 14 did.
 
 ## Known limits (not fixed here)
 
