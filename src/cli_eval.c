@@ -345,8 +345,8 @@ _row_from_value(cli_row_t *row, int quantity, const capmob_point_t p, const cli_
             status = CAPMOB_ERR_TOLERANCE;
             snprintf(reason, sizeof(reason), "%s", o->engine == 2
                      ? "the double engine's error estimate exceeds the tolerance (it reaches 1e-13 for self and "
-                       "ur at the poles at any h; for ur and utheta elsewhere for h >= 0.002 or theta >= 90 h, "
-                       "not at almost no bending (EB ~ 1e-6); docs/double-engine.md): use --engine arb"
+                       "ur at the poles at any h, for ur and utheta elsewhere too, except with almost no "
+                       "bending (EB ~ 1e-6) near the plane; docs/double-engine.md): use --engine arb"
                      : o->engine == 1 ? "the MPFR engine's error estimate exceeds the tolerance"
                      : "the printed radii exceed the tolerance after rounding the midpoint");
         }

@@ -567,8 +567,13 @@ finish:
        3.4e-14 relative at h = 0.002, 7.7e-12 at h = 0.0002 (the rounding of
        ~1/h terms that nearly cancel); the model 8e-5 h^-2.4 ulps over-estimates
        both by about 1.5x (docs/double-engine.md) */
+    /* ... and at least the rounding of the terms' moduli, where they cancel
+       more than that model knows (U_theta at theta ~ 15 h, h = 1.7e-4: 4e-11
+       against the model's 2e-11; found by tests/t-double-planar.c) */
     *err = cabs(*res) * 0x1p-52 * (4 + 8e-5 * pow(P->h, -2.4)) + cabs(prev)
         + (quantity == CAPMOB_SELF ? 0.75 * P->b : 1) * tail;
+    if (quantity != CAPMOB_SELF && *err < 0x1p-52 * absum)
+        *err = 0x1p-52 * absum;
     return isfinite(creal(*res)) && isfinite(cimag(*res)) ? CAPMOB_OK : CAPMOB_ERR_SINGULAR;
 }
 

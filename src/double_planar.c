@@ -703,12 +703,105 @@ static const double gl16_w[8] = {
     0.1894506104550685, 0.1826034150449236, 0.1691565193950025, 0.1495959888165767,
     0.1246289712555339, 0.0951585116824928, 0.0622535239386479, 0.0271524594117541 };
 
-/* G(y) for real 0 < y < 1, with 1 - 2cy + y^2 = (1 - y)^2 + 2y(1 - c) */
+/* G(y) for real y = e^{-t}, 0 < y < 1, with 1 - 2cy + y^2
+   = (1 - y)^2 + 2y(1 - c) and 1 - y = -expm1(-t) */
 static double
-_gen(double y, double omc, double s, int utheta)
+_gen(double t, double omc, double s, int utheta)
 {
-    double q = (1 - y) * (1 - y) + 2 * y * omc;
+    double y = exp(-t), omy = -expm1(-t), q = omy * omy + 2 * y * omc;
     return utheta ? -s * y / (q * sqrt(q)) : 1 / sqrt(q);
+}
+
+/* G(y) at y = e^{-(u + tau)} (x = e^{-tau}), complex u with Re u >= 0:
+   (1 - y e^{i theta})^{-1/2} (1 - y e^{-i theta})^{-1/2}, each factor with
+   positive real part (principal roots); U_theta: -s y G^3.  Near the plane
+   each factor is of size theta + |u| + tau, so it is formed as
+   (1 - y) + y (1 - c) -+ i y s with 1 - y = -expm1(-(u + tau)): 1 - y c
+   computed directly would lose (theta + tau)^-2 ulps (1e-11 at h = 1e-3). */
+static double complex
+_gen_c(double complex u, double tau, double omc, double s, int utheta)
+{
+    double a = -(creal(u) + tau), b = -cimag(u), sb = sin(b / 2);
+    double complex y = exp(a) * (cos(b) + I * sin(b));
+    /* e^{a + ib} - 1 = expm1(a) cos b - 2 sin^2(b/2) + i e^a sin b */
+    double complex em1 = expm1(a) * cos(b) - 2 * sb * sb + I * exp(a) * sin(b);
+    double complex base = -em1 + y * omc, g = 1 / (csqrt(base - I * y * s) * csqrt(base + I * y * s));
+    return utheta ? -s * y * g * g * g : g;
+}
+
+/* sum_{n>=0} x^n w_n/(n - rho) = e^{i psi} int_0^inf e^{rho u} G(x e^{-u}) dv,
+   u = v e^{i psi}: each term's integral is 1/(n - rho) when
+   sigma = -Re(rho e^{i psi}) > 0, and along a ray with |psi| < pi/2 the
+   argument stays inside |y| < 1, clear of G's singularities at
+   u = -tau +- i theta + 2 pi i k (Re u = -tau < 0).  psi makes sigma largest;
+   Gauss-Legendre (16 points) on panels no wider than half the distance to
+   the nearest singularity and than 6/|rho|, doubling, out to v = 46/sigma
+   (e^{-46}).  *mag: the
+   sum of the moduli, for the rounding estimate. */
+static int
+_legendre_pole_integral(double complex *res, double *mag, double complex rho, double x, double tau,
+                        double theta, double c, double s, int utheta)
+{
+    double complex dir, sum = 0, sing[6];
+    double omc = c > 0 ? s * s / (1 + c) : 1 - c;
+    double best = -1, psi = 0, V, a = 0, wprev;
+    int i, q, panels = 0;
+    for (i = -12; i <= 12; i++)
+    {
+        double ps = 1.45 * i / 12, sg = -creal(rho * cexp(I * ps));
+        if (sg > best)
+        {
+            best = sg;
+            psi = ps;
+        }
+    }
+    if (!(best > 0.05 * cabs(rho)))
+        return CAPMOB_ERR_INPUT;
+    dir = cexp(I * psi);
+    V = 46 / best;
+    for (i = 0; i < 3; i++)
+    {
+        sing[2 * i] = -tau + I * (theta + 2 * M_PI * (i - 1));
+        sing[2 * i + 1] = -tau + I * (-theta + 2 * M_PI * (i - 1));
+    }
+    *mag = 0;
+    wprev = V;
+    while (a < V && panels < 200)
+    {
+        /* the distance from the ray's point a dir to the singularities */
+        double dmin = INFINITY, w, cm, hw;
+        for (i = 0; i < 6; i++)
+        {
+            double t = cabs(a * dir - sing[i]);
+            dmin = t < dmin ? t : dmin;
+        }
+        /* half the distance: every node then lies at least a panel width
+           from every singularity (Bernstein ellipse 2 + sqrt 3: 4e-19 at
+           16 points) */
+        w = dmin / 2 < 2 * wprev ? dmin / 2 : 2 * wprev;
+        /* and e^{rho u} must not grow much on the ellipse around the panel
+           (its half-height is 0.87 w): |rho| w <= 6 keeps it within e^5 */
+        if (w > 6 / cabs(rho))
+            w = 6 / cabs(rho);
+        if (a + w > V)
+            w = V - a;
+        cm = a + w / 2;
+        hw = w / 2;
+        for (q = 0; q < 16; q++)
+        {
+            double v = cm + hw * (q < 8 ? gl16_x[q] : -gl16_x[q - 8]), wt = hw * gl16_w[q % 8];
+            double complex u = v * dir, f = cexp(rho * u) * _gen_c(u, tau, omc, s, utheta);
+            sum += wt * f;
+            *mag += wt * _l1(f);
+        }
+        a += w;
+        wprev = w;
+        panels++;
+    }
+    if (panels >= 200)
+        return CAPMOB_ERR_INPUT;
+    *res = dir * sum;
+    return isfinite(creal(*res)) && isfinite(cimag(*res)) ? CAPMOB_OK : CAPMOB_ERR_SINGULAR;
 }
 
 int
@@ -722,17 +815,19 @@ _capmob_d_planar_legendre(double complex *res, double *err, const double complex
     double theta = atan2(s, c), dsing = hypot(tau, theta), w[PL_HEAD], mag = 0, trunc = 0;
     double Q[PL_K + 1], F[PL_K + 1], M[PL_K + 1], fact = 1, lam = INFINITY;
     double complex FL = 0, Shead = 0, Stail = 0;
-    int i, j, k, K, kmax;
+    int i, j, k, K, kmax, quad[EM_MAXDEG];
     if (!(omx > 0 && tau <= PT_TAU_MAX && s > 0))
         return CAPMOB_ERR_INPUT;
     if (_pt_split(&sp, cn, dn_in, cd, dd_in, factored) != CAPMOB_OK)
         return CAPMOB_ERR_INPUT;
     for (i = 0; i < sp.nl; i++)
     {
+        /* the asymptotic series where it converges far enough, else the
+           pole's sum as an integral (theta below about 90 h) */
         double d = creal(rho[i]) <= 0 ? cabs(rho[i]) : fabs(cimag(rho[i]));
-        if (!(d * theta >= 45 && cabs(rho[i]) * dsing >= 45))
-            return CAPMOB_ERR_INPUT;
-        lam = cabs(rho[i]) * dsing < lam ? cabs(rho[i]) * dsing : lam;
+        quad[i] = !(d * theta >= 45 && cabs(rho[i]) * dsing >= 45);
+        if (!quad[i])
+            lam = cabs(rho[i]) * dsing < lam ? cabs(rho[i]) * dsing : lam;
     }
     /* the moments needed: the terms fall like k!/lam^k; three past 2^-62 */
     {
@@ -790,40 +885,67 @@ _capmob_d_planar_legendre(double complex *res, double *err, const double complex
             fact *= k + 1;
         }
     }
-    /* sum_n x^n w_n F_L(n) ~ sum_k t_k M_k, until the terms fall below 2^-60 */
+    /* sum_n x^n w_n F_L(n) ~ sum_k t_k M_k, until the terms fall below 2^-60
+       of the terms' moduli; if the asymptotic series does not settle by
+       kmax, every large pole goes by quadrature instead (attempt 1) */
     {
-        double complex rinv[EM_MAXDEG], rp[EM_MAXDEG];
-        int small = 0;
-        for (i = 0; i < sp.nl; i++)
+        int attempt;
+        for (attempt = 0; attempt < 2; attempt++)
         {
-            rinv[i] = 1 / rho[i];
-            rp[i] = cres[i] * rinv[i];        /* c rho^{-k-1} at k = 0 */
-        }
-        for (K = 0; K <= kmax; K++)
-        {
-            double complex t = K <= sp.dp ? P[K] : 0, v;
-            double tm = K <= sp.dp ? _l1(P[K]) : 0;
+            double complex rinv[EM_MAXDEG], rp[EM_MAXDEG];
+            double fl_mag = 0;
+            int small = 0;
+            FL = 0;
             for (i = 0; i < sp.nl; i++)
             {
-                t -= rp[i];
-                tm += _l1(rp[i]);
-                rp[i] *= rinv[i];
+                rinv[i] = 1 / rho[i];
+                rp[i] = cres[i] * rinv[i];    /* c rho^{-k-1} at k = 0 */
+                if (attempt == 1)
+                    quad[i] = 1;
             }
-            v = t * M[K];
-            FL += v;
-            trunc = _l1(v);
-            mag += tm * fabs(M[K]);
-            if (K > sp.dp && _l1(v) < 0x1p-60 * _l1(FL))
+            for (K = 0; K <= kmax; K++)
             {
-                if (++small >= 2)
-                    break;
+                double complex t = K <= sp.dp ? P[K] : 0, v;
+                double tm = K <= sp.dp ? _l1(P[K]) : 0;
+                for (i = 0; i < sp.nl; i++)
+                    if (!quad[i])
+                    {
+                        t -= rp[i];
+                        tm += _l1(rp[i]);
+                        rp[i] *= rinv[i];
+                    }
+                v = t * M[K];
+                FL += v;
+                trunc = _l1(v);
+                fl_mag += tm * fabs(M[K]);
+                if (K > sp.dp && _l1(v) <= 0x1p-60 * fl_mag)
+                {
+                    if (++small >= 2)
+                        break;
+                }
+                else
+                    small = 0;
             }
-            else
-                small = 0;
+            if (K <= kmax)
+            {
+                mag += fl_mag;
+                break;
+            }
         }
-        if (K > kmax)
-            return CAPMOB_ERR_INPUT;          /* the asymptotic series did not settle */
+        if (attempt == 2)
+            return CAPMOB_ERR_INPUT;          /* not even the polynomial part settled */
     }
+    /* the other large poles by quadrature */
+    for (i = 0; i < sp.nl; i++)
+        if (quad[i])
+        {
+            double qm;
+            double complex v;
+            if (_legendre_pole_integral(&v, &qm, rho[i], x, tau, theta, c, s, utheta) != CAPMOB_OK)
+                return CAPMOB_ERR_INPUT;
+            FL += cres[i] * v;
+            mag += _l1(cres[i]) * qm;
+        }
     /* the moments start at n = 0, the series at n = 2 */
     {
         double w0 = utheta ? 0 : 1, w1 = utheta ? -s : c;
@@ -868,11 +990,11 @@ _capmob_d_planar_legendre(double complex *res, double *err, const double complex
             for (q = 0; q < 16; q++)
             {
                 double u = cm + hw * (q < 8 ? gl16_x[q] : -gl16_x[q - 8]), wt = hw * gl16_w[q % 8];
-                double y = x * exp(-u), head = 0, gv;
+                double y = exp(-(u + tau)), head = 0, gv;
                 double complex su = 0;
                 for (j = PL_HEAD - 1; j >= 0; j--)
                     head = head * y + w[j];
-                gv = _gen(y, omc, s, utheta) - head;
+                gv = _gen(u + tau, omc, s, utheta) - head;
                 for (k = PT_S - 1; k >= 0; k--)
                     su = su * u + mu[k] * ifact[k];
                 Stail += wt * gv * su;

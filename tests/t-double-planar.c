@@ -289,9 +289,15 @@ main(void)
         test_rand_fmpq(EB, st, -3, 3);
         fmpq_set_si(EB, (slong) (1000 * pow(10.0, fmpq_get_d(EB))) + 1, 1000);
         set_point(p, den, hf, C, model, beta, EB);
-        /* away from the poles: theta in [0.05, 3] */
+        /* away from the poles: theta in [0.05, 3], and theta in [h, 200 h]
+           (there the large poles go by quadrature) */
         test_rand_fmpq(th1, st, 0.05, 3);
         test_rand_fmpq(th2, st, 0.05, 3);
+        check_point(p, 0, th1, th2);
+        test_rand_fmpq(th1, st, 1, 200);
+        fmpq_mul(th1, th1, p->h);
+        test_rand_fmpq(th2, st, 1, 200);
+        fmpq_mul(th2, th2, p->h);
         check_point(p, 0, th1, th2);
     }
     printf("closed form %ld, Euler-Maclaurin %ld; worst relative error %.3g, worst error/estimate %.3g;\n"
