@@ -57,7 +57,7 @@ cmd_stability(int argc, char **argv)
             char in[512] = "";
             size_t used = 0;
             double acc, dbl_err = 0, mp_err = 0;
-            int out_of_reach, dbl_ok;
+            int out_of_reach;
             char engines[96], terms[48];
             scene_row_values(vals, rows + i, cols, nc);
             for (k = 0; k < nc; k++)
@@ -66,17 +66,9 @@ cmd_stability(int argc, char **argv)
             capmob_point_init(p);
             scene_row_point(p, rows + i, s.quantity[q], &s, msg, sizeof(msg));
             cli_eval_point(&row, s.quantity[q], p, &s.opts);
-            /* the MPFR engine sums directly; the double engine too, except for
-               self and U_r at the poles (closed form or Euler-Maclaurin near
-               the planar limit) and U_r, U_theta away from them for
-               theta >= 100 h (closed form; below, it would sum directly) */
+            /* the MPFR engine sums directly; the double engine has closed
+               forms near the planar limit for self, ur and utheta */
             out_of_reach = cli_direct_terms(p, s.quantity[q], s.opts.digits) > CLI_DIRECT_TERMS_MAX;
-            dbl_ok = !out_of_reach || s.quantity[q] == CAPMOB_SELF
-                || (s.quantity[q] == CAPMOB_UR && p->has_theta
-                    && (fmpq_is_zero(p->theta) || (p->theta_pi && fmpq_is_one(p->theta))))
-                || ((s.quantity[q] == CAPMOB_UR || s.quantity[q] == CAPMOB_UTHETA) && p->has_theta
-                    && !p->theta_pi && fmpq_get_d(p->theta) >= 100 * fmpq_get_d(p->h));
-            if (dbl_ok)
             {
                 /* the other engines' errors against the certified value, relative to |z| */
                 double complex dv;
@@ -108,10 +100,7 @@ cmd_stability(int argc, char **argv)
                 }
                 acb_clear(mv); acb_clear(ref); fmpq_clear(fq);
             }
-            if (!dbl_ok)
-                snprintf(engines, sizeof(engines), "not run: %.1e terms | not run |",
-                         cli_direct_terms(p, s.quantity[q], s.opts.digits));
-            else if (out_of_reach)
+            if (out_of_reach)
                 snprintf(engines, sizeof(engines), "%.1e | not run: %.1e terms |", dbl_err,
                          cli_direct_terms(p, s.quantity[q], s.opts.digits));
             else

@@ -83,10 +83,9 @@ cat <<'MD'
 ## Known limits (not fixed here)
 
 - ur and utheta at theta of the order of h near the planar limit: the pole
-  integrals of the closed form cost up to 0.3 s at b = 1e-6 and 30 digits
-  (docs/fraction-sum.md), and the double engine declines there (below
-  theta ~ 90 h its asymptotic series does not converge far enough) and, summing
-  directly, refuses by its estimate.
+  integrals of the closed form cost 30-50 ms at b = 1e-6 and 30 digits
+  (docs/fraction-sum.md); the double engine takes 50-65 us there (a
+  quadrature per large pole, docs/double-engine.md).
 - The MPFR engine sums directly: past 2e6 terms (h < 2e-5 at 20 digits) it
   is not run here. The double engine is: it reaches 1e-16..1e-15 on every
   planar row (docs/double-engine.md: closed forms for self, ur at the poles,
