@@ -708,7 +708,7 @@ static const double gl16_w[8] = {
 static double
 _gen(double t, double omc, double s, int utheta)
 {
-    double y = exp(-t), omy = -expm1(-t), q = omy * omy + 2 * y * omc;
+    double omy = -expm1(-t), y = 1 - omy, q = omy * omy + 2 * y * omc;
     return utheta ? -s * y / (q * sqrt(q)) : 1 / sqrt(q);
 }
 
@@ -721,10 +721,10 @@ _gen(double t, double omc, double s, int utheta)
 static double complex
 _gen_c(double complex u, double tau, double omc, double s, int utheta)
 {
-    double a = -(creal(u) + tau), b = -cimag(u), sb = sin(b / 2);
-    double complex y = exp(a) * (cos(b) + I * sin(b));
+    double a = -(creal(u) + tau), b = -cimag(u), sh = sin(b / 2), ea = exp(a), cb = cos(b), sn = sin(b);
+    double complex y = ea * (cb + I * sn);
     /* e^{a + ib} - 1 = expm1(a) cos b - 2 sin^2(b/2) + i e^a sin b */
-    double complex em1 = expm1(a) * cos(b) - 2 * sb * sb + I * exp(a) * sin(b);
+    double complex em1 = expm1(a) * cb - 2 * sh * sh + I * ea * sn;
     double complex base = -em1 + y * omc, g = 1 / (csqrt(base - I * y * s) * csqrt(base + I * y * s));
     return utheta ? -s * y * g * g * g : g;
 }
@@ -739,11 +739,10 @@ _gen_c(double complex u, double tau, double omc, double s, int utheta)
    (e^{-46}).  *mag: the
    sum of the moduli, for the rounding estimate. */
 static int
-_legendre_pole_integral(double complex *res, double *mag, double complex rho, double x, double tau,
-                        double theta, double c, double s, int utheta)
+_legendre_pole_integral(double complex *res, double *mag, double complex rho, double tau,
+                        double theta, double omc, double s, int utheta)
 {
     double complex dir, sum = 0, sing[6];
-    double omc = c > 0 ? s * s / (1 + c) : 1 - c;
     double best = -1, psi = 0, V, a = 0, wprev;
     int i, q, panels = 0;
     for (i = -12; i <= 12; i++)
@@ -941,7 +940,7 @@ _capmob_d_planar_legendre(double complex *res, double *err, const double complex
         {
             double qm;
             double complex v;
-            if (_legendre_pole_integral(&v, &qm, rho[i], x, tau, theta, c, s, utheta) != CAPMOB_OK)
+            if (_legendre_pole_integral(&v, &qm, rho[i], tau, theta, omc, s, utheta) != CAPMOB_OK)
                 return CAPMOB_ERR_INPUT;
             FL += cres[i] * v;
             mag += _l1(cres[i]) * qm;

@@ -296,6 +296,22 @@ main(void)
         capmob_point_clear(q); arb_clear(d);
     }
 
+    /* auto leaves the closed form for a cheap direct sum: U_r at theta = 0,
+       h = 1/5, alphaB = -1e-12 i (bending only) has 253 direct terms, past
+       the 200 at which auto tries the closed form, whose pole pairs then
+       nearly coincide (it once went on to 5824 bits and 5.7 s) */
+    set_bh(p, 10);
+    p->alpha_inf = p->alphaB_inf = 0;
+    p->has_beta = p->has_EB = p->has_betaB = 0;
+    fmpq_zero(p->alpha_re); fmpq_zero(p->alpha_im); fmpq_zero(p->alphaB_re);
+    fmpq_set_str(p->alphaB_im, "-1/1000000000000", 10);
+    p->has_theta = 1;
+    p->theta_pi = 0;
+    fmpq_zero(p->theta);
+    CHECKP(eval_method_q(z, info, CAPMOB_UR, p, CAPMOB_METHOD_AUTO, 20) == CAPMOB_OK, p, "ur, alphaB = -1e-12 i");
+    CHECKP(info->method == CAPMOB_METHOD_DIRECT, p, "auto kept the dear closed form (prec %ld)", (long) info->prec);
+    p->has_theta = 0;
+
     capmob_point_clear(p); capmob_params_clear(par);
     acb_clear(z); acb_clear(w); arb_clear(r); capmob_info_clear(info);
     fmpq_clear(one);
