@@ -219,11 +219,18 @@ double complex capmob_d_self(double b, double h, double C, double complex alpha,
 enum { CAPMOB_METHOD_AUTO = 0, CAPMOB_METHOD_DIRECT = 1, CAPMOB_METHOD_FRACTION = 2 };
 #define CAPMOB_FRACTION_THRESHOLD 1000
 
+/* The largest number of series terms (and so the largest mode index n) any
+   evaluation may reach: max_terms above it is refused.  Every integer
+   expression in n of the certified path is either linear in n (|.| < 2^42)
+   or formed in fmpz or ball arithmetic, so no machine word overflows up to
+   this n (docs/soundness.md). */
+#define CAPMOB_MAX_TERMS_LIMIT (WORD(1) << 40)
+
 /* Tolerances and limits of an adaptive evaluation. */
 typedef struct
 {
     fmpq_t rel_tol, abs_tol;    /* radius <= max(abs_tol, rel_tol |z|) */
-    slong max_terms;            /* 0: default */
+    slong max_terms;            /* 0: default; at most CAPMOB_MAX_TERMS_LIMIT */
     slong max_prec;             /* 0: default */
     slong start_prec;           /* 0: chosen from the tolerance */
     int method;                 /* self: CAPMOB_METHOD_AUTO, _DIRECT or _FRACTION */

@@ -508,9 +508,11 @@ cli_parse_options(cli_opts_t *o, int argc, char **argv, int *i, char *msg, size_
     {
         char *end;
         long long t = strtoll(v, &end, 10);
-        if (*v == '\0' || *end != '\0' || t < 1 || t > (1LL << 40))
+        if (*v == '\0' || *end != '\0' || t < 1 || t > CAPMOB_MAX_TERMS_LIMIT)
         {
-            snprintf(msg, len, "option '--max-terms': '%s' is not a positive whole number", v);
+            snprintf(msg, len, "option '--max-terms': '%s' is not a whole number from 1 to %ld "
+                     "(the largest n whose terms are proved, docs/soundness.md)", v,
+                     (long) CAPMOB_MAX_TERMS_LIMIT);
             ret = -1;
         }
         else

@@ -36,6 +36,17 @@ _direct_terms_guess(const capmob_point_t p, const capmob_tol_t tol, int j)
     return log(1 / eps) / (j * log1p(h));
 }
 
+/* max_terms beyond the proved integer range of the terms: refused */
+static int
+_max_terms_bad(capmob_info_t info, const capmob_tol_t tol)
+{
+    if (tol->max_terms >= 0 && tol->max_terms <= CAPMOB_MAX_TERMS_LIMIT)
+        return 0;
+    snprintf(info->reason, sizeof(info->reason), "max_terms must be between 1 and %ld (0: the default)",
+             (long) CAPMOB_MAX_TERMS_LIMIT);
+    return 1;
+}
+
 /* theta = 0 or pi exactly */
 static int
 _at_pole(const capmob_point_t p)
@@ -44,7 +55,11 @@ _at_pole(const capmob_point_t p)
 }
 
 /* Past this many terms the direct sum is no fallback for a closed form that
-   failed: higher precision is tried instead. */
+   failed: higher precision is tried instead.  The guess that decides the
+   fallback is a double and can be several times short (a real pole of the
+   general term near n = 2e5 once made 7.7e5 of a 6e6-term sum), so the
+   fallback pass is also run with this as its term limit: what the guess
+   decides is the method, never how far a pass may run. */
 #define CAPMOB_FRACTION_FALLBACK 1000000
 /* Up to this many terms the direct sum is cheap enough to prefer over a
    closed form that needs a large guard for clustered poles. */
@@ -87,7 +102,7 @@ capmob_eval(acb_t res, capmob_info_t info, int quantity, const capmob_point_t p,
     slong max_prec = tol->max_prec > 0 ? tol->max_prec : DEFAULT_MAX_PREC;
     int status, series = (quantity == CAPMOB_SELF || quantity == CAPMOB_UR
                           || quantity == CAPMOB_UTHETA);
-    int fraction = _use_fraction(p, tol, quantity);
+    int fraction = _use_fraction(p, tol, quantity), fell_back = 0;
 
     info->terms = 0;
     info->method = CAPMOB_METHOD_DIRECT;
@@ -98,6 +113,8 @@ capmob_eval(acb_t res, capmob_info_t info, int quantity, const capmob_point_t p,
         snprintf(info->reason, sizeof(info->reason), "unknown quantity");
         return CAPMOB_ERR_INPUT;
     }
+    if (_max_terms_bad(info, tol))
+        return CAPMOB_ERR_INPUT;
     status = capmob_point_check(p, quantity, info->reason, sizeof(info->reason));
     if (status != CAPMOB_OK)
         return status;
@@ -137,12 +154,14 @@ capmob_eval(acb_t res, capmob_info_t info, int quantity, const capmob_point_t p,
                 && _direct_terms_guess(p, tol, quantity == CAPMOB_SELF ? 2 : 1) < CAPMOB_FRACTION_FALLBACK)
             {
                 fraction = 0;                 /* fall back to the direct sum */
+                fell_back = 1;
                 continue;
             }
         }
         else if (series)
-            status = _capmob_series_pass(res, &info->terms, info->tail, quantity, par, p,
-                                         tol, max_terms, prec);
+            status = _capmob_series_pass(res, &info->terms, info->tail, quantity, par, p, tol,
+                                         fell_back ? FLINT_MIN(max_terms, CAPMOB_FRACTION_FALLBACK)
+                                         : max_terms, prec);
         else if (quantity == CAPMOB_PAIR)
             status = _capmob_pair_pass(res, par, prec);
         else
@@ -166,6 +185,15 @@ capmob_eval(acb_t res, capmob_info_t info, int quantity, const capmob_point_t p,
             snprintf(info->reason, sizeof(info->reason),
                      "no tail bound could be proved within %ld terms: the general term's "
                      "denominator is not bounded away from zero (docs/tail-bound.md)", (long) max_terms);
+            break;
+        }
+        if (status == CAPMOB_ERR_TOLERANCE && fell_back && max_terms > CAPMOB_FRACTION_FALLBACK)
+        {
+            snprintf(info->reason, sizeof(info->reason),
+                     "method=auto: the closed form could not be certified (poles of the general "
+                     "term too close to the summation range) and the direct sum needs more than "
+                     "%ld terms; use --method direct to allow up to --max-terms (%ld)",
+                     (long) CAPMOB_FRACTION_FALLBACK, (long) max_terms);
             break;
         }
         if (status == CAPMOB_ERR_TOLERANCE)
@@ -227,6 +255,8 @@ capmob_eval_deformation(acb_t ur, acb_t ut, capmob_info_t info, const capmob_poi
     info->method = CAPMOB_METHOD_DIRECT;
     mag_zero(info->tail);
     info->reason[0] = '\0';
+    if (_max_terms_bad(info, tol))
+        return CAPMOB_ERR_INPUT;
     status = capmob_point_check(p, CAPMOB_UR, info->reason, sizeof(info->reason));
     if (status != CAPMOB_OK)
         return status;

@@ -51,7 +51,8 @@ capmob_deformation_coeffs(acb_t cr, acb_t ct, slong n, const capmob_params_t par
     int status;
     acb_init(a); acb_init(b);
     status = capmob_lamb_coeffs(a, b, n, par, xn, prec);
-    acb_mul_si(cr, a, n * (n + 1), prec);
+    acb_mul_si(cr, a, n, prec);                  /* n(n+1)/2 a_n: no word product */
+    acb_mul_si(cr, cr, n + 1, prec);
     acb_mul_2exp_si(cr, cr, -1);
     acb_addmul_si(cr, b, n, prec);
     acb_mul_si(ct, a, n + 3, prec);

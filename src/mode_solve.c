@@ -80,6 +80,14 @@ capmob_mode_solve(acb_t A, acb_t E, slong n, const capmob_params_t par,
     /* which parts this model needs */
     int shear = par->has_shear, bend = par->has_bending;
 
+    /* every slong below is linear in n: |2n+3| < 2^42 in this range */
+    if (n < 1 || n > CAPMOB_MAX_TERMS_LIMIT)
+    {
+        acb_indeterminate(A);
+        acb_indeterminate(E);
+        return CAPMOB_ERR_INPUT;
+    }
+
     for (k = 0; k < 4; k++)
     {
         arb_init(X + k); arb_init(Y + k); arb_init(Z + k); arb_init(S1 + k);
@@ -141,10 +149,13 @@ capmob_mode_solve(acb_t A, acb_t E, slong n, const capmob_params_t par,
     arb_zero(L1 + 2); arb_zero(L1 + 3);
     arb_mul_si(LI + 0, X + 1, p1, prec);
     arb_mul_si(LI + 1, LI + 0, p3, prec);
-    arb_set_si(t, 3 - n * n);
-    arb_mul(LI + 0, LI + 0, t, prec);
-    arb_set_si(t, n * n - 1);
-    arb_mul(LI + 1, LI + 1, t, prec);
+    arb_set_si(t, n);
+    arb_mul_si(t, t, n, prec);                     /* n^2, exact in a ball (no word product) */
+    arb_sub_ui(t, t, 1, prec);
+    arb_mul(LI + 1, LI + 1, t, prec);              /* n^2 - 1 */
+    arb_sub_ui(t, t, 2, prec);
+    arb_neg(t, t);
+    arb_mul(LI + 0, LI + 0, t, prec);              /* 3 - n^2 */
     arb_zero(LI + 2); arb_zero(LI + 3);
 
     /* the two rows, with the limits taken as limits */

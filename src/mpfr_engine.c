@@ -119,7 +119,9 @@ static void
 _mode(mpc_t A, mpc_t E, long n, const mp_par_t *P, const mpfr_t xn)
 {
     mpfr_prec_t pr = P->prec;
-    double nu = (double) n * (n + 1);   /* exact for n < 2^26 */
+    /* the integer factors, exact in mpz: products of n leave a word (and a
+       double's 53 bits) long before the largest n a sum reaches */
+    mpz_t nu, b1, b2, z;
     /* coefficient vectors over (u, v, x^n, x^{n+2}), as SPEC.md writes them */
     mpfr_t X[4], Y[4], Z[4], L1[4], L2[4], S1[4], S2[4], B1[4], B2[4], t, cs, cy;
     mpc_t r1[4], r2[4], w, det, c1, c2;
@@ -132,6 +134,15 @@ _mode(mpc_t A, mpc_t E, long n, const mp_par_t *P, const mpfr_t xn)
     }
     mpfr_inits2(pr, t, cs, cy, (mpfr_ptr) 0);
     mpc_init2(w, pr); mpc_init2(det, pr); mpc_init2(c1, pr); mpc_init2(c2, pr);
+    mpz_inits(nu, b1, b2, z, (mpz_ptr) 0);
+    mpz_set_si(nu, n);
+    mpz_mul_si(nu, nu, n + 1);                          /* nu = n(n+1) */
+    mpz_sub_ui(b1, nu, 2);
+    mpz_mul(b1, b1, nu);                                /* -nu(2-nu) */
+    mpz_set_si(b2, -(n - 1));
+    mpz_mul_si(b2, b2, n + 2);
+    mpz_mul(b2, b2, nu);
+    mpz_mul(b2, b2, nu);                                /* -(n-1)(n+2) nu^2 */
 
     /* X = v - u/(2n-1) - x^n/(2n-1) + x^{n+2}/(2n+3) */
     mpfr_set_si(X[0], -1, RNDR); mpfr_div_si(X[0], X[0], 2 * n - 1, RNDR);
@@ -151,8 +162,8 @@ _mode(mpc_t A, mpc_t E, long n, const mp_par_t *P, const mpfr_t xn)
     /* Eq1 = L1 + alpha S1 + alphaB B1, Eq2 = L2 + alpha S2 + alphaB B2, all "= 0":
        L1 = (2n+1)((2n+3) v - u),  S1 = (1+2C) nu X + (1-(1+C) nu) Y,  B1 = -nu(2-nu) X
        L2 = (2n+1)(n+3) u - (2n+1)(n+1)(2n+3) v,  S2 = -(1+2C) nu Z,  B2 = -(n-1)(n+2) nu^2 X */
-    mpfr_mul_ui(cs, P->C, 2, RNDR); mpfr_add_ui(cs, cs, 1, RNDR); mpfr_mul_d(cs, cs, nu, RNDR);
-    mpfr_add_ui(cy, P->C, 1, RNDR); mpfr_mul_d(cy, cy, nu, RNDR); mpfr_ui_sub(cy, 1, cy, RNDR);
+    mpfr_mul_ui(cs, P->C, 2, RNDR); mpfr_add_ui(cs, cs, 1, RNDR); mpfr_mul_z(cs, cs, nu, RNDR);
+    mpfr_add_ui(cy, P->C, 1, RNDR); mpfr_mul_z(cy, cy, nu, RNDR); mpfr_ui_sub(cy, 1, cy, RNDR);
     for (k = 0; k < 4; k++)
     {
         mpfr_set_ui(L1[k], 0, RNDR);
@@ -162,14 +173,20 @@ _mode(mpc_t A, mpc_t E, long n, const mp_par_t *P, const mpfr_t xn)
         mpfr_add(S1[k], S1[k], t, RNDR);
         mpfr_mul(S2[k], cs, Z[k], RNDR);
         mpfr_neg(S2[k], S2[k], RNDR);
-        mpfr_mul_d(B1[k], X[k], -nu * (2 - nu), RNDR);
-        mpfr_mul_d(B2[k], X[k], -(double) (n - 1) * (n + 2) * nu, RNDR);
-        mpfr_mul_d(B2[k], B2[k], nu, RNDR);
+        mpfr_mul_z(B1[k], X[k], b1, RNDR);
+        mpfr_mul_z(B2[k], X[k], b2, RNDR);
     }
     mpfr_set_si(L1[0], -(2 * n + 1), RNDR);
-    mpfr_set_si(L1[1], (2 * n + 1) * (2 * n + 3), RNDR);
-    mpfr_set_si(L2[0], (2 * n + 1) * (n + 3), RNDR);
-    mpfr_set_d(L2[1], -(double) (2 * n + 1) * (n + 1) * (2 * n + 3), RNDR);
+    mpz_set_si(z, 2 * n + 1);
+    mpz_mul_si(z, z, 2 * n + 3);
+    mpfr_set_z(L1[1], z, RNDR);                         /* (2n+1)(2n+3) */
+    mpz_set_si(z, 2 * n + 1);
+    mpz_mul_si(z, z, n + 3);
+    mpfr_set_z(L2[0], z, RNDR);                         /* (2n+1)(n+3) */
+    mpz_set_si(z, -(2 * n + 1));
+    mpz_mul_si(z, z, n + 1);
+    mpz_mul_si(z, z, 2 * n + 3);
+    mpfr_set_z(L2[1], z, RNDR);                         /* -(2n+1)(n+1)(2n+3) */
 
     /* the rows to solve */
     for (k = 0; k < 4; k++)
@@ -208,7 +225,8 @@ _mode(mpc_t A, mpc_t E, long n, const mp_par_t *P, const mpfr_t xn)
            combination free of alphaB: nu Eq1 + Eq2 */
         for (k = 0; k < 4; k++)
         {
-            mpc_mul_si(w, r1[k], (long) nu, RND);
+            mpfr_set_z(t, nu, RNDR);
+            mpc_mul_fr(w, r1[k], t, RND);
             mpc_add(r2[k], r2[k], w, RND);
             mpc_set_fr(r1[k], B1[k], RND);
         }
@@ -237,6 +255,7 @@ _mode(mpc_t A, mpc_t E, long n, const mp_par_t *P, const mpfr_t xn)
     }
     mpfr_clears(t, cs, cy, (mpfr_ptr) 0);
     mpc_clear(w); mpc_clear(det); mpc_clear(c1); mpc_clear(c2);
+    mpz_clears(nu, b1, b2, z, (mpz_ptr) 0);
 }
 
 /* |z| as a double */
@@ -301,9 +320,11 @@ _series(mpc_t res, double *rad, long *terms, int quantity, const mp_par_t *P, lo
             mpfr_mul_ui(u, u, 2, RNDR);
             mpfr_div_ui(u, u, 2 * n + 3, RNDR);
             mpc_add_fr(a, a, u, RND);
-            mpc_mul_si(b, A, -(n + 1) * (2 * n + 1), RND);
+            mpc_mul_si(b, A, -(n + 1), RND);            /* one linear factor at a time */
+            mpc_mul_si(b, b, 2 * n + 1, RND);
             mpc_div_ui(b, b, 2 * (2 * n - 1), RND);
-            mpc_mul_ui(t, E, (n + 1) * (2 * n + 3), RND);
+            mpc_mul_ui(t, E, n + 1, RND);
+            mpc_mul_ui(t, t, 2 * n + 3, RND);
             mpc_div_ui(t, t, 2, RND);
             mpc_add(b, b, t, RND);
             mpfr_mul_ui(u, xn, n + 1, RNDR);
@@ -311,7 +332,8 @@ _series(mpc_t res, double *rad, long *terms, int quantity, const mp_par_t *P, lo
             mpc_sub_fr(b, b, u, RND);
             if (quantity == CAPMOB_UR)
             {
-                mpc_mul_ui(g, a, n * (n + 1), RND);
+                mpc_mul_ui(g, a, n, RND);
+                mpc_mul_ui(g, g, n + 1, RND);
                 mpc_div_ui(g, g, 2, RND);
                 mpc_mul_ui(t, b, n, RND);
                 mpc_add(g, g, t, RND);

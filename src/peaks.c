@@ -87,7 +87,8 @@ _series_u(acb_ptr f, slong len, peak_ctx_t *c, const arb_t u)
         acb_set(den + 2, d2);
         _acb_poly_div_series(g, num, FLINT_MIN(3, len), den, 3, len, prec);
         arb_sqr(K, xn, prec);
-        arb_mul_si(K, K, -n * (n + 1), prec);
+        arb_mul_si(K, K, -n, prec);           /* -n(n+1): no word product */
+        arb_mul_si(K, K, n + 1, prec);
         arb_div_si(K, K, 2 * n - 1, prec);
         _acb_vec_scalar_mul_arb(g, g, len, K, prec);
         _acb_vec_add(f, f, g, len, prec);

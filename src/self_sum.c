@@ -11,6 +11,11 @@
 int
 _capmob_self_term(acb_t g, slong n, const capmob_params_t par, const arb_t xn, slong prec)
 {
+    if (n < 1 || n > CAPMOB_MAX_TERMS_LIMIT)
+    {
+        acb_indeterminate(g);                 /* outside the proved integer range */
+        return CAPMOB_ERR_INPUT;
+    }
     if (!par->alpha_inf && !par->alphaB_inf)
     {
         _capmob_self_term_fast(g, n, par, par->alpha2, par->alpha_alphaB, xn, prec);

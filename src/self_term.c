@@ -23,33 +23,129 @@
        d3 = SI0 S1_1 - SI1 S1_0
        d4 = SI0 B1_1 - SI1 B1_0
    (docs/self-mobility.md).  The general solver capmob_mode_solve stays the
-   reference: tests/t-term.c checks that both agree. */
+   reference: tests/t-tail-table.c and tests/t-term-range.c check that both
+   agree, the latter up to n = CAPMOB_MAX_TERMS_LIMIT. */
 
 #include "capmob_internal.h"
 
-/* below this n the integer parts of the rows fit a word: |nu Q| <= 8 n^5 and
-   |nu (nu-2) X| <= 4 n^6 are below 2^62 for n <= 1000 */
-#define SMALL_N 1000
+/* The integer parts of mode n's rows, scaled by d = (2n-1)(2n+3), exactly.
+
+   They are polynomials in n of degree up to 6 (|nu (nu-2) X| ~ 4 n^6), which
+   leave a machine word at n ~ 1300 and n ~ 1.3e6 for the cubic ones; so they
+   are formed in fmpz from the linear factors, which fit a word for every
+   n <= CAPMOB_MAX_TERMS_LIMIT = 2^40 (|2n+3| < 2^42).  With nu = n(n+1):
+       X = (-(2n+3), d, -(2n+3), 2n-1)
+       Y = ((n-2)(2n+3), -n d, -(n+1)(2n+3), (n+3)(2n-1))
+       Z = (-n(2n+3), (n+2) d, (n-1)(2n+3), -(n+1)(2n-1))
+   S1 = (1+2C) nu X + (1-(1+C) nu) Y = P + C Q,  P = nu (X - Y) + Y,
+   Q = nu (2X - Y);  SI = nu S1 + S2 = nu S1 - NZ - 2C NZ, NZ = nu Z;
+   B1 = nu (nu - 2) X;  L1 = (L10, L11) = d (-(2n+1), (2n+1)(2n+3)),
+   LI = nu L1 + L2 = (L10 (n^2 - 3), L11 (n^2 - 1)). */
+typedef struct
+{
+    fmpz P[4], Q[4], NZ[4], B[4];
+    fmpz L10, L11, LI0, LI1;
+}
+_term_ints_struct;
+
+static void
+_term_ints_init(_term_ints_struct *T)
+{
+    int k;
+    for (k = 0; k < 4; k++)
+    {
+        fmpz_init(T->P + k); fmpz_init(T->Q + k); fmpz_init(T->NZ + k); fmpz_init(T->B + k);
+    }
+    fmpz_init(&T->L10); fmpz_init(&T->L11); fmpz_init(&T->LI0); fmpz_init(&T->LI1);
+}
+
+static void
+_term_ints_clear(_term_ints_struct *T)
+{
+    int k;
+    for (k = 0; k < 4; k++)
+    {
+        fmpz_clear(T->P + k); fmpz_clear(T->Q + k); fmpz_clear(T->NZ + k); fmpz_clear(T->B + k);
+    }
+    fmpz_clear(&T->L10); fmpz_clear(&T->L11); fmpz_clear(&T->LI0); fmpz_clear(&T->LI1);
+}
+
+/* 1 <= n <= CAPMOB_MAX_TERMS_LIMIT: every slong below is linear in n */
+static void
+_term_ints(_term_ints_struct *T, slong n, int shear, int bend)
+{
+    fmpz X[4], Y[4], Z[4];
+    fmpz_t nu, dd, t;
+    slong k, m1 = 2 * n - 1, p3 = 2 * n + 3, p1 = 2 * n + 1;
+
+    for (k = 0; k < 4; k++)
+    {
+        fmpz_init(X + k); fmpz_init(Y + k); fmpz_init(Z + k);
+    }
+    fmpz_init(nu); fmpz_init(dd); fmpz_init(t);
+    fmpz_set_si(nu, n);
+    fmpz_mul_si(nu, nu, n + 1);
+    fmpz_set_si(dd, m1);
+    fmpz_mul_si(dd, dd, p3);
+
+    fmpz_set_si(X + 0, -p3); fmpz_set(X + 1, dd); fmpz_set_si(X + 2, -p3); fmpz_set_si(X + 3, m1);
+    if (shear)
+    {
+        fmpz_set_si(Y + 0, n - 2); fmpz_mul_si(Y + 0, Y + 0, p3);
+        fmpz_mul_si(Y + 1, dd, -n);
+        fmpz_set_si(Y + 2, -(n + 1)); fmpz_mul_si(Y + 2, Y + 2, p3);
+        fmpz_set_si(Y + 3, n + 3); fmpz_mul_si(Y + 3, Y + 3, m1);
+        fmpz_set_si(Z + 0, -n); fmpz_mul_si(Z + 0, Z + 0, p3);
+        fmpz_mul_si(Z + 1, dd, n + 2);
+        fmpz_set_si(Z + 2, n - 1); fmpz_mul_si(Z + 2, Z + 2, p3);
+        fmpz_set_si(Z + 3, -(n + 1)); fmpz_mul_si(Z + 3, Z + 3, m1);
+        for (k = 0; k < 4; k++)
+        {
+            fmpz_sub(t, X + k, Y + k);
+            fmpz_mul(T->P + k, nu, t);
+            fmpz_add(T->P + k, T->P + k, Y + k);            /* P = nu (X - Y) + Y */
+            fmpz_add(t, t, X + k);
+            fmpz_mul(T->Q + k, nu, t);                      /* Q = nu (2X - Y) */
+            fmpz_mul(T->NZ + k, nu, Z + k);                 /* NZ = nu Z */
+        }
+    }
+    if (bend)
+    {
+        fmpz_sub_ui(t, nu, 2);
+        fmpz_mul(t, t, nu);
+        for (k = 0; k < 4; k++)
+            fmpz_mul(T->B + k, t, X + k);                   /* B1 = nu (nu - 2) X */
+    }
+    fmpz_mul_si(&T->L10, dd, -p1);
+    fmpz_mul_si(&T->L11, &T->L10, -p3);
+    fmpz_set_si(t, n);
+    fmpz_mul_si(t, t, n);                                   /* n^2 */
+    fmpz_sub_ui(&T->LI0, t, 3);
+    fmpz_mul(&T->LI0, &T->LI0, &T->L10);
+    fmpz_sub_ui(&T->LI1, t, 1);
+    fmpz_mul(&T->LI1, &T->LI1, &T->L11);
+
+    for (k = 0; k < 4; k++)
+    {
+        fmpz_clear(X + k); fmpz_clear(Y + k); fmpz_clear(Z + k);
+    }
+    fmpz_clear(nu); fmpz_clear(dd); fmpz_clear(t);
+}
 
 /* The real coefficients of term n: W[0..3] of the numerator monomials
    (alpha, alphaB, alpha^2, alpha alphaB) and d[0..4] of the determinant
    (1, alpha, alphaB, alpha^2, alpha alphaB).  They depend on n, C and x only,
-   not on alpha, alphaB; parts the model lacks are exact zeros. */
+   not on alpha, alphaB; parts the model lacks are exact zeros.
+   1 <= n <= CAPMOB_MAX_TERMS_LIMIT. */
 void
 _capmob_self_term_coeffs(arb_ptr W, arb_ptr d, slong n, const capmob_params_t par, slong prec)
 {
     arb_struct S1[4], SI[4], B1[4];
     arb_t LI0, LI1, L10, L11, sI, s1, b1, t, u, V[4];
     arb_struct *U = W;
-    slong k, m1 = 2 * n - 1, p3 = 2 * n + 3, p1 = 2 * n + 1, nu = n * (n + 1);
-    slong dd = m1 * p3;
+    _term_ints_struct ints;
+    slong k, m1 = 2 * n - 1;
     int shear = par->has_shear, bend = par->has_bending;
-    /* d*X, d*Y, d*Z (integers; |.| <= (n+2) d < 2^62 for n < 10^6) */
-    slong X[4], Y[4], Z[4];
-
-    X[0] = -p3; X[1] = dd; X[2] = -p3; X[3] = m1;
-    Y[0] = (n - 2) * p3; Y[1] = -n * dd; Y[2] = -(n + 1) * p3; Y[3] = (n + 3) * m1;
-    Z[0] = -n * p3; Z[1] = (n + 2) * dd; Z[2] = (n - 1) * p3; Z[3] = -(n + 1) * m1;
 
     for (k = 0; k < 4; k++)
     {
@@ -60,65 +156,32 @@ _capmob_self_term_coeffs(arb_ptr W, arb_ptr d, slong n, const capmob_params_t pa
         arb_zero(d + k);
     arb_init(LI0); arb_init(LI1); arb_init(L10); arb_init(L11);
     arb_init(sI); arb_init(s1); arb_init(b1); arb_init(t); arb_init(u);
+    _term_ints_init(&ints);
+    _term_ints(&ints, n, shear, bend);
 
     if (shear)
     {
-        /* S1 = (1+2C) nu X + (1-(1+C) nu) Y = P + C Q with the integers
-           P = nu (X - Y) + Y, Q = nu (2X - Y);  S2 = -(1+2C) nu Z and
-           SI = nu S1 + S2 = nu S1 - nu Z - 2C nu Z.  For n <= SMALL_N the
-           integers fit a word (|P|, |Q|, |nu Z| < 2^61), which saves most of
-           the ball operations of a term. */
+        /* S1 = P + C Q,  SI = nu S1 - NZ - 2C NZ */
         for (k = 0; k < 4; k++)
         {
-            if (n <= SMALL_N)
-            {
-                slong P = nu * (X[k] - Y[k]) + Y[k], Q = nu * (2 * X[k] - Y[k]), NZ = nu * Z[k];
-                arb_mul_si(S1 + k, par->C, Q, prec);
-                arb_add_si(S1 + k, S1 + k, P, prec);
-                arb_mul_si(SI + k, S1 + k, nu, prec);
-                arb_sub_si(SI + k, SI + k, NZ, prec);
-                arb_submul_si(SI + k, par->C, 2 * NZ, prec);
-            }
-            else
-            {
-                arb_set_si(t, nu);
-                arb_mul_si(t, t, 2 * X[k] - Y[k], prec);
-                arb_mul(S1 + k, par->C, t, prec);
-                arb_set_si(t, nu);
-                arb_mul_si(t, t, X[k] - Y[k], prec);
-                arb_add_si(t, t, Y[k], prec);
-                arb_add(S1 + k, S1 + k, t, prec);
-                arb_set_si(u, nu);
-                arb_mul_si(u, u, Z[k], prec);     /* nu Z */
-                arb_mul_si(SI + k, S1 + k, nu, prec);
-                arb_sub(SI + k, SI + k, u, prec);
-                arb_mul(u, u, par->C, prec);
-                arb_mul_2exp_si(u, u, 1);
-                arb_sub(SI + k, SI + k, u, prec);
-            }
+            arb_mul_fmpz(S1 + k, par->C, ints.Q + k, prec);
+            arb_add_fmpz(S1 + k, S1 + k, ints.P + k, prec);
+            arb_mul_si(SI + k, S1 + k, n, prec);
+            arb_mul_si(SI + k, SI + k, n + 1, prec);
+            arb_sub_fmpz(SI + k, SI + k, ints.NZ + k, prec);
+            arb_mul_fmpz(u, par->C, ints.NZ + k, prec);
+            arb_mul_2exp_si(u, u, 1);
+            arb_sub(SI + k, SI + k, u, prec);
         }
     }
     if (bend)
-    {
-        /* B1 = nu (nu - 2) X */
         for (k = 0; k < 4; k++)
-        {
-            if (n <= SMALL_N)
-                arb_set_si(B1 + k, nu * (nu - 2) * X[k]);
-            else
-            {
-                arb_set_si(B1 + k, nu);
-                arb_mul_si(B1 + k, B1 + k, nu - 2, prec);
-                arb_mul_si(B1 + k, B1 + k, X[k], prec);
-            }
-        }
-    }
-    /* L1 = d (-(2n+1), (2n+1)(2n+3)),  LI = nu L1 + L2 = d (2n+1) (3 - n^2, (n^2-1)(2n+3)) */
-    arb_set_si(L10, dd);
-    arb_mul_si(L10, L10, -p1, prec);
-    arb_mul_si(L11, L10, -p3, prec);
-    arb_mul_si(LI0, L10, n * n - 3, prec);
-    arb_mul_si(LI1, L11, n * n - 1, prec);
+            arb_set_fmpz(B1 + k, ints.B + k);
+    arb_set_fmpz(L10, &ints.L10);
+    arb_set_fmpz(L11, &ints.L11);
+    arb_set_fmpz(LI0, &ints.LI0);
+    arb_set_fmpz(LI1, &ints.LI1);
+    _term_ints_clear(&ints);
 
     if (shear)
     {
@@ -184,7 +247,8 @@ _capmob_self_term_coeffs(arb_ptr W, arb_ptr d, slong n, const capmob_params_t pa
     arb_clear(sI); arb_clear(s1); arb_clear(b1); arb_clear(t); arb_clear(u);
 }
 
-/* precomputed per point: the monomials alpha^2 and alpha alphaB */
+/* precomputed per point: the monomials alpha^2 and alpha alphaB;
+   1 <= n <= CAPMOB_MAX_TERMS_LIMIT */
 void
 _capmob_self_term_fast(acb_t g, slong n, const capmob_params_t par, const acb_t a2,
                        const acb_t aab, const arb_t xn, slong prec)
@@ -193,7 +257,7 @@ _capmob_self_term_fast(acb_t g, slong n, const capmob_params_t par, const acb_t 
     arb_struct *U = W;
     arb_t t;
     acb_t num, den, w;
-    slong k, m1 = 2 * n - 1, nu = n * (n + 1);
+    slong k, m1 = 2 * n - 1;
     int shear = par->has_shear, bend = par->has_bending;
 
     for (k = 0; k < 4; k++)
@@ -225,7 +289,8 @@ _capmob_self_term_fast(acb_t g, slong n, const capmob_params_t par, const acb_t 
     /* g = -nu x^{2n} num / ((2n-1) den) */
     acb_div(g, num, den, prec);
     arb_sqr(t, xn, prec);
-    arb_mul_si(t, t, -nu, prec);
+    arb_mul_si(t, t, -n, prec);               /* nu = n(n+1): two factors, no word product */
+    arb_mul_si(t, t, n + 1, prec);
     arb_div_si(t, t, m1, prec);
     acb_mul_arb(g, g, t, prec);
 

@@ -12,6 +12,22 @@ capmob_test(t-limits paper.c)
 capmob_test(t-tail)
 capmob_test(t-precision)
 capmob_test(t-tail-table)
+capmob_test(t-term-range)
+capmob_test(t-table-exact)
+# The same test with the term code compiled to trap on any signed overflow
+# (-fsanitize=signed-integer-overflow, trap on error: no runtime library, so
+# this runs in the Release suite too): a wrapped product of n is a crash here,
+# not a narrow wrong ball.  These objects take the place of the library's.
+add_executable(t-term-range-trap t-term-range.c
+  ${CMAKE_SOURCE_DIR}/src/self_term.c ${CMAKE_SOURCE_DIR}/src/self_sum.c
+  ${CMAKE_SOURCE_DIR}/src/mode_solve.c ${CMAKE_SOURCE_DIR}/src/lamb.c)
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/self_term.c ${CMAKE_SOURCE_DIR}/src/self_sum.c
+  ${CMAKE_SOURCE_DIR}/src/mode_solve.c ${CMAKE_SOURCE_DIR}/src/lamb.c
+  TARGET_DIRECTORY t-term-range-trap
+  PROPERTIES COMPILE_OPTIONS "-fsanitize=signed-integer-overflow;-fsanitize-undefined-trap-on-error")
+target_link_libraries(t-term-range-trap capmob)
+target_include_directories(t-term-range-trap PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME t-term-range-trap COMMAND t-term-range-trap)
 capmob_test(t-io)
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli.sh $<TARGET_FILE:capmob_cli>)
 capmob_test(t-pair)

@@ -1,0 +1,176 @@
+/* The terms are right at every n the driver can reach (issue 12).
+
+   Products of n in a machine word once wrapped past n = 1,321,121 and turned
+   each self term into a narrow, wrong ball.  Here the fast self term
+   (src/self_term.c), the general per-mode solve (src/mode_solve.c) and the
+   generated rational form F(n) = NUM(n)/DEN(n) (tools/derive_series.py, an
+   independent derivation) must agree, as narrow balls, at the n where words
+   used to overflow, at n = 1e6, 1.4e6, 1e7 and CAPMOB_MAX_TERMS_LIMIT, and at
+   random n up to that limit; likewise the deformation coefficients against
+   the U_r and U_theta tables.  Models: shear, bending, both, and the limits
+   alpha = inf, alphaB = inf. */
+#include "testlib.h"
+#include "capmob_internal.h"
+
+/* a ball is useful when it has at least this many correct bits; the solve
+   cancels about n^6 (6 log2 n bits), so the working precision grows with n */
+#define MIN_BITS 40
+
+static void
+_print_case(slong n, int model, const capmob_point_t p)
+{
+    printf("n = %ld, model %d, h = ", (long) n, model);
+    fmpq_print(p->h);
+    printf(", C = ");
+    fmpq_print(p->C);
+    printf(", alpha = %s", p->alpha_inf ? "inf " : "");
+    fmpq_print(p->alpha_re); printf(" + i "); fmpq_print(p->alpha_im);
+    printf(", alphaB = %s", p->alphaB_inf ? "inf " : "");
+    fmpq_print(p->alphaB_re); printf(" + i "); fmpq_print(p->alphaB_im);
+}
+
+/* g_n from the fast form and from the solve, and g_n / x^{2n} against the
+   self table */
+static void
+_check_self(slong n, int model, const capmob_point_t p, slong prec)
+{
+    capmob_params_t par;
+    acb_t g, G, F;
+    arb_t xn, t;
+    int ok;
+
+    capmob_params_init(par);
+    acb_init(g); acb_init(G); acb_init(F); arb_init(xn); arb_init(t);
+    capmob_params_set_point(par, p, prec);
+    arb_pow_ui(xn, par->x, n, prec);
+    _capmob_self_term(g, n, par, xn, prec);
+    _capmob_self_term_solve(G, n, par, xn, prec);
+    ok = acb_overlaps(g, G) && acb_rel_accuracy_bits(g) > MIN_BITS
+         && acb_rel_accuracy_bits(G) > MIN_BITS;
+    if (!ok)
+    {
+        printf("  fast: "); acb_printd(g, 20); printf("\n  solve: "); acb_printd(G, 20); printf("\n  ");
+        _print_case(n, model, p); printf("\n");
+    }
+    CHECK(ok, "self term: fast form and general solve, n = %ld", (long) n);
+
+    arb_sqr(t, xn, prec);
+    acb_div_arb(g, g, t, prec);
+    _capmob_series_reduced_term_table(F, &capmob_table_self, n, par, prec);
+    ok = acb_overlaps(g, F) && acb_rel_accuracy_bits(F) > MIN_BITS;
+    if (!ok)
+    {
+        printf("  g/x^2n: "); acb_printd(g, 20); printf("\n  table: "); acb_printd(F, 20); printf("\n  ");
+        _print_case(n, model, p); printf("\n");
+    }
+    CHECK(ok, "self term against the table F(n), n = %ld", (long) n);
+
+    capmob_params_clear(par);
+    acb_clear(g); acb_clear(G); acb_clear(F); arb_clear(xn); arb_clear(t);
+}
+
+/* cr / x^n and ct / x^n against the U_r and U_theta tables */
+static void
+_check_deformation(slong n, int model, const capmob_point_t p, slong prec)
+{
+    capmob_params_t par;
+    acb_t cr, ct, F;
+    arb_t xn;
+    int ok, r;
+
+    capmob_params_init(par);
+    acb_init(cr); acb_init(ct); acb_init(F); arb_init(xn);
+    capmob_params_set_point(par, p, prec);
+    arb_pow_ui(xn, par->x, n, prec);
+    capmob_deformation_coeffs(cr, ct, n, par, xn, prec);
+    acb_div_arb(cr, cr, xn, prec);
+    acb_div_arb(ct, ct, xn, prec);
+    for (r = 0; r < 2; r++)
+    {
+        acb_srcptr c = r == 0 ? cr : ct;
+        _capmob_series_reduced_term_table(F, r == 0 ? &capmob_table_ur : &capmob_table_utheta,
+                                          n, par, prec);
+        /* in the limits alpha = inf and alphaB = inf only mode 1 moves: the
+           table is an exact zero, the solve's ball must contain it */
+        ok = acb_overlaps(c, F)
+             && (acb_is_zero(F) || (acb_rel_accuracy_bits(c) > MIN_BITS
+                                    && acb_rel_accuracy_bits(F) > MIN_BITS));
+        if (!ok)
+        {
+            printf("  coeff: "); acb_printd(c, 20); printf("\n  table: "); acb_printd(F, 20); printf("\n  ");
+            _print_case(n, model, p); printf("\n");
+        }
+        CHECK(ok, "%s coefficient against its table, n = %ld", r == 0 ? "U_r" : "U_theta", (long) n);
+    }
+    capmob_params_clear(par);
+    acb_clear(cr); acb_clear(ct); acb_clear(F); arb_clear(xn);
+}
+
+/* the membrane of a model: 0 both, 1 shear only, 2 bending only, 3 alpha = inf,
+   4 alphaB = inf; alpha = -i, alphaB = -i/2 */
+static void
+_fixed_membrane(capmob_point_t p, int model)
+{
+    p->alpha_inf = p->alphaB_inf = 0;
+    fmpq_zero(p->alpha_re); fmpq_set_si(p->alpha_im, -1, 1);
+    fmpq_zero(p->alphaB_re); fmpq_set_si(p->alphaB_im, -1, 2);
+    if (model == 1)
+        fmpq_zero(p->alphaB_im);
+    else if (model == 2)
+        fmpq_zero(p->alpha_im);
+    else if (model == 3)
+        p->alpha_inf = 1;
+    else if (model == 4)
+        p->alphaB_inf = 1;
+}
+
+int
+main(void)
+{
+    static const slong fixed_n[] = { 1000, 1001, 1321121, 1321122, 1000000, 1400000,
+                                     10000000, 3037000499, 3037000500, CAPMOB_MAX_TERMS_LIMIT };
+    flint_rand_t st;
+    capmob_point_t p;
+    int iter, model;
+    size_t i;
+
+    flint_randinit(st);
+    capmob_point_init(p);
+
+    /* the counterexample's point: h = 1e-5, beta = 1, C = 1 */
+    fmpq_set_si(p->h, 1, 100000);
+    fmpq_div_2exp(p->b, p->h, 1);
+    fmpq_one(p->C);
+    for (model = 0; model < 5; model++)
+    {
+        _fixed_membrane(p, model);
+        for (i = 0; i < sizeof(fixed_n) / sizeof(fixed_n[0]); i++)
+        {
+            slong prec = 96 + 8 * FLINT_BIT_COUNT(fixed_n[i]);
+            _check_self(fixed_n[i], model, p, prec);
+            _check_deformation(fixed_n[i], model, p, prec);
+        }
+    }
+
+    /* random n up to the limit (log-uniform), random points and membranes */
+    for (iter = 0; iter < test_iterations(300); iter++)
+    {
+        slong n = 2 + (slong) n_randint(st, UWORD(1) << (1 + n_randint(st, 40)));
+        slong prec;
+        if (n > CAPMOB_MAX_TERMS_LIMIT)
+            n = CAPMOB_MAX_TERMS_LIMIT;
+        prec = 96 + 8 * FLINT_BIT_COUNT(n) + n_randint(st, 100);
+        model = n_randint(st, 5);
+        test_rand_fmpq(p->h, st, 1e-6, 0.5);
+        if (fmpq_is_zero(p->h))
+            fmpq_set_si(p->h, 1, 1000);
+        fmpq_div_2exp(p->b, p->h, 1);
+        test_rand_fmpq(p->C, st, 0.0, 10.0);
+        test_rand_membrane(p, st, model, -4, 4, -4, 4);
+        _check_self(n, model, p, prec);
+        _check_deformation(n, model, p, prec);
+    }
+    capmob_point_clear(p);
+    flint_randclear(st);
+    return test_finish();
+}
