@@ -425,6 +425,24 @@ out:
     return ret;
 }
 
+/* digits to print for a relative tolerance q in (0, 1): ceil(-log10 q), from
+   a ball (a double underflows below 1e-308 and its -log10 then overflows the
+   cast); at most 10^6, the digits limit's order */
+static slong
+_digits_for(const fmpq_t q)
+{
+    arb_t t;
+    slong d;
+    arb_init(t);
+    arb_set_fmpq(t, q, 64);
+    arb_log_base_ui(t, t, 10, 64);
+    arb_neg(t, t);
+    d = arf_cmpabs_2exp_si(arb_midref(t), 20) < 0
+        ? (slong) ceil(arf_get_d(arb_midref(t), ARF_RND_NEAR) - 1e-9) : 1000000;
+    arb_clear(t);
+    return FLINT_MAX(1, d);
+}
+
 int
 cli_parse_options(cli_opts_t *o, int argc, char **argv, int *i, char *msg, size_t len)
 {
@@ -471,7 +489,7 @@ cli_parse_options(cli_opts_t *o, int argc, char **argv, int *i, char *msg, size_
         {
             fmpq_set(o->tol->rel_tol, q);
             /* digits to print: enough for the tolerance */
-            o->digits = FLINT_MAX(1, (slong) (-log10(fmpq_get_d(q)) + 0.999));
+            o->digits = _digits_for(q);
         }
         else
             fmpq_set(o->tol->abs_tol, q);

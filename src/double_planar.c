@@ -441,6 +441,8 @@ _pt_split(pt_split_t *sp, const double complex *cn, int dn_in, const double comp
         for (k = 0; k <= dd; k++)
             ps[k] = Dz[(k + 1) % PT_M] * (pt.rpow[k + 1] / PT_M);
     }
+    if (!(fabs(creal(ps[0])) <= PT_DEG_SMALL_MAX + 1))
+        return CAPMOB_ERR_INPUT;              /* also NaN: before the cast to int */
     ns = (int) lround(creal(ps[0]));
     if (fabs(creal(ps[0]) - ns) > 1e-6 || fabs(cimag(ps[0])) > 1e-6 || ns < 0 || ns > PT_DEG_SMALL_MAX)
         return CAPMOB_ERR_INPUT;

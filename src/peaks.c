@@ -151,11 +151,16 @@ capmob_self_peaks(capmob_peak_t *peaks, slong *npeaks, slong maxpeaks, const cap
     peak_ctx_t c;
     fmpq_t q, eps;
     double lmin = log10(fmpq_get_d(beta_min)), lmax = log10(fmpq_get_d(beta_max));
-    slong k, M = (slong) ceil((lmax - lmin) * 12) + 1;
+    slong k, M;
     arb_t ua, ub, um, v;
     int sa = 0, sb, status = CAPMOB_OK;
 
     *npeaks = 0;
+    /* a scan of 12 points per decade over at most 600 decades, and at most
+       10^4 digits: checked before anything is cast to an integer */
+    if (!(lmin > -300 && lmax < 300 && lmin < lmax) || digits < 1 || digits > 10000)
+        return CAPMOB_ERR_INPUT;
+    M = (slong) ceil((lmax - lmin) * 12) + 1;
     capmob_point_init(c.p);
     capmob_point_set(c.p, p);
     capmob_params_init(c.par);

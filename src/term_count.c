@@ -67,7 +67,9 @@ capmob_terms_estimate(const capmob_point_t p, const fmpq_t eps)
            when that peak is early, otherwise start at the peak; then double and
            bisect on the falling side */
         double ly = -2 * log(fmpq_get_d(q));   /* ln(1/y) */
-        slong peak = (slong) (2 / ly) + 2;
+        /* h below ~1e-12 puts the peak past the search range (and 2/ly
+           past what a cast to slong may take): start at the range's end */
+        slong peak = 2 / ly < (double) (WORD(1) << 39) ? (slong) (2 / ly) + 2 : WORD(1) << 39;
         if (peak <= 32)
         {
             for (N = 1; N <= 64; N++)
