@@ -1,6 +1,6 @@
 /* The MPFR/MPC engine: the same physics in plain multiprecision floating
    point (mpfr_t, mpc_t), without balls and independent of Arb and of the Arb
-   code's formulation.  It is the second opinion: tests/t-mpfr.c runs it at
+   code's formulation.  It is the second opinion: tests/reference.sh runs it at
    high precision against the certified tables, so that an error in how the
    Arb code is written and an error in the formulas can be told apart.
 

@@ -51,3 +51,11 @@ set_tests_properties(kill valgrind fuzz sanitizers PROPERTIES LABELS hardening)
 set_tests_properties(sanitizers PROPERTIES TIMEOUT 1200)
 add_test(NAME double-engine COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/double.sh $<TARGET_FILE:capmob_cli> ${CMAKE_SOURCE_DIR})
 capmob_test(t-double-planar)
+
+# Long checks, opt-in (-DCAPMOB_LONG_TESTS=ON, label "long"): issue 12's
+# counterexamples run in full, millions of terms each (about two minutes).
+option(CAPMOB_LONG_TESTS "build and register the long tests (label long)" OFF)
+if(CAPMOB_LONG_TESTS)
+  capmob_test(t-long)
+  set_tests_properties(t-long PROPERTIES LABELS long TIMEOUT 1800)
+endif()
