@@ -87,21 +87,35 @@ else()
 endif()
 
 # --- library and tool ----------------------------------------------------
-add_library(capmob
-  src/point.c src/mode_solve.c src/self_sum.c src/self_term.c src/series_fraction.c src/series_tail.c src/series_tables.c
-  src/table_poly.c src/tol.c src/series.c src/eval.c src/lamb.c src/pair.c src/planar.c src/displacement.c src/term_count.c src/physical.c src/peaks.c src/mpfr_engine.c src/double_engine.c src/double_em.c src/double_planar.c
-  src/parse_number.c src/format.c src/version.c)
+# One folder per module (docs/architecture.md); dependencies point one way:
+# cli -> io -> library;  eval -> series -> modes -> core;  eval -> planar -> core;
+# double -> series (tables) -> core;  mpfr -> core.
+set(CAPMOB_CORE   src/core/point.c src/core/tol.c src/core/physical.c src/core/parse_number.c
+                  src/core/format.c src/core/version.c)
+set(CAPMOB_MODES  src/modes/mode_solve.c src/modes/lamb.c src/modes/pair.c src/modes/displacement.c)
+set(CAPMOB_SERIES src/series/tables.c src/series/table_poly.c src/series/self_term.c src/series/term.c
+                  src/series/tail.c src/series/sum.c src/series/fraction.c)
+set(CAPMOB_PLANAR src/planar/planar.c)
+set(CAPMOB_EVAL   src/eval/eval.c src/eval/peaks.c src/eval/term_count.c)
+set(CAPMOB_MPFR   src/mpfr/engine.c)
+set(CAPMOB_DOUBLE src/double/engine.c src/double/em.c src/double/planar_tail.c
+                  src/double/expint.c)
+add_library(capmob ${CAPMOB_CORE} ${CAPMOB_MODES} ${CAPMOB_SERIES} ${CAPMOB_PLANAR}
+            ${CAPMOB_EVAL} ${CAPMOB_MPFR} ${CAPMOB_DOUBLE})
 # the closed-form tail's complex products and transforms see finite values only
 # (its result is checked with isfinite): no C99 Annex G inf/nan recovery
-set_source_files_properties(src/double_planar.c PROPERTIES COMPILE_OPTIONS "-fcx-limited-range")
+set_source_files_properties(src/double/planar_tail.c PROPERTIES COMPILE_OPTIONS "-fcx-limited-range")
 target_include_directories(capmob PUBLIC include ${ARB_INCLUDE_DIR} ${FLINT_INCLUDE_DIR}
                            ${MPC_INCLUDE_DIR} ${MPFR_INCLUDE_DIR} ${GMP_INCLUDE_DIR}
                            PRIVATE src)
 target_link_libraries(capmob PUBLIC ${ARB_LIBRARIES} ${FLINT_LIBRARY} ${MPC_LIBRARY}
                       ${MPFR_LIBRARY} ${GMP_LIBRARY} quadmath m)
 
-add_executable(capmob_cli src/main.c src/cli_args.c src/cli_eval.c src/cli_sweep.c src/cli_bench.c
-  src/cli_terms.c src/cli_peaks.c src/cli_verify.c src/csv.c src/scene.c src/output.c src/cli_run.c src/cli_check.c src/cli_stability.c src/cli_planar_study.c src/cli_report.c)
+set(CAPMOB_IO  src/io/args.c src/io/csv.c src/io/scene.c src/io/output.c)
+set(CAPMOB_CLI src/cli/main.c src/cli/eval.c src/cli/sweep.c src/cli/bench.c src/cli/terms.c
+               src/cli/peaks.c src/cli/verify.c src/cli/run.c src/cli/check.c src/cli/stability.c
+               src/cli/planar_study.c src/cli/report.c)
+add_executable(capmob_cli ${CAPMOB_IO} ${CAPMOB_CLI})
 set_target_properties(capmob_cli PROPERTIES OUTPUT_NAME capmob)
 target_include_directories(capmob_cli PRIVATE src ${INIH_INCLUDE_DIR} ${JSONC_INCLUDE_DIR} ${NETTLE_INCLUDE_DIR})
 target_compile_definitions(capmob_cli PRIVATE CAPMOB_GIT_REVISION="${CAPMOB_GIT_REVISION}")

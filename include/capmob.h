@@ -193,13 +193,13 @@ capmob_peak_t;
 int capmob_self_peaks(capmob_peak_t *peaks, slong *npeaks, slong maxpeaks, const capmob_point_t p,
                       const fmpq_t beta_min, const fmpq_t beta_max, slong digits);
 
-/* The MPFR/MPC engine (src/mpfr_engine.c): the same quantities in plain
+/* The MPFR/MPC engine (src/mpfr/engine.c): the same quantities in plain
    multiprecision floating point at prec_bits, independent of Arb.  res gets
    the value as a ball of radius zero (not an enclosure!); *rad an estimate
    of its error; *terms the terms summed. */
 int capmob_mpfr_eval(acb_t res, double *rad, long *terms, int quantity, const capmob_point_t p, long prec_bits);
 
-/* The double-precision engine (src/double_engine.c, docs/double-engine.md):
+/* The double-precision engine (src/double/engine.c, docs/double-engine.md):
    any quantity at a point, with an error estimate (not a bound) in *err, the
    terms summed in *terms and a status; and the self-mobility for finite
    alpha, alphaB directly from doubles. */

@@ -18,11 +18,10 @@ capmob_test(t-table-exact)
 # (-fsanitize=signed-integer-overflow, trap on error: no runtime library, so
 # this runs in the Release suite too): a wrapped product of n is a crash here,
 # not a narrow wrong ball.  These objects take the place of the library's.
-add_executable(t-term-range-trap t-term-range.c
-  ${CMAKE_SOURCE_DIR}/src/self_term.c ${CMAKE_SOURCE_DIR}/src/self_sum.c
-  ${CMAKE_SOURCE_DIR}/src/mode_solve.c ${CMAKE_SOURCE_DIR}/src/lamb.c)
-set_source_files_properties(${CMAKE_SOURCE_DIR}/src/self_term.c ${CMAKE_SOURCE_DIR}/src/self_sum.c
-  ${CMAKE_SOURCE_DIR}/src/mode_solve.c ${CMAKE_SOURCE_DIR}/src/lamb.c
+set(TRAP_SOURCES ${CMAKE_SOURCE_DIR}/src/series/self_term.c ${CMAKE_SOURCE_DIR}/src/series/term.c
+  ${CMAKE_SOURCE_DIR}/src/modes/mode_solve.c ${CMAKE_SOURCE_DIR}/src/modes/lamb.c)
+add_executable(t-term-range-trap t-term-range.c ${TRAP_SOURCES})
+set_source_files_properties(${TRAP_SOURCES}
   TARGET_DIRECTORY t-term-range-trap
   PROPERTIES COMPILE_OPTIONS "-fsanitize=signed-integer-overflow;-fsanitize-undefined-trap-on-error")
 target_link_libraries(t-term-range-trap capmob)

@@ -18,7 +18,8 @@ inc="-I$src/include -I$src/src -I/usr/include/flint"
 gccinc=$(gcc -print-file-name=include 2>/dev/null || true)
 [ -n "$gccinc" ] && inc="$inc -idirafter $gccinc"
 gcclib=$(dirname "$(gcc -print-file-name=libquadmath.so 2>/dev/null)" 2>/dev/null || true)
-libsrc=$(ls "$src"/src/*.c | grep -v -e main.c -e cli_run.c -e cli_check.c -e cli_bench.c -e cli_peaks.c -e cli_terms.c -e cli_verify.c -e cli_sweep.c)
+# the library and the io module (the targets call the scene and argument parsers)
+libsrc=$(ls "$src"/src/{core,modes,series,planar,eval,mpfr,double,io}/*.c)
 libs="-lflint-arb -lflint -lmpc -lmpfr -lgmp -linih -ljson-c -lnettle -lpthread -lquadmath -lm"
 [ -e /usr/include/flint/arb.h ] && libs="-lflint -lmpc -lmpfr -lgmp -linih -ljson-c -lnettle -lpthread -lquadmath -lm"
 pass=0 fail=0

@@ -1,5 +1,5 @@
 /* The membrane velocity U_r(theta), U_theta(theta):
-   - a_n, b_n of src/lamb.c (mode n alone) against the paper's a_n, b_n, which
+   - a_n, b_n of src/modes/lamb.c (mode n alone) against the paper's a_n, b_n, which
      use A_{n+1} and B_{n-1} from other modes, and the continuity of v_r and
      v_theta across the membrane (exterior Stokeslet + image = interior);
    - no membrane (alpha = alphaB = 0): U is the free-space Stokeslet on the

@@ -1,5 +1,5 @@
 /* The double engine's closed-form tail near the planar limit
-   (src/double_planar.c, docs/double-engine.md) against independent values:
+   (src/double/planar_tail.c, docs/double-engine.md) against independent values:
    - synthetic rational F with chosen poles (a near-double small pole, large
      poles on both sides of the summation ray, polynomial parts of degree 0
      to 2): the brute-force sum in long double, term by term;
@@ -13,7 +13,7 @@
 #include <complex.h>
 #include <math.h>
 #include "testlib.h"
-#include "capmob_internal.h"
+#include "double/double.h"
 
 /* sum_{n>=26} e^{-tau n} NUM(n)/DEN(n), term by term in long double */
 static long double complex

@@ -13,7 +13,7 @@
 #include <math.h>
 #include "testlib.h"
 #include "paper.h"
-#include "capmob_internal.h"
+#include "series/series.h"
 
 static int
 eval_method_q(acb_t z, capmob_info_t info, int quantity, const capmob_point_t p, int method,

@@ -1,4 +1,4 @@
-/* The generated tables (src/series_tables.c) are proved equal to the per-mode
+/* The generated tables (src/series/tables.c) are proved equal to the per-mode
    solve, exactly, as rational functions: not sampled in floating point.
 
    For each table F = NUM/DEN and the quantity's F_solve = Ns/Ds from the two
@@ -23,7 +23,7 @@
    solves; and for the double engine's _u tables (u = 1 - x^2) against the
    x tables. */
 #include "testlib.h"
-#include "capmob_internal.h"
+#include "series/series.h"
 #include "flint/fmpq_poly.h"
 
 enum { Q_SELF, Q_UR, Q_UTHETA };

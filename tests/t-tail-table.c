@@ -1,12 +1,12 @@
 /* Three independent routes to the general term g_n must agree: the general
    per-mode solve (capmob_mode_solve), the fast real-coefficient form
-   (src/self_term.c), and the generated table G = NUM/DEN
+   (src/series/self_term.c), and the generated table G = NUM/DEN
    (tools/derive_series.py): g_n / x^{2n} from the 2x2 system must overlap the
    table's F(n) at random n and parameters, in every model and both limits.
    The tail bound is only as good as this identity.  n >= 2: the tail starts
    there, and at n = 1 the limit forms of the table are 0/0. */
 #include "testlib.h"
-#include "capmob_internal.h"
+#include "series/series.h"
 
 int
 main(void)

@@ -2,7 +2,7 @@
 
    Products of n in a machine word once wrapped past n = 1,321,121 and turned
    each self term into a narrow, wrong ball.  Here the fast self term
-   (src/self_term.c), the general per-mode solve (src/mode_solve.c) and the
+   (src/series/self_term.c), the general per-mode solve (src/modes/mode_solve.c) and the
    generated rational form F(n) = NUM(n)/DEN(n) (tools/derive_series.py, an
    independent derivation) must agree, as narrow balls, at the n where words
    used to overflow, at n = 1e6, 1.4e6, 1e7 and CAPMOB_MAX_TERMS_LIMIT, and at
@@ -10,7 +10,7 @@
    the U_r and U_theta tables.  Models: shear, bending, both, and the limits
    alpha = inf, alphaB = inf. */
 #include "testlib.h"
-#include "capmob_internal.h"
+#include "series/series.h"
 
 /* a ball is useful when it has at least this many correct bits; the solve
    cancels about n^6 (6 log2 n bits), so the working precision grows with n */

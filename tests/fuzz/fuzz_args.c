@@ -6,15 +6,15 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "cli.h"
+#include "io/args.h"
 
 int
 LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     char *buf, *argv[32], *tok, *save = NULL, msg[400];
     int argc = 0, i, quantity;
-    cli_kv_t kv;
-    cli_opts_t o;
+    io_kv_t kv;
+    io_opts_t o;
     capmob_point_t p;
     if (size > 2048)
         return 0;
@@ -29,23 +29,23 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         return 0;
     }
     memset(&kv, 0, sizeof(kv));
-    cli_opts_init(&o);
+    io_opts_init(&o);
     capmob_point_init(p);
-    quantity = cli_quantity(argv[0], msg, sizeof(msg));
+    quantity = io_quantity(argv[0], msg, sizeof(msg));
     if (quantity >= 0)
     {
         int bad = 0;
         for (i = 1; i < argc && !bad; i++)
         {
-            int r = cli_parse_options(&o, argc, argv, &i, msg, sizeof(msg));
-            if (r < 0 || (r == 1 && cli_kv_add(&kv, argv[i], msg, sizeof(msg)) != 0))
+            int r = io_opts_parse_argv(&o, argc, argv, &i, msg, sizeof(msg));
+            if (r < 0 || (r == 1 && io_kv_add(&kv, argv[i], msg, sizeof(msg)) != 0))
                 bad = 1;
         }
         if (!bad)
-            cli_point_from_kv(p, &kv, quantity, msg, sizeof(msg));
+            io_point_from_kv(p, &kv, quantity, msg, sizeof(msg));
     }
     capmob_point_clear(p);
-    cli_opts_clear(&o);
+    io_opts_clear(&o);
     free(buf);
     return 0;
 }

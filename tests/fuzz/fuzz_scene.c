@@ -5,7 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "scene.h"
+#include "io/scene.h"
 
 int
 LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)

@@ -1,0 +1,204 @@
+/* capmob planar-study [--b-min B] [--digits D] [--png FILE]: convergence
+   towards the planar membrane at h = 2b.  For b = 1e-1, 1e-2, ..., 1e-8: the
+   terms the direct sum needs for an absolute error b 10^-D (the proved bound)
+   beside the paper's estimate (appendix seriesEstimation); and, down to b-min,
+   certified, the scaled difference |dmu_sphere - dmu_planar| h/b for shear
+   (beta), bending (betaB) and both (beta with EB = 1), at beta (or betaB) =
+   1/10, 1, 10 (the closed form of docs/fraction-sum.md makes every b cost the
+   same).  CSV on stdout; with --png, also a log-log plot drawn by gnuplot when
+   it is installed (docs/planar-limit.md). */
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "cli/cli.h"
+#include "io/output.h"
+
+static void
+_point(capmob_point_t p, const fmpq_t b, int model, const fmpq_t beta)
+{
+    fmpq_t one;
+    fmpq_init(one);
+    fmpq_one(one);
+    capmob_point_clear(p);
+    capmob_point_init(p);
+    fmpq_set(p->b, b);
+    fmpq_mul_ui(p->h, b, 2);
+    if (model == 0)
+        capmob_point_set_beta(p, beta);
+    else if (model == 1)
+        capmob_point_set_betaB(p, beta);
+    else
+    {
+        capmob_point_set_beta(p, beta);
+        capmob_point_set_beta_EB(p, beta, one);
+    }
+    fmpq_clear(one);
+}
+
+/* The study as a PNG: term counts and the scaled sphere-plane differences
+   against b, log-log.  gnuplot is optional: without it, say so and go on. */
+static void
+_plot(const char *png, const char *data)
+{
+    static const char *models[3] = { "shear", "bending", "both" };
+    static const char *betas[3] = { "1/10", "1", "10" };
+    FILE *g;
+    int m, j;
+    if ((g = out_gnuplot_open()) == NULL)
+        return;
+    fprintf(g, "set terminal pngcairo size 1200,500 font 'sans,10'\n"
+               "set output '%s'\n"
+               "set multiplot layout 1,2\n"
+               "set logscale xy; set format x '10^{%%L}'; set format y '10^{%%L}'\n"
+               "set xrange [5e-9:0.2] reverse; set grid; set key top right\n"
+               "set xlabel 'b (h = 2b)'; set ylabel 'terms'\n"
+               "set title 'Terms the direct sum needs (absolute error b 10^{-D}); the closed form needs 1-2'\n"
+               "plot '%s' index 0 using 1:2 with linespoints title 'proved tail bound', "
+               "'' index 0 using 1:3 with lines dt 2 title 'paper estimate'\n", png, data);
+    fprintf(g, "set ylabel '|dmu_{sphere} - dmu_{planar}| h/b'; set key top right font ',8'\n"
+               "set title 'Sphere against plane, certified (closed form)'\n plot ");
+    for (m = 0; m < 3; m++)
+        for (j = 0; j < 3; j++)
+            fprintf(g, "%s'%s' index %d using 1:4 with linespoints "
+                       "lc %d dt %d title '%s, beta = %s'", (m || j) ? ", " : "", data, 3 * m + j,
+                    m + 1, j + 1, models[m], betas[j]);
+    fprintf(g, "\nunset multiplot\n");
+    out_gnuplot_close(g, png);
+}
+
+int
+cmd_planar_study(int argc, char **argv)
+{
+    static const char *betas[3] = { "1/10", "1", "10" };
+    static const char *models[3] = { "shear", "bending", "both" };
+    fmpq_t bmin, eps, bq, beta;
+    capmob_point_t p;
+    capmob_tol_t tol;
+    capmob_info_t info;
+    acb_t zs, zp;
+    char msg[200];
+    slong digits = 20, k;
+    int i, j, m;
+    const char *png = NULL;
+    char tmpname[] = "/tmp/capmob-planar-XXXXXX";
+    FILE *tab = NULL;
+    static char rows[9][8][96];               /* the plot's data, one block per series */
+
+    fmpq_init(bmin); fmpq_init(eps); fmpq_init(bq); fmpq_init(beta);
+    fmpq_set_si(bmin, 1, 100000000);
+    for (i = 2; i < argc; i++)
+    {
+        if (!strcmp(argv[i], "--help"))
+        {
+            printf("usage: capmob planar-study [--b-min B] [--digits D] [--png FILE]   (defaults 1e-8, 20)\n"
+                   "  CSV on stdout; --png also draws the study with gnuplot, if it is installed\n");
+            return 0;
+        }
+        if (!strcmp(argv[i], "--png") && i + 1 < argc)
+        {
+            png = argv[++i];
+            continue;
+        }
+        if (!strcmp(argv[i], "--b-min") && i + 1 < argc)
+        {
+            if (capmob_parse_rational(bmin, argv[++i], msg, sizeof(msg)) || fmpq_sgn(bmin) <= 0)
+            {
+                fprintf(stderr, "capmob: error: option '--b-min': needs a number > 0\n");
+                return 2;
+            }
+        }
+        else if (!strcmp(argv[i], "--digits") && i + 1 < argc)
+        {
+            digits = atol(argv[++i]);
+            if (digits < 2 || digits > 60)
+            {
+                fprintf(stderr, "capmob: error: option '--digits': a whole number from 2 to 60\n");
+                return 2;
+            }
+        }
+        else
+        {
+            fprintf(stderr, "capmob: error: unknown argument '%s' (--b-min B, --digits D, --png FILE)\n", argv[i]);
+            return 2;
+        }
+    }
+    if (png != NULL && (tab = out_temp_file(tmpname)) == NULL)
+        return 1;
+    capmob_point_init(p); capmob_tol_init(tol); capmob_info_init(info);
+    acb_init(zs); acb_init(zp);
+    capmob_tol_set_digits(tol, digits);
+    printf("b,h,terms_bound,terms_estimate,model,beta,diff_scaled,diff_scaled_rad\n");
+    for (k = 1; k <= 8; k++)
+    {
+        fmpz_t d;
+        slong nb, ne;
+        fmpz_init(d);
+        fmpz_ui_pow_ui(d, 10, k);
+        fmpq_one(bq);
+        fmpq_div_fmpz(bq, bq, d);
+        fmpz_clear(d);
+        /* the term counts (shear at beta = 1), absolute error b 10^-digits */
+        fmpq_one(beta);
+        _point(p, bq, 0, beta);
+        fmpq_one(eps);
+        capmob_tol_set_digits(tol, digits);
+        fmpq_mul(eps, tol->rel_tol, bq);
+        nb = capmob_terms_bound(p, eps, 128);
+        ne = capmob_terms_estimate(p, eps);
+        for (m = 0; m < 3; m++)
+            for (j = 0; j < 3; j++)
+            {
+                char *bs = fmpq_get_str(NULL, 10, bq);
+                printf("%s,%g,%ld,%ld,%s,%s,", bs, 2 * fmpq_get_d(bq), (long) nb, (long) ne, models[m], betas[j]);
+                flint_free(bs);
+                if (fmpq_cmp(bq, bmin) < 0)
+                {
+                    printf("not computed (b below --b-min),\n");
+                    continue;
+                }
+                capmob_parse_rational(beta, betas[j], msg, sizeof(msg));
+                _point(p, bq, m, beta);
+                if (capmob_eval(zs, info, CAPMOB_SELF, p, tol) != CAPMOB_OK
+                    || capmob_eval(zp, info, CAPMOB_PLANAR_SELF, p, tol) != CAPMOB_OK)
+                {
+                    printf("failed: %s,\n", info->reason);
+                    continue;
+                }
+                {
+                    /* |self - planar| h/b = 2 |difference|, as a real ball */
+                    arb_t a;
+                    char *mid, *rad;
+                    arb_init(a);
+                    acb_sub(zs, zs, zp, 256);
+                    acb_abs(a, zs, 256);
+                    arb_mul_2exp_si(a, a, 1);
+                    capmob_format_ball(&mid, &rad, a, 6);
+                    printf("%s,%s\n", mid, rad);
+                    if (tab != NULL)
+                        snprintf(rows[3 * m + j][k - 1], sizeof(rows[0][0]), "%g %ld %ld %s\n",
+                                 fmpq_get_d(bq), (long) nb, (long) ne, mid);
+                    flint_free(mid); flint_free(rad);
+                    arb_clear(a);
+                }
+                fflush(stdout);
+            }
+    }
+    capmob_point_clear(p); capmob_tol_clear(tol); capmob_info_clear(info);
+    acb_clear(zs); acb_clear(zp);
+    fmpq_clear(bmin); fmpq_clear(eps); fmpq_clear(bq); fmpq_clear(beta);
+    if (tab != NULL)
+    {
+        for (m = 0; m < 9; m++)
+        {
+            for (k = 0; k < 8; k++)
+                fputs(rows[m][k], tab);
+            fputs("\n\n", tab);
+        }
+        fclose(tab);
+        _plot(png, tmpname);
+        remove(tmpname);
+    }
+    return 0;
+}

@@ -1,0 +1,259 @@
+/* capmob report [--quick] [--png FILE]: error against run time for self at
+   h = 2b, beta = 1 (shear), b = 1e-1, 1e-3, 1e-6, one core, in one run.
+
+   - arb, direct and fraction (docs/fraction-sum.md), at tolerances 1e-10 ..
+     1e-100: the achieved error is the certified radius (relative to |z|);
+   - mpfr (direct) at working precisions for 10 .. 100 digits, and double:
+     the achieved error is |value - reference| / |z|, the reference being the
+     arb value at 120 digits.
+   Times are medians of repeated evaluations (at least 3, or 0.3 s), compute
+   only.  The direct sums are left out where they would need more than
+   CAPMOB_REPORT_MAX_TERMS terms (b = 1e-6: 3e7), with the count said.
+   CSV on stdout; --png draws it log-log with gnuplot when installed
+   (docs/report.md). */
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <complex.h>
+#include "cli/cli.h"
+#include "io/output.h"
+
+#define REPORT_MAX_TERMS 300000
+
+static int
+_cmpd(const void *a, const void *b)
+{
+    double x = *(const double *) a, y = *(const double *) b;
+    return (x > y) - (x < y);
+}
+
+/* |a - ref| / |ref| as a double (upper estimate), or the relative radius of a
+   certified ball when ref is NULL */
+static double
+_rel_error(const acb_t a, const acb_t ref)
+{
+    acb_t d;
+    mag_t m, z;
+    double r;
+    acb_init(d); mag_init(m); mag_init(z);
+    if (ref == NULL)
+    {
+        mag_max(m, arb_radref(acb_realref(a)), arb_radref(acb_imagref(a)));
+        acb_get_mag_lower(z, a);
+    }
+    else
+    {
+        acb_sub(d, a, ref, 512);
+        acb_get_mag(m, d);
+        acb_get_mag_lower(z, ref);
+    }
+    r = mag_get_d(m) / mag_get_d(z);
+    acb_clear(d); mag_clear(m); mag_clear(z);
+    return r;
+}
+
+static void
+_point(capmob_point_t p, slong bden)
+{
+    fmpq_t one;
+    fmpq_init(one);
+    fmpq_one(one);
+    fmpq_set_si(p->b, 1, bden);
+    fmpq_set_si(p->h, 2, bden);
+    capmob_point_set_beta(p, one);
+    fmpq_clear(one);
+}
+
+/* median seconds over repeated arb evaluations; the last value in z */
+static int
+_time_arb(double *sec, acb_t z, capmob_info_t info, const capmob_point_t p, slong digits,
+          int method, int quick)
+{
+    capmob_tol_t tol;
+    double t[64], t0, total = 0;
+    int r = 0, status = CAPMOB_OK;
+    capmob_tol_init(tol);
+    capmob_tol_set_digits(tol, digits);
+    tol->method = method;
+    while (r < 64 && (r < 3 || (!quick && total < 0.3)))
+    {
+        t0 = cli_now();
+        status = capmob_eval(z, info, CAPMOB_SELF, p, tol);
+        t[r] = cli_now() - t0;
+        total += t[r++];
+        if (status != CAPMOB_OK || (quick && t[0] > 0.05))
+            break;
+    }
+    qsort(t, r, sizeof(double), _cmpd);
+    *sec = t[r / 2];
+    capmob_tol_clear(tol);
+    return status;
+}
+
+static void
+_plot(const char *png, const char *data)
+{
+    FILE *g;
+    if ((g = out_gnuplot_open()) == NULL)
+        return;
+    fprintf(g, "set terminal pngcairo size 1000,650 font 'sans,10'\n"
+               "set output '%s'\n"
+               "set logscale xy; set format x '10^{%%L}'; set format y '10^{%%L}'\n"
+               "set grid; set key outside right font ',9'; set xrange [1e-110:1e-8]\n"
+               "set xlabel 'achieved relative error (arb: certified radius; mpfr, double: against arb)'\n"
+               "set ylabel 'seconds per evaluation (median, one core)'\n"
+               "set title 'self at h = 2b, beta = 1: error against run time'\n"
+               "plot for [i=0:*] '%s' index i using 2:3 with linespoints title columnheader(1)\n",
+            png, data);
+    out_gnuplot_close(g, png);
+}
+
+int
+cmd_report(int argc, char **argv)
+{
+    static const slong bden[3] = { 10, 1000, 1000000 };
+    static const slong digits[6] = { 10, 20, 30, 50, 70, 100 };
+    static const char *mname[3] = { "auto", "direct", "fraction" };
+    const char *png = NULL;
+    char tmpname[] = "/tmp/capmob-report-XXXXXX";
+    FILE *tab = NULL;
+    capmob_point_t p;
+    capmob_info_t info;
+    acb_t ref, z;
+    int quick = 0, i, k, m, status = 0;
+
+    for (i = 2; i < argc; i++)
+    {
+        if (!strcmp(argv[i], "--quick"))
+            quick = 1;
+        else if (!strcmp(argv[i], "--png") && i + 1 < argc)
+            png = argv[++i];
+        else
+        {
+            FILE *f = strcmp(argv[i], "--help") ? stderr : stdout;
+            fprintf(f, "usage: capmob report [--quick] [--png FILE]\n"
+                       "  error against run time of self at h = 2b, beta = 1, b = 1e-1, 1e-3, 1e-6:\n"
+                       "  arb (direct, fraction) at 10..100 digits, mpfr, double; CSV on stdout\n");
+            return f == stdout ? 0 : 2;
+        }
+    }
+    if (png != NULL && (tab = out_temp_file(tmpname)) == NULL)
+        return 1;
+    capmob_point_init(p); capmob_info_init(info);
+    acb_init(ref); acb_init(z);
+    printf("engine,method,b,digits_asked,median_seconds,achieved_rel_error,terms,prec,note\n");
+    for (i = 0; i < 3; i++)
+    {
+        capmob_tol_t tol;
+        double est = log(10.0) * 30 / (2 * log1p(2.0 / bden[i]));
+        _point(p, bden[i]);
+        capmob_tol_init(tol);
+        capmob_tol_set_digits(tol, 120);
+        if (capmob_eval(ref, info, CAPMOB_SELF, p, tol) != CAPMOB_OK)
+        {
+            fprintf(stderr, "capmob: report: no reference at b = 1/%ld: %s\n", (long) bden[i], info->reason);
+            status = 1;
+        }
+        capmob_tol_clear(tol);
+
+        /* arb, both methods */
+        for (m = CAPMOB_METHOD_DIRECT; m <= CAPMOB_METHOD_FRACTION; m++)
+        {
+            int rows = 0;
+            for (k = 0; k < 6; k++)
+            {
+                double sec, err;
+                if (m == CAPMOB_METHOD_DIRECT && est * digits[k] / 30 > REPORT_MAX_TERMS)
+                {
+                    printf("arb,direct,1/%ld,%ld,,,%.0f,,not run: about %.2g terms\n", (long) bden[i],
+                           (long) digits[k], est * digits[k] / 30, est * digits[k] / 30);
+                    continue;
+                }
+                if (quick && digits[k] > 30)
+                    continue;
+                if (_time_arb(&sec, z, info, p, digits[k], m, quick) != CAPMOB_OK)
+                {
+                    printf("arb,%s,1/%ld,%ld,,,,,failed: %s\n", mname[m], (long) bden[i],
+                           (long) digits[k], info->reason);
+                    continue;
+                }
+                err = _rel_error(z, NULL);
+                printf("arb,%s,1/%ld,%ld,%.3e,%.2e,%ld,%ld,certified\n", mname[m], (long) bden[i],
+                       (long) digits[k], sec, err, (long) info->terms, (long) info->prec);
+                if (tab != NULL && rows++ == 0)   /* gnuplot stops at an empty block */
+                    fprintf(tab, "\"arb %s, b = 1/%ld\"\n", mname[m], (long) bden[i]);
+                if (tab != NULL)
+                    fprintf(tab, "%ld %.3e %.3e\n", (long) digits[k], err, sec);
+                fflush(stdout);
+            }
+            if (tab != NULL && rows > 0)
+                fputs("\n\n", tab);
+        }
+
+        /* mpfr (direct) and double */
+        if (est > REPORT_MAX_TERMS)
+            printf("mpfr,direct,1/%ld,,,,%.0f,,not run: about %.2g terms\n", (long) bden[i], est, est);
+        else if (tab != NULL)
+            fprintf(tab, "\"mpfr, b = 1/%ld\"\n", (long) bden[i]);
+        for (k = 0; k < 6 && est <= REPORT_MAX_TERMS; k++)
+        {
+            double t[16], rad, err, t0;
+            long terms = 0;
+            int r, reps = quick ? 1 : 3;
+            long bits = (long) ceil(digits[k] * 3.3219280948873623) + 32;
+            if (quick && digits[k] > 30)
+                continue;
+            for (r = 0; r < reps; r++)
+            {
+                t0 = cli_now();
+                capmob_mpfr_eval(z, &rad, &terms, CAPMOB_SELF, p, bits);
+                t[r] = cli_now() - t0;
+            }
+            qsort(t, reps, sizeof(double), _cmpd);
+            err = _rel_error(z, ref);
+            printf("mpfr,direct,1/%ld,%ld,%.3e,%.2e,%ld,%ld,error against arb\n", (long) bden[i],
+                   (long) digits[k], t[reps / 2], err, terms, bits);
+            if (tab != NULL)
+                fprintf(tab, "%ld %.3e %.3e\n", (long) digits[k], err > 0 ? err : 1e-300, t[reps / 2]);
+            fflush(stdout);
+        }
+        if (tab != NULL && est <= REPORT_MAX_TERMS)
+            fputs("\n\n", tab);
+        {
+            /* the double engine runs even where it refuses (b = 1e-6: its
+               error estimate is about 1e-7), to show how far off it is */
+            double complex v = 0;
+            double t0, sec, err, est_err = 0;
+            long terms = 0;
+            int st, n = quick ? 3 : 1000, r;
+            /* one call first: the engine's tables are made on first use */
+            v = capmob_d_eval(CAPMOB_SELF, p, NULL, &terms, &st);
+            t0 = cli_now();
+            for (r = 0; r < n; r++)
+                v = capmob_d_eval(CAPMOB_SELF, p, NULL, &terms, &st);
+            sec = (cli_now() - t0) / n;
+            v = capmob_d_eval(CAPMOB_SELF, p, &est_err, &terms, &st);
+            acb_zero(z);
+            arf_set_d(arb_midref(acb_realref(z)), creal(v));
+            arf_set_d(arb_midref(acb_imagref(z)), cimag(v));
+            err = _rel_error(z, ref);
+            printf("double,auto,1/%ld,16,%.3e,%.2e,%ld,53,error against arb%s\n", (long) bden[i], sec, err, terms,
+                   st == CAPMOB_OK && est_err <= 1e-13 * cabs(v) ? ""
+                   : " (its own estimate is above 1e-13: eval --engine double refuses)");
+            if (tab != NULL)
+                fprintf(tab, "\"double, b = 1/%ld\"\n16 %.3e %.3e\n\n\n", (long) bden[i],
+                        err > 0 ? err : 1e-17, sec);
+        }
+    }
+    if (tab != NULL)
+    {
+        fclose(tab);
+        _plot(png, tmpname);
+        remove(tmpname);
+    }
+    capmob_point_clear(p); capmob_info_clear(info);
+    acb_clear(ref); acb_clear(z);
+    return status;
+}

@@ -1,0 +1,100 @@
+/* capmob terms key=value ... [--eps X] [--paper]: how many terms the series
+   needs, by the paper's estimate, by capmob's proved bound, and in truth. */
+
+#include <stdio.h>
+#include <string.h>
+#include "cli/cli.h"
+
+static int
+_row(const capmob_point_t p, const fmpq_t eps, const char *label)
+{
+    slong est = capmob_terms_estimate(p, eps);
+    slong bnd = capmob_terms_bound(p, eps, 128);
+    slong tru = capmob_terms_true(p, eps, 100000000);
+    char *e = fmpq_get_str(NULL, 10, eps), *b = fmpq_get_str(NULL, 10, p->b);
+    printf("%s,%s,%g,%s,%ld,%ld,%ld\n", label, b, fmpq_get_d(p->h), e, (long) est, (long) bnd, (long) tru);
+    flint_free(e);
+    flint_free(b);
+    return bnd >= 0 && tru >= 0;
+}
+
+int
+cmd_terms(int argc, char **argv)
+{
+    static const char *header = "case,b,h,eps,N_estimate,N_bound,N_true";
+    io_kv_t kv;
+    io_opts_t o;
+    capmob_point_t p;
+    fmpq_t eps;
+    char msg[320], m[200];
+    int i, ret = 2, paper = 0;
+
+    memset(&kv, 0, sizeof(kv));
+    io_opts_init(&o);
+    capmob_point_init(p);
+    fmpq_init(eps);
+    fmpq_set_si(eps, 1, 10000);
+    for (i = 2; i < argc; i++)
+    {
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))
+        {
+            printf("usage: capmob terms key=value ... [--eps X]   (keys as for 'eval self')\n"
+                   "       capmob terms --paper                  (the four cases of the paper's appendix)\n"
+                   "  N_estimate: the paper's asymptotic estimate (appendix seriesEstimation)\n"
+                   "  N_bound:    least N whose proved tail bound is <= eps\n"
+                   "  N_true:     least N whose partial sum is certified within eps of the value\n");
+            ret = 0;
+            goto done;
+        }
+        if (!strcmp(argv[i], "--paper"))
+            paper = 1;
+        else if (!strcmp(argv[i], "--eps"))
+        {
+            if (i + 1 >= argc || capmob_parse_rational(eps, argv[i + 1], m, sizeof(m)) != 0
+                || fmpq_sgn(eps) <= 0)
+            {
+                snprintf(msg, sizeof(msg), "option '--eps': needs a number > 0");
+                goto error;
+            }
+            i++;
+        }
+        else if (io_kv_add(&kv, argv[i], msg, sizeof(msg)) != 0)
+            goto error;
+    }
+    if (paper)
+    {
+        /* b = 1/10 and 1/1000 at h = 2b; the estimate ignores the membrane,
+           the bound and the truth use a shear membrane at beta = 1, C = 1 */
+        static const slong den[2] = { 10, 1000 };
+        static const slong e[2] = { 10000, 1000000 };
+        int j, k, ok = 1;
+        fmpq_t beta;
+        fmpq_init(beta);
+        fmpq_one(beta);
+        printf("%s\n", header);
+        for (k = 0; k < 2; k++)
+            for (j = 0; j < 2; j++)
+            {
+                fmpq_set_si(p->b, 1, den[j]);
+                fmpq_mul_ui(p->h, p->b, 2);
+                capmob_point_set_beta(p, beta);
+                fmpq_set_si(eps, 1, e[k]);
+                ok &= _row(p, eps, "paper");
+            }
+        fmpq_clear(beta);
+        ret = ok ? 0 : 1;
+        goto done;
+    }
+    if (io_point_from_kv(p, &kv, CAPMOB_SELF, msg, sizeof(msg)) != 0)
+        goto error;
+    printf("%s\n", header);
+    ret = _row(p, eps, "point") ? 0 : 1;
+    goto done;
+error:
+    fprintf(stderr, "capmob: error: %s\n", msg);
+done:
+    fmpq_clear(eps);
+    capmob_point_clear(p);
+    io_opts_clear(&o);
+    return ret;
+}

@@ -1,0 +1,18 @@
+/* core: the parameter point and its ball form, tolerances, physical units,
+   exact decimal parsing, ball formatting, versions.
+
+   What it computes: nothing of the physics; it turns inputs (exact
+   rationals) into the balls every other module works with, and results
+   into text.  It may call FLINT/Arb, MPFR and GMP only.  Its public API is
+   in include/capmob.h; this header adds what the library's other modules
+   share with it. */
+#ifndef CAPMOB_CORE_H
+#define CAPMOB_CORE_H
+
+#include <complex.h>
+#include "capmob.h"
+
+/* A lower bound of max(abs_tol, rel_tol |z|) for z in res. */
+void _capmob_tol_threshold(mag_t thr, const acb_t res, const capmob_tol_t tol, slong prec);
+
+#endif

@@ -1,0 +1,258 @@
+/* capmob_point_t: the exact inputs, and their conversion to balls. */
+#include <stdio.h>
+#include <string.h>
+#include "core/core.h"
+
+void
+capmob_point_init(capmob_point_t p)
+{
+    fmpq_init(p->b); fmpq_init(p->h); fmpq_init(p->C);
+    fmpq_init(p->alpha_re); fmpq_init(p->alpha_im);
+    fmpq_init(p->alphaB_re); fmpq_init(p->alphaB_im);
+    fmpq_init(p->beta); fmpq_init(p->EB); fmpq_init(p->betaB);
+    fmpq_init(p->theta); fmpq_init(p->phase);
+    fmpq_init(p->a); fmpq_init(p->eta); fmpq_init(p->kS); fmpq_init(p->kB); fmpq_init(p->freq);
+    p->phys = p->freq_is_f = p->over_pi = 0;
+    fmpq_one(p->C);                         /* SPEC default C = 1 */
+    p->alpha_inf = p->alphaB_inf = 0;
+    p->has_beta = p->has_EB = p->has_betaB = 0;
+    p->has_theta = p->theta_pi = p->has_phase = p->phase_pi = 0;
+}
+
+void
+capmob_point_clear(capmob_point_t p)
+{
+    fmpq_clear(p->b); fmpq_clear(p->h); fmpq_clear(p->C);
+    fmpq_clear(p->alpha_re); fmpq_clear(p->alpha_im);
+    fmpq_clear(p->alphaB_re); fmpq_clear(p->alphaB_im);
+    fmpq_clear(p->beta); fmpq_clear(p->EB); fmpq_clear(p->betaB);
+    fmpq_clear(p->theta); fmpq_clear(p->phase);
+    fmpq_clear(p->a); fmpq_clear(p->eta); fmpq_clear(p->kS); fmpq_clear(p->kB); fmpq_clear(p->freq);
+}
+
+void
+capmob_point_set(capmob_point_t res, const capmob_point_t p)
+{
+    fmpq_set(res->b, p->b); fmpq_set(res->h, p->h); fmpq_set(res->C, p->C);
+    fmpq_set(res->alpha_re, p->alpha_re); fmpq_set(res->alpha_im, p->alpha_im);
+    fmpq_set(res->alphaB_re, p->alphaB_re); fmpq_set(res->alphaB_im, p->alphaB_im);
+    res->alpha_inf = p->alpha_inf;
+    res->alphaB_inf = p->alphaB_inf;
+    fmpq_set(res->beta, p->beta); fmpq_set(res->EB, p->EB); fmpq_set(res->betaB, p->betaB);
+    res->has_beta = p->has_beta; res->has_EB = p->has_EB; res->has_betaB = p->has_betaB;
+    fmpq_set(res->theta, p->theta); fmpq_set(res->phase, p->phase);
+    res->has_theta = p->has_theta; res->theta_pi = p->theta_pi;
+    res->has_phase = p->has_phase; res->phase_pi = p->phase_pi;
+    res->phys = p->phys; res->freq_is_f = p->freq_is_f; res->over_pi = p->over_pi;
+    fmpq_set(res->a, p->a); fmpq_set(res->eta, p->eta); fmpq_set(res->kS, p->kS);
+    fmpq_set(res->kB, p->kB); fmpq_set(res->freq, p->freq);
+}
+
+/* B = 2/(1+C), so alpha = -4iBh/beta = -8ih/((1+C) beta): purely imaginary. */
+void
+capmob_point_set_beta(capmob_point_t p, const fmpq_t beta)
+{
+    fmpq_t t;
+    fmpq_init(t);
+    fmpq_add_si(t, p->C, 1);
+    fmpq_mul(t, t, beta);
+    fmpq_div(t, p->h, t);
+    fmpq_mul_si(p->alpha_im, t, -8);
+    fmpq_zero(p->alpha_re);
+    p->alpha_inf = 0;
+    fmpq_set(p->beta, beta);
+    p->has_beta = 1;
+    fmpq_clear(t);
+}
+
+/* alphaB = -6iB EB h^3/beta = -12i EB h^3/((1+C) beta). */
+void
+capmob_point_set_beta_EB(capmob_point_t p, const fmpq_t beta, const fmpq_t EB)
+{
+    fmpq_t t, h3;
+    fmpq_init(t); fmpq_init(h3);
+    fmpq_pow_si(h3, p->h, 3);
+    fmpq_add_si(t, p->C, 1);
+    fmpq_mul(t, t, beta);
+    fmpq_div(t, h3, t);
+    fmpq_mul(t, t, EB);
+    fmpq_mul_si(p->alphaB_im, t, -12);
+    fmpq_zero(p->alphaB_re);
+    p->alphaB_inf = 0;
+    fmpq_set(p->beta, beta);
+    fmpq_set(p->EB, EB);
+    p->has_beta = p->has_EB = 1;
+    fmpq_clear(t); fmpq_clear(h3);
+}
+
+/* alphaB = -32i h^3/betaB^3. */
+void
+capmob_point_set_betaB(capmob_point_t p, const fmpq_t betaB)
+{
+    fmpq_t t, h3;
+    fmpq_init(t); fmpq_init(h3);
+    fmpq_pow_si(h3, p->h, 3);
+    fmpq_pow_si(t, betaB, 3);
+    fmpq_div(t, h3, t);
+    fmpq_mul_si(p->alphaB_im, t, -32);
+    fmpq_zero(p->alphaB_re);
+    p->alphaB_inf = 0;
+    fmpq_set(p->betaB, betaB);
+    p->has_betaB = 1;
+    fmpq_clear(t); fmpq_clear(h3);
+}
+
+static const char *quantity_names[CAPMOB_NUM_QUANTITIES] = {
+    "self", "pair", "ur", "utheta", "planar-self"
+};
+
+int
+capmob_quantity_from_name(const char *name)
+{
+    int q;
+    for (q = 0; q < CAPMOB_NUM_QUANTITIES; q++)
+        if (!strcmp(name, quantity_names[q]))
+            return q;
+    return -1;
+}
+
+const char *
+capmob_quantity_name(int quantity)
+{
+    return (quantity >= 0 && quantity < CAPMOB_NUM_QUANTITIES) ? quantity_names[quantity] : "?";
+}
+
+/* theta (times pi when flagged) compared with pi: -1, 0, 1 */
+static int
+_cmp_pi(const fmpq_t v, int is_pi_multiple)
+{
+    arb_t t, pi;
+    int c;
+    if (is_pi_multiple)
+        return fmpq_cmp_ui(v, 1);
+    arb_init(t); arb_init(pi);
+    arb_set_fmpq(t, v, 128);
+    arb_const_pi(pi, 128);
+    c = arb_lt(t, pi) ? -1 : 1;             /* a rational is never pi */
+    arb_clear(t); arb_clear(pi);
+    return c;
+}
+
+int
+capmob_point_check(const capmob_point_t p, int quantity, char *msg, size_t msglen)
+{
+    int uses_b = (quantity == CAPMOB_SELF || quantity == CAPMOB_PLANAR_SELF);
+    int uses_theta = (quantity == CAPMOB_UR || quantity == CAPMOB_UTHETA);
+    if (uses_b && fmpq_sgn(p->b) <= 0)
+        return snprintf(msg, msglen, "key 'b': the particle radius must be > 0"), CAPMOB_ERR_INPUT;
+    if (fmpq_sgn(p->h) <= 0)
+        return snprintf(msg, msglen, "key 'h': the distance to the membrane must be > 0"), CAPMOB_ERR_INPUT;
+    if (uses_b && fmpq_cmp(p->b, p->h) >= 0)
+        return snprintf(msg, msglen, "key 'b': the particle radius must be smaller than h (b < h)"), CAPMOB_ERR_INPUT;
+    if (fmpq_sgn(p->C) < 0)
+        return snprintf(msg, msglen, "key 'C': the Skalak ratio must be >= 0"), CAPMOB_ERR_INPUT;
+    if (p->alpha_inf && p->alphaB_inf)
+        return snprintf(msg, msglen, "keys 'alpha' and 'alphaB': both infinite is an ambiguous limit; give one finite"), CAPMOB_ERR_INPUT;
+    if (uses_theta && !p->has_theta)
+        return snprintf(msg, msglen, "missing key 'theta' (the polar angle, 0 <= theta <= pi)"), CAPMOB_ERR_INPUT;
+    if (uses_theta && (fmpq_sgn(p->theta) < 0 || _cmp_pi(p->theta, p->theta_pi) > 0))
+        return snprintf(msg, msglen, "key 'theta': the polar angle must lie in [0, pi]"), CAPMOB_ERR_INPUT;
+    return CAPMOB_OK;
+}
+
+void
+capmob_params_init(capmob_params_t par)
+{
+    arb_init(par->b); arb_init(par->h); arb_init(par->C);
+    arb_init(par->x); arb_init(par->y);
+    acb_init(par->alpha); acb_init(par->alphaB);
+    acb_init(par->alpha2); acb_init(par->alpha_alphaB);
+    arb_init(par->cos_theta); arb_init(par->sin_theta);
+    par->theta_pole = 0;
+    par->alpha_inf = par->alphaB_inf = 0;
+    par->has_shear = par->has_bending = par->is_real = 0;
+}
+
+void
+capmob_params_clear(capmob_params_t par)
+{
+    arb_clear(par->b); arb_clear(par->h); arb_clear(par->C);
+    arb_clear(par->x); arb_clear(par->y);
+    acb_clear(par->alpha); acb_clear(par->alphaB);
+    acb_clear(par->alpha2); acb_clear(par->alpha_alphaB);
+    arb_clear(par->cos_theta); arb_clear(par->sin_theta);
+}
+
+void
+capmob_params_set_point(capmob_params_t par, const capmob_point_t p, slong prec)
+{
+    fmpq_t x;
+    fmpq_init(x);
+    arb_set_fmpq(par->b, p->b, prec);
+    arb_set_fmpq(par->h, p->h, prec);
+    arb_set_fmpq(par->C, p->C, prec);
+    fmpq_add_si(x, p->h, 1);
+    fmpq_inv(x, x);                           /* x = 1/(1+h), exact */
+    arb_set_fmpq(par->x, x, prec);
+    fmpq_mul(x, x, x);
+    arb_set_fmpq(par->y, x, prec);
+    par->alpha_inf = p->alpha_inf;
+    par->alphaB_inf = p->alphaB_inf;
+    if (p->alpha_inf)
+        acb_zero(par->alpha);                 /* unused: the limit is taken exactly */
+    else
+    {
+        arb_set_fmpq(acb_realref(par->alpha), p->alpha_re, prec);
+        arb_set_fmpq(acb_imagref(par->alpha), p->alpha_im, prec);
+    }
+    if (p->alphaB_inf)
+        acb_zero(par->alphaB);
+    else
+    {
+        arb_set_fmpq(acb_realref(par->alphaB), p->alphaB_re, prec);
+        arb_set_fmpq(acb_imagref(par->alphaB), p->alphaB_im, prec);
+    }
+    if (p->over_pi)
+    {
+        /* the frequency was given in Hz: alpha and alphaB carry 1/pi */
+        arb_t pi;
+        arb_init(pi);
+        arb_const_pi(pi, prec);
+        acb_div_arb(par->alpha, par->alpha, pi, prec);
+        acb_div_arb(par->alphaB, par->alphaB, pi, prec);
+        arb_clear(pi);
+    }
+    acb_sqr(par->alpha2, par->alpha, prec);
+    acb_mul(par->alpha_alphaB, par->alpha, par->alphaB, prec);
+    par->has_shear = p->alpha_inf || !(fmpq_is_zero(p->alpha_re) && fmpq_is_zero(p->alpha_im));
+    par->has_bending = p->alphaB_inf || !(fmpq_is_zero(p->alphaB_re) && fmpq_is_zero(p->alphaB_im));
+    /* theta: exact cos and sin at 0, pi/2 and pi, so that the poles are exact */
+    par->theta_pole = 0;
+    if (fmpq_is_zero(p->theta))
+    {
+        arb_one(par->cos_theta);
+        arb_zero(par->sin_theta);
+        par->theta_pole = 1;
+    }
+    else if (p->theta_pi)
+    {
+        arb_sin_cos_pi_fmpq(par->sin_theta, par->cos_theta, p->theta, prec);
+        if (fmpq_is_one(p->theta))
+        {
+            arb_set_si(par->cos_theta, -1);
+            arb_zero(par->sin_theta);
+            par->theta_pole = 1;
+        }
+    }
+    else
+    {
+        arb_t t;
+        arb_init(t);
+        arb_set_fmpq(t, p->theta, prec);
+        arb_sin_cos(par->sin_theta, par->cos_theta, t, prec);
+        arb_clear(t);
+    }
+    par->is_real = (p->alpha_inf || fmpq_is_zero(p->alpha_im))
+        && (p->alphaB_inf || fmpq_is_zero(p->alphaB_im));
+    fmpq_clear(x);
+}

@@ -1,0 +1,771 @@
+/* The double-precision engine (docs/double-engine.md).
+
+   Stable formulation: the general term of each series is x^{jn} F(n) with
+   F = NUM/DEN a rational function of n whose coefficients are polynomials in
+   alpha, alphaB, C and u = 1 - x^2 (the _u tables of tools/derive_series.py).
+   Written in u, the coefficients that vanish as x -> 1 carry their factors of
+   u exactly instead of cancelling 1 - 2x^2 + x^4; per point, NUM and DEN are
+   collected into polynomials in n (complex double coefficients) and each term
+   costs two Horner evaluations.  This avoids both cancellations of the direct
+   per-mode solve in floating point (Cramer's rule at large n, and
+   K3 x^{n+3} - K1 x^{n+1} near x -> 1): F(n) comes out to a few ulps at every
+   n (measured against the Arb engine).  The limits alpha = inf, alphaB = inf
+   keep the monomials of top degree, as in the tail bound.  Sums are
+   compensated (Neumaier).  The error estimate is an estimate, not a bound.
+
+   pair is the closed form of the n = 1 system; planar-self uses e^z E_s(z)
+   from its power series for small |z| and its continued fraction otherwise. */
+
+#include <complex.h>
+#include <math.h>
+#include <stdint.h>
+#include <string.h>
+#include <pthread.h>
+#include <quadmath.h>
+#include "double/double.h"
+#include "flint/fmpz_poly.h"
+
+#define MAXDEG 24
+/* past this many direct terms (for 2^-55), the Euler-Maclaurin tail from n = EM_N0 */
+#define EM_THRESHOLD 1500
+#define EM_N0 26
+
+/* which tail near the planar limit: 0 the closed form (falling back to
+   Euler-Maclaurin), 1 Euler-Maclaurin only, 2 the direct sum; a switch for
+   the benchmark and the tests, per thread (a thread that never sets it gets
+   the default, whatever another thread chose) */
+static __thread int _tail_method = 0;
+
+void
+_capmob_d_set_tail_method(int method)
+{
+    _tail_method = method;
+}
+
+/* the tail the last near-planar evaluation of this thread used (tests) */
+static __thread int _last_tail = 0;
+
+int
+_capmob_d_last_tail(void)
+{
+    return _last_tail;
+}
+
+typedef struct
+{
+    double x, y, u, b, h, C, ct, st;
+    double complex alpha, alphaB;
+    int ainf, binf, shear, bend, pole, real;
+    int em_off;                 /* 1: the direct sum even near the planar limit */
+}
+dpar_t;
+
+/* The tables compiled once for this engine: each (n, alpha^j, alphaB^k)
+   triple with its coefficients as a polynomial in C and u (the generated
+   tables have C^l, u^m with l <= 1, m <= 2; checked here), so that a point
+   costs a few real multiply-adds per triple and one complex product. */
+#define DT_C 2
+#define DT_U 3
+typedef struct
+{
+    int n, j, k;
+    double c[DT_C][DT_U];
+}
+dtriple_t;
+
+typedef struct
+{
+    dtriple_t *t[2];            /* num, den */
+    int len[2];
+    int top_a, top_b;
+    int factored;               /* NUM / (n(n+1)), DEN / ((2n-1)(2n+3)) (self) */
+}
+dtable_t;
+
+static dtable_t _dtab[3];
+static pthread_once_t _dtab_once = PTHREAD_ONCE_INIT;
+
+/* With factor != NULL, every n-polynomial of the table (one per monomial in
+   alpha, alphaB, C, u) is divided exactly by factor[pass] (integer
+   arithmetic); the division must be exact, else the table is used as it is
+   and *factored stays 0. */
+static void
+_compile_one(dtable_t *d, const capmob_series_table_t *t, const fmpz_poly_struct *factor)
+{
+    int pass;
+    d->top_a = _capmob_table_degree_alpha(t->den, t->den_len);
+    d->top_b = _capmob_table_degree_alphaB(t->den, t->den_len);
+    d->factored = 0;
+    if (factor != NULL)
+    {
+        /* try the exact division first, group by group */
+        int ok = 1;
+        for (pass = 0; pass < 2 && ok; pass++)
+        {
+            const capmob_monomial_t *m = pass ? t->den : t->num;
+            slong len = pass ? t->den_len : t->num_len, k, i;
+            for (k = 0; k < len && ok; k++)
+            {
+                fmpz_poly_t P, Q;
+                fmpz_poly_init(P); fmpz_poly_init(Q);
+                for (i = 0; i < len; i++)
+                    if (m[i].alpha == m[k].alpha && m[i].alphaB == m[k].alphaB && m[i].C == m[k].C
+                        && m[i].x == m[k].x)
+                    {
+                        fmpz_t c;
+                        fmpz_init(c);
+                        fmpz_poly_get_coeff_fmpz(c, P, m[i].n);
+                        fmpz_add_si(c, c, m[i].coef);
+                        fmpz_poly_set_coeff_fmpz(P, m[i].n, c);
+                        fmpz_clear(c);
+                    }
+                ok = fmpz_poly_divides(Q, P, factor + pass);
+                fmpz_poly_clear(P); fmpz_poly_clear(Q);
+            }
+        }
+        d->factored = ok;
+    }
+    for (pass = 0; pass < 2; pass++)
+    {
+        const capmob_monomial_t *m = pass ? t->den : t->num;
+        slong len = pass ? t->den_len : t->num_len, k;
+        int i, nt = 0;
+        dtriple_t *v = flint_calloc(len * MAXDEG, sizeof(dtriple_t));
+        for (k = 0; k < len; k++)
+        {
+            if (m[k].C >= DT_C || m[k].x >= DT_U || m[k].n >= MAXDEG || m[k].alpha > 3 || m[k].alphaB > 3)
+                flint_abort();                /* a table outside what this was written for */
+            for (i = 0; i < nt; i++)
+                if (v[i].n == m[k].n && v[i].j == m[k].alpha && v[i].k == m[k].alphaB)
+                    break;
+            if (i == nt)
+            {
+                v[nt].n = m[k].n; v[nt].j = m[k].alpha; v[nt].k = m[k].alphaB;
+                nt++;
+            }
+            v[i].c[m[k].C][m[k].x] += m[k].coef;
+        }
+        if (d->factored)
+        {
+            /* the same triples' n-polynomials divided by the factor: for each
+               (j, k, l, m) the coefficients over n, divided exactly */
+            dtriple_t *w = flint_calloc(len * MAXDEG, sizeof(dtriple_t));
+            int nw = 0, jj, kk, l, mm, e;
+            for (jj = 0; jj <= 3; jj++)
+                for (kk = 0; kk <= 3; kk++)
+                    for (l = 0; l < DT_C; l++)
+                        for (mm = 0; mm < DT_U; mm++)
+                        {
+                            fmpz_poly_t P, Q;
+                            fmpz_poly_init(P); fmpz_poly_init(Q);
+                            for (i = 0; i < nt; i++)
+                                if (v[i].j == jj && v[i].k == kk && v[i].c[l][mm] != 0)
+                                    fmpz_poly_set_coeff_si(P, v[i].n, (slong) v[i].c[l][mm]);
+                            if (!fmpz_poly_is_zero(P))
+                            {
+                                if (!fmpz_poly_divides(Q, P, factor + pass))
+                                    flint_abort();    /* checked above */
+                                for (e = 0; e < fmpz_poly_length(Q); e++)
+                                {
+                                    slong c = fmpz_get_si(Q->coeffs + e);
+                                    if (c == 0)
+                                        continue;
+                                    for (i = 0; i < nw; i++)
+                                        if (w[i].n == e && w[i].j == jj && w[i].k == kk)
+                                            break;
+                                    if (i == nw)
+                                    {
+                                        w[nw].n = e; w[nw].j = jj; w[nw].k = kk;
+                                        nw++;
+                                    }
+                                    w[i].c[l][mm] += c;
+                                }
+                            }
+                            fmpz_poly_clear(P); fmpz_poly_clear(Q);
+                        }
+            flint_free(v);
+            v = w;
+            nt = nw;
+        }
+        d->t[pass] = v;
+        d->len[pass] = nt;
+    }
+}
+
+static void
+_compile_tables(void)
+{
+    /* self: NUM = n(n+1) NUM', DEN = (2n-1)(2n+3) DEN' (tools/derive_series.py
+       shows the factors); dividing them out saves four Horner steps a term,
+       the factor n(n+1)/((2n-1)(2n+3)) is applied in the block loop */
+    fmpz_poly_struct f[2];
+    fmpz_poly_init(f + 0); fmpz_poly_init(f + 1);
+    fmpz_poly_set_coeff_si(f + 0, 2, 1);
+    fmpz_poly_set_coeff_si(f + 0, 1, 1);      /* n^2 + n */
+    fmpz_poly_set_coeff_si(f + 1, 2, 4);
+    fmpz_poly_set_coeff_si(f + 1, 1, 4);
+    fmpz_poly_set_coeff_si(f + 1, 0, -3);     /* 4n^2 + 4n - 3 */
+    _compile_one(&_dtab[0], &capmob_table_u_self, f);
+    _compile_one(&_dtab[1], &capmob_table_u_ur, NULL);
+    _compile_one(&_dtab[2], &capmob_table_u_utheta, NULL);
+    fmpz_poly_clear(f + 0); fmpz_poly_clear(f + 1);
+}
+
+/* NUM and DEN of a table as polynomials in n at the point; returns 1 when
+   they are the self table's reduced NUM/(n(n+1)) and DEN/((2n-1)(2n+3)) */
+static int
+_coeffs(double complex *cn, int *dn, double complex *cd, int *dd, const capmob_series_table_t *t,
+        const dpar_t *P)
+{
+    const dtable_t *d;
+    double complex ap[4], bp[4];
+    double cu[DT_C][DT_U];
+    int pass, i, l, m;
+    pthread_once(&_dtab_once, _compile_tables);
+    d = t == &capmob_table_u_self ? &_dtab[0] : t == &capmob_table_u_ur ? &_dtab[1] : &_dtab[2];
+    ap[0] = bp[0] = 1;
+    for (i = 1; i < 4; i++)
+    {
+        ap[i] = P->ainf ? 1 : ap[i - 1] * P->alpha;
+        bp[i] = P->binf ? 1 : bp[i - 1] * P->alphaB;
+    }
+    for (l = 0; l < DT_C; l++)
+        for (m = 0; m < DT_U; m++)
+            cu[l][m] = (l ? P->C : 1) * (m == 0 ? 1 : m == 1 ? P->u : P->u * P->u);
+    for (pass = 0; pass < 2; pass++)
+    {
+        double complex *c = pass ? cd : cn;
+        int *deg = pass ? dd : dn;
+        for (i = 0; i < MAXDEG; i++)
+            c[i] = 0;
+        for (i = 0; i < d->len[pass]; i++)
+        {
+            const dtriple_t *e = d->t[pass] + i;
+            double r = 0;
+            /* the limits keep the monomials of top degree in that parameter;
+               a model without shear (bending) has no alpha (alphaB) terms */
+            if ((P->ainf && e->j != d->top_a) || (P->binf && e->k != d->top_b))
+                continue;
+            if ((e->j > 0 && !P->ainf && !P->shear) || (e->k > 0 && !P->binf && !P->bend))
+                continue;
+            for (l = 0; l < DT_C; l++)
+                for (m = 0; m < DT_U; m++)
+                    r += e->c[l][m] * cu[l][m];
+            c[e->n] += r * (ap[e->j] * bp[e->k]);
+        }
+        *deg = MAXDEG - 1;
+        while (*deg > 0 && c[*deg] == 0)
+            (*deg)--;
+    }
+    return d->factored;
+}
+
+/* Neumaier's compensated sum, per component */
+typedef struct
+{
+    double s[2], c[2];
+}
+ksum_t;
+
+static void
+_kadd(ksum_t *k, double complex v)
+{
+    double x[2] = { creal(v), cimag(v) };
+    int i;
+    for (i = 0; i < 2; i++)
+    {
+        double t = k->s[i] + x[i];
+        if (fabs(k->s[i]) >= fabs(x[i]))
+            k->c[i] += (k->s[i] - t) + x[i];
+        else
+            k->c[i] += (x[i] - t) + k->s[i];
+        k->s[i] = t;
+    }
+}
+
+static double complex
+_kval(const ksum_t *k)
+{
+    return (k->s[0] + k->c[0]) + I * (k->s[1] + k->c[1]);
+}
+
+/* The self series from n = 2 on, eight terms at a time (GCC vector
+   extensions, two groups of four lanes; target_clones builds an AVX2+FMA version
+   beside the baseline and picks one at load time).  Each lane runs its own
+   Horner chains for NUM and DEN (eight independent chains keep the FMA units
+   busy: one chain is latency-bound), z^n advances by z^8 per block and is
+   recomputed by pow every 64 terms (the products' rounding would grow like n
+   ulps over the 1e4-1e6 terms near the planar limit), and each lane sums
+   with Knuth's branch-free TwoSum.  Stops after a block below 2^-58 of the
+   sum, or at max_terms; returns the index past the last term summed,
+   and the last block's largest term. */
+typedef double v4d __attribute__((vector_size(32)));
+typedef long long v4di __attribute__((vector_size(32)));
+
+__attribute__((target_clones("arch=x86-64-v3", "default")))
+static long
+_self_blocks(double complex *sum, double *last, const double complex *cn, int dn,
+             const double complex *cd, int dd, int factored, double z, long max_terms)
+{
+    double nr[MAXDEG], ni[MAXDEG], dr[MAXDEG], di[MAXDEG];
+    v4d sr[2] = { { 0 }, { 0 } }, si[2] = { { 0 }, { 0 } }, er[2] = { { 0 }, { 0 } },
+        ei[2] = { { 0 }, { 0 } }, nv[2], zv[2], z8v;
+    double z4 = z * z * z * z, z8 = z4 * z4, tot, big = 0;
+    long n;
+    int i, k, g;
+    for (i = 0; i <= dn; i++)
+        nr[i] = creal(cn[i]), ni[i] = cimag(cn[i]);
+    for (i = 0; i <= dd; i++)
+        dr[i] = creal(cd[i]), di[i] = cimag(cd[i]);
+    z8v = (v4d) { z8, z8, z8, z8 };
+    zv[0] = (v4d) { z * z, z * z * z, z4, z4 * z };
+    zv[1] = zv[0] * z4;
+    nv[0] = (v4d) { 2, 3, 4, 5 };
+    nv[1] = (v4d) { 6, 7, 8, 9 };
+    for (n = 2; n + 7 <= max_terms; n += 8)
+    {
+        v4d ar[2], ai[2], br[2], bi[2], gr[2], gi[2];
+        if ((n & 63) == 2 && n > 2)
+        {
+            double p0 = pow(z, (double) n);
+            zv[0] = (v4d) { p0, p0 * z, p0 * z * z, p0 * z * z * z };
+            zv[1] = zv[0] * z4;
+        }
+        for (g = 0; g < 2; g++)
+        {
+            ar[g] = nr[dn] + (v4d) { 0 };
+            ai[g] = ni[dn] + (v4d) { 0 };
+            br[g] = dr[dd] + (v4d) { 0 };
+            bi[g] = di[dd] + (v4d) { 0 };
+        }
+        for (i = dn - 1; i >= 0; i--)
+            for (g = 0; g < 2; g++)
+            {
+                ar[g] = ar[g] * nv[g] + nr[i];
+                ai[g] = ai[g] * nv[g] + ni[i];
+            }
+        for (i = dd - 1; i >= 0; i--)
+            for (g = 0; g < 2; g++)
+            {
+                br[g] = br[g] * nv[g] + dr[i];
+                bi[g] = bi[g] * nv[g] + di[i];
+            }
+        for (g = 0; g < 2; g++)
+        {
+            /* num/den = num conj(den)/|den|^2, times z^n; then TwoSum per lane */
+            v4d f, t, bb, m2 = br[g] * br[g] + bi[g] * bi[g];
+            if (factored)             /* the factor n(n+1)/((2n-1)(2n+3)) divided out of the table */
+                f = (zv[g] * (nv[g] * (nv[g] + 1))) / (m2 * ((2 * nv[g] - 1) * (2 * nv[g] + 3)));
+            else
+                f = zv[g] / m2;
+            gr[g] = (ar[g] * br[g] + ai[g] * bi[g]) * f;
+            gi[g] = (ai[g] * br[g] - ar[g] * bi[g]) * f;
+            t = sr[g] + gr[g]; bb = t - sr[g]; er[g] += (sr[g] - (t - bb)) + (gr[g] - bb); sr[g] = t;
+            t = si[g] + gi[g]; bb = t - si[g]; ei[g] += (si[g] - (t - bb)) + (gi[g] - bb); si[g] = t;
+            zv[g] *= z8v;
+            nv[g] += 8;
+        }
+        {
+            /* the block's largest |re| + |im| against the sum's, in vector
+               operations (abs by the sign mask, max by a compare mask) */
+            const v4di absm = { INT64_MAX, INT64_MAX, INT64_MAX, INT64_MAX };
+            v4d a0 = (v4d) ((v4di) gr[0] & absm) + (v4d) ((v4di) gi[0] & absm);
+            v4d a1 = (v4d) ((v4di) gr[1] & absm) + (v4d) ((v4di) gi[1] & absm);
+            v4d sa = (v4d) ((v4di) sr[0] & absm) + (v4d) ((v4di) si[0] & absm)
+                   + (v4d) ((v4di) sr[1] & absm) + (v4d) ((v4di) si[1] & absm);
+            v4di m = a0 > a1;
+            v4d am = (v4d) ((m & (v4di) a0) | (~m & (v4di) a1));
+            big = am[0] > am[1] ? am[0] : am[1];
+            big = am[2] > big ? am[2] : big;
+            big = am[3] > big ? am[3] : big;
+            tot = (sa[0] + sa[1]) + (sa[2] + sa[3]);
+        }
+        if (zv[0][0] == 0)
+            break;
+        /* eight consecutive terms below 2^-58 of the sum: the terms decay
+           geometrically from here, so the rest is below 2^-55 of it */
+        if (big <= 0x1p-58 * tot && n > 4)
+        {
+            n += 8;
+            break;
+        }
+    }
+    {
+        /* the lanes, then their compensations */
+        double re = 0, im = 0, ce = 0, ci = 0;
+        for (g = 0; g < 2; g++)
+            for (k = 0; k < 4; k++)
+            {
+                re += sr[g][k]; im += si[g][k];
+                ce += er[g][k]; ci += ei[g][k];
+            }
+        *sum = (re + ce) + I * (im + ci);
+    }
+    *last = big;
+    return n;
+}
+
+static int
+_series(double complex *res, double *err, long *terms, int quantity, const dpar_t *P, long max_terms_in)
+{
+    long max_terms = max_terms_in;
+    const capmob_series_table_t *t = quantity == CAPMOB_SELF ? &capmob_table_u_self
+        : quantity == CAPMOB_UR ? &capmob_table_u_ur : &capmob_table_u_utheta;
+    double complex cn[MAXDEG], cd[MAXDEG], g, prev = 0;
+    int dn, dd, small = 0, factored, em;
+    double z = t->j == 2 ? P->y : P->x, zn = 1, tail = 0, absum = 0;
+    double Pm = 1, Pn = P->ct, dPm = 0, dPn = 1;       /* P_0, P_1, P'_0, P'_1 */
+    ksum_t k;
+    long n;
+    memset(&k, 0, sizeof(k));
+    factored = _coeffs(cn, &dn, cd, &dd, t, P);
+    {
+        /* mode 1 in closed form (the tables' limit forms are 0/0 there):
+           A_0 = 0, E_1 = 2s x^3/(5(15+3s)), s = (1+2C) alpha (2x^3/15 for alpha = inf);
+           a_1 = -3E_1 + 2x^3/5, b_1 = 5E_1 - 2x */
+        double x3 = P->x * P->x * P->x;
+        double complex s = (1 + 2 * P->C) * P->alpha;
+        double complex E1 = P->ainf ? 2 * x3 / 15 : 2 * s * x3 / (5 * (15 + 3 * s));
+        double complex a1 = -3 * E1 + 0.4 * x3, b1 = 5 * E1 - 2 * P->x;
+        if (quantity == CAPMOB_SELF)
+            g = -2 * E1 * x3;                 /* nu [A_0 x - E_1 x^3] */
+        else if (quantity == CAPMOB_UR)
+            g = (a1 + b1) * Pn;
+        else
+            g = (2 * a1 + b1) * (-P->st * dPn);
+        _kadd(&k, g);
+        zn = z;
+    }
+    /* near the planar limit: the first terms, then Euler-Maclaurin
+       (src/double/em.c), for self and for U_r at the poles */
+    em = !P->em_off && _tail_method != 2 && (quantity == CAPMOB_SELF || (quantity == CAPMOB_UR && P->pole))
+        && 38 / (-log1p(-(t->j == 2 ? P->u : P->h * P->x))) > EM_THRESHOLD;
+    if (em)
+        max_terms = EM_N0 - 1;
+    else
+        _last_tail = CAPMOB_D_TAIL_DIRECT;
+    if (!P->em_off && _tail_method == 0 && quantity != CAPMOB_SELF && !P->pole
+        && 38 / (-log1p(-P->h * P->x)) > EM_THRESHOLD)
+    {
+        /* U_r, U_theta away from the poles near the plane: the whole series
+           n >= 2 in closed form (src/double/planar_tail.c), or directly if it
+           declines */
+        double complex rest;
+        double e2;
+        if (_capmob_d_planar_legendre(&rest, &e2, cn, dn, cd, dd, factored, P->h * P->x, P->ct, P->st,
+                                      quantity == CAPMOB_UTHETA) == CAPMOB_OK)
+        {
+            _kadd(&k, rest);
+            *res = -_kval(&k);
+            *err = e2 + 0x1p-52 * 4 * cabs(*res);
+            *terms = 26;
+            _last_tail = CAPMOB_D_TAIL_CLOSED;
+            return isfinite(creal(*res)) && isfinite(cimag(*res)) ? CAPMOB_OK : CAPMOB_ERR_SINGULAR;
+        }
+    }
+    if (quantity == CAPMOB_SELF)
+    {
+        double complex rest;
+        double big;
+        n = _self_blocks(&rest, &big, cn, dn, cd, dd, factored, z, max_terms);
+        _kadd(&k, rest);
+        g = big;
+        prev = big;
+        small = n < max_terms;
+        goto finish;
+    }
+    for (n = 2; n <= max_terms; n++)
+    {
+        double w = 1;
+        zn = (n & 63) == 0 ? pow(z, (double) n) : zn * z;
+        if (n >= 2 && quantity != CAPMOB_SELF)
+        {
+            double pn = ((2 * n - 1) * P->ct * Pn - (n - 1) * Pm) / n;
+            double dpn = dPm + (2 * n - 1) * Pn;
+            Pm = Pn; Pn = pn; dPm = dPn; dPn = dpn;
+        }
+        if (quantity == CAPMOB_UR)
+            w = Pn;
+        else if (quantity == CAPMOB_UTHETA)
+            w = -P->st * dPn;
+        {
+            /* num/den as num conj(den)/|den|^2: no call to the library's careful
+               complex division, whose range protection is not needed here */
+            double complex nu_ = _capmob_d_horner(cn, dn, (double) n), de = _capmob_d_horner(cd, dd, (double) n);
+            double dr = creal(de), di = cimag(de), m2 = dr * dr + di * di, f = zn * w / m2;
+            g = ((creal(nu_) * dr + cimag(nu_) * di) + I * (cimag(nu_) * dr - creal(nu_) * di)) * f;
+        }
+        _kadd(&k, g);
+        absum += fabs(creal(g)) + fabs(cimag(g));
+        if (zn == 0)
+            break;
+        /* three terms running below 2^-58 of the sum (terms decay like z^n n^k);
+           |re| + |im| is enough for the comparison */
+        if (fabs(creal(g)) + fabs(cimag(g)) <= 0x1p-58 * (fabs(k.s[0]) + fabs(k.s[1])) && n > 4)
+        {
+            if (++small >= 3)
+                break;
+        }
+        else
+            small = 0;
+        prev = g;
+    }
+finish:
+    *terms = n;
+    if (em)
+    {
+        double complex rest;
+        double eem;
+        double omz = t->j == 2 ? P->u : P->h * P->x;
+        int sign = quantity == CAPMOB_SELF ? 1 : (P->ct > 0 ? 1 : -1);
+        /* the closed form first (src/double/planar_tail.c), Euler-Maclaurin where
+           its conditions fail */
+        int st = _tail_method == 1 ? CAPMOB_ERR_INPUT
+            : _capmob_d_planar_tail(&rest, &eem, cn, dn, cd, dd, factored, omz, sign, EM_N0);
+        _last_tail = CAPMOB_D_TAIL_CLOSED;
+        if (st == CAPMOB_ERR_INPUT)
+        {
+            st = _capmob_d_em_tail(&rest, &eem, cn, dn, cd, dd, factored, omz, sign, EM_N0);
+            _last_tail = CAPMOB_D_TAIL_EM;
+        }
+        if (st == CAPMOB_ERR_INPUT)
+        {
+            /* a pole of F near the summation range: Euler-Maclaurin is not
+               safe there; sum directly (as far from the planar limit) */
+            dpar_t Q = *P;
+            Q.em_off = 1;
+            _last_tail = CAPMOB_D_TAIL_DIRECT;
+            return _series(res, err, terms, quantity, &Q, max_terms_in);
+        }
+        _kadd(&k, rest);
+        *res = _kval(&k);
+        if (quantity == CAPMOB_SELF)
+        {
+            *res *= 0.75 * P->b;
+            eem *= 0.75 * P->b;
+        }
+        else
+            *res = -*res;
+        /* the head's rounding (a few ulps of each of its 25 terms, which cancel
+           at theta = pi: their sum of moduli counts) and the tail's estimate */
+        *err = 0x1p-52 * (16 * cabs(*res) + 8 * absum) + eem;
+        return st == CAPMOB_OK && isfinite(creal(*res)) && isfinite(cimag(*res)) ? CAPMOB_OK : CAPMOB_ERR_SINGULAR;
+    }
+    {
+        /* stopped by max_terms, not by convergence: estimate the rest as a
+           geometric series from the last term, with the n^k growth of F,
+           sum_{m>N} z^m m^k ~ |g| z/(1-z) (1 + (k+1)/(N(1-z))) */
+        double oz = 1 - z;
+        if (oz > 0 && small == 0 && n >= max_terms)
+            tail = cabs(g) * z / oz * (1 + (t->k + 1) / ((double) n * oz));
+    }
+    *res = _kval(&k);
+    if (quantity == CAPMOB_SELF)
+        *res *= 0.75 * P->b;
+    else
+        *res = -*res;
+    /* an estimate, calibrated on the golden tables and the planar limit:
+       3.4e-14 relative at h = 0.002, 7.7e-12 at h = 0.0002 (the rounding of
+       ~1/h terms that nearly cancel); the model 8e-5 h^-2.4 ulps over-estimates
+       both by about 1.5x (docs/double-engine.md) */
+    /* ... and at least the rounding of the terms' moduli, where they cancel
+       more than that model knows (U_theta at theta ~ 15 h, h = 1.7e-4: 4e-11
+       against the model's 2e-11; found by tests/t-double-planar.c) */
+    *err = cabs(*res) * 0x1p-52 * (4 + 8e-5 * pow(P->h, -2.4)) + cabs(prev)
+        + (quantity == CAPMOB_SELF ? 0.75 * P->b : 1) * tail;
+    if (quantity != CAPMOB_SELF && *err < 0x1p-52 * absum)
+        *err = 0x1p-52 * absum;
+    return isfinite(creal(*res)) && isfinite(cimag(*res)) ? CAPMOB_OK : CAPMOB_ERR_SINGULAR;
+}
+
+/* e^z E_s(z) in quadruple precision (libquadmath), for the planar bending
+   formula: its terms cancel like betaB^4 at large betaB, which double cannot
+   afford (docs/double-engine.md) */
+typedef __complex128 cq;
+
+static cq
+_eexpint_q(int s, cq z)
+{
+    cq r;
+    int k;
+    if (cabsq(z) < 2.0Q)
+    {
+        cq sum = 0, term = -z, e1;
+        for (k = 1; k < 400; k++)
+        {
+            sum += term / k;
+            term *= -z / (k + 1);
+            if (cabsq(term) < 1e-36Q * cabsq(sum))
+                break;
+        }
+        e1 = -0.577215664901532860606512090082402431Q - clogq(z) - sum;
+        r = e1 * cexpq(z);
+        for (k = 1; k < s; k++)
+            r = (1.0Q - z * r) / k;
+        return r;
+    }
+    {
+        cq f = z + s, C = f, D = 0, del;
+        for (k = 1; k < 1000000; k++)
+        {
+            __float128 ak = -(__float128) k * (s + k - 1);
+            cq bk = z + s + 2.0Q * k;
+            D = bk + ak * D;
+            D = 1.0Q / D;
+            C = bk + ak / C;
+            del = C * D;
+            f *= del;
+            if (cabsq(del - 1) < 1e-34Q)
+                break;
+        }
+        return 1.0Q / f;
+    }
+}
+
+static double complex
+_planar_bending_q(double bh, double bB_d)
+{
+    __float128 bB = bB_d, s3 = sqrtq(3.0Q);
+    cq I_q = __extension__ 1.0iQ;
+    cq z = bB * (-0.5Q + I_q * s3 / 2), f1, f2, fm, acc, r;
+    f1 = _eexpint_q(1, -I_q * conjq(z));
+    f2 = _eexpint_q(1, -I_q * z);
+    fm = _eexpint_q(1, -I_q * bB);
+    acc = (bB * bB / 12 + I_q * bB / 6 + 1.0Q / 6) * (f1 + f2)
+        + s3 / 6 * (bB + I_q) * (f1 - f2) + 5 * I_q / (2 * bB)
+        + (bB * bB / 12 - I_q * bB / 3 - 1.0Q / 3) * fm;
+    r = 3 * I_q * bB / 8 * bh * acc;
+    return (double) crealq(r) + I * (double) cimagq(r);
+}
+
+static void
+_params(dpar_t *P, const capmob_point_t p)
+{
+    fmpq_t t;
+    double pi = 3.14159265358979323846;
+    fmpq_init(t);
+    memset(P, 0, sizeof(*P));
+    P->b = fmpq_get_d(p->b);
+    P->h = fmpq_get_d(p->h);
+    P->C = fmpq_get_d(p->C);
+    fmpq_add_si(t, p->h, 1);
+    fmpq_inv(t, t);
+    P->x = fmpq_get_d(t);
+    fmpq_mul(t, t, t);
+    P->y = fmpq_get_d(t);
+    fmpq_sub_si(t, t, 1);
+    fmpq_neg(t, t);
+    P->u = fmpq_get_d(t);                     /* 1 - x^2 from the exact rational: no cancellation */
+    P->ainf = p->alpha_inf;
+    P->binf = p->alphaB_inf;
+    P->alpha = fmpq_get_d(p->alpha_re) + I * fmpq_get_d(p->alpha_im);
+    P->alphaB = fmpq_get_d(p->alphaB_re) + I * fmpq_get_d(p->alphaB_im);
+    if (p->over_pi)
+    {
+        P->alpha /= pi;
+        P->alphaB /= pi;
+    }
+    P->shear = P->ainf || P->alpha != 0;
+    P->bend = P->binf || P->alphaB != 0;
+    P->real = (P->ainf || cimag(P->alpha) == 0) && (P->binf || cimag(P->alphaB) == 0);
+    if (fmpq_is_zero(p->theta))
+        P->ct = 1, P->st = 0, P->pole = 1;
+    else if (p->theta_pi && fmpq_is_one(p->theta))
+        P->ct = -1, P->st = 0, P->pole = 1;
+    else
+    {
+        double th = fmpq_get_d(p->theta) * (p->theta_pi ? pi : 1);
+        P->ct = cos(th);
+        P->st = sin(th);
+    }
+    fmpq_clear(t);
+}
+
+double complex
+capmob_d_eval(int quantity, const capmob_point_t p, double *err, long *terms, int *status)
+{
+    dpar_t P;
+    double complex r = 0;
+    double e = 0;
+    long nt = 0;
+    int st = CAPMOB_OK;
+    _params(&P, p);
+    if (quantity == CAPMOB_PAIR)
+    {
+        /* (3/2) x - (x^3/2)(3+s)/(5+s), s = (1+2C) alpha; alpha = inf: 3x/2 - x^3/2 */
+        double x3 = P.x * P.x * P.x;
+        if (P.ainf)
+            r = 1.5 * P.x - 0.5 * x3;
+        else
+        {
+            double complex s = (1 + 2 * P.C) * P.alpha;
+            r = 1.5 * P.x - 0.5 * x3 * (3 + s) / (5 + s);
+        }
+        e = 4 * 0x1p-53 * cabs(r);
+    }
+    else if (quantity == CAPMOB_PLANAR_SELF)
+    {
+        double bh = P.b / P.h, beta = 0, bB = 0;
+        int sh = p->has_beta, be = p->has_betaB || (p->has_EB && !fmpq_is_zero(p->EB));
+        if (p->phys)
+        {
+            double w = fmpq_get_d(p->freq) * (p->freq_is_f ? 2 * 3.14159265358979323846 : 1);
+            double ht = P.h * fmpq_get_d(p->a), eta = fmpq_get_d(p->eta);
+            sh = !fmpq_is_zero(p->kS);
+            be = !fmpq_is_zero(p->kB);
+            if (sh)
+                beta = 12 * eta * w * ht / ((1 + P.C) * fmpq_get_d(p->kS));
+            if (be)
+                bB = 2 * ht * cbrt(4 * eta * w / fmpq_get_d(p->kB));
+        }
+        else
+        {
+            if (sh)
+                beta = fmpq_get_d(p->beta);
+            if (p->has_betaB)
+                bB = fmpq_get_d(p->betaB);
+            else if (be)
+                bB = cbrt(8 * fmpq_get_d(p->beta) * (1 + P.C) / (3 * fmpq_get_d(p->EB)));
+        }
+        if (sh)
+            r += -9.0 / 16 * bh * _capmob_d_eexpint(4, I * beta);
+        if (be)
+            r += _planar_bending_q(bh, bB);
+        e = 64 * 0x1p-53 * cabs(r);
+    }
+    else if ((quantity == CAPMOB_UTHETA && P.pole) || (quantity == CAPMOB_SELF && !P.shear && !P.bend))
+        r = 0;
+    else
+        st = _series(&r, &e, &nt, quantity, &P, 100000000);
+    if (P.real && quantity != CAPMOB_PLANAR_SELF)
+        r = creal(r);                         /* a real system gives a real value */
+    if (err != NULL)
+        *err = e;
+    if (terms != NULL)
+        *terms = nt;
+    if (status != NULL)
+        *status = st;
+    return r;
+}
+
+double complex
+capmob_d_self(double b, double h, double C, double complex alpha, double complex alphaB)
+{
+    dpar_t P;
+    double complex r;
+    double e;
+    long nt;
+    memset(&P, 0, sizeof(P));
+    P.b = b; P.h = h; P.C = C;
+    P.x = 1 / (1 + h);
+    P.y = P.x * P.x;
+    P.u = h * (2 + h) * P.y;                  /* 1 - x^2 without cancellation */
+    P.alpha = alpha;
+    P.alphaB = alphaB;
+    P.shear = alpha != 0;
+    P.bend = alphaB != 0;
+    if (!P.shear && !P.bend)
+        return 0;
+    _series(&r, &e, &nt, CAPMOB_SELF, &P, 100000000);
+    return r;
+}

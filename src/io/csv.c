@@ -1,0 +1,162 @@
+/* RFC 4180 reading (see csv.h). */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "io/csv.h"
+
+/* split one record starting at *p; returns the fields (malloc'ed), sets *n,
+   advances *p past the record end; -1 on an unterminated quote */
+static char **
+_record(const char **p, size_t *n, int *err)
+{
+    size_t cap = 16, k = 0, blen;
+    char **f = malloc(cap * sizeof(char *)), *buf;
+    const char *s = *p;
+    *err = 0;
+    for (;;)
+    {
+        blen = 0;
+        buf = malloc(strlen(s) + 1);
+        if (*s == '"')
+        {
+            s++;
+            for (;;)
+            {
+                if (*s == '\0')
+                {
+                    *err = 1;
+                    break;
+                }
+                if (*s == '"' && s[1] == '"')
+                    buf[blen++] = '"', s += 2;
+                else if (*s == '"')
+                {
+                    s++;
+                    break;
+                }
+                else
+                    buf[blen++] = *s++;
+            }
+        }
+        while (*s != ',' && *s != '\n' && *s != '\r' && *s != '\0')
+            buf[blen++] = *s++;
+        buf[blen] = '\0';
+        if (k == cap)
+            f = realloc(f, (cap *= 2) * sizeof(char *));
+        f[k++] = buf;
+        if (*err || *s != ',')
+            break;
+        s++;
+    }
+    if (*s == '\r')
+        s++;
+    if (*s == '\n')
+        s++;
+    *p = s;
+    *n = k;
+    return f;
+}
+
+int
+csv_read(csv_table_t *t, const char *path, char *msg, size_t len)
+{
+    FILE *fp = fopen(path, "rb");
+    char *data;
+    const char *p;
+    long size;
+    size_t n, cap = 64, line = 1;
+    int err;
+
+    memset(t, 0, sizeof(*t));
+    if (fp == NULL)
+        return snprintf(msg, len, "%s: cannot open", path), -1;
+    fseek(fp, 0, SEEK_END);
+    size = ftell(fp);
+    fseek(fp, 0, SEEK_SET);
+    data = malloc(size + 1);
+    if (fread(data, 1, size, fp) != (size_t) size)
+    {
+        fclose(fp);
+        free(data);
+        return snprintf(msg, len, "%s: read error", path), -1;
+    }
+    fclose(fp);
+    data[size] = '\0';
+    if ((long) strlen(data) != size)
+    {
+        free(data);
+        return snprintf(msg, len, "%s: not a text file (it has NUL bytes)", path), -1;
+    }
+    p = data;
+    if (*p == '\0')
+    {
+        free(data);
+        return snprintf(msg, len, "%s: empty file, no header", path), -1;
+    }
+    t->header = _record(&p, &t->ncols, &err);
+    if (err)
+    {
+        free(data);
+        return snprintf(msg, len, "%s:1: unterminated quote", path), -1;
+    }
+    t->cell = malloc(cap * sizeof(char **));
+    while (*p != '\0')
+    {
+        char **r;
+        line++;
+        if (*p == '\n' || (*p == '\r' && p[1] == '\n'))
+        {
+            p += (*p == '\r') + 1;            /* a blank line */
+            continue;
+        }
+        r = _record(&p, &n, &err);
+        if (err || n != t->ncols)
+        {
+            size_t i;
+            for (i = 0; i < n; i++)
+                free(r[i]);
+            free(r);
+            free(data);
+            snprintf(msg, len, err ? "%s:%zu: unterminated quote" : "%s:%zu: %zu fields, the header has %zu",
+                     path, line, n, t->ncols);
+            if (err)
+                snprintf(msg, len, "%s:%zu: unterminated quote", path, line);
+            csv_free(t);
+            return -1;
+        }
+        if (t->nrows == cap)
+            t->cell = realloc(t->cell, (cap *= 2) * sizeof(char **));
+        t->cell[t->nrows++] = r;
+    }
+    free(data);
+    return 0;
+}
+
+void
+csv_free(csv_table_t *t)
+{
+    size_t i, j;
+    if (t->cell != NULL)
+        for (i = 0; i < t->nrows; i++)
+        {
+            for (j = 0; j < t->ncols; j++)
+                free(t->cell[i][j]);
+            free(t->cell[i]);
+        }
+    free(t->cell);
+    if (t->header != NULL)
+        for (j = 0; j < t->ncols; j++)
+            free(t->header[j]);
+    free(t->header);
+    memset(t, 0, sizeof(*t));
+}
+
+long
+csv_column(const csv_table_t *t, const char *name)
+{
+    size_t j;
+    for (j = 0; j < t->ncols; j++)
+        if (!strcmp(t->header[j], name))
+            return (long) j;
+    return -1;
+}

@@ -1,0 +1,663 @@
+/* Scene files (docs/scenes.md), parsed with inih.
+
+   [scene]
+   quantities = self, pair          ; what to compute
+   digits = 20                      ; or rel_tol = ..., abs_tol = ...
+   [grid]                           ; one or more grids: [grid], [grid shear], ...
+   b = 1/10, 1/100                  ; a list of exact numbers
+   h_over_b = 2                     ; h = 2b
+   beta = log 1e-3 1e3 61           ; log START STOP COUNT, or lin START STOP COUNT
+   model = bending                  ; with beta + EB: bending only (or shear, both)
+
+   inih reads the file through a line-counting reader, so that every message
+   can name the line. */
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <ini.h>
+#include "io/scene.h"
+
+static const char *grid_keys[] = {
+    "b", "h", "h_over_b", "C", "alpha", "beta", "alphaB", "EB", "betaB", "theta", "phase",
+    "a", "eta", "kS", "kB", "omega", "f", "model", "quantities", NULL
+};
+
+typedef struct
+{
+    scene_t *s;
+    const char *text;
+    size_t pos;
+    int line;
+    int failed;
+    char *msg;
+    size_t len;
+    int grid_index;             /* current [grid] section, -1 in [scene] */
+    int in_scene;
+    int seen_tol;
+}
+parse_ctx_t;
+
+/* the line-counting reader: one line per call, as fgets */
+static char *
+_reader(char *str, int num, void *stream)
+{
+    parse_ctx_t *c = stream;
+    int k = 0;
+    if (c->text[c->pos] == '\0')
+        return NULL;
+    while (k < num - 1 && c->text[c->pos] != '\0')
+    {
+        char ch = c->text[c->pos++];
+        str[k++] = ch;
+        if (ch == '\n')
+            break;
+    }
+    str[k] = '\0';
+    c->line++;
+    return str;
+}
+
+static int
+_fail(parse_ctx_t *c, const char *fmt, const char *a, const char *b)
+{
+    char m[400];
+    snprintf(m, sizeof(m), fmt, a, b);
+    snprintf(c->msg, c->len, "%s:%d: %s", c->s->path, c->line, m);
+    c->failed = 1;
+    return 0;
+}
+
+static char *
+_trim(char *s)
+{
+    char *e;
+    while (*s == ' ' || *s == '\t')
+        s++;
+    e = s + strlen(s);
+    while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r'))
+        *--e = '\0';
+    return s;
+}
+
+/* exact decimal of the rational q, or p/q when it has none */
+static void
+_fmpq_str(char *out, size_t len, const fmpq_t q)
+{
+    char *s = fmpq_get_str(NULL, 10, q);
+    snprintf(out, len, "%s", s);
+    flint_free(s);
+}
+
+/* a value list: "v1, v2, ...", "lin A B N", "log A B N" */
+static int
+_values(parse_ctx_t *c, scene_grid_t *g, int k, const char *key, const char *value)
+{
+    char buf[1024], *tok, *save = NULL, m[200];
+    int is_angle = !strcmp(key, "theta") || !strcmp(key, "phase");
+    snprintf(buf, sizeof(buf), "%s", value);
+    g->nvals[k] = 0;
+    g->vals[k] = NULL;
+    if (!strncmp(buf, "lin ", 4) || !strncmp(buf, "log ", 4))
+    {
+        int lg = buf[1] == 'o';
+        char *a = strtok_r(buf + 4, " \t", &save), *b = strtok_r(NULL, " \t", &save),
+             *n = strtok_r(NULL, " \t", &save), *extra = strtok_r(NULL, " \t", &save);
+        fmpq_t qa, qb, q;
+        long count, i;
+        char *end;
+        int pi_a, pi_b;
+        if (a == NULL || b == NULL || n == NULL || extra != NULL)
+            return _fail(c, "key '%s': '%s' is not 'lin START STOP COUNT' or 'log START STOP COUNT'", key, value);
+        count = strtol(n, &end, 10);
+        if (*end != '\0' || count < 1 || count > 100000)
+            return _fail(c, "key '%s': COUNT '%s' must be a whole number from 1 to 100000", key, n);
+        pi_a = strstr(a, "pi") != NULL;
+        pi_b = strstr(b, "pi") != NULL;
+        fmpq_init(qa); fmpq_init(qb); fmpq_init(q);
+        if ((pi_a || pi_b) && is_angle && !lg)
+        {
+            /* an angle range in units of pi: START and STOP as multiples of pi */
+            char sa[128], sb[128];
+            snprintf(sa, sizeof(sa), "%s", a);
+            snprintf(sb, sizeof(sb), "%s", b);
+            if (pi_a) { char *p = strstr(sa, "pi"); memmove(p, p + 2, strlen(p + 2) + 1); if (sa[0] == '\0' || !strcmp(sa, "*")) strcpy(sa, "1"); }
+            if (pi_b) { char *p = strstr(sb, "pi"); memmove(p, p + 2, strlen(p + 2) + 1); if (sb[0] == '\0' || !strcmp(sb, "*")) strcpy(sb, "1"); }
+            {
+                size_t la = strlen(sa), lb = strlen(sb);
+                if (la && sa[la - 1] == '*') sa[la - 1] = '\0';
+                if (lb && sb[lb - 1] == '*') sb[lb - 1] = '\0';
+            }
+            if ((pi_a && capmob_parse_rational(qa, sa, m, sizeof(m))) || (pi_b && capmob_parse_rational(qb, sb, m, sizeof(m)))
+                || (!pi_a && (capmob_parse_rational(qa, a, m, sizeof(m)) || !fmpq_is_zero(qa)))
+                || (!pi_b && (capmob_parse_rational(qb, b, m, sizeof(m)) || !fmpq_is_zero(qb))))
+            {
+                fmpq_clear(qa); fmpq_clear(qb); fmpq_clear(q);
+                return _fail(c, "key '%s': the range '%s' mixes multiples of pi with other numbers", key, value);
+            }
+        }
+        else if (capmob_parse_rational(qa, a, m, sizeof(m)) || capmob_parse_rational(qb, b, m, sizeof(m)))
+        {
+            fmpq_clear(qa); fmpq_clear(qb); fmpq_clear(q);
+            return _fail(c, "key '%s': %s", key, m);
+        }
+        if (count > 1 && fmpq_cmp(qa, qb) >= 0)
+        {
+            fmpq_clear(qa); fmpq_clear(qb); fmpq_clear(q);
+            return _fail(c, "key '%s': the range '%s' has a non-positive step (START must be below STOP)", key, value);
+        }
+        if (lg && fmpq_sgn(qa) <= 0)
+        {
+            fmpq_clear(qa); fmpq_clear(qb); fmpq_clear(q);
+            return _fail(c, "key '%s': a log range needs START > 0, not '%s'", key, a);
+        }
+        g->vals[k] = malloc(count * sizeof(char *));
+        for (i = 0; i < count; i++)
+        {
+            char v[160];
+            if (lg)
+            {
+                /* 6 significant digits, exact end points: each value is exactly what is printed */
+                if (i == 0 || i == count - 1)
+                    snprintf(v, sizeof(v), "%s", i == 0 ? a : b);
+                else
+                {
+                    double la = log10(fmpq_get_d(qa)), lb = log10(fmpq_get_d(qb));
+                    snprintf(v, sizeof(v), "%.6g", pow(10, la + (lb - la) * i / (count - 1)));
+                }
+            }
+            else
+            {
+                /* exact: A + i (B - A)/(N - 1) */
+                fmpq_sub(q, qb, qa);
+                if (count > 1)
+                {
+                    fmpq_mul_si(q, q, i);
+                    fmpz_mul_si(fmpq_denref(q), fmpq_denref(q), count - 1);
+                    fmpq_canonicalise(q);
+                }
+                else
+                    fmpq_zero(q);
+                fmpq_add(q, q, qa);
+                if ((pi_a || pi_b) && is_angle)
+                {
+                    char t[128];
+                    _fmpq_str(t, sizeof(t), q);
+                    if (fmpq_is_zero(q))
+                        snprintf(v, sizeof(v), "0");
+                    else
+                        snprintf(v, sizeof(v), "%s*pi", t);
+                }
+                else
+                    _fmpq_str(v, sizeof(v), q);
+            }
+            g->vals[k][i] = strdup(v);
+        }
+        g->nvals[k] = count;
+        fmpq_clear(qa); fmpq_clear(qb); fmpq_clear(q);
+        return 1;
+    }
+    /* a list, split on commas; so a complex alpha is written with a space, "1 -2" */
+    g->vals[k] = malloc((strlen(buf) + 2) * sizeof(char *));
+    for (tok = buf; tok != NULL; )
+    {
+        char *comma = strchr(tok, ','), *t, *sp;
+        if (comma != NULL)
+            *comma = '\0';
+        t = _trim(tok);
+        if (*t == '\0')
+            return _fail(c, "key '%s': an empty value in the list '%s'", key, value);
+        if ((!strcmp(key, "alpha") || !strcmp(key, "alphaB")) && (sp = strchr(t, ' ')) != NULL)
+        {
+            *sp = ',';                         /* "1 -2" is the complex 1 - 2i */
+            memmove(sp + 1, _trim(sp + 1), strlen(_trim(sp + 1)) + 1);
+        }
+        g->vals[k][g->nvals[k]++] = strdup(t);
+        tok = comma ? comma + 1 : NULL;
+    }
+    (void) save;
+    if (g->nvals[k] == 0)
+        return _fail(c, "key '%s': an empty grid", key, "");
+    return 1;
+}
+
+static int
+_handler(void *user, const char *section, const char *name, const char *value)
+{
+    parse_ctx_t *c = user;
+    scene_t *s = c->s;
+    char m[200];
+    int i;
+    if (c->failed)
+        return 0;
+    if (!strcmp(section, "scene"))
+    {
+        if (!strcmp(name, "quantities"))
+        {
+            char buf[512], *tok, *save = NULL;
+            snprintf(buf, sizeof(buf), "%s", value);
+            s->nquantities = 0;
+            s->quantities_line = c->line;
+            for (tok = strtok_r(buf, ", \t", &save); tok != NULL; tok = strtok_r(NULL, ", \t", &save))
+            {
+                int q = capmob_quantity_from_name(tok);
+                if (q < 0)
+                    return _fail(c, "key 'quantities': unknown quantity '%s' (self, pair, ur, utheta, planar-self)", tok, "");
+                for (i = 0; i < s->nquantities; i++)
+                    if (s->quantity[i] == q)
+                        return _fail(c, "key 'quantities': '%s' is listed twice", tok, "");
+                s->quantity[s->nquantities++] = q;
+            }
+            if (s->nquantities == 0)
+                return _fail(c, "key 'quantities': no quantity", "", "");
+            return 1;
+        }
+        if (!strcmp(name, "digits") || !strcmp(name, "rel_tol") || !strcmp(name, "abs_tol")
+            || !strcmp(name, "method"))
+        {
+            char opt[32], *argv[2];
+            int j = 0;
+            snprintf(opt, sizeof(opt), "--%s", !strcmp(name, "digits") ? "digits"
+                     : !strcmp(name, "rel_tol") ? "rel-tol" : !strcmp(name, "method") ? "method" : "abs-tol");
+            argv[0] = opt;
+            argv[1] = (char *) value;
+            if (io_opts_parse_argv(&s->opts, 2, argv, &j, m, sizeof(m)) != 0)
+                return _fail(c, "key '%s': %s", name, m);
+            snprintf(s->tol_desc + strlen(s->tol_desc), sizeof(s->tol_desc) - strlen(s->tol_desc),
+                     "%s%s = %s", s->tol_desc[0] ? ", " : "", name, value);
+            return 1;
+        }
+        if (!strcmp(name, "name") || !strcmp(name, "description") || !strcmp(name, "figure"))
+            return 1;
+        return _fail(c, "unknown key '%s' in [scene] (quantities, digits, rel_tol, abs_tol, method, name, description, figure)", name, "");
+    }
+    if (!strncmp(section, "grid", 4) && (section[4] == '\0' || section[4] == ' '))
+    {
+        scene_grid_t *g;
+        int k;
+        if (s->ngrids == 0 || strcmp(s->grid[s->ngrids - 1].name, section))
+        {
+            for (i = 0; i < s->ngrids; i++)
+                if (!strcmp(s->grid[i].name, section))
+                    return _fail(c, "section [%s] appears twice", section, "");
+            if (s->ngrids >= SCENE_MAX_GRIDS)
+                return _fail(c, "too many grid sections (at most 16)", "", "");
+            snprintf(s->grid[s->ngrids].name, sizeof(s->grid[0].name), "%s", section);
+            s->ngrids++;
+        }
+        g = s->grid + s->ngrids - 1;
+        for (i = 0; grid_keys[i] != NULL && strcmp(grid_keys[i], name); i++)
+            ;
+        if (grid_keys[i] == NULL)
+            return _fail(c, "unknown key '%s' (b, h, h_over_b, C, alpha, beta, alphaB, EB, betaB, theta, phase, "
+                         "a, eta, kS, kB, omega, f, model, quantities)", name, "");
+        for (k = 0; k < g->nkeys; k++)
+            if (!strcmp(g->key[k], name))
+                return _fail(c, "key '%s' is given twice in [%s]", name, section);
+        if (g->nkeys >= SCENE_MAX_KEYS)
+            return _fail(c, "too many keys in [%s]", section, "");
+        k = g->nkeys++;
+        snprintf(g->key[k], sizeof(g->key[k]), "%s", name);
+        g->line[k] = c->line;
+        if (!strcmp(name, "model") || !strcmp(name, "quantities"))
+        {
+            int v;
+            if (!_values(c, g, k, name, value))
+                return 0;
+            for (v = 0; v < g->nvals[k]; v++)
+                if (name[0] == 'm' ? (strcmp(g->vals[k][v], "shear") && strcmp(g->vals[k][v], "bending")
+                                      && strcmp(g->vals[k][v], "both"))
+                                   : capmob_quantity_from_name(g->vals[k][v]) < 0)
+                    return _fail(c, name[0] == 'm' ? "key 'model': '%s' is not shear, bending or both"
+                                 : "key 'quantities': unknown quantity '%s'", g->vals[k][v], "");
+            if (name[0] == 'q' && g->only != NULL)
+                return _fail(c, "key 'quantities' is given twice in [%s]", section, "");
+            if (name[0] == 'q')
+            {
+                /* a grid for some quantities only: not a grid key, kept apart */
+                g->nkeys--;
+                g->only = g->vals[k];
+                g->nonly = g->nvals[k];
+                g->vals[k] = NULL;
+                g->nvals[k] = 0;
+            }
+            return 1;
+        }
+        return _values(c, g, k, name, value);
+    }
+    return _fail(c, "unknown section [%s] (scene, grid, grid NAME)", section, "");
+}
+
+int
+scene_read(scene_t *s, const char *path, char *msg, size_t len)
+{
+    FILE *fp;
+    long size;
+    char *text;
+    int r;
+
+    memset(s, 0, sizeof(*s));
+    fp = fopen(path, "rb");
+    if (fp == NULL)
+        return snprintf(msg, len, "%s: cannot open the scene file", path), -1;
+    fseek(fp, 0, SEEK_END);
+    size = ftell(fp);
+    fseek(fp, 0, SEEK_SET);
+    if (size < 0 || size > (1 << 20))
+    {
+        fclose(fp);
+        return snprintf(msg, len, "%s: not a scene file (over 1 MiB)", path), -1;
+    }
+    text = malloc(size + 1);
+    if ((long) fread(text, 1, size, fp) != size)
+    {
+        fclose(fp);
+        free(text);
+        return snprintf(msg, len, "%s: read error", path), -1;
+    }
+    fclose(fp);
+    text[size] = '\0';
+    r = scene_read_text(s, path, text, size, msg, len);
+    free(text);
+    return r;
+}
+
+int
+scene_read_text(scene_t *s, const char *label, const char *text, size_t size, char *msg, size_t len)
+{
+    parse_ctx_t c;
+    size_t i;
+    int r;
+    const char *path = label;
+
+    memset(s, 0, sizeof(*s));
+    io_opts_init(&s->opts);
+    snprintf(s->path, sizeof(s->path), "%s", label);
+    s->text = malloc(size + 1);
+    memcpy(s->text, text, size);
+    s->text[size] = '\0';
+    for (i = 0; i < size; i++)
+    {
+        unsigned char ch = s->text[i];
+        if (ch == 0 || (ch < 32 && ch != '\n' && ch != '\r' && ch != '\t') || ch == 127)
+            return snprintf(msg, len, "%s: not a text file (byte %zu is 0x%02x)", path, i, ch), -1;
+    }
+    memset(&c, 0, sizeof(c));
+    c.s = s;
+    c.text = s->text;
+    c.msg = msg;
+    c.len = len;
+    r = ini_parse_stream(_reader, &c, _handler, &c);
+    if (c.failed)
+        return -1;
+    if (r > 0)
+        return snprintf(msg, len, "%s:%d: not of the form key = value or [section]", path, r), -1;
+    if (r < 0)
+        return snprintf(msg, len, "%s: cannot be parsed", path), -1;
+    if (s->nquantities == 0)
+        return snprintf(msg, len, "%s: missing key 'quantities' in [scene]", path), -1;
+    if (s->ngrids == 0)
+        return snprintf(msg, len, "%s: no [grid] section: nothing to compute", path), -1;
+    if (s->tol_desc[0] == '\0')
+        snprintf(s->tol_desc, sizeof(s->tol_desc), "digits = 30 (default)");
+    return 0;
+}
+
+void
+scene_clear(scene_t *s)
+{
+    int g, k, i;
+    for (g = 0; g < s->ngrids; g++)
+        for (k = 0; k < s->grid[g].nkeys; k++)
+        {
+            for (i = 0; i < s->grid[g].nvals[k]; i++)
+                free(s->grid[g].vals[k][i]);
+            free(s->grid[g].vals[k]);
+        }
+    for (g = 0; g < s->ngrids; g++)
+    {
+        for (i = 0; i < s->grid[g].nonly; i++)
+            free(s->grid[g].only[i]);
+        free(s->grid[g].only);
+    }
+    free(s->text);
+    io_opts_clear(&s->opts);
+    memset(s, 0, sizeof(*s));
+}
+
+/* does the quantity use this grid key? (h_over_b sets h, which every
+   quantity uses; model shapes the membrane) */
+static int
+_uses(int quantity, const char *key)
+{
+    return !strcmp(key, "model") || !strcmp(key, "h_over_b") || io_key_used(quantity, key);
+}
+
+/* is this grid for the quantity? (a grid's own 'quantities' key restricts it) */
+static int
+_grid_for(const scene_grid_t *g, int quantity)
+{
+    int i;
+    if (g->nonly == 0)
+        return 1;
+    for (i = 0; i < g->nonly; i++)
+        if (capmob_quantity_from_name(g->only[i]) == quantity)
+            return 1;
+    return 0;
+}
+
+/* the value of a table column for a grid row: h resolved from h_over_b */
+static int
+_resolved(char *out, size_t len, const scene_row_t *r, const char *col)
+{
+    int i, hob = -1;
+    const char *b = NULL;
+    out[0] = '\0';
+    for (i = 0; i < r->n; i++)
+    {
+        if (!strcmp(r->key[i], col))
+        {
+            snprintf(out, len, "%s", r->val[i]);
+            return 1;
+        }
+        if (!strcmp(r->key[i], "h_over_b"))
+            hob = i;
+        if (!strcmp(r->key[i], "b"))
+            b = r->val[i];
+    }
+    if (!strcmp(col, "h") && hob >= 0 && b != NULL)
+    {
+        fmpq_t q, bq;
+        char m[200];
+        int ok;
+        fmpq_init(q); fmpq_init(bq);
+        ok = capmob_parse_rational(q, r->val[hob], m, sizeof(m)) == 0
+            && capmob_parse_rational(bq, b, m, sizeof(m)) == 0;
+        if (ok)
+        {
+            fmpq_mul(q, q, bq);
+            _fmpq_str(out, len, q);
+        }
+        fmpq_clear(q); fmpq_clear(bq);
+        return ok;
+    }
+    return 0;
+}
+
+int
+scene_row_point(capmob_point_t p, const scene_row_t *r, int quantity, const scene_t *s,
+                char *msg, size_t len)
+{
+    io_kv_t kv;
+    char m[400], args[SCENE_MAX_KEYS + 1][200], hval[128] = "", bval[128] = "";
+    const char *model = "";
+    int i, hob = -1, line = 0;
+
+    memset(&kv, 0, sizeof(kv));
+    for (i = 0; i < r->n; i++)
+    {
+        if (!strcmp(r->key[i], "model"))
+            model = r->val[i];
+        else if (!strcmp(r->key[i], "h_over_b"))
+            hob = i;
+        else if (!strcmp(r->key[i], "b"))
+            snprintf(bval, sizeof(bval), "%s", r->val[i]);
+    }
+    if (hob >= 0)
+    {
+        /* h = h_over_b * b, exactly */
+        fmpq_t q, bq;
+        fmpq_init(q); fmpq_init(bq);
+        if (capmob_parse_rational(q, r->val[hob], m, sizeof(m)) != 0 || bval[0] == '\0'
+            || capmob_parse_rational(bq, bval, m, sizeof(m)) != 0 || fmpq_sgn(q) <= 0)
+        {
+            fmpq_clear(q); fmpq_clear(bq);
+            snprintf(msg, len, "%s:%d: key 'h_over_b': needs b and a number > 0", s->path, r->line[hob]);
+            return -1;
+        }
+        fmpq_mul(q, q, bq);
+        _fmpq_str(hval, sizeof(hval), q);
+        fmpq_clear(q); fmpq_clear(bq);
+    }
+    for (i = 0; i < r->n; i++)
+    {
+        if (!strcmp(r->key[i], "model") || !strcmp(r->key[i], "h_over_b"))
+            continue;
+        if (!io_key_used(quantity, r->key[i]))
+            continue;                         /* another quantity's key (b may only set h here) */
+        snprintf(args[i], sizeof(args[i]), "%s=%s", r->key[i], r->val[i]);
+        if (io_kv_add(&kv, args[i], m, sizeof(m)) != 0)
+            goto bad;
+    }
+    if (hob >= 0)
+    {
+        snprintf(args[r->n], sizeof(args[r->n]), "h=%s", hval);
+        if (io_kv_add(&kv, args[r->n], m, sizeof(m)) != 0)
+            goto bad;
+    }
+    if (io_point_from_kv(p, &kv, quantity, m, sizeof(m)) != 0)
+        goto bad;
+    /* the model: with beta + EB, keep one membrane part only */
+    if (!strcmp(model, "bending"))
+        fmpq_zero(p->alpha_re), fmpq_zero(p->alpha_im), p->alpha_inf = 0, p->has_beta = 0;
+    else if (!strcmp(model, "shear"))
+        fmpq_zero(p->alphaB_re), fmpq_zero(p->alphaB_im), p->alphaB_inf = 0, p->has_EB = 0, p->has_betaB = 0;
+    return 0;
+bad:
+    /* name the line of the key the message is about */
+    for (i = 0; i < r->n; i++)
+    {
+        char needle[40];
+        snprintf(needle, sizeof(needle), "'%s'", r->key[i]);
+        if (strstr(m, needle) != NULL || (!strcmp(r->key[i], "h_over_b") && strstr(m, "'h'") != NULL))
+        {
+            line = r->line[i];
+            break;
+        }
+    }
+    if (line == 0)
+        line = s->quantities_line;
+    snprintf(msg, len, "%s:%d: %s", s->path, line, m);
+    return -1;
+}
+
+void
+scene_row_values(char vals[][128], const scene_row_t *r, char cols[][32], int ncols)
+{
+    int j;
+    for (j = 0; j < ncols; j++)
+        _resolved(vals[j], 128, r, cols[j]);
+}
+
+int
+scene_rows(scene_row_t **rows, size_t *nrows, char cols[][32], int *ncols,
+           const scene_t *s, int quantity, char *msg, size_t len)
+{
+    size_t cap = 64, n = 0, i;
+    int g, k, j;
+    scene_row_t *out = malloc(cap * sizeof(scene_row_t));
+    char (*seen)[SCENE_MAX_COLS][128] = malloc(cap * sizeof(*seen));
+
+    /* columns: the resolved keys the quantity uses, in order of appearance */
+    *ncols = 0;
+    for (g = 0; g < s->ngrids; g++)
+        for (k = 0; k < s->grid[g].nkeys && _grid_for(s->grid + g, quantity); k++)
+        {
+            const char *key = s->grid[g].key[k];
+            int have = 0;
+            if (!_uses(quantity, key))
+                continue;
+            if (!strcmp(key, "h_over_b"))
+                key = "h";
+            for (j = 0; j < *ncols; j++)
+                have |= !strcmp(cols[j], key);
+            if (!have && *ncols < SCENE_MAX_COLS)
+                snprintf(cols[(*ncols)++], 32, "%s", key);
+        }
+
+    for (g = 0; g < s->ngrids; g++)
+    {
+        const scene_grid_t *G = s->grid + g;
+        int idx[SCENE_MAX_KEYS] = { 0 };
+        if (G->nkeys == 0 || !_grid_for(G, quantity))
+            continue;
+        for (;;)
+        {
+            scene_row_t r;
+            capmob_point_t p;
+            char vals[SCENE_MAX_COLS][128];
+            int bad, dup = 0;
+            memset(&r, 0, sizeof(r));
+            for (k = 0; k < G->nkeys; k++)
+            {
+                snprintf(r.key[r.n], 32, "%s", G->key[k]);
+                snprintf(r.val[r.n], 128, "%s", G->vals[k][idx[k]]);
+                r.line[r.n] = G->line[k];
+                r.n++;
+            }
+            capmob_point_init(p);
+            bad = scene_row_point(p, &r, quantity, s, msg, len);
+            capmob_point_clear(p);
+            if (bad)
+            {
+                free(out);
+                free(seen);
+                return -1;
+            }
+            /* rows that differ only in keys the quantity does not use are one row */
+            scene_row_values(vals, &r, cols, *ncols);
+            for (i = 0; i < n && !dup; i++)
+            {
+                int same = 1;
+                for (j = 0; same && j < *ncols; j++)
+                    same = !strcmp(seen[i][j], vals[j]);
+                dup = same;
+            }
+            if (!dup)
+            {
+                if (n == cap)
+                {
+                    cap *= 2;
+                    out = realloc(out, cap * sizeof(scene_row_t));
+                    seen = realloc(seen, cap * sizeof(*seen));
+                }
+                memcpy(seen[n], vals, sizeof(vals));
+                out[n++] = r;
+            }
+            /* next index, last key fastest */
+            for (k = G->nkeys - 1; k >= 0; k--)
+            {
+                if (++idx[k] < G->nvals[k])
+                    break;
+                idx[k] = 0;
+            }
+            if (k < 0)
+                break;
+        }
+    }
+    free(seen);
+    *rows = out;
+    *nrows = n;
+    return 0;
+}

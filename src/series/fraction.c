@@ -1,0 +1,800 @@
+/* The self-mobility series (and U_r at the poles theta = 0, pi) in closed
+   form, at a cost that does not grow as xi -> 1.
+
+   For n >= 2 the general term is g_n = y^n F(n), y = x^2, with F = NUM/DEN
+   rational in n (tools/derive_series.py; the _u table, whose coefficients are
+   polynomials in u = 1 - y, so that the (1 - y) factors of the planar limit
+   carry no cancellation).  Divide, F = Q + R/DEN with deg R < deg DEN = d;
+   when the d roots rho_k of DEN are simple,
+
+       R/DEN = sum_k r_k / (n - rho_k),   r_k = R(rho_k) / DEN'(rho_k),
+
+   and for N0 >= 2
+
+       sum_{n>=N0} g_n = sum_j Q_j sum_{n>=N0} n^j y^n
+                         + sum_k r_k y^N0 Phi(y, 1, N0 - rho_k),
+
+   with Phi the Lerch transcendent sum_{m>=0} y^m/(m + a) (Arb's
+   acb_dirichlet_lerch_phi) and the power sums in closed form
+   (_capmob_sum_nk_geom).  Every root is enclosed with a proved isolation
+   (below), so each term is a ball function of an exact root evaluated on a
+   ball that contains it: the result encloses the exact tail with no
+   truncation.  Proofs in docs/fraction-sum.md. */
+
+#include <math.h>
+#include <stdlib.h>
+#include "acb_dirichlet.h"
+#include "acb_calc.h"
+#include "arb_hypgeom.h"
+#include "series/series.h"
+
+/* Encloses the roots of P, a polynomial of degree d >= 1 with ball
+   coefficients whose leading one excludes 0: each roots[k] contains exactly
+   one root of every polynomial in the family, and distinct k give disjoint
+   balls, so all roots are simple.  Returns 0 when that is not proved.
+
+   Inclusion: for a polynomial of degree d and any m with P'(m) != 0, the disk
+   |z - m| <= d |P(m)/P'(m)| holds a root (P'/P = sum_i 1/(m - z_i)).  The d
+   disks around the approximations, if pairwise disjoint, each hold at least
+   one root, hence exactly one. */
+static int
+_isolate_roots(acb_ptr roots, const acb_poly_t P, int have_initial, slong prec)
+{
+    slong d = acb_poly_degree(P), k, i;
+    acb_poly_t dP;
+    acb_t m, v, w;
+    mag_t num, den, r;
+    int ok = 1;
+
+    if (d < 1 || acb_contains_zero(P->coeffs + d))
+        return 0;
+    /* approximations (the Arb iteration reports its own isolation count;
+       capmob redoes the inclusion itself, below, so that the proof rests on
+       the theorem above only) */
+    if (have_initial)
+    {
+        acb_ptr init = _acb_vec_init(d);
+        for (k = 0; k < d; k++)
+            acb_get_mid(init + k, roots + k);
+        acb_poly_find_roots(roots, P, init, 20 * prec, prec);
+        _acb_vec_clear(init, d);
+    }
+    else
+        acb_poly_find_roots(roots, P, NULL, 20 * prec, prec);
+
+    acb_poly_init(dP); acb_init(m); acb_init(v); acb_init(w);
+    mag_init(num); mag_init(den); mag_init(r);
+    acb_poly_derivative(dP, P, prec);
+    for (k = 0; k < d && ok; k++)
+    {
+        /* a few Newton steps on the midpoint: the iteration above can stall
+           short of full accuracy (roots at 0, roots of very different size);
+           only the approximation changes, the proof below is unaffected */
+        acb_get_mid(m, roots + k);
+        for (i = 0; i < 3; i++)
+        {
+            acb_poly_evaluate(v, P, m, prec);
+            acb_poly_evaluate(w, dP, m, prec);
+            if (acb_contains_zero(w))
+                break;
+            acb_div(v, v, w, prec);
+            acb_sub(m, m, v, prec);
+            acb_get_mid(m, m);
+        }
+        acb_poly_evaluate(v, P, m, prec);
+        acb_poly_evaluate(w, dP, m, prec);
+        acb_get_mag(num, v);
+        acb_get_mag_lower(den, w);
+        if (mag_is_zero(den))
+        {
+            ok = 0;
+            break;
+        }
+        mag_div(r, num, den);
+        mag_mul_ui(r, r, d);
+        acb_set(roots + k, m);
+        acb_add_error_mag(roots + k, r);
+    }
+    for (k = 0; k < d && ok; k++)
+        for (i = k + 1; i < d && ok; i++)
+            if (acb_overlaps(roots + k, roots + i))
+                ok = 0;
+    acb_poly_clear(dP); acb_clear(m); acb_clear(v); acb_clear(w);
+    mag_clear(num); mag_clear(den); mag_clear(r);
+    return ok;
+}
+
+/* Phi(z, 1, a) = sum_{m>=0} z^m/(m + a) for 0 < z < 1 and a ball a that
+   contains no pole of Phi.  Arb's acb_dirichlet_lerch_phi gives no finite
+   enclosure for an inexact a in parts of the range, so it is called at the
+   midpoint a_m and the mean value theorem covers the rest:
+   |Phi(a) - Phi(a_m)| <= |a - a_m| sup |dPhi/da|, dPhi/da = -sum z^m/(m+a)^2,
+   and over the ball, with sigma <= Re a and s <= |Im a|,
+       sum_m 1/|m + a|^2 <= 1/sigma^2 + 1/sigma              (sigma > 0),
+       sum_m 1/|m + a|^2 <= (pi/s) coth(pi s) <= pi/s + 1/s^2  (s > 0)
+   (docs/fraction-sum.md).  Returns 0 when neither holds. */
+static int
+_lerch_phi_1(acb_t res, const acb_t z, const acb_t a, slong prec)
+{
+    acb_t one, am;
+    arb_t t;
+    mag_t r, M, s;
+    int ok = 1;
+    acb_init(one); acb_init(am); arb_init(t); mag_init(r); mag_init(M); mag_init(s);
+    if (arb_is_positive(acb_realref(a)))
+    {
+        /* 1/sigma^2 + 1/sigma, upwards */
+        mag_t u;
+        mag_init(u);
+        arb_get_mag_lower(s, acb_realref(a));
+        mag_one(u);
+        mag_div(u, u, s);
+        mag_mul(M, u, u);
+        mag_add(M, M, u);
+        mag_clear(u);
+    }
+    else
+    {
+        arb_get_mag_lower(s, acb_imagref(a));
+        if (mag_is_zero(s))
+            ok = 0;
+        else
+        {
+            mag_t u;
+            mag_init(u);
+            mag_one(u);
+            mag_div(u, u, s);                 /* 1/s, upwards */
+            mag_mul(M, u, u);
+            mag_set_ui_2exp_si(r, 13, -2);    /* 13/4 > pi, exactly */
+            mag_mul(u, u, r);
+            mag_add(M, M, u);
+            mag_clear(u);
+        }
+    }
+    if (ok)
+    {
+        acb_one(one);
+        acb_get_mid(am, a);
+        if (arb_is_negative(acb_realref(z)))
+        {
+            /* z = -w, w > 0: Arb's Lerch gives no enclosure there for some
+               a (large negative Re a); split the series into even and odd m:
+               Phi(-w, 1, a) = Phi(w^2, 1, a/2)/2 - (w/2) Phi(w^2, 1, (a+1)/2) */
+            acb_t w2, a2, t;
+            acb_init(w2); acb_init(a2); acb_init(t);
+            acb_sqr(w2, z, prec);
+            acb_mul_2exp_si(a2, am, -1);
+            acb_dirichlet_lerch_phi(res, w2, one, a2, prec);
+            acb_add_ui(a2, am, 1, ARF_PREC_EXACT);    /* exact, as am: see above */
+            acb_mul_2exp_si(a2, a2, -1);
+            acb_dirichlet_lerch_phi(t, w2, one, a2, prec);
+            acb_mul(t, t, z, prec);           /* z = -w */
+            acb_add(res, res, t, prec);
+            acb_mul_2exp_si(res, res, -1);
+            acb_clear(w2); acb_clear(a2); acb_clear(t);
+        }
+        else
+            acb_dirichlet_lerch_phi(res, z, one, am, prec);
+        mag_hypot(r, arb_radref(acb_realref(a)), arb_radref(acb_imagref(a)));
+        mag_mul(r, r, M);
+        acb_add_error_mag(res, r);
+        ok = acb_is_finite(res);
+    }
+    acb_clear(one); acb_clear(am); arb_clear(t); mag_clear(r); mag_clear(M); mag_clear(s);
+    return ok;
+}
+
+/* The first index of the closed-form tail: 2, or further, so that every
+   pole near the real axis (|Im rho| < 1/4) has Re(N0 - rho) >= 5/4 and no
+   Lerch argument N0 - rho is close to a pole of Phi; at most max_N0. */
+static slong
+_choose_N0(acb_srcptr roots, slong d, slong max_N0)
+{
+    slong k, N0 = 2;
+    for (k = 0; k < d; k++)
+    {
+        double re = arf_get_d(arb_midref(acb_realref(roots + k)), ARF_RND_NEAR);
+        double im = arf_get_d(arb_midref(acb_imagref(roots + k)), ARF_RND_NEAR);
+        if (fabs(im) < 0.25 && re > N0 - 1.25)
+        {
+            if (!(re < max_N0))
+                return -1;
+            N0 = FLINT_MAX(N0, (slong) ceil(re + 1.25));
+        }
+    }
+    return N0;
+}
+
+#define MAX_N0 100000
+
+/* Bits lost to clusters of poles: a pair of poles at distance delta has
+   residues of size about 1/delta that cancel, and its roots, residues and
+   their products with the Lerch values each lose about log2(1/delta) bits;
+   measured losses at b = 1e-3 .. 1e-8 stay below 4 log2(1/delta) (from the
+   closest pair of approximate roots).  A guess only: the result's radius is
+   what is checked. */
+static slong
+_cluster_guard(acb_srcptr roots, slong d)
+{
+    slong k, i;
+    double dmin = 1.0;
+    for (k = 0; k < d; k++)
+        for (i = k + 1; i < d; i++)
+        {
+            double dr = arf_get_d(arb_midref(acb_realref(roots + k)), ARF_RND_NEAR)
+                - arf_get_d(arb_midref(acb_realref(roots + i)), ARF_RND_NEAR);
+            double di = arf_get_d(arb_midref(acb_imagref(roots + k)), ARF_RND_NEAR)
+                - arf_get_d(arb_midref(acb_imagref(roots + i)), ARF_RND_NEAR);
+            double dd = sqrt(dr * dr + di * di);
+            if (dd < dmin)
+                dmin = dd;
+        }
+    if (!(dmin > 1e-300))
+        return 2000;
+    return (slong) ceil(-4 * log2(dmin));
+}
+
+/* NUM and DEN of a _u table at working precision wp */
+static void
+_fraction_polys(acb_poly_t num, acb_poly_t den, arb_t u, const capmob_series_table_t *tab,
+                const capmob_params_t par, slong wp)
+{
+    int top_a = _capmob_table_degree_alpha(tab->den, tab->den_len);
+    int top_b = _capmob_table_degree_alphaB(tab->den, tab->den_len);
+    /* u = 1 - y = h (2 + h) y, without cancellation */
+    arb_add_ui(u, par->h, 2, wp);
+    arb_mul(u, u, par->h, wp);
+    arb_mul(u, u, par->y, wp);
+    _capmob_table_poly_var(num, tab->num, tab->num_len, par, top_a, top_b, u, wp);
+    _capmob_table_poly_var(den, tab->den, tab->den_len, par, top_a, top_b, u, wp);
+}
+
+/* W_n of the deformation series at cos(theta) = c: P_n(c) for U_r,
+   dP_n/dtheta = -sin(theta) P_n'(c) for U_theta */
+static void
+_legendre_w(arb_t w, int quantity, slong n, const capmob_params_t par, slong prec)
+{
+    arb_t P, dP;
+    arb_init(P); arb_init(dP);
+    arb_hypgeom_legendre_p_ui(P, dP, n, par->cos_theta, prec);
+    if (quantity == CAPMOB_UR)
+        arb_swap(w, P);
+    else
+    {
+        arb_mul(w, dP, par->sin_theta, prec);
+        arb_neg(w, w);
+    }
+    arb_clear(P); arb_clear(dP);
+}
+
+/* term n < N0 of a series, without its prefactor: self, U_r
+   ((nu/2) a_n + n b_n) P_n, or U_theta ((n+3)/2 a_n + b_n) dP_n/dtheta */
+static int
+_head_term(acb_t g, int quantity, slong n, const capmob_params_t par, const arb_t xn, slong prec)
+{
+    acb_t cr, ct;
+    arb_t w;
+    int status;
+    if (quantity == CAPMOB_SELF)
+        return _capmob_self_term(g, n, par, xn, prec);
+    acb_init(cr); acb_init(ct); arb_init(w);
+    status = capmob_deformation_coeffs(cr, ct, n, par, xn, prec);
+    _legendre_w(w, quantity, n, par, prec);
+    acb_mul_arb(g, quantity == CAPMOB_UR ? cr : ct, w, prec);
+    acb_clear(cr); acb_clear(ct); arb_clear(w);
+    return status;
+}
+
+#define PSI_MAX 1.45             /* the steepest ray: 83 degrees off the real axis */
+
+/* ---- the deformation away from the poles (docs/fraction-sum.md, "U_r and
+   U_theta at any theta") ----
+
+   K(w) = sum_{n>=N0} w^n W_n from the generating function
+   G(w) = sum_n w^n P_n(c) = 1/(sqrt(1 - w e^{i theta}) sqrt(1 - w e^{-i theta}))
+   (each factor has positive real part for |w| < 1: no branch to follow), with
+   sum_n w^n dP_n/dtheta = -sin(theta) w G^3, minus the head n < N0. */
+typedef struct
+{
+    int quantity;
+    slong N0;
+    const capmob_params_t *par;
+    acb_t eth, rho, dir;        /* e^{i theta}, the pole, e^{i psi} */
+    acb_ptr headw;              /* W_n, n < N0 */
+}
+kint_t;
+
+/* K(w) (order 0) */
+static int
+_kernel(acb_t res, const acb_t w, const kint_t *k, int analytic, slong prec)
+{
+    acb_t a, b, G, t;
+    slong n;
+    acb_init(a); acb_init(b); acb_init(G); acb_init(t);
+    acb_mul(a, w, k->eth, prec);
+    acb_sub_ui(a, a, 1, prec);
+    acb_neg(a, a);
+    acb_conj(t, k->eth);
+    acb_mul(b, w, t, prec);
+    acb_sub_ui(b, b, 1, prec);
+    acb_neg(b, b);
+    acb_rsqrt_analytic(a, a, analytic, prec);
+    acb_rsqrt_analytic(b, b, analytic, prec);
+    acb_mul(G, a, b, prec);
+    if (k->quantity == CAPMOB_UR)
+        acb_set(res, G);
+    else
+    {
+        acb_pow_ui(t, G, 3, prec);
+        acb_mul(t, t, w, prec);
+        acb_mul_arb(res, t, (*k->par)->sin_theta, prec);
+        acb_neg(res, res);
+    }
+    /* minus the head */
+    acb_one(t);
+    for (n = 0; n < k->N0; n++)
+    {
+        acb_submul(res, t, k->headw + n, prec);
+        acb_mul(t, t, w, prec);
+    }
+    acb_clear(a); acb_clear(b); acb_clear(G); acb_clear(t);
+    return 0;
+}
+
+/* the integrand e^{i psi} e^{rho u} K(x e^{-u}), u = v e^{i psi} */
+static int
+_pole_integrand(acb_ptr out, const acb_t v, void *param, slong order, slong prec)
+{
+    const kint_t *k = param;
+    acb_t u, w, e;
+    if (order > 1)
+        flint_abort();
+    acb_init(u); acb_init(w); acb_init(e);
+    acb_mul(u, v, k->dir, prec);
+    acb_neg(w, u);
+    acb_exp(w, w, prec);
+    acb_mul_arb(w, w, (*k->par)->x, prec);
+    _kernel(out, w, k, order != 0, prec);
+    acb_mul(e, k->rho, u, prec);
+    acb_exp(e, e, prec);
+    acb_mul(out, out, e, prec);
+    acb_mul(out, out, k->dir, prec);
+    acb_clear(u); acb_clear(w); acb_clear(e);
+    return 0;
+}
+
+/* T(rho) = sum_{n>=N0} x^n W_n/(n - rho)
+          = e^{i psi} int_0^inf e^{rho u} K(x e^{-u}) dv,  u = v e^{i psi},
+   valid when cos psi > 0 and sigma = N0 cos psi - Re(rho e^{i psi}) > 0 (each
+   term's integral converges to 1/(n - rho), and the sum converges absolutely);
+   psi is chosen to make sigma largest.  |K(w)| <= C_W |w|^N0/(1-|w|)^2 with
+   C_W = 1 (U_r, |P_n| <= 1) or N0 + 1 (U_theta, |dP_n/dtheta| <= n + 1/2 <= ...),
+   so the part beyond V is at most C_W x^N0 e^{-sigma V}/(sigma (1-x)^2). */
+static int
+_pole_sum(acb_t res, kint_t *k, slong prec)
+{
+    double re = arf_get_d(arb_midref(acb_realref(k->rho)), ARF_RND_NEAR);
+    double im = arf_get_d(arb_midref(acb_imagref(k->rho)), ARF_RND_NEAR);
+    double best = -1, bpsi = 0, V, sig;
+    arb_t psi, c, sn, t;
+    mag_t tol, tail;
+    int i, ok = 1;
+    for (i = -12; i <= 12; i++)
+    {
+        double ps = PSI_MAX * i / 12;
+        double sg = k->N0 * cos(ps) - (re * cos(ps) - im * sin(ps));
+        if (sg > best)
+            best = sg, bpsi = ps;
+    }
+    if (!(best > 0))
+        return 0;
+    arb_init(psi); arb_init(c); arb_init(sn); arb_init(t);
+    mag_init(tol); mag_init(tail);
+    arb_set_d(psi, bpsi);                     /* an exact dyadic angle */
+    arb_sin_cos(sn, c, psi, prec);
+    acb_set_arb_arb(k->dir, c, sn);
+    /* sigma, rigorously, from below */
+    acb_mul(res, k->rho, k->dir, prec);
+    arb_mul_si(t, c, k->N0, prec);
+    arb_sub(t, t, acb_realref(res), prec);
+    if (!arb_is_positive(t))
+        ok = 0;
+    else
+    {
+        acb_t a, b;
+        arb_t e;
+        acb_init(a); acb_init(b); arb_init(e);
+        sig = arf_get_d(arb_midref(t), ARF_RND_NEAR);
+        /* V: the bound beyond it below 2^-(prec+20) */
+        {
+            double omx = arf_get_d(arb_midref((*k->par)->h), ARF_RND_NEAR);  /* 1 - x ~ h */
+            V = ((prec + 20) * 0.6931471805599453 + log((double) k->N0 + 1) - 2 * log(omx / (1 + omx))
+                 - log(sig)) / sig;
+            if (!(V > 0))
+                V = 1 / sig;
+        }
+        /* tail = C_W x^N0 e^{-sigma V} / (sigma (1 - x)^2), 1 - x = h x */
+        arb_set_d(e, V);
+        arb_mul(e, e, t, prec);
+        arb_neg(e, e);
+        arb_exp(e, e, prec);
+        arb_pow_ui(acb_realref(a), (*k->par)->x, k->N0, prec);
+        arb_mul(e, e, acb_realref(a), prec);
+        arb_mul(acb_realref(b), (*k->par)->h, (*k->par)->x, prec);
+        arb_sqr(acb_realref(b), acb_realref(b), prec);
+        arb_div(e, e, acb_realref(b), prec);
+        arb_div(e, e, t, prec);
+        if (k->quantity != CAPMOB_UR)
+            arb_mul_si(e, e, k->N0 + 1, prec);
+        arb_get_mag(tail, e);
+        /* the integral over [0, V] */
+        acb_zero(a);
+        acb_set_d(b, V);
+        mag_set_ui_2exp_si(tol, 1, -(prec + 20));
+        {
+            /* a budget: an integrand that is hard here (a pole the ray passes
+               close by, many turns of e^{rho u}) makes the pass fail and the
+               caller fall back to the direct sum, rather than crawl */
+            acb_calc_integrate_opt_t opt;
+            acb_calc_integrate_opt_init(opt);
+            opt->eval_limit = 20000;
+            if (acb_calc_integrate(res, _pole_integrand, k, a, b, prec, tol, opt, prec) != ARB_CALC_SUCCESS
+                || !acb_is_finite(res))
+                ok = 0;
+        }
+        acb_add_error_mag(res, tail);
+        acb_clear(a); acb_clear(b); arb_clear(e);
+    }
+    arb_clear(psi); arb_clear(c); arb_clear(sn); arb_clear(t);
+    mag_clear(tol); mag_clear(tail);
+    return ok;
+}
+
+/* sum_{n>=N0} n^j x^n W_n, j = 0, 1, from G and its derivative at w = x:
+   U_r: G, x G' = x (c - x) G^3;  U_theta: -s x G^3, -s x (G^3 + 3x (c - x) G^5) */
+static void
+_legendre_moment(acb_t res, int j, const kint_t *k, slong prec)
+{
+    const capmob_params_t *par = k->par;
+    acb_t G, w, t, G3;
+    arb_t cm;
+    slong n;
+    acb_init(G); acb_init(w); acb_init(t); acb_init(G3); arb_init(cm);
+    acb_set_arb(w, (*par)->x);
+    {
+        kint_t k0 = *k;
+        k0.N0 = 0;
+        k0.quantity = CAPMOB_UR;
+        _kernel(G, w, &k0, 0, prec);          /* G(x) */
+    }
+    arb_sub(cm, (*par)->cos_theta, (*par)->x, prec);   /* c - x */
+    acb_pow_ui(G3, G, 3, prec);
+    if (k->quantity == CAPMOB_UR)
+    {
+        if (j == 0)
+            acb_set(res, G);
+        else
+        {
+            acb_mul_arb(res, G3, cm, prec);
+            acb_mul_arb(res, res, (*par)->x, prec);
+        }
+    }
+    else
+    {
+        if (j == 0)
+            acb_mul_arb(res, G3, (*par)->x, prec);
+        else
+        {
+            acb_pow_ui(t, G, 5, prec);
+            acb_mul_arb(t, t, cm, prec);
+            acb_mul_arb(t, t, (*par)->x, prec);
+            acb_mul_ui(t, t, 3, prec);
+            acb_add(t, t, G3, prec);
+            acb_mul_arb(res, t, (*par)->x, prec);
+        }
+        acb_mul_arb(res, res, (*par)->sin_theta, prec);
+        acb_neg(res, res);
+    }
+    /* minus the head: n^j x^n W_n, n < N0 */
+    acb_one(t);
+    for (n = 0; n < k->N0; n++)
+    {
+        acb_t q;
+        acb_init(q);
+        acb_mul(q, t, k->headw + n, prec);
+        if (j == 1)
+            acb_mul_si(q, q, n, prec);
+        acb_sub(res, res, q, prec);
+        acb_mul_arb(t, t, (*par)->x, prec);
+        acb_clear(q);
+    }
+    acb_clear(G); acb_clear(w); acb_clear(t); acb_clear(G3); arb_clear(cm);
+}
+
+/* The pole integrals need, for every pole, an angle psi (|psi| <= PSI_MAX)
+   with sigma = N0 cos psi - Re(rho e^{i psi}) > 0 (see _pole_sum), and a
+   sigma that is not small against |rho - N0|: a pole near the positive real
+   axis beyond N0 has none, so N0 moves past it; at most max_N0, else -1 (the
+   caller falls back). */
+#define MAX_N0_LEGENDRE 20000
+static slong
+_legendre_N0(acb_srcptr roots, slong d, slong N0, slong max_N0)
+{
+    slong k;
+    int i;
+    for (k = 0; k < d; k++)
+    {
+        double re = arf_get_d(arb_midref(acb_realref(roots + k)), ARF_RND_NEAR);
+        double im = arf_get_d(arb_midref(acb_imagref(roots + k)), ARF_RND_NEAR);
+        double best = -1, mod = hypot(re - N0, im);
+        for (i = -12; i <= 12; i++)
+        {
+            double ps = PSI_MAX * i / 12;
+            double sg = N0 * cos(ps) - (re * cos(ps) - im * sin(ps));
+            best = sg > best ? sg : best;
+        }
+        /* the decay sigma must be a fair part of |rho - N0|, the rate at which
+           e^{rho u} turns along the ray: else the integrand oscillates many
+           times over its decay length and the quadrature crawls */
+        if (best < 1 || best < 0.2 * mod)
+        {
+            if (!(re + 2 < max_N0))
+                return -1;
+            N0 = FLINT_MAX(N0, (slong) ceil(re) + 2);
+        }
+    }
+    return N0;
+}
+
+/* adds to s the tail sum_{n>=N0} x^n F(n) W_n of U_r or U_theta at any theta:
+   F = Q + R/DEN, R/DEN = sum_k r_k/(n - rho_k) */
+static int
+_deformation_tail(acb_t s, const acb_poly_t Q, const acb_poly_t R, const acb_poly_t den,
+                  acb_srcptr roots, slong d, int quantity, const capmob_params_t par, slong N0, slong prec)
+{
+    kint_t k;
+    acb_poly_t dden;
+    acb_t t, r;
+    arb_t w;
+    slong j, n;
+    int status = CAPMOB_OK;
+    if (acb_poly_length(Q) > 2)
+        return CAPMOB_ERR_SINGULAR;           /* moments of order 2 and more: not written */
+    k.quantity = quantity;
+    k.N0 = N0;
+    k.par = (const capmob_params_t *) par;
+    acb_init(k.eth); acb_init(k.rho); acb_init(k.dir);
+    k.headw = _acb_vec_init(N0);
+    acb_poly_init(dden); acb_init(t); acb_init(r); arb_init(w);
+    acb_set_arb_arb(k.eth, par->cos_theta, par->sin_theta);
+    for (n = 0; n < N0; n++)
+    {
+        _legendre_w(w, quantity, n, par, prec);
+        acb_set_arb(k.headw + n, w);
+    }
+    for (j = 0; j < acb_poly_length(Q); j++)
+    {
+        _legendre_moment(t, (int) j, &k, prec);
+        acb_addmul(s, t, Q->coeffs + j, prec);
+    }
+    acb_poly_derivative(dden, den, prec);
+    for (j = 0; j < d && status == CAPMOB_OK; j++)
+    {
+        acb_poly_evaluate(r, R, roots + j, prec);
+        acb_poly_evaluate(t, dden, roots + j, prec);
+        acb_div(r, r, t, prec);
+        acb_set(k.rho, roots + j);
+        if (!_pole_sum(t, &k, prec))
+            status = CAPMOB_ERR_SINGULAR;
+        else
+            acb_addmul(s, t, r, prec);
+    }
+    acb_clear(k.eth); acb_clear(k.rho); acb_clear(k.dir);
+    _acb_vec_clear(k.headw, N0);
+    acb_poly_clear(dden); acb_clear(t); acb_clear(r); arb_clear(w);
+    return status;
+}
+
+int
+_capmob_series_fraction_sum(acb_t res, slong *terms, int quantity, const capmob_params_t par,
+                            slong prec)
+{
+    return _capmob_series_fraction_sum_capped(res, terms, quantity, par, NULL, WORD_MAX, prec);
+}
+
+int
+_capmob_series_fraction_sum_capped(acb_t res, slong *terms, int quantity, const capmob_params_t par,
+                                   const capmob_point_struct *pt, slong guard_max, slong prec)
+{
+    capmob_params_t parw;
+    const capmob_series_table_t *tab;
+    arb_t zr, one_minus_z;
+    acb_poly_t num, den, Q, R, dden;
+    acb_ptr roots = NULL;
+    acb_t s, p, t, r, a, z;
+    arb_t u, mom, xn, yN;
+    slong d = 0, j, k, n, N0 = 0, wp, tries;
+    int status = CAPMOB_OK, zero_tail = 0, legendre = 0;
+
+    acb_poly_init(num); acb_poly_init(den); acb_poly_init(Q); acb_poly_init(R);
+    acb_poly_init(dden);
+    acb_init(s); acb_init(p); acb_init(t); acb_init(r); acb_init(a); acb_init(z);
+    arb_init(u); arb_init(mom); arb_init(xn); arb_init(yN);
+    arb_init(zr); arb_init(one_minus_z);
+    capmob_params_init(parw);
+
+    /* self: sum_n y^n F(n) times 3b/4; U_r at theta = 0 or pi: -sum_n (+-x)^n F(n);
+       U_r, U_theta elsewhere: -sum_n x^n F(n) W_n (the pole integrals below) */
+    legendre = quantity != CAPMOB_SELF && !par->theta_pole;
+    if (quantity == CAPMOB_SELF)
+        tab = &capmob_table_u_self;
+    else if (quantity == CAPMOB_UR)
+        tab = &capmob_table_u_ur;
+    else if (quantity == CAPMOB_UTHETA && !par->theta_pole)
+        tab = &capmob_table_u_utheta;
+    else
+    {
+        status = CAPMOB_ERR_INPUT;
+        goto cleanup;
+    }
+
+    /* Approximate roots at prec give the cluster guard; then the polynomials
+       and the isolation at prec + guard, doubled (at most 3 times) until the
+       roots are isolated.  Everything after runs at that precision: it is a
+       closed form, and its rounding is what the guard pays for. */
+    _fraction_polys(num, den, u, tab, par, prec);
+    d = acb_poly_degree(den);
+    if (acb_poly_is_zero(num))
+    {
+        /* every term from n = 2 on is exactly 0 (no membrane; or U_r at
+           alpha = inf, where only mode 1 moves: the rigid capsule); the head
+           n = 1 still counts */
+        zero_tail = 1;
+        N0 = 2;
+        goto head;
+    }
+    if (d < 1 || acb_contains_zero(den->coeffs + d) || acb_poly_degree(num) - d > 4)
+    {
+        status = CAPMOB_ERR_SINGULAR;
+        goto cleanup;
+    }
+    roots = _acb_vec_init(d);
+    acb_poly_find_roots(roots, den, NULL, 4 * prec, prec);
+    {
+        slong guard = _cluster_guard(roots, d);
+        if (guard > guard_max)
+        {
+            /* poles that nearly coincide (alphaB -> 0: 4 log2(1/delta) in the
+               thousands of bits) and a caller with a cheap direct sum: decline */
+            status = CAPMOB_ERR_SINGULAR;
+            goto cleanup;
+        }
+        wp = prec + guard + 16;
+    }
+    for (tries = 0; ; tries++)
+    {
+        if (pt != NULL)
+        {
+            /* the point's parameters as balls at the working precision: at
+               the caller's, their radii (2^-prec) would bound the roots of a
+               near-double pole pair to about 2^-prec/delta, whatever the
+               guard, and the residues to 2^-prec/delta^2 (measured: utheta
+               at theta = 0.1, h = 2e-6 needed a second pass for that) */
+            capmob_params_set_point(parw, pt, wp);
+            par = parw;
+        }
+        _fraction_polys(num, den, u, tab, par, wp);
+        if (acb_poly_degree(den) == d && _isolate_roots(roots, den, 1, wp))
+            break;
+        if (tries == 3)
+        {
+            status = CAPMOB_ERR_SINGULAR;
+            goto cleanup;
+        }
+        wp *= 2;
+    }
+    prec = wp;
+    if (quantity == CAPMOB_SELF)
+    {
+        arb_set(zr, par->y);                  /* z = y, 1 - z = u */
+        arb_set(one_minus_z, u);
+    }
+    else
+    {
+        arb_set(zr, par->x);                  /* z = x cos(theta) = +-x */
+        if (arb_is_negative(par->cos_theta))
+            arb_neg(zr, zr);
+        arb_sub_ui(one_minus_z, zr, 1, prec);
+        arb_neg(one_minus_z, one_minus_z);
+        if (arb_is_positive(zr))              /* 1 - x = h x, without cancellation */
+            arb_mul(one_minus_z, par->h, par->x, prec);
+    }
+    if ((N0 = _choose_N0(roots, d, MAX_N0)) < 2)
+    {
+        status = CAPMOB_ERR_SINGULAR;
+        goto cleanup;
+    }
+    if (legendre && (N0 = _legendre_N0(roots, d, N0, MAX_N0_LEGENDRE)) < 2)
+    {
+        status = CAPMOB_ERR_SINGULAR;         /* a pole far out near the real axis: direct sum */
+        goto cleanup;
+    }
+
+head:
+    /* the head, n < N0, term by term */
+    arb_one(xn);
+    for (n = 1; n < N0 && status == CAPMOB_OK; n++)
+    {
+        arb_mul(xn, xn, par->x, prec);
+        status = _head_term(t, quantity, n, par, xn, prec);
+        acb_add(s, s, t, prec);
+    }
+    if (status != CAPMOB_OK)
+        goto cleanup;
+    if (zero_tail)
+        goto prefactor;
+
+    /* the polynomial part: sum_j Q_j sum_{n>=N0} n^j z^n */
+    acb_poly_divrem(Q, R, num, den, prec);
+    if (legendre)
+    {
+        if (_deformation_tail(s, Q, R, den, roots, d, quantity, par, N0, prec) != CAPMOB_OK)
+            status = CAPMOB_ERR_SINGULAR;
+        goto prefactor;
+    }
+    for (j = 0; j < acb_poly_length(Q); j++)
+    {
+        _capmob_sum_nk_geom(mom, zr, one_minus_z, N0, j, prec);
+        acb_mul_arb(t, Q->coeffs + j, mom, prec);
+        acb_add(s, s, t, prec);
+    }
+
+    /* the poles: z^N0 sum_k r_k Phi(z, 1, N0 - rho_k) */
+    acb_poly_derivative(dden, den, prec);
+    acb_set_arb(z, zr);
+    for (k = 0; k < d; k++)
+    {
+        acb_poly_evaluate(r, R, roots + k, prec);
+        acb_poly_evaluate(t, dden, roots + k, prec);
+        acb_div(r, r, t, prec);
+        acb_sub_si(a, roots + k, N0, prec);
+        acb_neg(a, a);
+        if (!_lerch_phi_1(t, z, a, prec))
+        {
+            status = CAPMOB_ERR_SINGULAR;
+            goto cleanup;
+        }
+        acb_addmul(p, t, r, prec);
+    }
+    arb_pow_ui(yN, zr, N0, prec);
+    acb_addmul_arb(s, p, yN, prec);
+
+prefactor:
+    if (quantity == CAPMOB_SELF)
+    {
+        /* dmu/mu0 = (3b/4) sum g_n */
+        arb_mul_ui(mom, par->b, 3, prec);
+        arb_mul_2exp_si(mom, mom, -2);
+        acb_mul_arb(res, s, mom, prec);
+    }
+    else
+        acb_neg(res, s);                      /* U_r = -sum ... */
+    if (par->is_real)
+        arb_zero(acb_imagref(res));           /* every term is real */
+    if (!acb_is_finite(res))
+        status = CAPMOB_ERR_SINGULAR;
+
+cleanup:
+    if (status != CAPMOB_OK)
+        acb_indeterminate(res);
+    *terms = N0 > 0 ? N0 - 1 : 0;
+    if (roots != NULL)
+        _acb_vec_clear(roots, d);
+    acb_poly_clear(num); acb_poly_clear(den); acb_poly_clear(Q); acb_poly_clear(R);
+    acb_poly_clear(dden);
+    capmob_params_clear(parw);
+    acb_clear(s); acb_clear(p); acb_clear(t); acb_clear(r); acb_clear(a); acb_clear(z);
+    arb_clear(u); arb_clear(mom); arb_clear(xn); arb_clear(yN);
+    arb_clear(zr); arb_clear(one_minus_z);
+    return status;
+}

@@ -1,0 +1,123 @@
+/* series: the series capmob sums (self, ur, utheta) -- the generated
+   coefficient tables (tables.c, tools/derive_series.py), their evaluation
+   (table_poly.c), the terms (term.c, self_term.c), the proved tail bound
+   (tail.c), the direct sum to a tolerance at one precision (sum.c) and the
+   closed form near the planar limit (fraction.c).
+
+   May call modes and core.  The adaptive precision loop around these passes
+   is in eval/. */
+#ifndef CAPMOB_SERIES_H
+#define CAPMOB_SERIES_H
+
+#include "acb_poly.h"
+#include "acb_hypgeom.h"
+#include "modes/modes.h"
+
+/* One monomial coef * n^i * alpha^j * alphaB^k * C^l * x^m of a generated
+   coefficient table (tools/derive_series.py). */
+typedef struct
+{
+    int coef, n, alpha, alphaB, C, x;
+}
+capmob_monomial_t;
+
+/* F(n) = NUM/DEN with term_n = x^{j n} F(n) (times a Legendre factor), and
+   k the growth of F that the tail bound assumes (F/n^k bounded). */
+typedef struct
+{
+    const capmob_monomial_t *num;
+    slong num_len;
+    const capmob_monomial_t *den;
+    slong den_len;
+    int j, k;
+}
+capmob_series_table_t;
+
+extern const capmob_series_table_t capmob_table_self, capmob_table_ur, capmob_table_utheta;
+/* the same in u = 1 - x^2 (the monomials' x field is the power of u): the double engine */
+extern const capmob_series_table_t capmob_table_u_self, capmob_table_u_ur, capmob_table_u_utheta;
+
+/* The rational function G(n) = NUM(n)/DEN(n) of a table, as polynomials in n
+   with ball coefficients at the given parameters; the limits alpha = inf and
+   alphaB = inf keep the monomials of top degree in that parameter. */
+void _capmob_table_poly(acb_poly_t P, const capmob_monomial_t *tab, slong len,
+                        const capmob_params_t par, int top_alpha, int top_alphaB,
+                        slong prec);
+
+/* The same with the table's last variable set to var (u = 1 - x^2 for the
+   _u tables). */
+void _capmob_table_poly_var(acb_poly_t P, const capmob_monomial_t *tab, slong len,
+                            const capmob_params_t par, int top_alpha, int top_alphaB,
+                            const arb_t var, slong prec);
+
+/* Largest power of alpha (or alphaB) in a table. */
+int _capmob_table_degree_alpha(const capmob_monomial_t *tab, slong len);
+int _capmob_table_degree_alphaB(const capmob_monomial_t *tab, slong len);
+
+/* F(n) of a table at an integer n, for tests. */
+void _capmob_series_reduced_term_table(acb_t F, const capmob_series_table_t *tab, slong n,
+                                       const capmob_params_t par, slong prec);
+
+/* A tail bound's polynomials, computed once per parameter point. */
+typedef struct
+{
+    int kind;                   /* 0: F = 0; 1: bound below; 2: no bound */
+    acb_poly_t revN, revD;      /* t^d NUM(1/t), t^d (n^k DEN)(1/t) */
+    mag_t c;                    /* upper bound of the series' prefactor */
+    arb_t z;                    /* x^j */
+    int K;                      /* power of n in the geometric sums */
+    int weight_sqrt_nu;         /* terms carry dP_n/dtheta, |.| <= sqrt(n(n+1)) */
+    slong prec;
+}
+capmob_series_tail_struct;
+typedef capmob_series_tail_struct capmob_series_tail_t[1];
+
+void _capmob_series_tail_init(capmob_series_tail_t tail, const capmob_series_table_t *tab,
+                              int weight_sqrt_nu, const mag_t prefactor,
+                              const capmob_params_t par, slong prec);
+void _capmob_series_tail_clear(capmob_series_tail_t tail);
+void _capmob_series_tail_eval(mag_t bound, const capmob_series_tail_t tail, slong N);
+void _capmob_self_tail_init(capmob_series_tail_t tail, const capmob_params_t par, slong prec);
+
+/* One term g_n of the self series (without the factor 3b/4); xn = x^n.
+   _capmob_self_term picks the fast real-coefficient form for finite
+   parameters (src/series/self_term.c) and the general solve for the limits. */
+int _capmob_self_term(acb_t g, slong n, const capmob_params_t par, const arb_t xn, slong prec);
+int _capmob_self_term_solve(acb_t g, slong n, const capmob_params_t par, const arb_t xn, slong prec);
+void _capmob_self_term_coeffs(arb_ptr W, arb_ptr d, slong n, const capmob_params_t par, slong prec);
+void _capmob_self_term_fast(acb_t g, slong n, const capmob_params_t par, const acb_t a2,
+                            const acb_t aab, const arb_t xn, slong prec);
+
+/* Adds a tail bound to an enclosure (to the real part only for real parameters). */
+void _capmob_add_tail(acb_t z, const capmob_params_t par, const mag_t tail);
+
+/* Upper bound of sum_{n >= na} n^K z^n for 0 <= z < 1, K <= 4 (closed form). */
+void _capmob_sum_nk_geom_bound(mag_t res, const arb_t z, ulong na, int K, slong prec);
+/* The sum itself, as a ball, given 1 - z computed without cancellation. */
+void _capmob_sum_nk_geom(arb_t res, const arb_t z, const arb_t one_minus_z, ulong na, int K, slong prec);
+
+/* dmu/mu0 (quantity CAPMOB_SELF), or U_r at theta = 0 or pi (CAPMOB_UR, par
+   set at a pole), with no truncation: the first terms summed, the rest in
+   closed form by partial fractions of the general term over x^{jn} and Lerch
+   transcendents (src/series/fraction.c, docs/fraction-sum.md); *terms gets
+   the number of terms summed.  Returns CAPMOB_OK, CAPMOB_ERR_INPUT for other
+   quantities, or CAPMOB_ERR_SINGULAR when the poles could not be isolated at
+   this precision or lie too close to the summation range. */
+int _capmob_series_fraction_sum(acb_t res, slong *terms, int quantity, const capmob_params_t par,
+                                slong prec);
+/* the same, declining (CAPMOB_ERR_SINGULAR) when the guard for clustered poles
+   would exceed guard_max bits; with the point pt (or NULL), the parameters are
+   recomputed at the working precision */
+int _capmob_series_fraction_sum_capped(acb_t res, slong *terms, int quantity, const capmob_params_t par,
+                                       const capmob_point_struct *pt, slong guard_max, slong prec);
+
+/* One pass of each kind at a fixed precision (src/series/sum.c, pair.c, planar.c). */
+int _capmob_series_pass(acb_t res, slong *terms, mag_t tail_used, int quantity,
+                        const capmob_params_t par, const capmob_point_t p,
+                        const capmob_tol_t tol, slong max_terms, slong prec);
+/* several series quantities from one sum: (CAPMOB_UR, CAPMOB_UTHETA) share their
+   interior coefficients */
+int _capmob_series_pass_multi(acb_ptr res, slong *terms, mag_ptr tail_used, const int *quantity, int nq,
+                              const capmob_params_t par, const capmob_point_t p,
+                              const capmob_tol_t tol, slong max_terms, slong prec);
+#endif

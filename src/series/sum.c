@@ -1,0 +1,329 @@
+/* The series quantities summed to a tolerance at one working precision:
+   self (dmu/mu0), ur (U_r(theta)) and utheta (U_theta(theta)).
+
+   A pass sums terms until the proved tail bound (src/series/tail.c) is at
+   most 1/8 of the allowed radius, and reports whether the term limit stopped
+   it.  The precision loop around it is in src/eval/eval.c. */
+
+#include <math.h>
+#include "arb_hypgeom.h"
+#include "series/series.h"
+
+/* The state of the Legendre recurrences at cos(theta) = t: P_{n-1}, P_n and
+   P'_{n-1}, P'_n (derivatives in t).
+
+   In ball arithmetic the three-term recurrence suffers the wrapping effect:
+   the radius grows by up to 1 + sqrt(2) per step although P_n stays bounded
+   by 1.  So the recurrence runs LEGENDRE_GUARD bits above the working
+   precision and is re-anchored every LEGENDRE_ANCHOR steps with Arb's
+   arb_hypgeom_legendre_p_ui, which computes P_n and P'_n with rigorous error
+   bounds directly: between anchors at most (1 + sqrt 2)^32 < 2^41 is lost. */
+#define LEGENDRE_ANCHOR 32
+#define LEGENDRE_GUARD 64
+
+typedef struct
+{
+    arb_t Pm, P, dPm, dP;
+}
+legendre_t;
+
+static void
+_legendre_init(legendre_t *L, const arb_t t)
+{
+    arb_init(L->Pm); arb_init(L->P); arb_init(L->dPm); arb_init(L->dP);
+    arb_one(L->Pm);                           /* P_0 = 1, P_1 = t */
+    arb_set(L->P, t);
+    arb_zero(L->dPm);                         /* P'_0 = 0, P'_1 = 1 */
+    arb_one(L->dP);
+}
+
+static void
+_legendre_clear(legendre_t *L)
+{
+    arb_clear(L->Pm); arb_clear(L->P); arb_clear(L->dPm); arb_clear(L->dP);
+}
+
+/* from (P_{n-1}, P_n) to (P_n, P_{n+1}):
+   (n+1) P_{n+1} = (2n+1) t P_n - n P_{n-1},  P'_{n+1} = P'_{n-1} + (2n+1) P_n */
+static void
+_legendre_next(legendre_t *L, slong n, const arb_t t, slong prec)
+{
+    arb_t u;
+    prec += LEGENDRE_GUARD;
+    if ((n + 1) % LEGENDRE_ANCHOR == 0)
+    {
+        arb_hypgeom_legendre_p_ui(L->Pm, L->dPm, n, t, prec);
+        arb_hypgeom_legendre_p_ui(L->P, L->dP, n + 1, t, prec);
+        return;
+    }
+    arb_init(u);
+    arb_mul(u, t, L->P, prec);
+    arb_mul_si(u, u, 2 * n + 1, prec);
+    arb_submul_si(u, L->Pm, n, prec);
+    arb_div_si(u, u, n + 1, prec);
+    arb_addmul_si(L->dPm, L->P, 2 * n + 1, prec);
+    arb_swap(L->dPm, L->dP);
+    arb_swap(L->Pm, L->P);
+    arb_swap(L->P, u);
+    arb_clear(u);
+}
+
+/* term n of the deformation series, without the overall sign:
+   ur: (nu/2 a_n + n b_n) P_n,  utheta: ((n+3)/2 a_n + b_n) dP_n/dtheta,
+   dP_n/dtheta = -sin(theta) P'_n(cos theta) */
+static int
+_deformation_term(acb_t g, int quantity, slong n, const capmob_params_t par,
+                  const arb_t xn, const legendre_t *L, slong prec)
+{
+    acb_t cr, ct;
+    arb_t w;
+    int status;
+    acb_init(cr); acb_init(ct); arb_init(w);
+    status = capmob_deformation_coeffs(cr, ct, n, par, xn, prec);
+    if (quantity == CAPMOB_UR)
+        acb_mul_arb(g, cr, L->P, prec);
+    else
+    {
+        arb_mul(w, par->sin_theta, L->dP, prec);
+        arb_neg(w, w);
+        acb_mul_arb(g, ct, w, prec);
+    }
+    acb_clear(cr); acb_clear(ct); arb_clear(w);
+    return status;
+}
+
+/* A first guess of N: terms behave like n^k z^n, z = x^j (docs/tail-bound.md). */
+static slong
+_initial_terms(const capmob_point_t p, const capmob_tol_t tol, int j)
+{
+    double h = fmpq_get_d(p->h), eps = fmpq_get_d(tol->rel_tol), lz, n;
+    int i;
+    if (!(eps > 0) || eps > 1e-2)
+        eps = 1e-2;
+    lz = j * log1p(h);                        /* ln(1/z) = j ln(1+h) */
+    n = log(1 / eps) / lz;
+    for (i = 0; i < 4; i++)
+        n = (log(1 / eps) + 2 * log(n + 1)) / lz;
+    if (!(n < 1e9))
+        n = 1e9;
+    return FLINT_MAX((slong) n, 4);
+}
+
+/* How many more terms when the bound is still above the threshold: the terms
+   decay like z^n, so about log(bound/thr)/log(1/z) more, and a small margin;
+   at least 8, at most N (geometric growth). */
+static slong
+_more_terms(const mag_t bound, const mag_t thr, const capmob_point_t p, int j, slong N)
+{
+    double lb = mag_get_d_log2_approx(bound), lt = mag_get_d_log2_approx(thr);
+    double lz = j * log1p(fmpq_get_d(p->h)) / log(2.0);     /* log2(1/z) */
+    double extra;
+    if (!mag_is_finite(bound) || mag_is_zero(thr) || !(lz > 0))
+        return FLINT_MAX(16, N / 4);
+    extra = (lb - lt) / lz + 4;
+    if (!(extra < N))
+        extra = N;
+    return FLINT_MAX(8, (slong) extra);
+}
+
+static const capmob_series_table_t *
+_table(int quantity)
+{
+    return quantity == CAPMOB_SELF ? &capmob_table_self
+        : quantity == CAPMOB_UR ? &capmob_table_ur : &capmob_table_utheta;
+}
+
+/* the tail and the prefactor of a series quantity */
+static void
+_tail_init(capmob_series_tail_t tail, arb_t c, int quantity, const capmob_params_t par, slong prec)
+{
+    if (quantity == CAPMOB_SELF)
+    {
+        _capmob_self_tail_init(tail, par, prec);
+        arb_mul_ui(c, par->b, 3, prec);
+        arb_mul_2exp_si(c, c, -2);            /* dmu/mu0 = (3b/4) sum g_n */
+    }
+    else
+    {
+        mag_t one;
+        mag_init(one);
+        mag_one(one);
+        _capmob_series_tail_init(tail, _table(quantity), quantity == CAPMOB_UTHETA, one, par, prec);
+        arb_set_si(c, -1);                    /* U = -sum ... */
+        mag_clear(one);
+    }
+}
+
+/* term n (without the prefactor), advancing the Legendre state */
+static int
+_term(acb_t g, int quantity, slong n, const capmob_params_t par, const arb_t xn,
+      legendre_t *L, slong prec)
+{
+    if (quantity == CAPMOB_SELF)
+        return _capmob_self_term(g, n, par, xn, prec);
+    if (n >= 2)
+        _legendre_next(L, n - 1, par->cos_theta, prec);
+    return _deformation_term(g, quantity, n, par, xn, L, prec);
+}
+
+int
+capmob_series_sum(acb_t res, int quantity, const capmob_params_t par, slong N, slong prec)
+{
+    capmob_series_tail_t tail;
+    legendre_t L;
+    acb_t s, g;
+    arb_t xn, c;
+    mag_t bound;
+    slong n;
+    int status = CAPMOB_OK;
+
+    if (quantity != CAPMOB_SELF && quantity != CAPMOB_UR && quantity != CAPMOB_UTHETA)
+        return CAPMOB_ERR_INPUT;
+    acb_init(s); acb_init(g); arb_init(xn); arb_init(c); mag_init(bound);
+    _legendre_init(&L, par->cos_theta);
+    _tail_init(tail, c, quantity, par, prec);
+    arb_one(xn);
+    for (n = 1; n <= N && status == CAPMOB_OK; n++)
+    {
+        arb_mul(xn, xn, par->x, prec);
+        status = _term(g, quantity, n, par, xn, &L, prec);
+        acb_add(s, s, g, prec);
+    }
+    acb_mul_arb(res, s, c, prec);
+    _capmob_series_tail_eval(bound, tail, N);
+    _capmob_add_tail(res, par, bound);
+    if (status != CAPMOB_OK)
+        acb_indeterminate(res);
+    _legendre_clear(&L);
+    _capmob_series_tail_clear(tail);
+    acb_clear(s); acb_clear(g); arb_clear(xn); arb_clear(c); mag_clear(bound);
+    return status;
+}
+
+int
+capmob_self_sum(acb_t res, const capmob_params_t par, slong N, slong prec)
+{
+    return capmob_series_sum(res, CAPMOB_SELF, par, N, prec);
+}
+
+/* the deformation terms of mode n for both U_r and U_theta from one solve
+   (the interior coefficients are shared) */
+static int
+_deformation_terms(acb_t gr, acb_t gt, slong n, const capmob_params_t par, const arb_t xn,
+                   legendre_t *L, slong prec)
+{
+    acb_t cr, ct;
+    arb_t w;
+    int status;
+    if (n >= 2)
+        _legendre_next(L, n - 1, par->cos_theta, prec);
+    acb_init(cr); acb_init(ct); arb_init(w);
+    status = capmob_deformation_coeffs(cr, ct, n, par, xn, prec);
+    acb_mul_arb(gr, cr, L->P, prec);              /* U_r: cr P_n */
+    arb_mul(w, par->sin_theta, L->dP, prec);
+    arb_neg(w, w);
+    acb_mul_arb(gt, ct, w, prec);                 /* U_theta: ct dP_n/dtheta */
+    acb_clear(cr); acb_clear(ct); arb_clear(w);
+    return status;
+}
+
+int
+_capmob_series_pass_multi(acb_ptr res, slong *terms, mag_ptr tail_used, const int *quantity, int nq,
+                          const capmob_params_t par, const capmob_point_t p,
+                          const capmob_tol_t tol, slong max_terms, slong prec)
+{
+    capmob_series_tail_t tail[2];
+    legendre_t L;
+    acb_struct s[2], g[2];
+    arb_struct c[2];
+    acb_t z;
+    arb_t xn;
+    mag_t bound, thr;
+    slong n = 0, N, more;
+    int status = CAPMOB_OK, k, done_all, both = (nq == 2), j = _table(quantity[0])->j;
+    int exact_zero[2];
+
+    if (nq < 1 || nq > 2 || (both && !(quantity[0] == CAPMOB_UR && quantity[1] == CAPMOB_UTHETA)))
+        return CAPMOB_ERR_INPUT;
+    acb_init(z); arb_init(xn); mag_init(bound); mag_init(thr);
+    _legendre_init(&L, par->cos_theta);
+    for (k = 0; k < nq; k++)
+    {
+        acb_init(s + k); acb_init(g + k); arb_init(c + k);
+        _tail_init(tail[k], c + k, quantity[k], par, prec);
+        /* U_theta at a pole: every dP_n/dtheta is an exact 0 */
+        exact_zero[k] = quantity[k] == CAPMOB_UTHETA && par->theta_pole;
+    }
+    arb_one(xn);
+
+    N = FLINT_MIN(_initial_terms(p, tol, j), max_terms);
+    for (;;)
+    {
+        for (; n < N; )
+        {
+            n++;
+            arb_mul(xn, xn, par->x, prec);
+            if (both)
+                status = _deformation_terms(g + 0, g + 1, n, par, xn, &L, prec);
+            else
+                status = _term(g + 0, quantity[0], n, par, xn, &L, prec);
+            if (status != CAPMOB_OK)
+                goto done;
+            for (k = 0; k < nq; k++)
+                acb_add(s + k, s + k, g + k, prec);
+        }
+        done_all = 1;
+        more = 0;
+        for (k = 0; k < nq; k++)
+        {
+            if (exact_zero[k])
+            {
+                acb_zero(res + k);
+                mag_zero(tail_used + k);
+                continue;
+            }
+            _capmob_series_tail_eval(bound, tail[k], N);
+            acb_mul_arb(z, s + k, c + k, prec);
+            _capmob_add_tail(z, par, bound);
+            acb_set(res + k, z);
+            mag_set(tail_used + k, bound);
+            _capmob_tol_threshold(thr, z, tol, prec);
+            mag_mul_2exp_si(thr, thr, -3);
+            if (!(mag_is_zero(bound) || mag_cmp(bound, thr) <= 0))
+            {
+                done_all = 0;
+                if (tail[k]->kind == 2)
+                    status = CAPMOB_ERR_TOLERANCE;
+                more = FLINT_MAX(more, _more_terms(bound, thr, p, j, N));
+            }
+        }
+        if (done_all || status != CAPMOB_OK)
+            break;
+        if (N >= max_terms)
+        {
+            status = CAPMOB_ERR_TOLERANCE;
+            break;
+        }
+        N = FLINT_MIN(max_terms, N + more);
+    }
+done:
+    *terms = n;
+    _legendre_clear(&L);
+    for (k = 0; k < nq; k++)
+    {
+        if (status == CAPMOB_ERR_SINGULAR)
+            acb_indeterminate(res + k);
+        _capmob_series_tail_clear(tail[k]);
+        acb_clear(s + k); acb_clear(g + k); arb_clear(c + k);
+    }
+    acb_clear(z); arb_clear(xn); mag_clear(bound); mag_clear(thr);
+    return status;
+}
+
+int
+_capmob_series_pass(acb_t res, slong *terms, mag_t tail_used, int quantity,
+                    const capmob_params_t par, const capmob_point_t p,
+                    const capmob_tol_t tol, slong max_terms, slong prec)
+{
+    return _capmob_series_pass_multi(res, terms, tail_used, &quantity, 1, par, p, tol, max_terms, prec);
+}
