@@ -26,7 +26,11 @@ enum {
     CAPMOB_OK = 0,
     CAPMOB_ERR_TOLERANCE = 1,   /* tolerance not met within the limits */
     CAPMOB_ERR_INPUT = 2,       /* invalid parameters */
-    CAPMOB_ERR_SINGULAR = 3     /* a per-mode system is singular */
+    CAPMOB_ERR_SINGULAR = 3,    /* a per-mode system is singular */
+    CAPMOB_DECLINED = 4         /* a method or engine declined the point: its conditions
+                                   fail (the closed form's poles could not be isolated)
+                                   or, for the estimating engines, its own error estimate
+                                   exceeds the tolerance; the reason says which */
 };
 
 /* ----------------------------------------------------------- quantities --
@@ -43,6 +47,20 @@ enum {
 /* "self", "pair", ... -> CAPMOB_SELF, ...; -1 when unknown */
 int capmob_quantity_from_name(const char *name);
 const char *capmob_quantity_name(int quantity);
+
+/* The engines: arb gives certified balls; mpfr (plain multiprecision, the
+   second opinion) and double (fast) give estimates (docs/mpfr-engine.md,
+   docs/double-engine.md). */
+typedef enum
+{
+    CAPMOB_ENGINE_ARB = 0,
+    CAPMOB_ENGINE_MPFR = 1,
+    CAPMOB_ENGINE_DOUBLE = 2
+}
+capmob_engine_t;
+/* "arb", "mpfr", "double" -> CAPMOB_ENGINE_...; -1 when unknown */
+int capmob_engine_from_name(const char *name);
+const char *capmob_engine_name(int engine);
 
 /* ---------------------------------------------------------------- point --
    The exact inputs of one evaluation: rationals, and complex rationals for

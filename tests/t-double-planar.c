@@ -65,7 +65,7 @@ check_synthetic(const char *what, const double complex *rn, int kn, const double
     st = _capmob_d_planar_tail(&res, &err, cn, dn, cd, dd, 0, -expm1(-tau), 1, 26);
     if (!expect_ok)
     {
-        CHECK(st == CAPMOB_ERR_INPUT, "%s: closed form claimed a case outside its range (status %d)", what, st);
+        CHECK(st == CAPMOB_DECLINED, "%s: closed form claimed a case outside its range (status %d)", what, st);
         return;
     }
     CHECK(st == CAPMOB_OK, "%s: status %d", what, st);

@@ -77,7 +77,7 @@ _check_worker(void *arg)
                 r.n++;
             }
         capmob_point_init(p);
-        if ((j->s->opts.engine != 0 || j->s->opts.tol->method == CAPMOB_METHOD_DIRECT)
+        if ((j->s->opts.engine != CAPMOB_ENGINE_ARB || j->s->opts.tol->method == CAPMOB_METHOD_DIRECT)
             && scene_row_point(p, &r, j->quantity, j->s, msg, sizeof(msg)) == 0
             && cli_direct_terms(p, j->quantity, j->s->opts.digits) > CLI_DIRECT_TERMS_MAX)
         {
@@ -120,7 +120,7 @@ cmd_check(int argc, char **argv)
 {
     const char *dir = NULL;
     size_t every = 1, t, ntab;
-    int i, jobs = 1, ret = 2, failures = 0, engine = 0, method = -1;
+    int i, jobs = 1, ret = 2, failures = 0, engine = CAPMOB_ENGINE_ARB, method = -1;
     char path[1100], msg[1400];
     json_object *man = NULL, *sc, *tl, *v;
     scene_t s;
@@ -140,9 +140,8 @@ cmd_check(int argc, char **argv)
         }
         if (!strcmp(argv[i], "--engine") && i + 1 < argc)
         {
-            if (!strcmp(argv[i + 1], "mpfr"))
-                engine = 1;
-            else if (strcmp(argv[i + 1], "arb"))
+            engine = capmob_engine_from_name(argv[i + 1]);
+            if (engine != CAPMOB_ENGINE_ARB && engine != CAPMOB_ENGINE_MPFR)
             {
                 snprintf(msg, sizeof(msg), "option '--engine': '%s' is not arb or mpfr", argv[i + 1]);
                 goto error;

@@ -188,7 +188,7 @@ cli_eval_point(cli_row_t *row, int quantity, const capmob_point_t p, const io_op
     acb_init(z);
     capmob_info_init(info);
     t0 = cli_now();
-    if (o->engine == 1)
+    if (o->engine == CAPMOB_ENGINE_MPFR)
     {
         /* MPFR: an estimate, not an enclosure (certified = 0) */
         double rad;
@@ -213,7 +213,7 @@ cli_eval_point(cli_row_t *row, int quantity, const capmob_point_t p, const io_op
                 snprintf(info->reason, sizeof(info->reason), "the MPFR engine did not converge within its term limit");
         }
     }
-    else if (o->engine == 2)
+    else if (o->engine == CAPMOB_ENGINE_DOUBLE)
     {
         /* double: a value and an estimate (certified = 0) */
         double err;
@@ -272,14 +272,14 @@ _row_from_value(cli_row_t *row, int quantity, const capmob_point_t p, const io_o
     char reason[256];
     memset(row, 0, sizeof(*row));
     row->seconds = seconds;
-    row->certified = o->engine == 0;
+    row->certified = o->engine == CAPMOB_ENGINE_ARB;
     snprintf(reason, sizeof(reason), "%s", info->reason);
     /* the extra columns come from the scaled value; the main one may be physical */
     _extra_columns(row, quantity, z, p, o, info->prec);
     if (quantity == CAPMOB_SELF || quantity == CAPMOB_UR || quantity == CAPMOB_UTHETA)
     {
         /* how the value was summed (docs/fraction-sum.md); the other engines sum directly */
-        const char *m = (o->engine == 0 && info->method == CAPMOB_METHOD_FRACTION) ? "fraction" : "direct";
+        const char *m = (o->engine == CAPMOB_ENGINE_ARB && info->method == CAPMOB_METHOD_FRACTION) ? "fraction" : "direct";
         size_t l = strlen(row->extra) + strlen(m) + 2;
         char *nb = flint_malloc(l);
         snprintf(nb, l, "%s,%s", row->extra, m);
@@ -333,12 +333,13 @@ _row_from_value(cli_row_t *row, int quantity, const capmob_point_t p, const io_o
         mag_max(thr, thr, a);
         if (!_printed_rad_ok(row->re_rad, thr, 64) || !_printed_rad_ok(row->im_rad, thr, 64))
         {
-            status = CAPMOB_ERR_TOLERANCE;
-            snprintf(reason, sizeof(reason), "%s", o->engine == 2
+            /* an estimating engine declines; Arb's radii are proved, only too wide */
+            status = o->engine == CAPMOB_ENGINE_ARB ? CAPMOB_ERR_TOLERANCE : CAPMOB_DECLINED;
+            snprintf(reason, sizeof(reason), "%s", o->engine == CAPMOB_ENGINE_DOUBLE
                      ? "the double engine's error estimate exceeds the tolerance (it reaches 1e-13 for self and "
                        "ur at the poles at any h, for ur and utheta elsewhere too, except with almost no "
                        "bending (EB ~ 1e-6) near the plane; docs/double-engine.md): use --engine arb"
-                     : o->engine == 1 ? "the MPFR engine's error estimate exceeds the tolerance"
+                     : o->engine == CAPMOB_ENGINE_MPFR ? "the MPFR engine's error estimate exceeds the tolerance"
                      : "the printed radii exceed the tolerance after rounding the midpoint");
         }
         mag_clear(thr); mag_clear(a); arb_clear(t);
@@ -424,7 +425,7 @@ cmd_eval(int argc, char **argv)
     }
     if (io_point_from_kv(p, &kv, quantity, msg, sizeof(msg)) != 0)
         goto error;
-    if (o.engine == 2 && !o.tol_given)
+    if (o.engine == CAPMOB_ENGINE_DOUBLE && !o.tol_given)
     {
         capmob_tol_set_digits(o.tol, 13);     /* what the double engine aims at */
         o.digits = 13;

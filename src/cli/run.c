@@ -114,8 +114,7 @@ _worker(void *arg)
         {
             j->status[i - j->lo] = cli_eval_point(&row, j->quantity, p, &j->s->opts);
             /* the estimating engines are judged by capmob verify, not by the scene's tolerance */
-            if (j->s->opts.engine != 0 && j->status[i - j->lo] == CAPMOB_ERR_TOLERANCE
-                && strstr(row.reason, "error estimate") != NULL)
+            if (j->s->opts.engine != CAPMOB_ENGINE_ARB && j->status[i - j->lo] == CAPMOB_DECLINED)
                 j->status[i - j->lo] = CAPMOB_OK;
             snprintf(j->reason[i - j->lo], 256, "%s", row.reason);
             j->prec[i - j->lo] = row.prec;
@@ -178,7 +177,7 @@ cmd_run(int argc, char **argv)
     scene_t s;
     const char *scene_path = NULL, *dir = NULL;
     char msg[600];
-    int i, q, jobs = 1, shard_k = 1, shard_n = 1, sharded = 0, progress = -1, ret = 2, engine = 0;
+    int i, q, jobs = 1, shard_k = 1, shard_n = 1, sharded = 0, progress = -1, ret = 2, engine = CAPMOB_ENGINE_ARB;
     scene_row_t *rows[CAPMOB_NUM_QUANTITIES] = { NULL };
     size_t nrows[CAPMOB_NUM_QUANTITIES] = { 0 };
     char cols[CAPMOB_NUM_QUANTITIES][SCENE_MAX_COLS][32];
@@ -206,8 +205,7 @@ cmd_run(int argc, char **argv)
             progress = a[2] == 'p';
         else if (!strcmp(a, "--engine") && i + 1 < argc)
         {
-            engine = !strcmp(argv[i + 1], "arb") ? 0 : !strcmp(argv[i + 1], "mpfr") ? 1
-                   : !strcmp(argv[i + 1], "double") ? 2 : -1;
+            engine = capmob_engine_from_name(argv[i + 1]);
             if (engine < 0)
             {
                 snprintf(msg, sizeof(msg), "option '--engine': '%s' is not arb, mpfr or double", argv[i + 1]);
@@ -328,7 +326,7 @@ cmd_run(int argc, char **argv)
             if (j->quantity == CAPMOB_UTHETA)
                 qt = q;
         }
-        if (qr >= 0 && qt >= 0 && engine == 0)
+        if (qr >= 0 && qt >= 0 && engine == CAPMOB_ENGINE_ARB)
         {
             /* ur and utheta rows at the same point are computed together */
             job_t *a = J + qr, *b = J + qt;

@@ -122,6 +122,24 @@ capmob_quantity_name(int quantity)
     return (quantity >= 0 && quantity < CAPMOB_NUM_QUANTITIES) ? quantity_names[quantity] : "?";
 }
 
+static const char *engine_names[3] = { "arb", "mpfr", "double" };
+
+int
+capmob_engine_from_name(const char *name)
+{
+    int e;
+    for (e = 0; e < 3; e++)
+        if (!strcmp(name, engine_names[e]))
+            return e;
+    return -1;
+}
+
+const char *
+capmob_engine_name(int engine)
+{
+    return (engine >= 0 && engine < 3) ? engine_names[engine] : "?";
+}
+
 /* theta (times pi when flagged) compared with pi: -1, 0, 1 */
 static int
 _cmp_pi(const fmpq_t v, int is_pi_multiple)

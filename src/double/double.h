@@ -34,7 +34,7 @@ int _capmob_d_planar_legendre(double complex *res, double *err, const double com
                               const double complex *cd, int dd, int factored, double omx,
                               double c, double s, int utheta);
 /* The tail sum_{n>=N0} s^n z^n F(n) near z -> 1 in closed form (planar_tail.c):
-   CAPMOB_ERR_INPUT when its conditions (poles in two well-separated groups,
+   CAPMOB_DECLINED when its conditions (poles in two well-separated groups,
    z close to 1) fail.  F = NUM/DEN from complex coefficients (factored: the
    self table's n(n+1)/((2n-1)(2n+3)) divided out); an estimate in *err. */
 int _capmob_d_planar_tail(double complex *res, double *err, const double complex *cn, int dn,

@@ -287,7 +287,7 @@ _capmob_d_em_tail(double complex *res, double *err, const double complex *cn, in
     double complex cg[EM_ORDER], r;
     double ie = 0, last = 0, last2 = 0;
     if (dn > EM_MAXDEG - 2 || dd > EM_MAXDEG - 2 || N0 < 24)
-        return CAPMOB_ERR_INPUT;
+        return CAPMOB_DECLINED;
     e.cn = cn; e.cd = cd; e.dn = dn; e.dd = dd; e.factored = factored;
     e.tau = -log1p(-one_minus_z);             /* -ln z, accurate for z near 1 */
     /* Euler-Maclaurin needs F analytic well around [N0, inf): its remainder
@@ -297,13 +297,13 @@ _capmob_d_em_tail(double complex *res, double *err, const double complex *cn, in
     {
         int ok = _poles(&e), i;
         if (!ok)
-            return CAPMOB_ERR_INPUT;
+            return CAPMOB_DECLINED;
         for (i = 0; i < e.nroots; i++)
         {
             double re = creal(e.roots[i]), im = cimag(e.roots[i]);
             double dist = re >= N0 ? fabs(im) : hypot(re - N0, im);
             if (!(dist > 12))
-                return CAPMOB_ERR_INPUT;
+                return CAPMOB_DECLINED;
         }
     }
     if (sign > 0)

@@ -520,15 +520,15 @@ finish:
         int sign = quantity == CAPMOB_SELF ? 1 : (P->ct > 0 ? 1 : -1);
         /* the closed form first (src/double/planar_tail.c), Euler-Maclaurin where
            its conditions fail */
-        int st = _tail_method == 1 ? CAPMOB_ERR_INPUT
+        int st = _tail_method == 1 ? CAPMOB_DECLINED
             : _capmob_d_planar_tail(&rest, &eem, cn, dn, cd, dd, factored, omz, sign, EM_N0);
         _last_tail = CAPMOB_D_TAIL_CLOSED;
-        if (st == CAPMOB_ERR_INPUT)
+        if (st == CAPMOB_DECLINED)
         {
             st = _capmob_d_em_tail(&rest, &eem, cn, dn, cd, dd, factored, omz, sign, EM_N0);
             _last_tail = CAPMOB_D_TAIL_EM;
         }
-        if (st == CAPMOB_ERR_INPUT)
+        if (st == CAPMOB_DECLINED)
         {
             /* a pole of F near the summation range: Euler-Maclaurin is not
                safe there; sum directly (as far from the planar limit) */

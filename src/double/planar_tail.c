@@ -379,7 +379,7 @@ typedef struct
 }
 pt_split_t;
 
-/* CAPMOB_ERR_INPUT when the poles do not fall into the two groups */
+/* CAPMOB_DECLINED when the poles do not fall into the two groups */
 static int
 _pt_split(pt_split_t *sp, const double complex *cn, int dn_in, const double complex *cd, int dd_in,
           int factored)
@@ -391,17 +391,17 @@ _pt_split(pt_split_t *sp, const double complex *cn, int dn_in, const double comp
     double rho_min = INFINITY;
     int dn, dd, dp, dr, ns, nl, i, j, k, m;
     if (dn_in > EM_MAXDEG - 2 || dd_in > EM_MAXDEG - 2)
-        return CAPMOB_ERR_INPUT;
+        return CAPMOB_DECLINED;
     pthread_once(&pt_once, _pt_init);
     _capmob_d_full_polys(num, &dn, den, &dd, cn, dn_in, cd, dd_in, factored);
     if (dd < 1)
-        return CAPMOB_ERR_INPUT;
+        return CAPMOB_DECLINED;
 
     /* polynomial part: NUM = P DEN + rem, deg rem < deg DEN */
     memcpy(rem, num, sizeof(sp->num));
     dp = dn - dd;
     if (dp > 4)
-        return CAPMOB_ERR_INPUT;
+        return CAPMOB_DECLINED;
     for (i = dp; i >= 0; i--)
     {
         P[i] = rem[i + dd] / den[dd];
@@ -433,7 +433,7 @@ _pt_split(pt_split_t *sp, const double complex *cn, int dn_in, const double comp
         for (j = 0; j < PT_M; j++)
         {
             if (fd[j] == 0)
-                return CAPMOB_ERR_INPUT;
+                return CAPMOB_DECLINED;
             Dz[j] = _cdiv(fd1[j], fd[j]);
             Sz[j] = _cdiv(Sz[j], fd[j]);
         }
@@ -442,10 +442,10 @@ _pt_split(pt_split_t *sp, const double complex *cn, int dn_in, const double comp
             ps[k] = Dz[(k + 1) % PT_M] * (pt.rpow[k + 1] / PT_M);
     }
     if (!(fabs(creal(ps[0])) <= PT_DEG_SMALL_MAX + 1))
-        return CAPMOB_ERR_INPUT;              /* also NaN: before the cast to int */
+        return CAPMOB_DECLINED;              /* also NaN: before the cast to int */
     ns = (int) lround(creal(ps[0]));
     if (fabs(creal(ps[0]) - ns) > 1e-6 || fabs(cimag(ps[0])) > 1e-6 || ns < 0 || ns > PT_DEG_SMALL_MAX)
-        return CAPMOB_ERR_INPUT;
+        return CAPMOB_DECLINED;
     nl = dd - ns;
     /* Newton's identities: the small poles' monic polynomial, ascending */
     e[0] = 1;
@@ -478,7 +478,7 @@ _pt_split(pt_split_t *sp, const double complex *cn, int dn_in, const double comp
                 g = -1;
         }
         if (g <= 0)
-            return CAPMOB_ERR_INPUT;
+            return CAPMOB_DECLINED;
     }
     /* DEN / (small poles' polynomial), exactly in theory: the large poles */
     {
@@ -497,10 +497,10 @@ _pt_split(pt_split_t *sp, const double complex *cn, int dn_in, const double comp
         for (i = 0; i < ns; i++)
             rmax = _l1(r2[i]) > rmax ? _l1(r2[i]) : rmax;
         if (!(rmax <= 1e-8 * dmax))
-            return CAPMOB_ERR_INPUT;
+            return CAPMOB_DECLINED;
     }
     if (nl > 0 && !_large_roots(rho, ql, nl))
-        return CAPMOB_ERR_INPUT;
+        return CAPMOB_DECLINED;
     for (i = 0; i < nl; i++)
     {
         /* polish on the full DEN (one Newton step: the roots of the
@@ -528,7 +528,7 @@ _pt_split(pt_split_t *sp, const double complex *cn, int dn_in, const double comp
     }
     /* the contour's aliasing: (5/R)^M = 5e-20 and (R/rho_min)^M below 1e-17 */
     if (nl > 0 && !(rho_min > PT_RHO_MIN * PT_RHO_MIN))          /* rho_min: squared */
-        return CAPMOB_ERR_INPUT;
+        return CAPMOB_DECLINED;
 
     /* S = rem/DEN - sum_rho c/(w - rho): its Laurent coefficients
        mu_m = (1/M) sum_j S(w_j) w_j^{m+1}.  Each large pole adds to the
@@ -564,12 +564,12 @@ _capmob_d_planar_tail(double complex *res, double *err, const double complex *cn
     double tau, x, om, hk[PT_W], mag = 0, trunc = 0, lt;
     int dp, nl, i, j, k, m;
     if (sign != 1 || N0 != PT_N0)
-        return CAPMOB_ERR_INPUT;
+        return CAPMOB_DECLINED;
     tau = -log1p(-one_minus_z);
     if (!(tau > 0 && tau <= PT_TAU_MAX))
-        return CAPMOB_ERR_INPUT;
+        return CAPMOB_DECLINED;
     if (_pt_split(&sp, cn, dn_in, cd, dd_in, factored) != CAPMOB_OK)
-        return CAPMOB_ERR_INPUT;
+        return CAPMOB_DECLINED;
     dp = sp.dp;
     nl = sp.nl;
     for (i = 0; i < nl; i++)
@@ -579,7 +579,7 @@ _capmob_d_planar_tail(double complex *res, double *err, const double complex *cn
         double complex a = PT_N0 - rho[i];
         double complex c = a - 1;
         if (!(_norm2(a) >= 40 * 40) || (creal(c) < 0 && fabs(cimag(c)) < 0.16 * -creal(c)))
-            return CAPMOB_ERR_INPUT;
+            return CAPMOB_DECLINED;
     }
 
     /* S: sum_m mu_m Phi_{m+1}(tau) */
@@ -664,7 +664,7 @@ _capmob_d_planar_tail(double complex *res, double *err, const double complex *cn
        2^-50 of the pieces' moduli; counted as 2^-48, so that the estimate
        stays below 3e-14 of the tail. */
     if (!(_l1(*res) * 8 >= mag))
-        return CAPMOB_ERR_INPUT;
+        return CAPMOB_DECLINED;
     *err = 0x1p-48 * mag + trunc;
     return isfinite(creal(*res)) && isfinite(cimag(*res)) && isfinite(*err) ? CAPMOB_OK : CAPMOB_ERR_SINGULAR;
 }
@@ -757,7 +757,7 @@ _legendre_pole_integral(double complex *res, double *mag, double complex rho, do
         }
     }
     if (!(best > 0.05 * cabs(rho)))
-        return CAPMOB_ERR_INPUT;
+        return CAPMOB_DECLINED;
     dir = cexp(I * psi);
     V = 46 / best;
     for (i = 0; i < 3; i++)
@@ -800,7 +800,7 @@ _legendre_pole_integral(double complex *res, double *mag, double complex rho, do
         panels++;
     }
     if (panels >= 200)
-        return CAPMOB_ERR_INPUT;
+        return CAPMOB_DECLINED;
     *res = dir * sum;
     return isfinite(creal(*res)) && isfinite(cimag(*res)) ? CAPMOB_OK : CAPMOB_ERR_SINGULAR;
 }
@@ -818,9 +818,9 @@ _capmob_d_planar_legendre(double complex *res, double *err, const double complex
     double complex FL = 0, Shead = 0, Stail = 0;
     int i, j, k, K, kmax, quad[EM_MAXDEG];
     if (!(omx > 0 && tau <= PT_TAU_MAX && s > 0))
-        return CAPMOB_ERR_INPUT;
+        return CAPMOB_DECLINED;
     if (_pt_split(&sp, cn, dn_in, cd, dd_in, factored) != CAPMOB_OK)
-        return CAPMOB_ERR_INPUT;
+        return CAPMOB_DECLINED;
     for (i = 0; i < sp.nl; i++)
     {
         /* the asymptotic series where it converges far enough, else the
@@ -934,7 +934,7 @@ _capmob_d_planar_legendre(double complex *res, double *err, const double complex
             }
         }
         if (attempt == 2)
-            return CAPMOB_ERR_INPUT;          /* not even the polynomial part settled */
+            return CAPMOB_DECLINED;          /* not even the polynomial part settled */
     }
     /* the other large poles by quadrature */
     for (i = 0; i < sp.nl; i++)
@@ -943,7 +943,7 @@ _capmob_d_planar_legendre(double complex *res, double *err, const double complex
             double qm;
             double complex v;
             if (_legendre_pole_integral(&v, &qm, rho[i], tau, theta, omc, s, utheta) != CAPMOB_OK)
-                return CAPMOB_ERR_INPUT;
+                return CAPMOB_DECLINED;
             FL += cres[i] * v;
             mag += _l1(cres[i]) * qm;
         }

@@ -204,12 +204,12 @@ capmob_eval(acb_t res, capmob_info_t info, int quantity, const capmob_point_t p,
                      (long) max_terms, fmpq_get_d(p->h));
             break;
         }
-        if (2 * prec > max_prec || (fraction && status == CAPMOB_ERR_SINGULAR && prec >= 8 * _start_prec(tol)))
+        if (2 * prec > max_prec || (fraction && status == CAPMOB_DECLINED && prec >= 8 * _start_prec(tol)))
         {
             /* the closed form failing at 8 times the starting precision will
                not be rescued by more: say so (auto has fallen back already
                where the direct sum is affordable) */
-            if (status == CAPMOB_ERR_SINGULAR && fraction)
+            if (status == CAPMOB_DECLINED)
                 snprintf(info->reason, sizeof(info->reason),
                          "method=fraction: the poles of the general term could not be isolated, "
                          "or lie on the summation range, at %ld bits (use the direct method)", (long) prec);

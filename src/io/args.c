@@ -496,12 +496,9 @@ io_opts_parse_argv(io_opts_t *o, int argc, char **argv, int *i, char *msg, size_
     }
     else if (!strcmp(a, "--engine"))
     {
-        if (!strcmp(v, "arb"))
-            o->engine = 0;
-        else if (!strcmp(v, "mpfr"))
-            o->engine = 1;
-        else if (!strcmp(v, "double"))
-            o->engine = 2;
+        int e = capmob_engine_from_name(v);
+        if (e >= 0)
+            o->engine = e;
         else
         {
             snprintf(msg, len, "option '--engine': unknown engine '%s' (arb, mpfr, double)", v);
@@ -556,7 +553,7 @@ io_opts_init(io_opts_t *o)
 {
     capmob_tol_init(o->tol);
     o->digits = 30;
-    o->engine = 0;
+    o->engine = CAPMOB_ENGINE_ARB;
     o->tol_given = 0;
 }
 

@@ -23,7 +23,7 @@ typedef struct
 {
     capmob_tol_t tol;
     slong digits;               /* significant digits asked for */
-    int engine;                 /* 0 arb (certified), 1 mpfr, 2 double (estimates) */
+    capmob_engine_t engine;     /* arb (certified), mpfr, double (estimates) */
     int tol_given;              /* --digits/--rel-tol/--abs-tol on the command line */
 }
 io_opts_t;

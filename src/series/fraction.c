@@ -559,7 +559,7 @@ _deformation_tail(acb_t s, const acb_poly_t Q, const acb_poly_t R, const acb_pol
     slong j, n;
     int status = CAPMOB_OK;
     if (acb_poly_length(Q) > 2)
-        return CAPMOB_ERR_SINGULAR;           /* moments of order 2 and more: not written */
+        return CAPMOB_DECLINED;           /* moments of order 2 and more: not written */
     k.quantity = quantity;
     k.N0 = N0;
     k.par = (const capmob_params_t *) par;
@@ -585,7 +585,7 @@ _deformation_tail(acb_t s, const acb_poly_t Q, const acb_poly_t R, const acb_pol
         acb_div(r, r, t, prec);
         acb_set(k.rho, roots + j);
         if (!_pole_sum(t, &k, prec))
-            status = CAPMOB_ERR_SINGULAR;
+            status = CAPMOB_DECLINED;
         else
             acb_addmul(s, t, r, prec);
     }
@@ -655,7 +655,7 @@ _capmob_series_fraction_sum_capped(acb_t res, slong *terms, int quantity, const 
     }
     if (d < 1 || acb_contains_zero(den->coeffs + d) || acb_poly_degree(num) - d > 4)
     {
-        status = CAPMOB_ERR_SINGULAR;
+        status = CAPMOB_DECLINED;
         goto cleanup;
     }
     roots = _acb_vec_init(d);
@@ -666,7 +666,7 @@ _capmob_series_fraction_sum_capped(acb_t res, slong *terms, int quantity, const 
         {
             /* poles that nearly coincide (alphaB -> 0: 4 log2(1/delta) in the
                thousands of bits) and a caller with a cheap direct sum: decline */
-            status = CAPMOB_ERR_SINGULAR;
+            status = CAPMOB_DECLINED;
             goto cleanup;
         }
         wp = prec + guard + 16;
@@ -688,7 +688,7 @@ _capmob_series_fraction_sum_capped(acb_t res, slong *terms, int quantity, const 
             break;
         if (tries == 3)
         {
-            status = CAPMOB_ERR_SINGULAR;
+            status = CAPMOB_DECLINED;
             goto cleanup;
         }
         wp *= 2;
@@ -711,12 +711,12 @@ _capmob_series_fraction_sum_capped(acb_t res, slong *terms, int quantity, const 
     }
     if ((N0 = _choose_N0(roots, d, MAX_N0)) < 2)
     {
-        status = CAPMOB_ERR_SINGULAR;
+        status = CAPMOB_DECLINED;
         goto cleanup;
     }
     if (legendre && (N0 = _legendre_N0(roots, d, N0, MAX_N0_LEGENDRE)) < 2)
     {
-        status = CAPMOB_ERR_SINGULAR;         /* a pole far out near the real axis: direct sum */
+        status = CAPMOB_DECLINED;         /* a pole far out near the real axis: direct sum */
         goto cleanup;
     }
 
@@ -739,7 +739,7 @@ head:
     if (legendre)
     {
         if (_deformation_tail(s, Q, R, den, roots, d, quantity, par, N0, prec) != CAPMOB_OK)
-            status = CAPMOB_ERR_SINGULAR;
+            status = CAPMOB_DECLINED;
         goto prefactor;
     }
     for (j = 0; j < acb_poly_length(Q); j++)
@@ -761,7 +761,7 @@ head:
         acb_neg(a, a);
         if (!_lerch_phi_1(t, z, a, prec))
         {
-            status = CAPMOB_ERR_SINGULAR;
+            status = CAPMOB_DECLINED;
             goto cleanup;
         }
         acb_addmul(p, t, r, prec);
@@ -782,7 +782,7 @@ prefactor:
     if (par->is_real)
         arb_zero(acb_imagref(res));           /* every term is real */
     if (!acb_is_finite(res))
-        status = CAPMOB_ERR_SINGULAR;
+        status = CAPMOB_DECLINED;
 
 cleanup:
     if (status != CAPMOB_OK)
