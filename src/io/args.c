@@ -444,21 +444,12 @@ _digits_for(const fmpq_t q)
 }
 
 int
-io_opts_parse_argv(io_opts_t *o, int argc, char **argv, int *i, char *msg, size_t len)
+io_opts_set(io_opts_t *o, const char *a, const char *v, char *msg, size_t len)
 {
-    const char *a = argv[*i], *v;
     char m[200];
     fmpq_t q;
     int ret = 0;
 
-    if (strncmp(a, "--", 2) != 0)
-        return 1;                             /* not an option */
-    if (*i + 1 >= argc)
-    {
-        snprintf(msg, len, "option '%s' needs a value", a);
-        return -1;
-    }
-    v = argv[*i + 1];
     fmpq_init(q);
     if (!strcmp(a, "--digits"))
     {
@@ -539,13 +530,26 @@ io_opts_parse_argv(io_opts_t *o, int argc, char **argv, int *i, char *msg, size_
         ret = -1;
     }
     fmpq_clear(q);
-    if (ret == 0)
-    {
-        if (strcmp(a, "--engine") && strcmp(a, "--max-terms") && strcmp(a, "--method"))
-            o->tol_given = 1;
-        *i += 1;
-    }
+    if (ret == 0 && strcmp(a, "--engine") && strcmp(a, "--max-terms") && strcmp(a, "--method"))
+        o->tol_given = 1;
     return ret;
+}
+
+int
+io_opts_parse_argv(io_opts_t *o, int argc, char **argv, int *i, char *msg, size_t len)
+{
+    const char *a = argv[*i];
+    if (strncmp(a, "--", 2) != 0)
+        return 1;                             /* not an option */
+    if (*i + 1 >= argc)
+    {
+        snprintf(msg, len, "option '%s' needs a value", a);
+        return -1;
+    }
+    if (io_opts_set(o, a, argv[*i + 1], msg, len) != 0)
+        return -1;
+    *i += 1;
+    return 0;
 }
 
 void

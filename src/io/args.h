@@ -43,6 +43,9 @@ int io_quantity(const char *q, char *msg, size_t len);
 
 void io_opts_init(io_opts_t *o);
 void io_opts_clear(io_opts_t *o);
+/* One option by its name ("--digits", "--rel-tol", "--abs-tol", "--engine",
+   "--method", "--max-terms") and value: 0, or -1 with a message naming it. */
+int io_opts_set(io_opts_t *o, const char *name, const char *value, char *msg, size_t len);
 /* 1: argv[*i] is not an option; 0: parsed (and *i advanced past its value); -1: error */
 int io_opts_parse_argv(io_opts_t *o, int argc, char **argv, int *i, char *msg, size_t len);
 

@@ -256,13 +256,9 @@ _handler(void *user, const char *section, const char *name, const char *value)
         if (!strcmp(name, "digits") || !strcmp(name, "rel_tol") || !strcmp(name, "abs_tol")
             || !strcmp(name, "method"))
         {
-            char opt[32], *argv[2];
-            int j = 0;
-            snprintf(opt, sizeof(opt), "--%s", !strcmp(name, "digits") ? "digits"
-                     : !strcmp(name, "rel_tol") ? "rel-tol" : !strcmp(name, "method") ? "method" : "abs-tol");
-            argv[0] = opt;
-            argv[1] = (char *) value;
-            if (io_opts_parse_argv(&s->opts, 2, argv, &j, m, sizeof(m)) != 0)
+            const char *opt = !strcmp(name, "digits") ? "--digits" : !strcmp(name, "rel_tol") ? "--rel-tol"
+                : !strcmp(name, "method") ? "--method" : "--abs-tol";
+            if (io_opts_set(&s->opts, opt, value, m, sizeof(m)) != 0)
                 return _fail(c, "key '%s': %s", name, m);
             snprintf(s->tol_desc + strlen(s->tol_desc), sizeof(s->tol_desc) - strlen(s->tol_desc),
                      "%s%s = %s", s->tol_desc[0] ? ", " : "", name, value);
