@@ -3,7 +3,7 @@
 
    For each table F = NUM/DEN and the quantity's F_solve = Ns/Ds from the two
    traction equations (solved here by Cramer's rule over Q, written from
-   docs/definitions.md and independent of src/: the equations unpaired, as
+   the two traction equations (docs/self-mobility.md) and independent of src/: the equations unpaired, as
    the MPFR engine takes them), the polynomial
        P(n, alpha, alphaB, C, x) = NUM Ds - DEN Ns
    must vanish identically.  At each point of a grid in (alpha, alphaB, C, x)

@@ -119,13 +119,32 @@ test_eval(acb_t z, int quantity, const capmob_point_t p, slong digits)
     return s;
 }
 
+/* the point's exact inputs, as eval keys (b=... h=... alpha=re,im), so that a
+   failing random case can be rerun: capmob eval self <this line> */
 static inline void
 test_print_point(const capmob_point_t p)
 {
-    printf("b = %g, h = %g, C = %g, alpha = %s(%g, %g), alphaB = %s(%g, %g)",
-           fmpq_get_d(p->b), fmpq_get_d(p->h), fmpq_get_d(p->C),
-           p->alpha_inf ? "inf " : "", fmpq_get_d(p->alpha_re), fmpq_get_d(p->alpha_im),
-           p->alphaB_inf ? "inf " : "", fmpq_get_d(p->alphaB_re), fmpq_get_d(p->alphaB_im));
+    printf("b="); fmpq_print(p->b);
+    printf(" h="); fmpq_print(p->h);
+    printf(" C="); fmpq_print(p->C);
+    if (p->alpha_inf)
+        printf(" alpha=inf");
+    else
+    {
+        printf(" alpha="); fmpq_print(p->alpha_re); printf(","); fmpq_print(p->alpha_im);
+    }
+    if (p->alphaB_inf)
+        printf(" alphaB=inf");
+    else
+    {
+        printf(" alphaB="); fmpq_print(p->alphaB_re); printf(","); fmpq_print(p->alphaB_im);
+    }
+    if (p->has_theta)
+    {
+        printf(" theta="); fmpq_print(p->theta);
+        if (p->theta_pi)
+            printf("*pi");
+    }
 }
 
 #endif

@@ -5,7 +5,7 @@
    so 6 pi eta a mu12 = (3/2)(x + A_0 - E_1) - (3/10) x^3: a closed form in
    the solution of the n = 1 system, which involves alpha only (the bending
    terms of mode 1 vanish identically), for every membrane model.  For a shear
-   membrane it is the paper's pair-mobi; docs/pair-mobility.md. */
+   membrane it is the paper's pair-mobi; docs/pair-and-planar.md. */
 
 #include "modes/modes.h"
 

@@ -9,7 +9,7 @@
      zB = bB e^{2 i pi/3};
    both: their sum (on a plane shear and bending superpose linearly).
    With beta and EB, bB^3 = 16 beta/(3 B EB) = 8 beta (1+C)/(3 EB).
-   None of the E_1 arguments lies on the branch cut (docs/planar.md). */
+   None of the E_1 arguments lies on the branch cut (docs/pair-and-planar.md). */
 
 #include "planar/planar.h"
 
