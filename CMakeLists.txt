@@ -108,12 +108,14 @@ set_source_files_properties(src/double/planar_tail.c PROPERTIES COMPILE_OPTIONS 
 target_include_directories(capmob PUBLIC include ${ARB_INCLUDE_DIR} ${FLINT_INCLUDE_DIR}
                            ${MPC_INCLUDE_DIR} ${MPFR_INCLUDE_DIR} ${GMP_INCLUDE_DIR}
                            PRIVATE src)
+# Threads: the library makes its constant tables once under pthread_once
+# (core/version.c, double/expint.c) and keeps per-thread state (__thread)
 target_link_libraries(capmob PUBLIC ${ARB_LIBRARIES} ${FLINT_LIBRARY} ${MPC_LIBRARY}
-                      ${MPFR_LIBRARY} ${GMP_LIBRARY} quadmath m)
+                      ${MPFR_LIBRARY} ${GMP_LIBRARY} quadmath m Threads::Threads)
 
-set(CAPMOB_IO  src/io/args.c src/io/csv.c src/io/scene.c src/io/output.c)
+set(CAPMOB_IO  src/io/alloc.c src/io/args.c src/io/ball.c src/io/manifest.c src/io/csv.c src/io/scene.c src/io/output.c)
 set(CAPMOB_CLI src/cli/main.c src/cli/eval.c src/cli/sweep.c src/cli/bench.c src/cli/terms.c
-               src/cli/peaks.c src/cli/verify.c src/cli/run.c src/cli/check.c src/cli/stability.c
+               src/cli/peaks.c src/cli/verify.c src/cli/run.c src/cli/merge.c src/cli/pool.c src/cli/check.c src/cli/stability.c
                src/cli/planar_study.c src/cli/report.c)
 add_executable(capmob_cli ${CAPMOB_IO} ${CAPMOB_CLI})
 set_target_properties(capmob_cli PROPERTIES OUTPUT_NAME capmob)

@@ -7,6 +7,7 @@
 #include <time.h>
 #include <math.h>
 #include <complex.h>
+#include "io/alloc.h"
 #include "cli/cli.h"
 #include "double/double.h"
 
@@ -27,7 +28,7 @@ _bench_point(const char *b, const char *beta, const char *EB, slong digits, int 
     capmob_info_t info;
     fmpq_t q;
     acb_t z;
-    double *t = malloc(sizeof(double) * reps);
+    double *t = io_malloc(sizeof(double) * reps);
     char msg[200];
     int r, status = CAPMOB_OK;
 

@@ -10,6 +10,7 @@
 #include <string.h>
 #include <json-c/json.h>
 #include "cli/cli.h"
+#include "io/ball.h"
 #include "io/csv.h"
 #include "io/output.h"
 #include "io/scene.h"
@@ -26,28 +27,6 @@ typedef struct
     char first_bad[512];
 }
 check_job_t;
-
-/* a stored or recomputed part: mid +- rad as a ball */
-static int
-_ball(arb_t x, const char *mid, const char *rad)
-{
-    fmpq_t q;
-    arb_t r;
-    char m[64];
-    int ok;
-    fmpq_init(q); arb_init(r);
-    ok = capmob_parse_rational(q, mid, m, sizeof(m)) == 0;
-    if (ok)
-        arb_set_fmpq(x, q, 256);
-    ok = ok && capmob_parse_rational(q, rad, m, sizeof(m)) == 0;
-    if (ok)
-    {
-        arb_set_fmpq(r, q, 256);
-        arb_add_error(x, r);
-    }
-    fmpq_clear(q); arb_clear(r);
-    return ok;
-}
 
 static void *
 _check_worker(void *arg)
@@ -93,10 +72,10 @@ _check_worker(void *arg)
         {
             arb_t a, b;
             arb_init(a); arb_init(b);
-            good = _ball(a, j->t->cell[i][j->col_re], j->t->cell[i][j->col_rr])
-                && _ball(b, row.re, row.re_rad) && arb_overlaps(a, b)
-                && _ball(a, j->t->cell[i][j->col_im], j->t->cell[i][j->col_ir])
-                && _ball(b, row.im, row.im_rad) && arb_overlaps(a, b);
+            good = io_parse_ball(a, j->t->cell[i][j->col_re], j->t->cell[i][j->col_rr], 256)
+                && io_parse_ball(b, row.re, row.re_rad, 256) && arb_overlaps(a, b)
+                && io_parse_ball(a, j->t->cell[i][j->col_im], j->t->cell[i][j->col_ir], 256)
+                && io_parse_ball(b, row.im, row.im_rad, 256) && arb_overlaps(a, b);
             if (!good)
                 snprintf(msg, sizeof(msg), "stored %s +/- %s, %s +/- %s; recomputed %s +/- %s, %s +/- %s",
                          j->t->cell[i][j->col_re], j->t->cell[i][j->col_rr], j->t->cell[i][j->col_im],

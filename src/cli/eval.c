@@ -5,6 +5,7 @@
 #include <time.h>
 #include <complex.h>
 #include "cli/cli.h"
+#include "io/ball.h"
 
 #define BASE_HEADER "re,re_rad,im,im_rad,terms,seconds,prec,tail_bound,re_double,im_double,certified"
 
@@ -45,22 +46,19 @@ cli_now(void)
 static int
 _printed_rad_ok(const char *rad, const mag_t thr, slong prec)
 {
-    fmpq_t q;
     arb_t r;
     mag_t m;
-    char msg[64];
     int ok;
     if (!strcmp(rad, "0"))
         return 1;
-    fmpq_init(q); arb_init(r); mag_init(m);
-    ok = capmob_parse_rational(q, rad, msg, sizeof(msg)) == 0;
+    arb_init(r); mag_init(m);
+    ok = io_parse_number(r, NULL, rad, 0, prec);
     if (ok)
     {
-        arb_set_fmpq(r, q, prec);
         arb_get_mag(m, r);
         ok = mag_cmp(m, thr) <= 0;
     }
-    fmpq_clear(q); arb_clear(r); mag_clear(m);
+    arb_clear(r); mag_clear(m);
     return ok;
 }
 

@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#include "io/alloc.h"
 #include "cli/cli.h"
 
 #define MAX_POINTS 100000
@@ -43,7 +44,7 @@ _grid(char ***vals, int *nvals, const char *kind, const char *spec, char *key,
     {
         char *save = NULL, *tok;
         *nvals = 0;
-        *vals = malloc(sizeof(char *) * MAX_POINTS);
+        *vals = io_malloc(sizeof(char *) * MAX_POINTS);
         for (tok = strtok_r(buf, ",", &save); tok != NULL; tok = strtok_r(NULL, ",", &save))
         {
             if (*nvals >= MAX_POINTS)
@@ -82,7 +83,7 @@ _grid(char ***vals, int *nvals, const char *kind, const char *spec, char *key,
         snprintf(msg, len, "option '--log': START and STOP must be > 0");
         goto out;
     }
-    *vals = malloc(sizeof(char *) * n);
+    *vals = io_malloc(sizeof(char *) * n);
     *nvals = n;
     for (k = 0; k < n; k++)
     {
@@ -186,7 +187,7 @@ cmd_sweep(int argc, char **argv)
             goto error;
     }
 
-    rows = calloc(nvals, sizeof(cli_row_t));
+    rows = io_calloc(nvals, sizeof(cli_row_t));
     progress = isatty(2);
     started = (double) clock() / CLOCKS_PER_SEC;
     for (k = 0; k < nvals; k++)

@@ -18,7 +18,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "io/alloc.h"
 #include "cli/cli.h"
+#include "io/ball.h"
 #include "io/csv.h"
 
 #define WORST 5
@@ -70,7 +72,7 @@ static char *
 _row_key(const csv_table_t *t, size_t row, const long *cols, size_t ncols)
 {
     size_t k, used = 0, cap = 256;
-    char *key = malloc(cap), part[600];
+    char *key = io_malloc(cap), part[600];
     key[0] = '\0';
     for (k = 0; k < ncols; k++)
     {
@@ -78,38 +80,13 @@ _row_key(const csv_table_t *t, size_t row, const long *cols, size_t ncols)
         _canon(part, sizeof(part), t->cell[row][cols[k]]);
         l = strlen(part);
         if (used + l + 2 > cap)
-            key = realloc(key, cap = 2 * (used + l + 2));
+            key = io_realloc(key, cap = 2 * (used + l + 2));
         memcpy(key + used, part, l);
         used += l;
         key[used++] = ';';
         key[used] = '\0';
     }
     return key;
-}
-
-/* an exact value from a decimal, a rational, or a C double literal (hex %a too) */
-static int
-_value(arb_t x, double *d, const char *s, slong prec)
-{
-    fmpq_t q;
-    char m[64], *end;
-    int ok;
-    fmpq_init(q);
-    if (capmob_parse_rational(q, s, m, sizeof(m)) == 0)
-    {
-        arb_set_fmpq(x, q, prec);
-        *d = fmpq_get_d(q);
-        ok = 1;
-    }
-    else
-    {
-        *d = strtod(s, &end);
-        ok = *s != '\0' && *end == '\0' && isfinite(*d);
-        if (ok)
-            arb_set_d(x, *d);                 /* exact */
-    }
-    fmpq_clear(q);
-    return ok;
 }
 
 static double
@@ -268,9 +245,9 @@ cmd_verify(int argc, char **argv)
 
     printf("capmob verify: %s against %s\n", cpath, rpath);
     /* join */
-    keys = malloc((ref.nrows + 1) * sizeof(keyrow_t));
-    seen = calloc(ref.nrows + 1, sizeof(int));
-    rows_worst = calloc(ref.nrows + 1, sizeof(worst_t));
+    keys = io_malloc((ref.nrows + 1) * sizeof(keyrow_t));
+    seen = io_calloc(ref.nrows + 1, sizeof(int));
+    rows_worst = io_calloc(ref.nrows + 1, sizeof(worst_t));
     for (i = 0; i < ref.nrows; i++)
     {
         keys[i].key = _row_key(&ref, i, icols_r, nin);
@@ -309,8 +286,8 @@ cmd_verify(int argc, char **argv)
             for (j = 0; j < 2; j++)
             {
                 double dd;
-                _value(zr[j], &dd, ref.cell[r][vr[j]], prec);
-                _value(rad, &dd, ref.cell[r][vrad[j]], prec);
+                io_parse_number(zr[j], &dd, ref.cell[r][vr[j]], 1, prec);
+                io_parse_number(rad, &dd, ref.cell[r][vrad[j]], 1, prec);
                 arb_add_error(zr[j], rad);
             }
             arb_hypot(z, zr[0], zr[1], prec);
@@ -327,14 +304,14 @@ cmd_verify(int argc, char **argv)
             {
                 double d, ulp, rel, ulps;
                 int ex, pass_tol, fail_tol;
-                if (!_value(c, &d, cand.cell[i][vc[j]], prec))
+                if (!io_parse_number(c, &d, cand.cell[i][vc[j]], 1, prec))
                 {
                     if (++bad_values <= WORST)
                         fprintf(stdout, "row %zu, %s: '%s' is not a finite number\n", i + 2, vname[j], cand.cell[i][vc[j]]);
                     continue;
                 }
-                _value(mid, &ulp, ref.cell[r][vr[j]], prec);
-                _value(rad, &ulp, ref.cell[r][vrad[j]], prec);
+                io_parse_number(mid, &ulp, ref.cell[r][vr[j]], 1, prec);
+                io_parse_number(rad, &ulp, ref.cell[r][vrad[j]], 1, prec);
                 arb_sub(e, c, mid, prec);
                 arb_abs(e, e);
                 arb_get_mag(up, e);
@@ -358,7 +335,7 @@ cmd_verify(int argc, char **argv)
                     arb_t cr;
                     mag_t crm;
                     arb_init(cr); mag_init(crm);
-                    if (_value(cr, &cd, cand.cell[i][vcr[j]], prec))
+                    if (io_parse_number(cr, &cd, cand.cell[i][vcr[j]], 1, prec))
                     {
                         arb_get_mag(crm, cr);
                         if (mag_cmp(crm, thr) > 0)

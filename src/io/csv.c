@@ -2,6 +2,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "io/alloc.h"
 #include "io/csv.h"
 
 /* split one record starting at *p; returns the fields (malloc'ed), sets *n,
@@ -10,13 +11,13 @@ static char **
 _record(const char **p, size_t *n, int *err)
 {
     size_t cap = 16, k = 0, blen;
-    char **f = malloc(cap * sizeof(char *)), *buf;
+    char **f = io_malloc(cap * sizeof(char *)), *buf;
     const char *s = *p;
     *err = 0;
     for (;;)
     {
         blen = 0;
-        buf = malloc(strlen(s) + 1);
+        buf = io_malloc(strlen(s) + 1);
         if (*s == '"')
         {
             s++;
@@ -42,7 +43,7 @@ _record(const char **p, size_t *n, int *err)
             buf[blen++] = *s++;
         buf[blen] = '\0';
         if (k == cap)
-            f = realloc(f, (cap *= 2) * sizeof(char *));
+            f = io_realloc(f, (cap *= 2) * sizeof(char *));
         f[k++] = buf;
         if (*err || *s != ',')
             break;
@@ -73,7 +74,7 @@ csv_read(csv_table_t *t, const char *path, char *msg, size_t len)
     fseek(fp, 0, SEEK_END);
     size = ftell(fp);
     fseek(fp, 0, SEEK_SET);
-    data = malloc(size + 1);
+    data = io_malloc(size + 1);
     if (fread(data, 1, size, fp) != (size_t) size)
     {
         fclose(fp);
@@ -99,7 +100,7 @@ csv_read(csv_table_t *t, const char *path, char *msg, size_t len)
         free(data);
         return snprintf(msg, len, "%s:1: unterminated quote", path), -1;
     }
-    t->cell = malloc(cap * sizeof(char **));
+    t->cell = io_malloc(cap * sizeof(char **));
     while (*p != '\0')
     {
         char **r;
@@ -125,7 +126,7 @@ csv_read(csv_table_t *t, const char *path, char *msg, size_t len)
             return -1;
         }
         if (t->nrows == cap)
-            t->cell = realloc(t->cell, (cap *= 2) * sizeof(char **));
+            t->cell = io_realloc(t->cell, (cap *= 2) * sizeof(char **));
         t->cell[t->nrows++] = r;
     }
     free(data);

@@ -10,6 +10,7 @@
 #include <time.h>
 #include <unistd.h>
 #include <nettle/sha2.h>
+#include "io/alloc.h"
 #include "io/output.h"
 
 void
@@ -70,7 +71,7 @@ out_read_file(const char *path, size_t *len, char *msg, size_t msglen)
     fseek(fp, 0, SEEK_END);
     size = ftell(fp);
     fseek(fp, 0, SEEK_SET);
-    buf = malloc(size + 1);
+    buf = io_malloc(size + 1);
     if ((long) fread(buf, 1, size, fp) != size)
     {
         snprintf(msg, msglen, "%s: read error", path);

@@ -17,6 +17,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <ini.h>
+#include "io/alloc.h"
 #include "io/scene.h"
 
 static const char *grid_keys[] = {
@@ -152,7 +153,7 @@ _values(parse_ctx_t *c, scene_grid_t *g, int k, const char *key, const char *val
             fmpq_clear(qa); fmpq_clear(qb); fmpq_clear(q);
             return _fail(c, "key '%s': a log range needs START > 0, not '%s'", key, a);
         }
-        g->vals[k] = malloc(count * sizeof(char *));
+        g->vals[k] = io_malloc(count * sizeof(char *));
         for (i = 0; i < count; i++)
         {
             char v[160];
@@ -199,7 +200,7 @@ _values(parse_ctx_t *c, scene_grid_t *g, int k, const char *key, const char *val
         return 1;
     }
     /* a list, split on commas; so a complex alpha is written with a space, "1 -2" */
-    g->vals[k] = malloc((strlen(buf) + 2) * sizeof(char *));
+    g->vals[k] = io_malloc((strlen(buf) + 2) * sizeof(char *));
     for (tok = buf; tok != NULL; )
     {
         char *comma = strchr(tok, ','), *t, *sp;
@@ -345,7 +346,7 @@ scene_read(scene_t *s, const char *path, char *msg, size_t len)
         fclose(fp);
         return snprintf(msg, len, "%s: not a scene file (over 1 MiB)", path), -1;
     }
-    text = malloc(size + 1);
+    text = io_malloc(size + 1);
     if ((long) fread(text, 1, size, fp) != size)
     {
         fclose(fp);
@@ -370,7 +371,7 @@ scene_read_text(scene_t *s, const char *label, const char *text, size_t size, ch
     memset(s, 0, sizeof(*s));
     io_opts_init(&s->opts);
     snprintf(s->path, sizeof(s->path), "%s", label);
-    s->text = malloc(size + 1);
+    s->text = io_malloc(size + 1);
     memcpy(s->text, text, size);
     s->text[size] = '\0';
     for (i = 0; i < size; i++)
@@ -572,8 +573,8 @@ scene_rows(scene_row_t **rows, size_t *nrows, char cols[][32], int *ncols,
 {
     size_t cap = 64, n = 0, i;
     int g, k, j;
-    scene_row_t *out = malloc(cap * sizeof(scene_row_t));
-    char (*seen)[SCENE_MAX_COLS][128] = malloc(cap * sizeof(*seen));
+    scene_row_t *out = io_malloc(cap * sizeof(scene_row_t));
+    char (*seen)[SCENE_MAX_COLS][128] = io_malloc(cap * sizeof(*seen));
 
     /* columns: the resolved keys the quantity uses, in order of appearance */
     *ncols = 0;
@@ -635,8 +636,8 @@ scene_rows(scene_row_t **rows, size_t *nrows, char cols[][32], int *ncols,
                 if (n == cap)
                 {
                     cap *= 2;
-                    out = realloc(out, cap * sizeof(scene_row_t));
-                    seen = realloc(seen, cap * sizeof(*seen));
+                    out = io_realloc(out, cap * sizeof(scene_row_t));
+                    seen = io_realloc(seen, cap * sizeof(*seen));
                 }
                 memcpy(seen[n], vals, sizeof(vals));
                 out[n++] = r;

@@ -1,0 +1,46 @@
+/* Manifest pieces (src/io/manifest.h). */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "capmob.h"
+#include "io/alloc.h"
+#include "io/manifest.h"
+#include "io/output.h"
+
+json_object *
+io_manifest_libraries(void)
+{
+    json_object *o = json_object_new_object();
+    char buf[256], *line, *save = NULL;
+    snprintf(buf, sizeof(buf), "%s", capmob_library_versions());
+    for (line = strtok_r(buf, "\n", &save); line != NULL; line = strtok_r(NULL, "\n", &save))
+    {
+        char *sp = strchr(line, ' ');
+        if (sp == NULL)
+            continue;
+        *sp = '\0';
+        json_object_object_add(o, line, json_object_new_string(sp + 1));
+    }
+    return o;
+}
+
+const char *
+io_json_str(json_object *o, const char *key)
+{
+    json_object *v;
+    return json_object_object_get_ex(o, key, &v) ? json_object_get_string(v) : "";
+}
+
+int
+io_json_write(const char *path, json_object *o, char *msg, size_t len)
+{
+    const char *js = json_object_to_json_string_ext(o, JSON_C_TO_STRING_PRETTY | JSON_C_TO_STRING_NOSLASHESCAPE);
+    size_t l = strlen(js);
+    char *withnl = io_malloc(l + 2);
+    int r;
+    memcpy(withnl, js, l);
+    withnl[l] = '\n';
+    r = out_write_atomic(path, withnl, l + 1, msg, len);
+    free(withnl);
+    return r;
+}

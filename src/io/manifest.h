@@ -1,0 +1,15 @@
+/* Manifests (JSON, json-c): the pieces that run, merge and check share. */
+#ifndef CAPMOB_IO_MANIFEST_H
+#define CAPMOB_IO_MANIFEST_H
+
+#include <stddef.h>
+#include <json-c/json.h>
+
+/* the library versions (capmob_library_versions) as a JSON object */
+json_object *io_manifest_libraries(void);
+/* the string at key, or "" when it is missing */
+const char *io_json_str(json_object *o, const char *key);
+/* o as pretty JSON plus a newline, written atomically; 0 or -1 with a message */
+int io_json_write(const char *path, json_object *o, char *msg, size_t len);
+
+#endif
