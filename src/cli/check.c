@@ -10,6 +10,7 @@
 #include <string.h>
 #include <json-c/json.h>
 #include "cli/cli.h"
+#include "cli/pool.h"
 #include "io/ball.h"
 #include "io/csv.h"
 #include "io/output.h"
@@ -17,239 +18,264 @@
 
 typedef struct
 {
+    const char *dir;
+    size_t every;
+    int jobs, method;
+    capmob_engine_t engine;
+}
+check_args_t;
+
+typedef struct
+{
     const scene_t *s;
     const csv_table_t *t;
     int quantity;
     long col_re, col_rr, col_im, col_ir;
-    size_t every, next;
+    size_t every;
     size_t checked, bad, skipped;
     pthread_mutex_t lock;
     char first_bad[512];
 }
 check_job_t;
 
-static void *
-_check_worker(void *arg)
+/* the stored row i as the scene's key=value strings (its input columns) */
+static void
+_stored_row(scene_row_t *r, const check_job_t *j, size_t i)
 {
-    check_job_t *j = arg;
-    for (;;)
+    long c;
+    memset(r, 0, sizeof(*r));
+    for (c = 0; c < j->col_re && r->n < SCENE_MAX_KEYS; c++)
+        if (j->t->cell[i][c][0] != '\0')
+        {
+            snprintf(r->key[r->n], 32, "%s", j->t->header[c]);
+            snprintf(r->val[r->n], 128, "%s", j->t->cell[i][c]);
+            r->n++;
+        }
+}
+
+/* the recomputed row overlaps the stored balls */
+static int
+_row_agrees(const check_job_t *j, size_t i, const cli_row_t *row, char *msg, size_t len)
+{
+    arb_t a, b;
+    int good;
+    arb_init(a); arb_init(b);
+    good = io_parse_ball(a, j->t->cell[i][j->col_re], j->t->cell[i][j->col_rr], 256)
+        && io_parse_ball(b, row->re, row->re_rad, 256) && arb_overlaps(a, b)
+        && io_parse_ball(a, j->t->cell[i][j->col_im], j->t->cell[i][j->col_ir], 256)
+        && io_parse_ball(b, row->im, row->im_rad, 256) && arb_overlaps(a, b);
+    if (!good)
+        snprintf(msg, len, "stored %s +/- %s, %s +/- %s; recomputed %s +/- %s, %s +/- %s",
+                 j->t->cell[i][j->col_re], j->t->cell[i][j->col_rr], j->t->cell[i][j->col_im],
+                 j->t->cell[i][j->col_ir], row->re, row->re_rad, row->im, row->im_rad);
+    arb_clear(a); arb_clear(b);
+    return good;
+}
+
+/* the pool's item k: row k * every */
+static void
+_check_item(void *ctx, size_t k)
+{
+    check_job_t *j = ctx;
+    size_t i = k * j->every;
+    scene_row_t r;
+    capmob_point_t p;
+    cli_row_t row;
+    char msg[256];
+    int good = 0, parsed;
+
+    _stored_row(&r, j, i);
+    capmob_point_init(p);
+    parsed = scene_row_point(p, &r, j->quantity, j->s, msg, sizeof(msg)) == 0;
+    if (parsed && (j->s->opts.engine != CAPMOB_ENGINE_ARB || j->s->opts.tol->method == CAPMOB_METHOD_DIRECT)
+        && cli_direct_terms(p, j->quantity, j->s->opts.digits) > CLI_DIRECT_TERMS_MAX)
     {
-        size_t i;
-        scene_row_t r;
-        capmob_point_t p;
-        cli_row_t row;
-        char msg[256];
-        long c;
-        int good = 0;
-        pthread_mutex_lock(&j->lock);
-        i = j->next;
-        j->next += j->every;
-        pthread_mutex_unlock(&j->lock);
-        if (i >= j->t->nrows)
-            break;
-        memset(&r, 0, sizeof(r));
-        for (c = 0; c < j->col_re && r.n < SCENE_MAX_KEYS; c++)
-            if (j->t->cell[i][c][0] != '\0')
-            {
-                snprintf(r.key[r.n], 32, "%s", j->t->header[c]);
-                snprintf(r.val[r.n], 128, "%s", j->t->cell[i][c]);
-                r.n++;
-            }
-        capmob_point_init(p);
-        if ((j->s->opts.engine != CAPMOB_ENGINE_ARB || j->s->opts.tol->method == CAPMOB_METHOD_DIRECT)
-            && scene_row_point(p, &r, j->quantity, j->s, msg, sizeof(msg)) == 0
-            && cli_direct_terms(p, j->quantity, j->s->opts.digits) > CLI_DIRECT_TERMS_MAX)
-        {
-            /* the MPFR engine sums directly: out of its reach (b -> 0) */
-            capmob_point_clear(p);
-            pthread_mutex_lock(&j->lock);
-            j->skipped++;
-            pthread_mutex_unlock(&j->lock);
-            continue;
-        }
-        if (scene_row_point(p, &r, j->quantity, j->s, msg, sizeof(msg)) == 0
-            && cli_eval_point(&row, j->quantity, p, &j->s->opts) == CAPMOB_OK)
-        {
-            arb_t a, b;
-            arb_init(a); arb_init(b);
-            good = io_parse_ball(a, j->t->cell[i][j->col_re], j->t->cell[i][j->col_rr], 256)
-                && io_parse_ball(b, row.re, row.re_rad, 256) && arb_overlaps(a, b)
-                && io_parse_ball(a, j->t->cell[i][j->col_im], j->t->cell[i][j->col_ir], 256)
-                && io_parse_ball(b, row.im, row.im_rad, 256) && arb_overlaps(a, b);
-            if (!good)
-                snprintf(msg, sizeof(msg), "stored %s +/- %s, %s +/- %s; recomputed %s +/- %s, %s +/- %s",
-                         j->t->cell[i][j->col_re], j->t->cell[i][j->col_rr], j->t->cell[i][j->col_im],
-                         j->t->cell[i][j->col_ir], row.re, row.re_rad, row.im, row.im_rad);
-            arb_clear(a); arb_clear(b);
-            cli_row_clear(&row);
-        }
+        /* the MPFR engine and the direct method sum directly: out of reach (b -> 0) */
         capmob_point_clear(p);
         pthread_mutex_lock(&j->lock);
-        j->checked++;
-        if (!good && j->bad++ == 0)
-            snprintf(j->first_bad, sizeof(j->first_bad), "row %zu: %s", i + 2, msg);
+        j->skipped++;
         pthread_mutex_unlock(&j->lock);
+        return;
     }
-    flint_cleanup();
-    return NULL;
+    if (parsed && cli_eval_point(&row, j->quantity, p, &j->s->opts) == CAPMOB_OK)
+    {
+        good = _row_agrees(j, i, &row, msg, sizeof(msg));
+        cli_row_clear(&row);
+    }
+    capmob_point_clear(p);
+    pthread_mutex_lock(&j->lock);
+    j->checked++;
+    if (!good && j->bad++ == 0)
+        snprintf(j->first_bad, sizeof(j->first_bad), "row %zu: %s", i + 2, msg);
+    pthread_mutex_unlock(&j->lock);
+}
+
+static void
+_check_usage(void)
+{
+    printf("usage: capmob check DIR [--every K] [--jobs N] [--engine arb|mpfr] [--method direct|fraction]\n"
+           "  checks the tables of a capmob run against their manifest (SHA-256) and\n"
+           "  recomputes every K-th row (default every row): the balls must overlap;\n"
+           "  with --engine mpfr the rows are recomputed by the MPFR engine (a value\n"
+           "  and an estimated radius) and must lie within the stored balls; with\n"
+           "  --method the Arb rows use that method (direct: rows past 2e6 terms skipped)\n");
+}
+
+/* an option with a value; 0 or -1 with a message */
+static int
+_check_option(check_args_t *a, const char *o, const char *v, char *msg, size_t len)
+{
+    if (!strcmp(o, "--engine"))
+    {
+        a->engine = capmob_engine_from_name(v);
+        if (a->engine != CAPMOB_ENGINE_ARB && a->engine != CAPMOB_ENGINE_MPFR)
+            return snprintf(msg, len, "option '--engine': '%s' is not arb or mpfr", v), -1;
+    }
+    else if (!strcmp(o, "--method"))
+    {
+        a->method = !strcmp(v, "direct") ? CAPMOB_METHOD_DIRECT : !strcmp(v, "fraction") ? CAPMOB_METHOD_FRACTION
+            : !strcmp(v, "auto") ? CAPMOB_METHOD_AUTO : -1;
+        if (a->method < 0)
+            return snprintf(msg, len, "option '--method': '%s' is not auto, direct or fraction", v), -1;
+    }
+    else
+    {
+        char *end;
+        long n = strtol(v, &end, 10);
+        if (*end != '\0' || n < 1 || n > 1000000)
+            return snprintf(msg, len, "option '%s': '%s' is not a whole number >= 1", o, v), -1;
+        if (o[2] == 'e')
+            a->every = n;
+        else
+            a->jobs = (int) FLINT_MIN(n, 256);
+    }
+    return 0;
+}
+
+/* 0: parsed; 1: --help printed; -1: error */
+static int
+_check_args(check_args_t *a, int argc, char **argv, char *msg, size_t len)
+{
+    int i;
+    a->dir = NULL;
+    a->every = 1;
+    a->jobs = 1;
+    a->method = -1;
+    a->engine = CAPMOB_ENGINE_ARB;
+    for (i = 2; i < argc; i++)
+    {
+        const char *o = argv[i];
+        if (!strcmp(o, "--help") || !strcmp(o, "-h"))
+            return _check_usage(), 1;
+        if ((!strcmp(o, "--engine") || !strcmp(o, "--method") || !strcmp(o, "--every")
+             || !strcmp(o, "--jobs")) && i + 1 < argc)
+        {
+            if (_check_option(a, o, argv[++i], msg, len) != 0)
+                return -1;
+        }
+        else if (o[0] == '-')
+            return snprintf(msg, len, "unknown option '%s'", o), -1;
+        else
+            a->dir = o;
+    }
+    if (a->dir == NULL)
+        return snprintf(msg, len, "usage: capmob check DIR [--every K] [--jobs N]"), -1;
+    return 0;
+}
+
+/* the manifest, and the scene it keeps (to recompute rows with) */
+static int
+_check_manifest(json_object **man, json_object **tl, scene_t *s, const check_args_t *a, char *msg, size_t len)
+{
+    json_object *sc, *v;
+    char path[1100], label[1200];
+    const char *text;
+    snprintf(path, sizeof(path), "%s/manifest.json", a->dir);
+    *man = json_object_from_file(path);
+    if (*man == NULL || !json_object_object_get_ex(*man, "scene", &sc)
+        || !json_object_object_get_ex(sc, "text", &v) || !json_object_object_get_ex(*man, "tables", tl))
+        return snprintf(msg, len, "%s: not a capmob manifest", path), -1;
+    text = json_object_get_string(v);
+    snprintf(label, sizeof(label), "%s (scene)", path);
+    if (scene_read_text(s, label, text, strlen(text), msg, len) != 0)
+        return -1;
+    s->opts.engine = a->engine;               /* mpfr: the second opinion, recomputed without Arb */
+    if (a->method >= 0)
+        s->opts.tol->method = a->method;      /* the other Arb method, as a second route */
+    return 0;
+}
+
+/* one table: its checksum, then every K-th row recomputed; 0 agrees, 1
+   disagrees (said on stdout), -1 unreadable (msg) */
+static int
+_check_table(json_object *e, const scene_t *s, const check_args_t *a, char *msg, size_t len)
+{
+    json_object *f, *h, *qn;
+    csv_table_t tab;
+    check_job_t j;
+    char path[1100], *data, hex[65];
+    size_t dl;
+    if (!json_object_object_get_ex(e, "file", &f) || !json_object_object_get_ex(e, "sha256", &h)
+        || !json_object_object_get_ex(e, "quantity", &qn))
+        return snprintf(msg, len, "%s/manifest.json: a table entry lacks file, sha256 or quantity", a->dir), -1;
+    snprintf(path, sizeof(path), "%s/%s", a->dir, json_object_get_string(f));
+    if ((data = out_read_file(path, &dl, msg, len)) == NULL)
+        return -1;
+    out_sha256_hex(hex, data, dl);
+    free(data);
+    if (strcmp(hex, json_object_get_string(h)))
+        return printf("%s: SHA-256 %s, the manifest says %s\n", path, hex, json_object_get_string(h)), 1;
+    if (csv_read(&tab, path, msg, len) != 0)
+        return -1;
+    memset(&j, 0, sizeof(j));
+    j.s = s;
+    j.t = &tab;
+    j.quantity = capmob_quantity_from_name(json_object_get_string(qn));
+    j.col_re = csv_column(&tab, "re");
+    j.col_rr = csv_column(&tab, "re_rad");
+    j.col_im = csv_column(&tab, "im");
+    j.col_ir = csv_column(&tab, "im_rad");
+    if (j.quantity < 0 || j.col_re < 0 || j.col_rr < 0 || j.col_im < 0 || j.col_ir < 0)
+        return csv_free(&tab), snprintf(msg, len, "%s: not a capmob table", path), -1;
+    j.every = a->every;
+    pthread_mutex_init(&j.lock, NULL);
+    cli_pool_run((tab.nrows + a->every - 1) / a->every, a->jobs, _check_item, &j, NULL);
+    pthread_mutex_destroy(&j.lock);
+    printf("%s: SHA-256 ok, %zu of %zu rows recomputed, %zu disagree%s%s", path, j.checked, tab.nrows,
+           j.bad, j.bad ? ": first " : "", j.bad ? j.first_bad : "");
+    if (j.skipped)
+        printf(" (%zu rows skipped: the direct sum would need more than %.0e terms)",
+               j.skipped, CLI_DIRECT_TERMS_MAX);
+    printf("\n");
+    csv_free(&tab);
+    return j.bad != 0;
 }
 
 int
 cmd_check(int argc, char **argv)
 {
-    const char *dir = NULL;
-    size_t every = 1, t, ntab;
-    int i, jobs = 1, ret = 2, failures = 0, engine = CAPMOB_ENGINE_ARB, method = -1;
-    char path[1100], msg[1400];
-    json_object *man = NULL, *sc, *tl, *v;
+    check_args_t a;
+    json_object *man = NULL, *tl;
     scene_t s;
+    char msg[1400];
+    size_t t, ntab;
+    int r, ret = 2, failures = 0;
 
     memset(&s, 0, sizeof(s));
-    for (i = 2; i < argc; i++)
+    if ((r = _check_args(&a, argc, argv, msg, sizeof(msg))) != 0)
     {
-        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))
-        {
-            printf("usage: capmob check DIR [--every K] [--jobs N] [--engine arb|mpfr] [--method direct|fraction]\n"
-                   "  checks the tables of a capmob run against their manifest (SHA-256) and\n"
-                   "  recomputes every K-th row (default every row): the balls must overlap;\n"
-                   "  with --engine mpfr the rows are recomputed by the MPFR engine (a value\n"
-                   "  and an estimated radius) and must lie within the stored balls; with\n"
-                   "  --method the Arb rows use that method (direct: rows past 2e6 terms skipped)\n");
+        if (r > 0)
             return 0;
-        }
-        if (!strcmp(argv[i], "--engine") && i + 1 < argc)
-        {
-            engine = capmob_engine_from_name(argv[i + 1]);
-            if (engine != CAPMOB_ENGINE_ARB && engine != CAPMOB_ENGINE_MPFR)
-            {
-                snprintf(msg, sizeof(msg), "option '--engine': '%s' is not arb or mpfr", argv[i + 1]);
-                goto error;
-            }
-            i++;
-            continue;
-        }
-        if (!strcmp(argv[i], "--method") && i + 1 < argc)
-        {
-            if (!strcmp(argv[i + 1], "direct"))
-                method = CAPMOB_METHOD_DIRECT;
-            else if (!strcmp(argv[i + 1], "fraction"))
-                method = CAPMOB_METHOD_FRACTION;
-            else if (!strcmp(argv[i + 1], "auto"))
-                method = CAPMOB_METHOD_AUTO;
-            else
-            {
-                snprintf(msg, sizeof(msg), "option '--method': '%s' is not auto, direct or fraction", argv[i + 1]);
-                goto error;
-            }
-            i++;
-            continue;
-        }
-        if ((!strcmp(argv[i], "--every") || !strcmp(argv[i], "--jobs")) && i + 1 < argc)
-        {
-            char *end;
-            long n = strtol(argv[i + 1], &end, 10);
-            if (*end != '\0' || n < 1 || n > 1000000)
-            {
-                snprintf(msg, sizeof(msg), "option '%s': '%s' is not a whole number >= 1", argv[i], argv[i + 1]);
-                goto error;
-            }
-            if (argv[i][2] == 'e')
-                every = n;
-            else
-                jobs = (int) FLINT_MIN(n, 256);
-            i++;
-        }
-        else if (argv[i][0] == '-')
-        {
-            snprintf(msg, sizeof(msg), "unknown option '%s'", argv[i]);
-            goto error;
-        }
-        else
-            dir = argv[i];
-    }
-    if (dir == NULL)
-    {
-        snprintf(msg, sizeof(msg), "usage: capmob check DIR [--every K] [--jobs N]");
         goto error;
     }
-    snprintf(path, sizeof(path), "%s/manifest.json", dir);
-    man = json_object_from_file(path);
-    if (man == NULL || !json_object_object_get_ex(man, "scene", &sc)
-        || !json_object_object_get_ex(sc, "text", &v) || !json_object_object_get_ex(man, "tables", &tl))
-    {
-        snprintf(msg, sizeof(msg), "%s: not a capmob manifest", path);
+    if (_check_manifest(&man, &tl, &s, &a, msg, sizeof(msg)) != 0)
         goto error;
-    }
-    {
-        const char *text = json_object_get_string(v);
-        char label[1200];
-        snprintf(label, sizeof(label), "%s (scene)", path);
-        if (scene_read_text(&s, label, text, strlen(text), msg, sizeof(msg)) != 0)
-            goto error;
-        s.opts.engine = engine;               /* mpfr: the second opinion, recomputed without Arb */
-        if (method >= 0)
-            s.opts.tol->method = method;      /* the other Arb method, as a second route */
-    }
     ntab = json_object_array_length(tl);
     for (t = 0; t < ntab; t++)
     {
-        json_object *e = json_object_array_get_idx(tl, t), *f, *h, *qn;
-        csv_table_t tab;
-        check_job_t j;
-        pthread_t th[256];
-        char *data, hex[65];
-        size_t len;
-        int k, nthreads;
-        if (!json_object_object_get_ex(e, "file", &f) || !json_object_object_get_ex(e, "sha256", &h)
-            || !json_object_object_get_ex(e, "quantity", &qn))
-        {
-            snprintf(msg, sizeof(msg), "%s: a table entry lacks file, sha256 or quantity", path);
+        if ((r = _check_table(json_object_array_get_idx(tl, t), &s, &a, msg, sizeof(msg))) < 0)
             goto error;
-        }
-        snprintf(path, sizeof(path), "%s/%s", dir, json_object_get_string(f));
-        data = out_read_file(path, &len, msg, sizeof(msg));
-        if (data == NULL)
-            goto error;
-        out_sha256_hex(hex, data, len);
-        free(data);
-        if (strcmp(hex, json_object_get_string(h)))
-        {
-            printf("%s: SHA-256 %s, the manifest says %s\n", path, hex, json_object_get_string(h));
-            failures++;
-            continue;
-        }
-        if (csv_read(&tab, path, msg, sizeof(msg)) != 0)
-            goto error;
-        memset(&j, 0, sizeof(j));
-        j.s = &s;
-        j.t = &tab;
-        j.quantity = capmob_quantity_from_name(json_object_get_string(qn));
-        j.col_re = csv_column(&tab, "re");
-        j.col_rr = csv_column(&tab, "re_rad");
-        j.col_im = csv_column(&tab, "im");
-        j.col_ir = csv_column(&tab, "im_rad");
-        if (j.quantity < 0 || j.col_re < 0 || j.col_rr < 0 || j.col_im < 0 || j.col_ir < 0)
-        {
-            csv_free(&tab);
-            snprintf(msg, sizeof(msg), "%s: not a capmob table", path);
-            goto error;
-        }
-        j.every = every;
-        pthread_mutex_init(&j.lock, NULL);
-        nthreads = (int) FLINT_MIN((size_t) jobs, FLINT_MAX(tab.nrows / every, 1));
-        for (k = 0; k < nthreads; k++)
-            pthread_create(th + k, NULL, _check_worker, &j);
-        for (k = 0; k < nthreads; k++)
-            pthread_join(th[k], NULL);
-        pthread_mutex_destroy(&j.lock);
-        printf("%s: SHA-256 ok, %zu of %zu rows recomputed, %zu disagree%s%s", path, j.checked, tab.nrows,
-               j.bad, j.bad ? ": first " : "", j.bad ? j.first_bad : "");
-        if (j.skipped)
-            printf(" (%zu rows skipped: the direct sum would need more than %.0e terms)",
-                   j.skipped, CLI_DIRECT_TERMS_MAX);
-        printf("\n");
-        failures += j.bad != 0;
-        csv_free(&tab);
+        failures += r;
     }
     printf("%zu passed, %d failed\n", ntab - (size_t) failures, failures);
     ret = failures ? 1 : 0;
