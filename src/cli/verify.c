@@ -122,335 +122,394 @@ _usage(FILE *f)
         "  the tolerance is declined, not failed, if that estimate covers its actual error.\n");
 }
 
-int
-cmd_verify(int argc, char **argv)
-{
-    csv_table_t ref, cand;
-    char msg[512], m[200];
-    fmpq_t rel_tol, abs_tol;
-    double max_ulps = -1;
-    const char *rpath = NULL, *cpath = NULL;
-    long icols_r[64], icols_c[64], vr[2], vrad[2], vc[2], vcr[2] = { -1, -1 };
-    int declined_ok = 0;
-    size_t declined = 0, dishonest = 0;
-    size_t nin = 0, i, j;
-    keyrow_t *keys = NULL;
-    int ret = 2, *seen = NULL;
-    size_t compared = 0, missing = 0, unmatched = 0, dup = 0, bad_values = 0, undecided = 0;
-    worst_t worst[2] = { { 0, 0, (size_t) -1 }, { 0, 0, (size_t) -1 } };
-    worst_t *rows_worst = NULL;
-    slong prec = 256;
-    static const char *vname[2] = { "re", "im" }, *rname[2] = { "re_rad", "im_rad" };
+static const char *vname[2] = { "re", "im" }, *rname[2] = { "re_rad", "im_rad" };
 
-    fmpq_init(rel_tol); fmpq_init(abs_tol);
-    fmpq_set_si(rel_tol, 1, 1000000000000);
-    memset(&ref, 0, sizeof(ref));
-    memset(&cand, 0, sizeof(cand));
-    for (i = 2; i < (size_t) argc; i++)
+/* Everything one verification reads and counts. */
+typedef struct
+{
+    const char *rpath, *cpath;
+    fmpq_t rel_tol, abs_tol;
+    double max_ulps;            /* < 0: not limited */
+    int declined_ok;
+    csv_table_t ref, cand;
+    long icols_r[64], icols_c[64], vr[2], vrad[2], vc[2], vcr[2];
+    size_t nin;
+    keyrow_t *keys;             /* the reference rows sorted by their inputs */
+    int *seen;
+    worst_t worst[2], *rows_worst;
+    size_t compared, missing, unmatched, dup, bad_values, undecided, declined, dishonest;
+    slong prec;
+}
+verify_t;
+
+static void
+_verify_init(verify_t *V)
+{
+    memset(V, 0, sizeof(*V));
+    fmpq_init(V->rel_tol); fmpq_init(V->abs_tol);
+    fmpq_set_si(V->rel_tol, 1, 1000000000000);
+    V->max_ulps = -1;
+    V->vcr[0] = V->vcr[1] = -1;
+    V->worst[0].row = V->worst[1].row = (size_t) -1;
+    V->prec = 256;
+}
+
+static void
+_verify_clear(verify_t *V)
+{
+    size_t i;
+    if (V->keys != NULL)
+        for (i = 0; i < V->ref.nrows; i++)
+            free(V->keys[i].key);
+    free(V->keys);
+    free(V->seen);
+    free(V->rows_worst);
+    csv_free(&V->ref);
+    csv_free(&V->cand);
+    fmpq_clear(V->rel_tol); fmpq_clear(V->abs_tol);
+}
+
+/* --rel-tol, --abs-tol or --max-ulps with its value */
+static int
+_verify_tol_option(verify_t *V, const char *a, const char *v, char *msg, size_t len)
+{
+    char m[200];
+    if (!strcmp(a, "--max-ulps"))
+    {
+        char *end;
+        V->max_ulps = strtod(v, &end);
+        if (*end != '\0' || !(V->max_ulps >= 0) || !isfinite(V->max_ulps))
+            return snprintf(msg, len, "option '--max-ulps': '%s' is not a number >= 0", v), -1;
+    }
+    else
+    {
+        fmpq *q = a[2] == 'r' ? V->rel_tol : V->abs_tol;
+        if (capmob_parse_rational(q, v, m, sizeof(m)) != 0 || fmpq_sgn(q) < 0)
+            return snprintf(msg, len, "option '%s': '%s' is not a number >= 0", a, v), -1;
+    }
+    return 0;
+}
+
+/* 0: parsed; 1: --help printed; 2: usage printed (exit 2); -1: error */
+static int
+_verify_args(verify_t *V, int argc, char **argv, char *msg, size_t len)
+{
+    int i;
+    for (i = 2; i < argc; i++)
     {
         const char *a = argv[i];
         if (!strcmp(a, "--help") || !strcmp(a, "-h"))
-        {
-            _usage(stdout);
-            ret = 0;
-            goto done;
-        }
+            return _usage(stdout), 1;
         if (!strcmp(a, "--rel-tol") || !strcmp(a, "--abs-tol") || !strcmp(a, "--max-ulps"))
         {
-            if (i + 1 >= (size_t) argc)
-            {
-                snprintf(msg, sizeof(msg), "option '%s' needs a value", a);
-                goto error;
-            }
-            if (!strcmp(a, "--max-ulps"))
-            {
-                char *end;
-                max_ulps = strtod(argv[i + 1], &end);
-                if (*end != '\0' || !(max_ulps >= 0) || !isfinite(max_ulps))
-                {
-                    snprintf(msg, sizeof(msg), "option '--max-ulps': '%s' is not a number >= 0", argv[i + 1]);
-                    goto error;
-                }
-            }
-            else
-            {
-                fmpq *q = a[2] == 'r' ? rel_tol : abs_tol;
-                if (capmob_parse_rational(q, argv[i + 1], m, sizeof(m)) != 0 || fmpq_sgn(q) < 0)
-                {
-                    snprintf(msg, sizeof(msg), "option '%s': '%s' is not a number >= 0", a, argv[i + 1]);
-                    goto error;
-                }
-            }
-            i++;
+            if (i + 1 >= argc)
+                return snprintf(msg, len, "option '%s' needs a value", a), -1;
+            if (_verify_tol_option(V, a, argv[++i], msg, len) != 0)
+                return -1;
         }
         else if (!strcmp(a, "--declined-ok"))
-            declined_ok = 1;
+            V->declined_ok = 1;
         else if (a[0] == '-' && a[1] == '-')
-        {
-            snprintf(msg, sizeof(msg), "unknown option '%s'", a);
-            goto error;
-        }
-        else if (rpath == NULL)
-            rpath = a;
-        else if (cpath == NULL)
-            cpath = a;
+            return snprintf(msg, len, "unknown option '%s'", a), -1;
+        else if (V->rpath == NULL)
+            V->rpath = a;
+        else if (V->cpath == NULL)
+            V->cpath = a;
         else
-        {
-            snprintf(msg, sizeof(msg), "too many files: '%s'", a);
-            goto error;
-        }
+            return snprintf(msg, len, "too many files: '%s'", a), -1;
     }
-    if (cpath == NULL)
-    {
-        _usage(stderr);
-        goto done;
-    }
-    if (csv_read(&ref, rpath, msg, sizeof(msg)) || csv_read(&cand, cpath, msg, sizeof(msg)))
-        goto error;
+    if (V->cpath == NULL)
+        return _usage(stderr), 2;
+    return 0;
+}
 
-    /* the reference's layout: inputs, then re, re_rad, im, im_rad */
+/* the reference's layout: inputs, then re, re_rad, im, im_rad; the
+   candidate's columns of the same names */
+static int
+_verify_layout(verify_t *V, char *msg, size_t len)
+{
+    size_t j;
     for (j = 0; j < 2; j++)
     {
-        vr[j] = csv_column(&ref, vname[j]);
-        vrad[j] = csv_column(&ref, rname[j]);
-        vc[j] = csv_column(&cand, vname[j]);
-        if (declined_ok && (vcr[j] = csv_column(&cand, rname[j])) < 0)
-        {
-            snprintf(msg, sizeof(msg), "%s: --declined-ok needs the candidate's column '%s'", cpath, rname[j]);
-            goto error;
-        }
-        if (vr[j] < 0 || vrad[j] < 0)
-        {
-            snprintf(msg, sizeof(msg), "%s: not a certified table (no column '%s' or '%s')", rpath, vname[j], rname[j]);
-            goto error;
-        }
-        if (vc[j] < 0)
-        {
-            snprintf(msg, sizeof(msg), "%s: no column '%s'", cpath, vname[j]);
-            goto error;
-        }
+        V->vr[j] = csv_column(&V->ref, vname[j]);
+        V->vrad[j] = csv_column(&V->ref, rname[j]);
+        V->vc[j] = csv_column(&V->cand, vname[j]);
+        if (V->declined_ok && (V->vcr[j] = csv_column(&V->cand, rname[j])) < 0)
+            return snprintf(msg, len, "%s: --declined-ok needs the candidate's column '%s'", V->cpath, rname[j]), -1;
+        if (V->vr[j] < 0 || V->vrad[j] < 0)
+            return snprintf(msg, len, "%s: not a certified table (no column '%s' or '%s')", V->rpath,
+                            vname[j], rname[j]), -1;
+        if (V->vc[j] < 0)
+            return snprintf(msg, len, "%s: no column '%s'", V->cpath, vname[j]), -1;
     }
-    for (j = 0; j < (size_t) vr[0] && nin < 64; j++)
+    for (j = 0; j < (size_t) V->vr[0] && V->nin < 64; j++)
     {
-        icols_r[nin] = j;
-        icols_c[nin] = csv_column(&cand, ref.header[j]);
-        if (icols_c[nin] < 0)
-        {
-            snprintf(msg, sizeof(msg), "%s: no input column '%s' (the reference's inputs are the columns before 're')",
-                     cpath, ref.header[j]);
-            goto error;
-        }
-        nin++;
+        V->icols_r[V->nin] = j;
+        V->icols_c[V->nin] = csv_column(&V->cand, V->ref.header[j]);
+        if (V->icols_c[V->nin] < 0)
+            return snprintf(msg, len, "%s: no input column '%s' (the reference's inputs are the columns before 're')",
+                            V->cpath, V->ref.header[j]), -1;
+        V->nin++;
     }
+    return 0;
+}
 
-    printf("capmob verify: %s against %s\n", cpath, rpath);
-    /* join */
-    keys = io_malloc((ref.nrows + 1) * sizeof(keyrow_t));
-    seen = io_calloc(ref.nrows + 1, sizeof(int));
-    rows_worst = io_calloc(ref.nrows + 1, sizeof(worst_t));
-    for (i = 0; i < ref.nrows; i++)
+/* the reference rows sorted by their canonical inputs, for the join */
+static void
+_verify_keys(verify_t *V)
+{
+    size_t i;
+    V->keys = io_malloc((V->ref.nrows + 1) * sizeof(keyrow_t));
+    V->seen = io_calloc(V->ref.nrows + 1, sizeof(int));
+    V->rows_worst = io_calloc(V->ref.nrows + 1, sizeof(worst_t));
+    for (i = 0; i < V->ref.nrows; i++)
     {
-        keys[i].key = _row_key(&ref, i, icols_r, nin);
-        keys[i].row = i;
+        V->keys[i].key = _row_key(&V->ref, i, V->icols_r, V->nin);
+        V->keys[i].row = i;
     }
-    qsort(keys, ref.nrows, sizeof(keyrow_t), _cmp_key);
+    qsort(V->keys, V->ref.nrows, sizeof(keyrow_t), _cmp_key);
+}
 
+/* The tolerance of reference row r, max(abs_tol, rel_tol |z|): thr from
+   below (|z| from below: a pass is proved) and thu from above (a value whose
+   error is proved above thu fails; between them the reference is too coarse
+   to decide).  zl, a lower bound of |z|, for the relative error. */
+static void
+_verify_threshold(mag_t thr, mag_t thu, mag_t zl, const verify_t *V, size_t r)
+{
+    arb_t zr[2], rad, z, t;
+    mag_t zu, a;
+    int j;
+    arb_init(zr[0]); arb_init(zr[1]); arb_init(rad); arb_init(z); arb_init(t);
+    mag_init(zu); mag_init(a);
+    for (j = 0; j < 2; j++)
     {
-        arb_t mid, rad, c, e, z, t;
-        mag_t up, lo, zl, zu, thr, a;
-        arb_init(mid); arb_init(rad); arb_init(c); arb_init(e); arb_init(z); arb_init(t);
-        mag_init(up); mag_init(lo); mag_init(zl); mag_init(zu); mag_init(thr); mag_init(a);
-        for (i = 0; i < cand.nrows; i++)
-        {
-            keyrow_t probe, *hit;
-            arb_t zr[2];
-            size_t r;
-            probe.key = _row_key(&cand, i, icols_c, nin);
-            hit = bsearch(&probe, keys, ref.nrows, sizeof(keyrow_t), _cmp_key);
-            free(probe.key);
-            if (hit == NULL)
-            {
-                if (unmatched++ < WORST)
-                    fprintf(stdout, "unmatched candidate row %zu: its inputs are not in the reference\n", i + 2);
-                continue;
-            }
-            r = hit->row;
-            if (seen[r]++)
-            {
-                dup++;
-                continue;
-            }
-            compared++;
-            /* |z| of the reference, from below and above */
-            arb_init(zr[0]); arb_init(zr[1]);
-            for (j = 0; j < 2; j++)
-            {
-                double dd;
-                io_parse_number(zr[j], &dd, ref.cell[r][vr[j]], 1, prec);
-                io_parse_number(rad, &dd, ref.cell[r][vrad[j]], 1, prec);
-                arb_add_error(zr[j], rad);
-            }
-            arb_hypot(z, zr[0], zr[1], prec);
-            arb_get_mag_lower(zl, z);
-            arb_get_mag(zu, z);
-            arb_clear(zr[0]); arb_clear(zr[1]);
-            arb_set_fmpq(t, abs_tol, prec);
-            arb_get_mag_lower(thr, t);
-            arb_set_fmpq(t, rel_tol, prec);
-            arb_get_mag_lower(a, t);
-            mag_mul_lower(a, a, zl);
-            mag_max(thr, thr, a);
-            for (j = 0; j < 2; j++)
-            {
-                double d, ulp, rel, ulps;
-                int ex, pass_tol, fail_tol;
-                if (!io_parse_number(c, &d, cand.cell[i][vc[j]], 1, prec))
-                {
-                    if (++bad_values <= WORST)
-                        fprintf(stdout, "row %zu, %s: '%s' is not a finite number\n", i + 2, vname[j], cand.cell[i][vc[j]]);
-                    continue;
-                }
-                io_parse_number(mid, &ulp, ref.cell[r][vr[j]], 1, prec);
-                io_parse_number(rad, &ulp, ref.cell[r][vrad[j]], 1, prec);
-                arb_sub(e, c, mid, prec);
-                arb_abs(e, e);
-                arb_get_mag(up, e);
-                arb_get_mag(a, rad);
-                mag_add(up, up, a);                   /* >= |c - exact| */
-                arb_get_mag_lower(lo, e);
-                arb_get_mag(a, rad);
-                mag_sub_lower(lo, lo, a);             /* <= |c - exact| */
-                frexp(d, &ex);
-                ulp = d == 0 ? ldexp(1.0, -1074) : ldexp(1.0, ex - 53);
-                rel = mag_is_zero(zl) ? (mag_is_zero(up) ? 0 : INFINITY) : mag_get_d(up) / _mag_d_lower(zl);
-                ulps = mag_get_d(up) / ulp;
-                pass_tol = mag_cmp(up, thr) <= 0 && (max_ulps < 0 || ulps <= max_ulps);
-                fail_tol = !pass_tol;
-                if (declined_ok)
-                {
-                    /* the candidate's own error estimate above the tolerance: it
-                       declines the value (as eval --engine double refuses); that
-                       is no failure if the estimate covers the actual error */
-                    double cd;
-                    arb_t cr;
-                    mag_t crm;
-                    arb_init(cr); mag_init(crm);
-                    if (io_parse_number(cr, &cd, cand.cell[i][vcr[j]], 1, prec))
-                    {
-                        arb_get_mag(crm, cr);
-                        if (mag_cmp(crm, thr) > 0)
-                        {
-                            arb_get_mag_lower(crm, cr);
-                            declined++;
-                            if (mag_cmp(lo, crm) > 0)
-                            {
-                                dishonest++;
-                                if (dishonest <= WORST)
-                                    fprintf(stdout, "row %zu, %s: declined with estimate %s, but the error is at least %.3g\n",
-                                            i + 2, vname[j], cand.cell[i][vcr[j]], mag_get_d(lo));
-                            }
-                            arb_clear(cr); mag_clear(crm);
-                            continue;
-                        }
-                    }
-                    arb_clear(cr); mag_clear(crm);
-                }
-                if (fail_tol)
-                {
-                    /* proved beyond, or undecided because the reference is too coarse */
-                    mag_t thu;
-                    mag_init(thu);
-                    arb_set_fmpq(t, rel_tol, prec);
-                    arb_get_mag(thu, t);
-                    mag_mul(thu, thu, zu);
-                    arb_set_fmpq(t, abs_tol, prec);
-                    arb_get_mag(a, t);
-                    mag_max(thu, thu, a);
-                    if (mag_cmp(lo, thu) <= 0 && (max_ulps < 0 || _mag_d_lower(lo) / ulp <= max_ulps))
-                        undecided++;
-                    else
-                        bad_values++;
-                    mag_clear(thu);
-                    if (bad_values + undecided <= WORST)
-                        fprintf(stdout, "row %zu, %s: candidate %s, reference %s +/- %s: error <= %.3g relative, %.3g ulps%s\n",
-                                i + 2, vname[j], cand.cell[i][vc[j]], ref.cell[r][vr[j]], ref.cell[r][vrad[j]],
-                                rel, ulps, mag_cmp(lo, thr) <= 0 ? " (reference too coarse to decide)" : "");
-                }
-                if (rel > worst[j].rel || worst[j].row == (size_t) -1)
-                    worst[j].rel = rel, worst[j].ulps = ulps, worst[j].row = r;
-                if (rel > rows_worst[r].rel)
-                    rows_worst[r].rel = rel, rows_worst[r].ulps = ulps;
-            }
-        }
-        arb_clear(mid); arb_clear(rad); arb_clear(c); arb_clear(e); arb_clear(z); arb_clear(t);
-        mag_clear(up); mag_clear(lo); mag_clear(zl); mag_clear(zu); mag_clear(thr); mag_clear(a);
+        io_parse_number(zr[j], NULL, V->ref.cell[r][V->vr[j]], 1, V->prec);
+        io_parse_number(rad, NULL, V->ref.cell[r][V->vrad[j]], 1, V->prec);
+        arb_add_error(zr[j], rad);
     }
-    for (i = 0; i < ref.nrows; i++)
-        if (!seen[i] && missing++ < WORST)
-            fprintf(stdout, "missing: reference row %zu has no candidate row\n", i + 2);
+    arb_hypot(z, zr[0], zr[1], V->prec);
+    arb_get_mag_lower(zl, z);
+    arb_get_mag(zu, z);
+    arb_set_fmpq(t, V->abs_tol, V->prec);
+    arb_get_mag_lower(thr, t);
+    arb_get_mag(thu, t);
+    arb_set_fmpq(t, V->rel_tol, V->prec);
+    arb_get_mag_lower(a, t);
+    mag_mul_lower(a, a, zl);
+    mag_max(thr, thr, a);
+    arb_get_mag(a, t);
+    mag_mul(a, a, zu);
+    mag_max(thu, thu, a);
+    arb_clear(zr[0]); arb_clear(zr[1]); arb_clear(rad); arb_clear(z); arb_clear(t);
+    mag_clear(zu); mag_clear(a);
+}
 
-    /* summary */
+/* --declined-ok: the candidate's own estimate above the tolerance declines
+   the value (as eval --engine double refuses); no failure if the estimate
+   covers the actual error (lo, its lower bound).  1 when declined. */
+static int
+_verify_declined(verify_t *V, size_t i, int j, const mag_t thr, const mag_t lo)
+{
+    arb_t cr;
+    mag_t crm;
+    int declined = 0;
+    arb_init(cr); mag_init(crm);
+    if (io_parse_number(cr, NULL, V->cand.cell[i][V->vcr[j]], 1, V->prec))
+    {
+        arb_get_mag(crm, cr);
+        if (mag_cmp(crm, thr) > 0)
+        {
+            arb_get_mag_lower(crm, cr);
+            V->declined++;
+            declined = 1;
+            if (mag_cmp(lo, crm) > 0 && ++V->dishonest <= WORST)
+                fprintf(stdout, "row %zu, %s: declined with estimate %s, but the error is at least %.3g\n",
+                        i + 2, vname[j], V->cand.cell[i][V->vcr[j]], mag_get_d(lo));
+        }
+    }
+    arb_clear(cr); mag_clear(crm);
+    return declined;
+}
+
+/* value j (re or im) of candidate row i against reference row r */
+static void
+_verify_value(verify_t *V, size_t i, size_t r, int j, const mag_t thr, const mag_t thu, const mag_t zl)
+{
+    arb_t mid, rad, c, e;
+    mag_t up, lo, a;
+    double d, ulp, rel, ulps;
+    int ex;
+    arb_init(mid); arb_init(rad); arb_init(c); arb_init(e);
+    mag_init(up); mag_init(lo); mag_init(a);
+    if (!io_parse_number(c, &d, V->cand.cell[i][V->vc[j]], 1, V->prec))
+    {
+        if (++V->bad_values <= WORST)
+            fprintf(stdout, "row %zu, %s: '%s' is not a finite number\n", i + 2, vname[j], V->cand.cell[i][V->vc[j]]);
+        goto cleanup;
+    }
+    io_parse_number(mid, NULL, V->ref.cell[r][V->vr[j]], 1, V->prec);
+    io_parse_number(rad, NULL, V->ref.cell[r][V->vrad[j]], 1, V->prec);
+    arb_sub(e, c, mid, V->prec);
+    arb_abs(e, e);
+    arb_get_mag(up, e);
+    arb_get_mag(a, rad);
+    mag_add(up, up, a);                       /* >= |c - exact| */
+    arb_get_mag_lower(lo, e);
+    mag_sub_lower(lo, lo, a);                 /* <= |c - exact| */
+    frexp(d, &ex);
+    ulp = d == 0 ? ldexp(1.0, -1074) : ldexp(1.0, ex - 53);
+    rel = mag_is_zero(zl) ? (mag_is_zero(up) ? 0 : INFINITY) : mag_get_d(up) / _mag_d_lower(zl);
+    ulps = mag_get_d(up) / ulp;
+    if (V->declined_ok && _verify_declined(V, i, j, thr, lo))
+        goto cleanup;
+    if (!(mag_cmp(up, thr) <= 0 && (V->max_ulps < 0 || ulps <= V->max_ulps)))
+    {
+        /* proved beyond, or undecided because the reference is too coarse */
+        if (mag_cmp(lo, thu) <= 0 && (V->max_ulps < 0 || _mag_d_lower(lo) / ulp <= V->max_ulps))
+            V->undecided++;
+        else
+            V->bad_values++;
+        if (V->bad_values + V->undecided <= WORST)
+            fprintf(stdout, "row %zu, %s: candidate %s, reference %s +/- %s: error <= %.3g relative, %.3g ulps%s\n",
+                    i + 2, vname[j], V->cand.cell[i][V->vc[j]], V->ref.cell[r][V->vr[j]], V->ref.cell[r][V->vrad[j]],
+                    rel, ulps, mag_cmp(lo, thr) <= 0 ? " (reference too coarse to decide)" : "");
+    }
+    if (rel > V->worst[j].rel || V->worst[j].row == (size_t) -1)
+        V->worst[j].rel = rel, V->worst[j].ulps = ulps, V->worst[j].row = r;
+    if (rel > V->rows_worst[r].rel)
+        V->rows_worst[r].rel = rel, V->rows_worst[r].ulps = ulps;
+cleanup:
+    arb_clear(mid); arb_clear(rad); arb_clear(c); arb_clear(e);
+    mag_clear(up); mag_clear(lo); mag_clear(a);
+}
+
+/* candidate row i: joined to its reference row, both values compared */
+static void
+_verify_row(verify_t *V, size_t i)
+{
+    keyrow_t probe, *hit;
+    mag_t thr, thu, zl;
+    size_t r;
+    int j;
+    probe.key = _row_key(&V->cand, i, V->icols_c, V->nin);
+    hit = bsearch(&probe, V->keys, V->ref.nrows, sizeof(keyrow_t), _cmp_key);
+    free(probe.key);
+    if (hit == NULL)
+    {
+        if (V->unmatched++ < WORST)
+            fprintf(stdout, "unmatched candidate row %zu: its inputs are not in the reference\n", i + 2);
+        return;
+    }
+    r = hit->row;
+    if (V->seen[r]++)
+    {
+        V->dup++;
+        return;
+    }
+    V->compared++;
+    mag_init(thr); mag_init(thu); mag_init(zl);
+    _verify_threshold(thr, thu, zl, V, r);
+    for (j = 0; j < 2; j++)
+        _verify_value(V, i, r, j, thr, thu, zl);
+    mag_clear(thr); mag_clear(thu); mag_clear(zl);
+}
+
+/* a reference row's inputs as key=value */
+static void
+_print_inputs(const verify_t *V, size_t row)
+{
+    size_t k;
+    for (k = 0; k < V->nin; k++)
+        printf("%s%s=%s", k ? " " : "", V->ref.header[V->icols_r[k]], V->ref.cell[row][V->icols_r[k]]);
+}
+
+/* the worst rows, by their worse part */
+static void
+_verify_worst_rows(verify_t *V)
+{
+    size_t shown = 0, i;
+    printf("worst rows:\n");
+    while (shown < WORST && shown < V->compared)
+    {
+        size_t best = (size_t) -1;
+        for (i = 0; i < V->ref.nrows; i++)
+            if (V->seen[i] == 1 && (best == (size_t) -1 || V->rows_worst[i].rel > V->rows_worst[best].rel))
+                best = i;
+        if (best == (size_t) -1)
+            break;
+        printf("  ");
+        _print_inputs(V, best);
+        printf(": %.3g relative, %.3g ulps\n", V->rows_worst[best].rel, V->rows_worst[best].ulps);
+        V->seen[best] = 2;
+        shown++;
+    }
+}
+
+/* the summary and the closing line; the exit status */
+static int
+_verify_summary(verify_t *V)
+{
+    char *rt = fmpq_get_str(NULL, 10, V->rel_tol), *at = fmpq_get_str(NULL, 10, V->abs_tol);
+    int j, fail;
     printf("rows: reference %zu, candidate %zu, compared %zu, missing %zu, unmatched %zu, duplicate %zu\n",
-           ref.nrows, cand.nrows, compared, missing, unmatched, dup);
+           V->ref.nrows, V->cand.nrows, V->compared, V->missing, V->unmatched, V->dup);
     for (j = 0; j < 2; j++)
-        if (worst[j].row != (size_t) -1)
+        if (V->worst[j].row != (size_t) -1)
         {
-            size_t k;
-            printf("column %s: worst error %.3g relative to |z|, %.3g ulps, at ", vname[j], worst[j].rel, worst[j].ulps);
-            for (k = 0; k < nin; k++)
-                printf("%s%s=%s", k ? " " : "", ref.header[icols_r[k]], ref.cell[worst[j].row][icols_r[k]]);
+            printf("column %s: worst error %.3g relative to |z|, %.3g ulps, at ", vname[j], V->worst[j].rel,
+                   V->worst[j].ulps);
+            _print_inputs(V, V->worst[j].row);
             printf("\n");
         }
-    {
-        /* the worst rows, by their worse part */
-        size_t shown = 0, k;
-        printf("worst rows:\n");
-        while (shown < WORST && shown < compared)
-        {
-            size_t best = (size_t) -1;
-            for (i = 0; i < ref.nrows; i++)
-                if (seen[i] == 1 && (best == (size_t) -1 || rows_worst[i].rel > rows_worst[best].rel))
-                    best = i;
-            if (best == (size_t) -1)
-                break;
-            printf("  ");
-            for (k = 0; k < nin; k++)
-                printf("%s%s=%s", k ? " " : "", ref.header[icols_r[k]], ref.cell[best][icols_r[k]]);
-            printf(": %.3g relative, %.3g ulps\n", rows_worst[best].rel, rows_worst[best].ulps);
-            seen[best] = 2;
-            shown++;
-        }
-    }
-    {
-        char *rt = fmpq_get_str(NULL, 10, rel_tol), *at = fmpq_get_str(NULL, 10, abs_tol);
-        int fail = bad_values || undecided || missing || unmatched || dup || dishonest;
-        if (declined_ok)
-            printf("declined: %zu values (the candidate's estimate is above the tolerance), %zu of them "
-                   "with an estimate below the actual error\n", declined, dishonest);
-        printf("tolerance: rel %s, abs %s%s\n", rt, at, max_ulps >= 0 ? "" : ", ulps not limited");
-        if (max_ulps >= 0)
-            printf("max ulps: %g\n", max_ulps);
-        printf("result: %s (%zu values beyond the tolerance, %zu undecided, %zu rows missing, %zu unmatched, %zu duplicate)\n",
-               fail ? "FAIL" : "PASS", bad_values, undecided, missing, unmatched, dup);
-        printf("%zu passed, %zu failed\n", compared * 2 - bad_values - undecided - declined,
-               bad_values + undecided + missing + unmatched + dup + dishonest);
-        flint_free(rt); flint_free(at);
-        ret = fail ? 1 : 0;
-    }
-    goto done;
+    _verify_worst_rows(V);
+    fail = V->bad_values || V->undecided || V->missing || V->unmatched || V->dup || V->dishonest;
+    if (V->declined_ok)
+        printf("declined: %zu values (the candidate's estimate is above the tolerance), %zu of them "
+               "with an estimate below the actual error\n", V->declined, V->dishonest);
+    printf("tolerance: rel %s, abs %s%s\n", rt, at, V->max_ulps >= 0 ? "" : ", ulps not limited");
+    if (V->max_ulps >= 0)
+        printf("max ulps: %g\n", V->max_ulps);
+    printf("result: %s (%zu values beyond the tolerance, %zu undecided, %zu rows missing, %zu unmatched, %zu duplicate)\n",
+           fail ? "FAIL" : "PASS", V->bad_values, V->undecided, V->missing, V->unmatched, V->dup);
+    printf("%zu passed, %zu failed\n", V->compared * 2 - V->bad_values - V->undecided - V->declined,
+           V->bad_values + V->undecided + V->missing + V->unmatched + V->dup + V->dishonest);
+    flint_free(rt); flint_free(at);
+    return fail ? 1 : 0;
+}
 
+int
+cmd_verify(int argc, char **argv)
+{
+    verify_t V;
+    char msg[512];
+    size_t i;
+    int r, ret = 2;
+
+    _verify_init(&V);
+    if ((r = _verify_args(&V, argc, argv, msg, sizeof(msg))) != 0)
+    {
+        ret = r == 1 ? 0 : 2;
+        if (r < 0)
+            goto error;
+        goto done;
+    }
+    if (csv_read(&V.ref, V.rpath, msg, sizeof(msg)) || csv_read(&V.cand, V.cpath, msg, sizeof(msg))
+        || _verify_layout(&V, msg, sizeof(msg)) != 0)
+        goto error;
+    printf("capmob verify: %s against %s\n", V.cpath, V.rpath);
+    _verify_keys(&V);
+    for (i = 0; i < V.cand.nrows; i++)
+        _verify_row(&V, i);
+    for (i = 0; i < V.ref.nrows; i++)
+        if (!V.seen[i] && V.missing++ < WORST)
+            fprintf(stdout, "missing: reference row %zu has no candidate row\n", i + 2);
+    ret = _verify_summary(&V);
+    goto done;
 error:
     fprintf(stderr, "capmob: error: %s\n", msg);
     ret = 2;
 done:
-    if (keys != NULL)
-        for (i = 0; i < ref.nrows; i++)
-            free(keys[i].key);
-    free(keys);
-    free(seen);
-    free(rows_worst);
-    csv_free(&ref);
-    csv_free(&cand);
-    fmpq_clear(rel_tol); fmpq_clear(abs_tol);
+    _verify_clear(&V);
     return ret;
 }
