@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 #include "io/alloc.h"
 #include "cli/cli.h"
@@ -110,152 +111,177 @@ out:
     return ret;
 }
 
-int
-cmd_sweep(int argc, char **argv)
+/* Everything one sweep reads and computes. */
+typedef struct
 {
-    io_kv_t kv;
+    io_kv_t kv;                 /* the fixed keys */
     io_opts_t o;
-    char msg[400], key[32] = "", **vals = NULL, arg[128];
     int quantity;
-    cli_row_t *rows = NULL;
-    int nvals = 0, nrows = 0, i, k, ret = 2, progress;
-    double started;
+    char key[32], **vals;       /* the swept key and its values */
+    int nvals;
+    cli_row_t *rows;
+    int nrows;                  /* rows computed (and to be cleared) */
+}
+sweep_t;
 
-    if (argc < 3 || !strcmp(argv[2], "--help") || !strcmp(argv[2], "-h"))
-    {
-        fprintf(argc < 3 ? stderr : stdout,
-            "usage: capmob sweep QUANTITY key=value ... (--log KEY=A:B:N | --lin KEY=A:B:N | --list KEY=v1,v2,...)\n"
-            "                    [--digits D] [--rel-tol X] [--abs-tol X] [--max-terms N]\n"
-            "                    [--engine arb|mpfr|double] [--method auto|direct|fraction]\n"
-            "  Prints a CSV table: the swept key, then the columns of 'capmob eval'.\n"
-            "  Example (the default job): capmob sweep self b=1/10 h=1/5 C=1 --log beta=1e-3:1e3:13\n");
-        return argc < 3 ? 2 : 0;
-    }
-    memset(&kv, 0, sizeof(kv));
-    io_opts_init(&o);
-    if ((quantity = io_quantity(argv[2], msg, sizeof(msg))) < 0)
-        goto error;
+static void
+_sweep_usage(FILE *f)
+{
+    fprintf(f,
+        "usage: capmob sweep QUANTITY key=value ... (--log KEY=A:B:N | --lin KEY=A:B:N | --list KEY=v1,v2,...)\n"
+        "                    [--digits D] [--rel-tol X] [--abs-tol X] [--max-terms N]\n"
+        "                    [--engine arb|mpfr|double] [--method auto|direct|fraction]\n"
+        "  Prints a CSV table: the swept key, then the columns of 'capmob eval'.\n"
+        "  Example (the default job): capmob sweep self b=1/10 h=1/5 C=1 --log beta=1e-3:1e3:13\n");
+}
+
+/* the quantity, the fixed keys, the options and the swept key; 0 or -1 */
+static int
+_sweep_args(sweep_t *S, int argc, char **argv, char *msg, size_t len)
+{
+    int i;
+    if ((S->quantity = io_quantity(argv[2], msg, len)) < 0)
+        return -1;
     for (i = 3; i < argc; i++)
     {
+        int r;
         if (!strcmp(argv[i], "--log") || !strcmp(argv[i], "--lin") || !strcmp(argv[i], "--list"))
         {
-            if (vals != NULL)
-            {
-                snprintf(msg, sizeof(msg), "only one swept key is supported (scenes will do grids)");
-                goto error;
-            }
+            if (S->vals != NULL)
+                return snprintf(msg, len, "only one swept key is supported (scenes will do grids)"), -1;
             if (i + 1 >= argc)
-            {
-                snprintf(msg, sizeof(msg), "option '%s' needs KEY=...", argv[i]);
-                goto error;
-            }
-            if (_grid(&vals, &nvals, argv[i] + 2, argv[i + 1], key, sizeof(key), msg, sizeof(msg)))
-                goto error;
+                return snprintf(msg, len, "option '%s' needs KEY=...", argv[i]), -1;
+            if (_grid(&S->vals, &S->nvals, argv[i] + 2, argv[i + 1], S->key, sizeof(S->key), msg, len))
+                return -1;
             i++;
             continue;
         }
-        {
-            int r = io_opts_parse_argv(&o, argc, argv, &i, msg, sizeof(msg));
-            if (r < 0)
-                goto error;
-            if (r == 1 && io_kv_add(&kv, argv[i], msg, sizeof(msg)) != 0)
-                goto error;
-        }
+        r = io_opts_parse_argv(&S->o, argc, argv, &i, msg, len);
+        if (r < 0 || (r == 1 && io_kv_add(&S->kv, argv[i], msg, len) != 0))
+            return -1;
     }
-    if (vals == NULL)
-    {
-        snprintf(msg, sizeof(msg), "missing --log, --lin or --list: nothing to sweep");
-        goto error;
-    }
-    if (io_kv_get(&kv, key) != NULL)
-    {
-        snprintf(msg, sizeof(msg), "key '%s' is both fixed and swept", key);
-        goto error;
-    }
+    if (S->vals == NULL)
+        return snprintf(msg, len, "missing --log, --lin or --list: nothing to sweep"), -1;
+    if (io_kv_get(&S->kv, S->key) != NULL)
+        return snprintf(msg, len, "key '%s' is both fixed and swept", S->key), -1;
+    return 0;
+}
 
-    /* check every point before computing any */
-    for (k = 0; k < nvals; k++)
+/* the point of sweep value k; 0 or -1 with a message */
+static int
+_sweep_point(capmob_point_t p, const sweep_t *S, int k, char *msg, size_t len)
+{
+    io_kv_t kk = S->kv;
+    char arg[128];
+    snprintf(arg, sizeof(arg), "%s=%s", S->key, S->vals[k]);
+    return io_kv_add(&kk, arg, msg, len) || io_point_from_kv(p, &kk, S->quantity, msg, len) ? -1 : 0;
+}
+
+/* every point, checked before any is computed */
+static int
+_sweep_check(const sweep_t *S, char *msg, size_t len)
+{
+    int k, bad = 0;
+    for (k = 0; k < S->nvals && !bad; k++)
     {
-        io_kv_t kk = kv;
         capmob_point_t p;
-        int bad;
-        snprintf(arg, sizeof(arg), "%s=%s", key, vals[k]);
         capmob_point_init(p);
-        bad = io_kv_add(&kk, arg, msg, sizeof(msg)) || io_point_from_kv(p, &kk, quantity, msg, sizeof(msg));
+        bad = _sweep_point(p, S, k, msg, len) != 0;
         capmob_point_clear(p);
-        if (bad)
-            goto error;
     }
+    return bad ? -1 : 0;
+}
 
-    rows = io_calloc(nvals, sizeof(cli_row_t));
-    progress = isatty(2);
-    started = (double) clock() / CLOCKS_PER_SEC;
-    for (k = 0; k < nvals; k++)
+/* every row, in order, with a bar on a terminal; all or none: 1 at the first
+   row that misses its tolerance */
+static int
+_sweep_compute(sweep_t *S, char *msg, size_t len)
+{
+    int k, progress = isatty(2);
+    double started = (double) clock() / CLOCKS_PER_SEC;
+    S->rows = io_calloc(S->nvals, sizeof(cli_row_t));
+    for (k = 0; k < S->nvals; k++)
     {
-        io_kv_t kk = kv;
         capmob_point_t p;
-        snprintf(arg, sizeof(arg), "%s=%s", key, vals[k]);
         capmob_point_init(p);
-        io_kv_add(&kk, arg, msg, sizeof(msg));
-        io_point_from_kv(p, &kk, quantity, msg, sizeof(msg));
-        cli_eval_point(rows + k, quantity, p, &o);
-        nrows = k + 1;
+        _sweep_point(p, S, k, msg, len);
+        cli_eval_point(S->rows + k, S->quantity, p, &S->o);
+        S->nrows = k + 1;
         capmob_point_clear(p);
         if (progress && (double) clock() / CLOCKS_PER_SEC - started > 1.0)
         {
             char bar[41];
-            int w = 40 * (k + 1) / nvals, c;
+            int w = 40 * (k + 1) / S->nvals, c;
             for (c = 0; c < 40; c++)
                 bar[c] = c < w ? '#' : '.';
             bar[40] = '\0';
-            fprintf(stderr, "\rcapmob sweep: [%s] %d/%d points", bar, k + 1, nvals);
+            fprintf(stderr, "\rcapmob sweep: [%s] %d/%d points", bar, k + 1, S->nvals);
         }
-        if (rows[k].status != CAPMOB_OK)
+        if (S->rows[k].status != CAPMOB_OK)
         {
             if (progress)
                 fprintf(stderr, "\n");
-            fprintf(stderr, "capmob: tolerance not met at %s=%s: %s\n", key, vals[k], rows[k].reason);
-            ret = 1;
-            goto cleanup;
+            fprintf(stderr, "capmob: tolerance not met at %s=%s: %s\n", S->key, S->vals[k], S->rows[k].reason);
+            return 1;
         }
     }
     if (progress && (double) clock() / CLOCKS_PER_SEC - started > 1.0)
         fprintf(stderr, "\n");
+    return 0;
+}
 
-    /* header: fixed keys, swept key, then the eval columns */
-    for (i = 0; i < kv.n; i++)
-        printf("%s,", kv.key[i]);
+/* header (fixed keys, swept key, the eval columns), then the rows */
+static void
+_sweep_print(const sweep_t *S)
+{
+    io_kv_t kk = S->kv;
+    char arg[128], msg[64];
+    int i, k;
+    for (i = 0; i < S->kv.n; i++)
+        printf("%s,", S->kv.key[i]);
+    snprintf(arg, sizeof(arg), "%s=%s", S->key, S->vals[0]);
+    io_kv_add(&kk, arg, msg, sizeof(msg));
+    printf("%s,%s\n", S->key, cli_row_header(S->quantity, io_kv_is_physical(&kk)));
+    for (k = 0; k < S->nvals; k++)
     {
-        io_kv_t kk = kv;
-        snprintf(arg, sizeof(arg), "%s=%s", key, vals[0]);
-        io_kv_add(&kk, arg, msg, sizeof(msg));
-        printf("%s,%s\n", key, cli_row_header(quantity, io_kv_is_physical(&kk)));
+        for (i = 0; i < S->kv.n; i++)
+            printf(strchr(S->kv.val[i], ',') ? "\"%s\"," : "%s,", S->kv.val[i]);
+        printf("%s,", S->vals[k]);
+        cli_row_print(stdout, S->rows + k);
     }
-    for (k = 0; k < nvals; k++)
-    {
-        for (i = 0; i < kv.n; i++)
-            printf(strchr(kv.val[i], ',') ? "\"%s\"," : "%s,", kv.val[i]);
-        printf("%s,", vals[k]);
-        cli_row_print(stdout, rows + k);
-    }
-    ret = 0;
-    goto cleanup;
+}
 
-error:
-    fprintf(stderr, "capmob: error: %s\n", msg);
+int
+cmd_sweep(int argc, char **argv)
+{
+    sweep_t S;
+    char msg[400];
+    int k, ret = 2;
+
+    if (argc < 3 || !strcmp(argv[2], "--help") || !strcmp(argv[2], "-h"))
+    {
+        _sweep_usage(argc < 3 ? stderr : stdout);
+        return argc < 3 ? 2 : 0;
+    }
+    memset(&S, 0, sizeof(S));
+    io_opts_init(&S.o);
+    if (_sweep_args(&S, argc, argv, msg, sizeof(msg)) != 0 || _sweep_check(&S, msg, sizeof(msg)) != 0)
+    {
+        fprintf(stderr, "capmob: error: %s\n", msg);
+        goto cleanup;
+    }
+    if ((ret = _sweep_compute(&S, msg, sizeof(msg))) == 0)
+        _sweep_print(&S);
 cleanup:
-    if (rows != NULL)
+    for (k = 0; k < S.nrows; k++)
+        cli_row_clear(S.rows + k);
+    free(S.rows);
+    if (S.vals != NULL)
     {
-        for (k = 0; k < nrows; k++)
-            cli_row_clear(rows + k);
-        free(rows);
+        for (k = 0; k < S.nvals; k++)
+            free(S.vals[k]);
+        free(S.vals);
     }
-    if (vals != NULL)
-    {
-        for (k = 0; k < nvals; k++)
-            free(vals[k]);
-        free(vals);
-    }
-    io_opts_clear(&o);
+    io_opts_clear(&S.o);
     return ret;
 }

@@ -25,6 +25,7 @@
 #include <stdlib.h>
 #include "acb_dirichlet.h"
 #include "acb_calc.h"
+#include "arb_calc.h"         /* ARB_CALC_SUCCESS: acb_calc.h does not include it with FLINT 3 */
 #include "arb_hypgeom.h"
 #include "series/series.h"
 
