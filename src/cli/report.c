@@ -110,150 +110,189 @@ _plot(const char *png, const char *data)
     out_gnuplot_close(g, png);
 }
 
-int
-cmd_report(int argc, char **argv)
+static const slong bden[3] = { 10, 1000, 1000000 };
+static const slong digits[6] = { 10, 20, 30, 50, 70, 100 };
+static const char *mname[3] = { "auto", "direct", "fraction" };
+
+/* What one row of the report needs: the point b = 1/bden, its reference,
+   the plot's data file (or NULL) and the expected direct terms at 30 digits. */
+typedef struct
 {
-    static const slong bden[3] = { 10, 1000, 1000000 };
-    static const slong digits[6] = { 10, 20, 30, 50, 70, 100 };
-    static const char *mname[3] = { "auto", "direct", "fraction" };
-    const char *png = NULL;
-    char tmpname[] = "/tmp/capmob-report-XXXXXX";
-    FILE *tab = NULL;
     capmob_point_t p;
     capmob_info_t info;
     acb_t ref, z;
-    int quick = 0, i, k, m, status = 0;
+    FILE *tab;
+    int quick;
+    slong b;
+    double est;
+}
+report_t;
 
+/* arb with one method at each number of digits */
+static void
+_report_arb(report_t *R, int m)
+{
+    int k, rows = 0;
+    for (k = 0; k < 6; k++)
+    {
+        double sec, err;
+        if (m == CAPMOB_METHOD_DIRECT && R->est * digits[k] / 30 > REPORT_MAX_TERMS)
+        {
+            printf("arb,direct,1/%ld,%ld,,,%.0f,,not run: about %.2g terms\n", (long) R->b,
+                   (long) digits[k], R->est * digits[k] / 30, R->est * digits[k] / 30);
+            continue;
+        }
+        if (R->quick && digits[k] > 30)
+            continue;
+        if (_time_arb(&sec, R->z, R->info, R->p, digits[k], m, R->quick) != CAPMOB_OK)
+        {
+            printf("arb,%s,1/%ld,%ld,,,,,failed: %s\n", mname[m], (long) R->b, (long) digits[k], R->info->reason);
+            continue;
+        }
+        err = _rel_error(R->z, NULL);
+        printf("arb,%s,1/%ld,%ld,%.3e,%.2e,%ld,%ld,certified\n", mname[m], (long) R->b,
+               (long) digits[k], sec, err, (long) R->info->terms, (long) R->info->prec);
+        if (R->tab != NULL && rows++ == 0)    /* gnuplot stops at an empty block */
+            fprintf(R->tab, "\"arb %s, b = 1/%ld\"\n", mname[m], (long) R->b);
+        if (R->tab != NULL)
+            fprintf(R->tab, "%ld %.3e %.3e\n", (long) digits[k], err, sec);
+        fflush(stdout);
+    }
+    if (R->tab != NULL && rows > 0)
+        fputs("\n\n", R->tab);
+}
+
+/* the MPFR engine (a direct sum) at each number of digits, against the reference */
+static void
+_report_mpfr(report_t *R)
+{
+    int k;
+    if (R->est > REPORT_MAX_TERMS)
+    {
+        printf("mpfr,direct,1/%ld,,,,%.0f,,not run: about %.2g terms\n", (long) R->b, R->est, R->est);
+        return;
+    }
+    if (R->tab != NULL)
+        fprintf(R->tab, "\"mpfr, b = 1/%ld\"\n", (long) R->b);
+    for (k = 0; k < 6; k++)
+    {
+        double t[16], rad, err, t0;
+        long terms = 0;
+        int r, reps = R->quick ? 1 : 3;
+        long bits = (long) ceil(digits[k] * 3.3219280948873623) + 32;
+        if (R->quick && digits[k] > 30)
+            continue;
+        for (r = 0; r < reps; r++)
+        {
+            t0 = cli_now();
+            capmob_mpfr_eval(R->z, &rad, &terms, CAPMOB_SELF, R->p, bits);
+            t[r] = cli_now() - t0;
+        }
+        qsort(t, reps, sizeof(double), _cmpd);
+        err = _rel_error(R->z, R->ref);
+        printf("mpfr,direct,1/%ld,%ld,%.3e,%.2e,%ld,%ld,error against arb\n", (long) R->b,
+               (long) digits[k], t[reps / 2], err, terms, bits);
+        if (R->tab != NULL)
+            fprintf(R->tab, "%ld %.3e %.3e\n", (long) digits[k], err > 0 ? err : 1e-300, t[reps / 2]);
+        fflush(stdout);
+    }
+    if (R->tab != NULL)
+        fputs("\n\n", R->tab);
+}
+
+/* the double engine, timed after a first call (its tables are made on first
+   use); it runs even where it refuses (b = 1e-6: its error estimate is about
+   1e-7), to show how far off it is */
+static void
+_report_double(report_t *R)
+{
+    double complex v = 0;
+    double t0, sec, err, est_err = 0;
+    long terms = 0;
+    int st, n = R->quick ? 3 : 1000, r;
+    v = capmob_d_eval(CAPMOB_SELF, R->p, NULL, &terms, &st);
+    t0 = cli_now();
+    for (r = 0; r < n; r++)
+        v = capmob_d_eval(CAPMOB_SELF, R->p, NULL, &terms, &st);
+    sec = (cli_now() - t0) / n;
+    v = capmob_d_eval(CAPMOB_SELF, R->p, &est_err, &terms, &st);
+    acb_zero(R->z);
+    arf_set_d(arb_midref(acb_realref(R->z)), creal(v));
+    arf_set_d(arb_midref(acb_imagref(R->z)), cimag(v));
+    err = _rel_error(R->z, R->ref);
+    printf("double,auto,1/%ld,16,%.3e,%.2e,%ld,53,error against arb%s\n", (long) R->b, sec, err, terms,
+           st == CAPMOB_OK && est_err <= 1e-13 * cabs(v) ? ""
+           : " (its own estimate is above 1e-13: eval --engine double refuses)");
+    if (R->tab != NULL)
+        fprintf(R->tab, "\"double, b = 1/%ld\"\n16 %.3e %.3e\n\n\n", (long) R->b, err > 0 ? err : 1e-17, sec);
+}
+
+/* 0: parsed; 1: --help printed; 2: bad usage printed */
+static int
+_report_args(int *quick, const char **png, int argc, char **argv)
+{
+    int i;
     for (i = 2; i < argc; i++)
     {
         if (!strcmp(argv[i], "--quick"))
-            quick = 1;
+            *quick = 1;
         else if (!strcmp(argv[i], "--png") && i + 1 < argc)
-            png = argv[++i];
+            *png = argv[++i];
         else
         {
             FILE *f = strcmp(argv[i], "--help") ? stderr : stdout;
             fprintf(f, "usage: capmob report [--quick] [--png FILE]\n"
                        "  error against run time of self at h = 2b, beta = 1, b = 1e-1, 1e-3, 1e-6:\n"
                        "  arb (direct, fraction) at 10..100 digits, mpfr, double; CSV on stdout\n");
-            return f == stdout ? 0 : 2;
+            return f == stdout ? 1 : 2;
         }
     }
-    if (png != NULL && (tab = out_temp_file(tmpname)) == NULL)
+    return 0;
+}
+
+int
+cmd_report(int argc, char **argv)
+{
+    const char *png = NULL;
+    char tmpname[] = "/tmp/capmob-report-XXXXXX";
+    report_t R;
+    int i, r, status = 0;
+
+    R.quick = 0;
+    R.tab = NULL;
+    if ((r = _report_args(&R.quick, &png, argc, argv)) != 0)
+        return r == 1 ? 0 : 2;
+    if (png != NULL && (R.tab = out_temp_file(tmpname)) == NULL)
         return 1;
-    capmob_point_init(p); capmob_info_init(info);
-    acb_init(ref); acb_init(z);
+    capmob_point_init(R.p); capmob_info_init(R.info);
+    acb_init(R.ref); acb_init(R.z);
     printf("engine,method,b,digits_asked,median_seconds,achieved_rel_error,terms,prec,note\n");
     for (i = 0; i < 3; i++)
     {
         capmob_tol_t tol;
-        double est = log(10.0) * 30 / (2 * log1p(2.0 / bden[i]));
-        _point(p, bden[i]);
+        R.b = bden[i];
+        R.est = log(10.0) * 30 / (2 * log1p(2.0 / bden[i]));
+        _point(R.p, bden[i]);
         capmob_tol_init(tol);
         capmob_tol_set_digits(tol, 120);
-        if (capmob_eval(ref, info, CAPMOB_SELF, p, tol) != CAPMOB_OK)
+        if (capmob_eval(R.ref, R.info, CAPMOB_SELF, R.p, tol) != CAPMOB_OK)
         {
-            fprintf(stderr, "capmob: report: no reference at b = 1/%ld: %s\n", (long) bden[i], info->reason);
+            fprintf(stderr, "capmob: report: no reference at b = 1/%ld: %s\n", (long) bden[i], R.info->reason);
             status = 1;
         }
         capmob_tol_clear(tol);
-
-        /* arb, both methods */
-        for (m = CAPMOB_METHOD_DIRECT; m <= CAPMOB_METHOD_FRACTION; m++)
-        {
-            int rows = 0;
-            for (k = 0; k < 6; k++)
-            {
-                double sec, err;
-                if (m == CAPMOB_METHOD_DIRECT && est * digits[k] / 30 > REPORT_MAX_TERMS)
-                {
-                    printf("arb,direct,1/%ld,%ld,,,%.0f,,not run: about %.2g terms\n", (long) bden[i],
-                           (long) digits[k], est * digits[k] / 30, est * digits[k] / 30);
-                    continue;
-                }
-                if (quick && digits[k] > 30)
-                    continue;
-                if (_time_arb(&sec, z, info, p, digits[k], m, quick) != CAPMOB_OK)
-                {
-                    printf("arb,%s,1/%ld,%ld,,,,,failed: %s\n", mname[m], (long) bden[i],
-                           (long) digits[k], info->reason);
-                    continue;
-                }
-                err = _rel_error(z, NULL);
-                printf("arb,%s,1/%ld,%ld,%.3e,%.2e,%ld,%ld,certified\n", mname[m], (long) bden[i],
-                       (long) digits[k], sec, err, (long) info->terms, (long) info->prec);
-                if (tab != NULL && rows++ == 0)   /* gnuplot stops at an empty block */
-                    fprintf(tab, "\"arb %s, b = 1/%ld\"\n", mname[m], (long) bden[i]);
-                if (tab != NULL)
-                    fprintf(tab, "%ld %.3e %.3e\n", (long) digits[k], err, sec);
-                fflush(stdout);
-            }
-            if (tab != NULL && rows > 0)
-                fputs("\n\n", tab);
-        }
-
-        /* mpfr (direct) and double */
-        if (est > REPORT_MAX_TERMS)
-            printf("mpfr,direct,1/%ld,,,,%.0f,,not run: about %.2g terms\n", (long) bden[i], est, est);
-        else if (tab != NULL)
-            fprintf(tab, "\"mpfr, b = 1/%ld\"\n", (long) bden[i]);
-        for (k = 0; k < 6 && est <= REPORT_MAX_TERMS; k++)
-        {
-            double t[16], rad, err, t0;
-            long terms = 0;
-            int r, reps = quick ? 1 : 3;
-            long bits = (long) ceil(digits[k] * 3.3219280948873623) + 32;
-            if (quick && digits[k] > 30)
-                continue;
-            for (r = 0; r < reps; r++)
-            {
-                t0 = cli_now();
-                capmob_mpfr_eval(z, &rad, &terms, CAPMOB_SELF, p, bits);
-                t[r] = cli_now() - t0;
-            }
-            qsort(t, reps, sizeof(double), _cmpd);
-            err = _rel_error(z, ref);
-            printf("mpfr,direct,1/%ld,%ld,%.3e,%.2e,%ld,%ld,error against arb\n", (long) bden[i],
-                   (long) digits[k], t[reps / 2], err, terms, bits);
-            if (tab != NULL)
-                fprintf(tab, "%ld %.3e %.3e\n", (long) digits[k], err > 0 ? err : 1e-300, t[reps / 2]);
-            fflush(stdout);
-        }
-        if (tab != NULL && est <= REPORT_MAX_TERMS)
-            fputs("\n\n", tab);
-        {
-            /* the double engine runs even where it refuses (b = 1e-6: its
-               error estimate is about 1e-7), to show how far off it is */
-            double complex v = 0;
-            double t0, sec, err, est_err = 0;
-            long terms = 0;
-            int st, n = quick ? 3 : 1000, r;
-            /* one call first: the engine's tables are made on first use */
-            v = capmob_d_eval(CAPMOB_SELF, p, NULL, &terms, &st);
-            t0 = cli_now();
-            for (r = 0; r < n; r++)
-                v = capmob_d_eval(CAPMOB_SELF, p, NULL, &terms, &st);
-            sec = (cli_now() - t0) / n;
-            v = capmob_d_eval(CAPMOB_SELF, p, &est_err, &terms, &st);
-            acb_zero(z);
-            arf_set_d(arb_midref(acb_realref(z)), creal(v));
-            arf_set_d(arb_midref(acb_imagref(z)), cimag(v));
-            err = _rel_error(z, ref);
-            printf("double,auto,1/%ld,16,%.3e,%.2e,%ld,53,error against arb%s\n", (long) bden[i], sec, err, terms,
-                   st == CAPMOB_OK && est_err <= 1e-13 * cabs(v) ? ""
-                   : " (its own estimate is above 1e-13: eval --engine double refuses)");
-            if (tab != NULL)
-                fprintf(tab, "\"double, b = 1/%ld\"\n16 %.3e %.3e\n\n\n", (long) bden[i],
-                        err > 0 ? err : 1e-17, sec);
-        }
+        _report_arb(&R, CAPMOB_METHOD_DIRECT);
+        _report_arb(&R, CAPMOB_METHOD_FRACTION);
+        _report_mpfr(&R);
+        _report_double(&R);
     }
-    if (tab != NULL)
+    if (R.tab != NULL)
     {
-        fclose(tab);
+        fclose(R.tab);
         _plot(png, tmpname);
         remove(tmpname);
     }
-    capmob_point_clear(p); capmob_info_clear(info);
-    acb_clear(ref); acb_clear(z);
+    capmob_point_clear(R.p); capmob_info_clear(R.info);
+    acb_clear(R.ref); acb_clear(R.z);
     return status;
 }
