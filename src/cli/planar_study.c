@@ -39,11 +39,12 @@ _point(capmob_point_t p, const fmpq_t b, int model, const fmpq_t beta)
 
 /* The study as a PNG: term counts and the scaled sphere-plane differences
    against b, log-log.  gnuplot is optional: without it, say so and go on. */
+static const char *betas[3] = { "1/10", "1", "10" };
+static const char *models[3] = { "shear", "bending", "both" };
+
 static void
 _plot(const char *png, const char *data)
 {
-    static const char *models[3] = { "shear", "bending", "both" };
-    static const char *betas[3] = { "1/10", "1", "10" };
     FILE *g;
     int m, j;
     if ((g = out_gnuplot_open()) == NULL)
@@ -68,126 +69,138 @@ _plot(const char *png, const char *data)
     out_gnuplot_close(g, png);
 }
 
-int
-cmd_planar_study(int argc, char **argv)
-{
-    static const char *betas[3] = { "1/10", "1", "10" };
-    static const char *models[3] = { "shear", "bending", "both" };
-    fmpq_t bmin, eps, bq, beta;
-    capmob_point_t p;
-    capmob_tol_t tol;
-    capmob_info_t info;
-    acb_t zs, zp;
-    char msg[200];
-    slong digits = 20, k;
-    int i, j, m;
-    const char *png = NULL;
-    char tmpname[] = "/tmp/capmob-planar-XXXXXX";
-    FILE *tab = NULL;
-    static char rows[9][8][96];               /* the plot's data, one block per series */
+/* the plot's data, one block per series (model, beta) and a line per b */
+typedef char study_rows_t[9][8][96];
 
-    fmpq_init(bmin); fmpq_init(eps); fmpq_init(bq); fmpq_init(beta);
-    fmpq_set_si(bmin, 1, 100000000);
+/* 0: parsed; 1: --help printed; 2: error said */
+static int
+_study_args(fmpq_t bmin, slong *digits, const char **png, int argc, char **argv)
+{
+    char msg[200];
+    int i;
     for (i = 2; i < argc; i++)
     {
         if (!strcmp(argv[i], "--help"))
         {
             printf("usage: capmob planar-study [--b-min B] [--digits D] [--png FILE]   (defaults 1e-8, 20)\n"
                    "  CSV on stdout; --png also draws the study with gnuplot, if it is installed\n");
-            return 0;
+            return 1;
         }
         if (!strcmp(argv[i], "--png") && i + 1 < argc)
-        {
-            png = argv[++i];
-            continue;
-        }
-        if (!strcmp(argv[i], "--b-min") && i + 1 < argc)
+            *png = argv[++i];
+        else if (!strcmp(argv[i], "--b-min") && i + 1 < argc)
         {
             if (capmob_parse_rational(bmin, argv[++i], msg, sizeof(msg)) || fmpq_sgn(bmin) <= 0)
-            {
-                fprintf(stderr, "capmob: error: option '--b-min': needs a number > 0\n");
-                return 2;
-            }
+                return fprintf(stderr, "capmob: error: option '--b-min': needs a number > 0\n"), 2;
         }
         else if (!strcmp(argv[i], "--digits") && i + 1 < argc)
         {
-            digits = atol(argv[++i]);
-            if (digits < 2 || digits > 60)
-            {
-                fprintf(stderr, "capmob: error: option '--digits': a whole number from 2 to 60\n");
-                return 2;
-            }
+            *digits = atol(argv[++i]);
+            if (*digits < 2 || *digits > 60)
+                return fprintf(stderr, "capmob: error: option '--digits': a whole number from 2 to 60\n"), 2;
         }
         else
-        {
-            fprintf(stderr, "capmob: error: unknown argument '%s' (--b-min B, --digits D, --png FILE)\n", argv[i]);
-            return 2;
-        }
+            return fprintf(stderr, "capmob: error: unknown argument '%s' (--b-min B, --digits D, --png FILE)\n",
+                           argv[i]), 2;
     }
-    if (png != NULL && (tab = out_temp_file(tmpname)) == NULL)
-        return 1;
-    capmob_point_init(p); capmob_tol_init(tol); capmob_info_init(info);
-    acb_init(zs); acb_init(zp);
+    return 0;
+}
+
+/* one row: |self - planar| h/b at b for model m and betas[j] (a certified
+   ball), after the term counts nb, ne of that b */
+static void
+_study_row(study_rows_t rows, const fmpq_t bq, slong k, int m, int j, slong nb, slong ne,
+           const capmob_tol_t tol, int plot)
+{
+    capmob_point_t p;
+    capmob_info_t info;
+    acb_t zs, zp;
+    arb_t a;
+    fmpq_t beta;
+    char msg[200], *mid, *rad;
+    capmob_point_init(p); capmob_info_init(info);
+    acb_init(zs); acb_init(zp); arb_init(a); fmpq_init(beta);
+    capmob_parse_rational(beta, betas[j], msg, sizeof(msg));
+    _point(p, bq, m, beta);
+    if (capmob_eval(zs, info, CAPMOB_SELF, p, tol) != CAPMOB_OK
+        || capmob_eval(zp, info, CAPMOB_PLANAR_SELF, p, tol) != CAPMOB_OK)
+        printf("failed: %s,\n", info->reason);
+    else
+    {
+        /* |self - planar| h/b = 2 |difference|, as a real ball */
+        acb_sub(zs, zs, zp, 256);
+        acb_abs(a, zs, 256);
+        arb_mul_2exp_si(a, a, 1);
+        capmob_format_ball(&mid, &rad, a, 6);
+        printf("%s,%s\n", mid, rad);
+        if (plot)
+            snprintf(rows[3 * m + j][k - 1], sizeof(rows[0][0]), "%g %ld %ld %s\n",
+                     fmpq_get_d(bq), (long) nb, (long) ne, mid);
+        flint_free(mid); flint_free(rad);
+    }
+    fflush(stdout);
+    capmob_point_clear(p); capmob_info_clear(info);
+    acb_clear(zs); acb_clear(zp); arb_clear(a); fmpq_clear(beta);
+}
+
+/* b = 10^-k: the term counts (shear at beta = 1, absolute error b 10^-digits)
+   and the nine rows of models and betas */
+static void
+_study_b(study_rows_t rows, slong k, const fmpq_t bmin, slong digits, int plot)
+{
+    capmob_point_t p;
+    capmob_tol_t tol;
+    fmpq_t bq, eps, beta;
+    fmpz_t d;
+    slong nb, ne;
+    int m, j;
+    capmob_point_init(p); capmob_tol_init(tol);
+    fmpq_init(bq); fmpq_init(eps); fmpq_init(beta); fmpz_init(d);
+    fmpz_ui_pow_ui(d, 10, k);
+    fmpq_one(bq);
+    fmpq_div_fmpz(bq, bq, d);
+    fmpq_one(beta);
+    _point(p, bq, 0, beta);
     capmob_tol_set_digits(tol, digits);
+    fmpq_mul(eps, tol->rel_tol, bq);
+    nb = capmob_terms_bound(p, eps, 128);
+    ne = capmob_terms_estimate(p, eps);
+    for (m = 0; m < 3; m++)
+        for (j = 0; j < 3; j++)
+        {
+            char *bs = fmpq_get_str(NULL, 10, bq);
+            printf("%s,%g,%ld,%ld,%s,%s,", bs, 2 * fmpq_get_d(bq), (long) nb, (long) ne, models[m], betas[j]);
+            flint_free(bs);
+            if (fmpq_cmp(bq, bmin) < 0)
+                printf("not computed (b below --b-min),\n");
+            else
+                _study_row(rows, bq, k, m, j, nb, ne, tol, plot);
+        }
+    capmob_point_clear(p); capmob_tol_clear(tol);
+    fmpq_clear(bq); fmpq_clear(eps); fmpq_clear(beta); fmpz_clear(d);
+}
+
+int
+cmd_planar_study(int argc, char **argv)
+{
+    static study_rows_t rows;                 /* the plot's data */
+    fmpq_t bmin;
+    slong digits = 20, k;
+    const char *png = NULL;
+    char tmpname[] = "/tmp/capmob-planar-XXXXXX";
+    FILE *tab = NULL;
+    int m, r;
+
+    fmpq_init(bmin);
+    fmpq_set_si(bmin, 1, 100000000);
+    if ((r = _study_args(bmin, &digits, &png, argc, argv)) != 0)
+        return fmpq_clear(bmin), r == 1 ? 0 : 2;
+    if (png != NULL && (tab = out_temp_file(tmpname)) == NULL)
+        return fmpq_clear(bmin), 1;
     printf("b,h,terms_bound,terms_estimate,model,beta,diff_scaled,diff_scaled_rad\n");
     for (k = 1; k <= 8; k++)
-    {
-        fmpz_t d;
-        slong nb, ne;
-        fmpz_init(d);
-        fmpz_ui_pow_ui(d, 10, k);
-        fmpq_one(bq);
-        fmpq_div_fmpz(bq, bq, d);
-        fmpz_clear(d);
-        /* the term counts (shear at beta = 1), absolute error b 10^-digits */
-        fmpq_one(beta);
-        _point(p, bq, 0, beta);
-        fmpq_one(eps);
-        capmob_tol_set_digits(tol, digits);
-        fmpq_mul(eps, tol->rel_tol, bq);
-        nb = capmob_terms_bound(p, eps, 128);
-        ne = capmob_terms_estimate(p, eps);
-        for (m = 0; m < 3; m++)
-            for (j = 0; j < 3; j++)
-            {
-                char *bs = fmpq_get_str(NULL, 10, bq);
-                printf("%s,%g,%ld,%ld,%s,%s,", bs, 2 * fmpq_get_d(bq), (long) nb, (long) ne, models[m], betas[j]);
-                flint_free(bs);
-                if (fmpq_cmp(bq, bmin) < 0)
-                {
-                    printf("not computed (b below --b-min),\n");
-                    continue;
-                }
-                capmob_parse_rational(beta, betas[j], msg, sizeof(msg));
-                _point(p, bq, m, beta);
-                if (capmob_eval(zs, info, CAPMOB_SELF, p, tol) != CAPMOB_OK
-                    || capmob_eval(zp, info, CAPMOB_PLANAR_SELF, p, tol) != CAPMOB_OK)
-                {
-                    printf("failed: %s,\n", info->reason);
-                    continue;
-                }
-                {
-                    /* |self - planar| h/b = 2 |difference|, as a real ball */
-                    arb_t a;
-                    char *mid, *rad;
-                    arb_init(a);
-                    acb_sub(zs, zs, zp, 256);
-                    acb_abs(a, zs, 256);
-                    arb_mul_2exp_si(a, a, 1);
-                    capmob_format_ball(&mid, &rad, a, 6);
-                    printf("%s,%s\n", mid, rad);
-                    if (tab != NULL)
-                        snprintf(rows[3 * m + j][k - 1], sizeof(rows[0][0]), "%g %ld %ld %s\n",
-                                 fmpq_get_d(bq), (long) nb, (long) ne, mid);
-                    flint_free(mid); flint_free(rad);
-                    arb_clear(a);
-                }
-                fflush(stdout);
-            }
-    }
-    capmob_point_clear(p); capmob_tol_clear(tol); capmob_info_clear(info);
-    acb_clear(zs); acb_clear(zp);
-    fmpq_clear(bmin); fmpq_clear(eps); fmpq_clear(bq); fmpq_clear(beta);
+        _study_b(rows, k, bmin, digits, tab != NULL);
+    fmpq_clear(bmin);
     if (tab != NULL)
     {
         for (m = 0; m < 9; m++)
