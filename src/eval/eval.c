@@ -92,46 +92,161 @@ _no_membrane(const capmob_point_t p)
              || !fmpq_is_zero(p->alphaB_re) || !fmpq_is_zero(p->alphaB_im));
 }
 
+/* The state of one adaptive evaluation. */
+typedef struct
+{
+    int quantity, j;            /* j: terms decay like x^{jn} */
+    int series, fraction, fell_back;
+    slong prec, start_prec, max_terms, max_prec;
+}
+eval_state_t;
+
+/* the inputs refused before anything is computed */
+static int
+_eval_check(capmob_info_t info, int quantity, const capmob_point_t p, const capmob_tol_t tol)
+{
+    if (quantity < 0 || quantity >= CAPMOB_NUM_QUANTITIES)
+        return snprintf(info->reason, sizeof(info->reason), "unknown quantity"), CAPMOB_ERR_INPUT;
+    if (_max_terms_bad(info, tol))
+        return CAPMOB_ERR_INPUT;
+    if (capmob_point_check(p, quantity, info->reason, sizeof(info->reason)) != CAPMOB_OK)
+        return CAPMOB_ERR_INPUT;
+    if (quantity == CAPMOB_PLANAR_SELF && !p->phys && !p->has_beta && !p->has_betaB)
+        return snprintf(info->reason, sizeof(info->reason),
+                        "planar-self needs 'beta' and/or 'betaB' (or 'beta' with 'EB'), not alpha/alphaB"),
+               CAPMOB_ERR_INPUT;
+    return CAPMOB_OK;
+}
+
+/* The closed form at E->prec.  In auto, and where a direct sum of at most
+   1e5 terms is the alternative, a cluster guard above 4 prec + 128 bits is
+   not worth it (alphaB -> 0 at h = 1/5 once cost 4-6 s at 5824 bits against
+   milliseconds); a failure falls back to the direct sum where that is
+   affordable (*retry: the same precision again, by the direct sum). */
+static int
+_eval_fraction(acb_t res, capmob_info_t info, eval_state_t *E, const capmob_params_t par,
+               const capmob_point_t p, const capmob_tol_t tol, int *retry)
+{
+    double direct = _direct_terms_guess(p, tol, E->j);
+    slong gmax = tol->method == CAPMOB_METHOD_AUTO && direct <= CAPMOB_FRACTION_CHEAP_DIRECT
+        ? 4 * E->prec + 128 : WORD_MAX;
+    int status = _capmob_series_fraction_sum_capped(res, &info->terms, E->quantity, par, p, gmax, E->prec);
+    mag_zero(info->tail);
+    if (status != CAPMOB_OK && tol->method == CAPMOB_METHOD_AUTO && direct < CAPMOB_FRACTION_FALLBACK)
+    {
+        E->fraction = 0;                      /* fall back to the direct sum */
+        E->fell_back = 1;
+        *retry = 1;
+    }
+    return status;
+}
+
+/* one pass at E->prec by the method in E; *retry when it handed over to
+   another method at the same precision */
+static int
+_eval_pass(acb_t res, capmob_info_t info, eval_state_t *E, const capmob_params_t par,
+           const capmob_point_t p, const capmob_tol_t tol, int *retry)
+{
+    *retry = 0;
+    info->method = E->fraction ? CAPMOB_METHOD_FRACTION : CAPMOB_METHOD_DIRECT;
+    if (E->fraction)
+        return _eval_fraction(res, info, E, par, p, tol, retry);
+    if (E->series)
+        return _capmob_series_pass(res, &info->terms, info->tail, E->quantity, par, p, tol,
+                                   E->fell_back ? FLINT_MIN(E->max_terms, CAPMOB_FRACTION_FALLBACK)
+                                   : E->max_terms, E->prec);
+    if (E->quantity == CAPMOB_PAIR)
+        return _capmob_pair_pass(res, par, E->prec);
+    return _capmob_planar_pass(res, p, E->prec);
+}
+
+/* After a pass that did not meet the tolerance: 1 to go on (E->prec and the
+   method set for the next pass), 0 to stop with the reason in info and the
+   final status in *status. */
+static int
+_eval_next(eval_state_t *E, int *status, capmob_info_t info, const capmob_point_t p, const capmob_tol_t tol)
+{
+    if (E->fraction && tol->method == CAPMOB_METHOD_AUTO && E->prec >= 4 * E->start_prec
+        && _direct_terms_guess(p, tol, E->j) <= CAPMOB_FRACTION_CHEAP_DIRECT)
+    {
+        /* the closed form still short of the tolerance after two doublings
+           while the direct sum is cheap (alphaB -> 0 at h = 1/5 once went on
+           to 5824 bits and 5 s): take the direct sum from the starting
+           precision */
+        E->fraction = 0;
+        E->prec = E->start_prec;
+        return 1;
+    }
+    if (*status == CAPMOB_ERR_TOLERANCE && !mag_is_finite(info->tail))
+        return snprintf(info->reason, sizeof(info->reason),
+                        "no tail bound could be proved within %ld terms: the general term's "
+                        "denominator is not bounded away from zero (docs/tail-bound.md)", (long) E->max_terms), 0;
+    if (*status == CAPMOB_ERR_TOLERANCE && E->fell_back && E->max_terms > CAPMOB_FRACTION_FALLBACK)
+        return snprintf(info->reason, sizeof(info->reason),
+                        "method=auto: the closed form could not be certified (poles of the general "
+                        "term too close to the summation range) and the direct sum needs more than "
+                        "%ld terms; use --method direct to allow up to --max-terms (%ld)",
+                        (long) CAPMOB_FRACTION_FALLBACK, (long) E->max_terms), 0;
+    if (*status == CAPMOB_ERR_TOLERANCE)
+        return snprintf(info->reason, sizeof(info->reason),
+                        "the series needs more than %ld terms (max_terms) for this tolerance: "
+                        "xi = 1/(1+h) is too close to 1 (h = %g); loosen the tolerance or raise --max-terms",
+                        (long) E->max_terms, fmpq_get_d(p->h)), 0;
+    if (2 * E->prec > E->max_prec || (E->fraction && *status == CAPMOB_DECLINED && E->prec >= 8 * E->start_prec))
+    {
+        /* the closed form failing at 8 times the starting precision will not
+           be rescued by more: say so (auto has fallen back already where the
+           direct sum is affordable) */
+        if (*status == CAPMOB_DECLINED)
+            snprintf(info->reason, sizeof(info->reason),
+                     "method=fraction: the poles of the general term could not be isolated, "
+                     "or lie on the summation range, at %ld bits (use the direct method)", (long) E->prec);
+        else if (*status == CAPMOB_ERR_SINGULAR)
+            snprintf(info->reason, sizeof(info->reason),
+                     "a per-mode system is singular or too ill-conditioned at %ld bits "
+                     "(alpha, alphaB near a resonance of the membrane)", (long) E->prec);
+        else
+        {
+            snprintf(info->reason, sizeof(info->reason),
+                     "tolerance not met at the precision limit of %ld bits "
+                     "(rounding errors dominate, or the value is zero and abs_tol is 0)", (long) E->prec);
+            *status = CAPMOB_ERR_TOLERANCE;
+        }
+        return 0;
+    }
+    E->prec *= 2;
+    return 1;
+}
+
 int
 capmob_eval(acb_t res, capmob_info_t info, int quantity, const capmob_point_t p,
             const capmob_tol_t tol)
 {
     capmob_params_t par;
-    slong prec = _start_prec(tol);
-    slong max_terms = tol->max_terms > 0 ? tol->max_terms : DEFAULT_MAX_TERMS;
-    slong max_prec = tol->max_prec > 0 ? tol->max_prec : DEFAULT_MAX_PREC;
-    int status, series = (quantity == CAPMOB_SELF || quantity == CAPMOB_UR
-                          || quantity == CAPMOB_UTHETA);
-    int fraction = _use_fraction(p, tol, quantity), fell_back = 0;
+    eval_state_t E;
+    int status, retry;
 
     info->terms = 0;
     info->method = CAPMOB_METHOD_DIRECT;
     mag_zero(info->tail);
     info->reason[0] = '\0';
-    if (quantity < 0 || quantity >= CAPMOB_NUM_QUANTITIES)
-    {
-        snprintf(info->reason, sizeof(info->reason), "unknown quantity");
-        return CAPMOB_ERR_INPUT;
-    }
-    if (_max_terms_bad(info, tol))
-        return CAPMOB_ERR_INPUT;
-    status = capmob_point_check(p, quantity, info->reason, sizeof(info->reason));
-    if (status != CAPMOB_OK)
+    if ((status = _eval_check(info, quantity, p, tol)) != CAPMOB_OK)
         return status;
-    if (quantity == CAPMOB_PLANAR_SELF && !p->phys && !p->has_beta && !p->has_betaB)
-    {
-        snprintf(info->reason, sizeof(info->reason),
-                 "planar-self needs 'beta' and/or 'betaB' (or 'beta' with 'EB'), not alpha/alphaB");
-        return CAPMOB_ERR_INPUT;
-    }
+    E.quantity = quantity;
+    E.j = quantity == CAPMOB_SELF ? 2 : 1;
+    E.series = quantity == CAPMOB_SELF || quantity == CAPMOB_UR || quantity == CAPMOB_UTHETA;
+    E.fraction = _use_fraction(p, tol, quantity);
+    E.fell_back = 0;
+    E.prec = E.start_prec = _start_prec(tol);
+    E.max_terms = tol->max_terms > 0 ? tol->max_terms : DEFAULT_MAX_TERMS;
+    E.max_prec = tol->max_prec > 0 ? tol->max_prec : DEFAULT_MAX_PREC;
 
     capmob_params_init(par);
     for (;;)
     {
-        capmob_params_set_point(par, p, prec);
-        info->prec = prec;
-        if ((quantity == CAPMOB_SELF && _no_membrane(p))
-            || (quantity == CAPMOB_UTHETA && par->theta_pole))
+        capmob_params_set_point(par, p, E.prec);
+        info->prec = E.prec;
+        if ((quantity == CAPMOB_SELF && _no_membrane(p)) || (quantity == CAPMOB_UTHETA && par->theta_pole))
         {
             /* exact zeros: no membrane resistance (every A_n, B_n vanishes), or
                U_theta at a pole (every dP_n/dtheta vanishes) */
@@ -139,94 +254,11 @@ capmob_eval(acb_t res, capmob_info_t info, int quantity, const capmob_point_t p,
             status = CAPMOB_OK;
             break;
         }
-        info->method = fraction ? CAPMOB_METHOD_FRACTION : CAPMOB_METHOD_DIRECT;
-        if (fraction)
-        {
-            /* auto, and a direct sum of at most 1e5 terms: not worth a
-               cluster guard of more than 4 prec + 128 bits (alphaB -> 0 at
-               h = 1/5 once cost 4-6 s at 5824 bits against milliseconds) */
-            slong gmax = tol->method == CAPMOB_METHOD_AUTO
-                && _direct_terms_guess(p, tol, quantity == CAPMOB_SELF ? 2 : 1) <= CAPMOB_FRACTION_CHEAP_DIRECT
-                ? 4 * prec + 128 : WORD_MAX;
-            status = _capmob_series_fraction_sum_capped(res, &info->terms, quantity, par, p, gmax, prec);
-            mag_zero(info->tail);
-            if (status != CAPMOB_OK && tol->method == CAPMOB_METHOD_AUTO
-                && _direct_terms_guess(p, tol, quantity == CAPMOB_SELF ? 2 : 1) < CAPMOB_FRACTION_FALLBACK)
-            {
-                fraction = 0;                 /* fall back to the direct sum */
-                fell_back = 1;
-                continue;
-            }
-        }
-        else if (series)
-            status = _capmob_series_pass(res, &info->terms, info->tail, quantity, par, p, tol,
-                                         fell_back ? FLINT_MIN(max_terms, CAPMOB_FRACTION_FALLBACK)
-                                         : max_terms, prec);
-        else if (quantity == CAPMOB_PAIR)
-            status = _capmob_pair_pass(res, par, prec);
-        else
-            status = _capmob_planar_pass(res, p, prec);
-
-        if (status == CAPMOB_OK && capmob_tol_met(res, tol, prec))
-            break;
-        if (fraction && tol->method == CAPMOB_METHOD_AUTO && prec >= 4 * _start_prec(tol)
-            && _direct_terms_guess(p, tol, quantity == CAPMOB_SELF ? 2 : 1) <= CAPMOB_FRACTION_CHEAP_DIRECT)
-        {
-            /* the closed form still short of the tolerance after two
-               doublings while the direct sum is cheap (alphaB -> 0 at
-               h = 1/5 once went on to 5824 bits and 5 s): take the direct sum
-               from the starting precision */
-            fraction = 0;
-            prec = _start_prec(tol);
+        status = _eval_pass(res, info, &E, par, p, tol, &retry);
+        if (retry)
             continue;
-        }
-        if (status == CAPMOB_ERR_TOLERANCE && !mag_is_finite(info->tail))
-        {
-            snprintf(info->reason, sizeof(info->reason),
-                     "no tail bound could be proved within %ld terms: the general term's "
-                     "denominator is not bounded away from zero (docs/tail-bound.md)", (long) max_terms);
+        if ((status == CAPMOB_OK && capmob_tol_met(res, tol, E.prec)) || !_eval_next(&E, &status, info, p, tol))
             break;
-        }
-        if (status == CAPMOB_ERR_TOLERANCE && fell_back && max_terms > CAPMOB_FRACTION_FALLBACK)
-        {
-            snprintf(info->reason, sizeof(info->reason),
-                     "method=auto: the closed form could not be certified (poles of the general "
-                     "term too close to the summation range) and the direct sum needs more than "
-                     "%ld terms; use --method direct to allow up to --max-terms (%ld)",
-                     (long) CAPMOB_FRACTION_FALLBACK, (long) max_terms);
-            break;
-        }
-        if (status == CAPMOB_ERR_TOLERANCE)
-        {
-            snprintf(info->reason, sizeof(info->reason),
-                     "the series needs more than %ld terms (max_terms) for this tolerance: "
-                     "xi = 1/(1+h) is too close to 1 (h = %g); loosen the tolerance or raise --max-terms",
-                     (long) max_terms, fmpq_get_d(p->h));
-            break;
-        }
-        if (2 * prec > max_prec || (fraction && status == CAPMOB_DECLINED && prec >= 8 * _start_prec(tol)))
-        {
-            /* the closed form failing at 8 times the starting precision will
-               not be rescued by more: say so (auto has fallen back already
-               where the direct sum is affordable) */
-            if (status == CAPMOB_DECLINED)
-                snprintf(info->reason, sizeof(info->reason),
-                         "method=fraction: the poles of the general term could not be isolated, "
-                         "or lie on the summation range, at %ld bits (use the direct method)", (long) prec);
-            else if (status == CAPMOB_ERR_SINGULAR)
-                snprintf(info->reason, sizeof(info->reason),
-                         "a per-mode system is singular or too ill-conditioned at %ld bits "
-                         "(alpha, alphaB near a resonance of the membrane)", (long) prec);
-            else
-            {
-                snprintf(info->reason, sizeof(info->reason),
-                         "tolerance not met at the precision limit of %ld bits "
-                         "(rounding errors dominate, or the value is zero and abs_tol is 0)", (long) prec);
-                status = CAPMOB_ERR_TOLERANCE;
-            }
-            break;
-        }
-        prec *= 2;
     }
     capmob_params_clear(par);
     return status;
