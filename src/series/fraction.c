@@ -603,75 +603,52 @@ _capmob_series_fraction_sum(acb_t res, slong *terms, int quantity, const capmob_
     return _capmob_series_fraction_sum_capped(res, terms, quantity, par, NULL, WORD_MAX, prec);
 }
 
-int
-_capmob_series_fraction_sum_capped(acb_t res, slong *terms, int quantity, const capmob_params_t par,
-                                   const capmob_point_struct *pt, slong guard_max, slong prec)
+/* the _u table of the quantity's general term; NULL where the closed form
+   does not apply (U_theta at a pole is exactly 0, other quantities) */
+static const capmob_series_table_t *
+_fraction_table(int quantity, const capmob_params_t par)
 {
-    capmob_params_t parw;
-    const capmob_series_table_t *tab;
-    arb_t zr, one_minus_z;
-    acb_poly_t num, den, Q, R, dden;
-    acb_ptr roots = NULL;
-    acb_t s, p, t, r, a, z;
-    arb_t u, mom, xn, yN;
-    slong d = 0, j, k, n, N0 = 0, wp, tries;
-    int status = CAPMOB_OK, zero_tail = 0, legendre = 0;
-
-    acb_poly_init(num); acb_poly_init(den); acb_poly_init(Q); acb_poly_init(R);
-    acb_poly_init(dden);
-    acb_init(s); acb_init(p); acb_init(t); acb_init(r); acb_init(a); acb_init(z);
-    arb_init(u); arb_init(mom); arb_init(xn); arb_init(yN);
-    arb_init(zr); arb_init(one_minus_z);
-    capmob_params_init(parw);
-
-    /* self: sum_n y^n F(n) times 3b/4; U_r at theta = 0 or pi: -sum_n (+-x)^n F(n);
-       U_r, U_theta elsewhere: -sum_n x^n F(n) W_n (the pole integrals below) */
-    legendre = quantity != CAPMOB_SELF && !par->theta_pole;
     if (quantity == CAPMOB_SELF)
-        tab = &capmob_table_u_self;
-    else if (quantity == CAPMOB_UR)
-        tab = &capmob_table_u_ur;
-    else if (quantity == CAPMOB_UTHETA && !par->theta_pole)
-        tab = &capmob_table_u_utheta;
-    else
-    {
-        status = CAPMOB_ERR_INPUT;
-        goto cleanup;
-    }
+        return &capmob_table_u_self;
+    if (quantity == CAPMOB_UR)
+        return &capmob_table_u_ur;
+    if (quantity == CAPMOB_UTHETA && !par->theta_pole)
+        return &capmob_table_u_utheta;
+    return NULL;
+}
 
-    /* Approximate roots at prec give the cluster guard; then the polynomials
-       and the isolation at prec + guard, doubled (at most 3 times) until the
-       roots are isolated.  Everything after runs at that precision: it is a
-       closed form, and its rounding is what the guard pays for. */
-    _fraction_polys(num, den, u, tab, par, prec);
-    d = acb_poly_degree(den);
+/* NUM, DEN and DEN's d roots, isolated (docs/fraction-sum.md, the root
+   inclusion lemma).  Approximate roots at prec give the cluster guard; then
+   the polynomials and the isolation at prec + guard, doubled (at most 3
+   times) until the roots are isolated.  Everything after runs at that
+   precision (*wp): it is a closed form, and its rounding is what the guard
+   pays for.  With the point pt, the parameters are recomputed at *wp into
+   parw and *parp points there.  CAPMOB_OK with *roots (d of them), or
+   *zero_tail when NUM is exactly 0, or CAPMOB_DECLINED. */
+static int
+_fraction_isolate(acb_ptr *roots, slong *d, int *zero_tail, acb_poly_t num, acb_poly_t den, arb_t u,
+                  const capmob_series_table_t *tab, const capmob_params_struct **parp,
+                  capmob_params_t parw, const capmob_point_struct *pt, slong guard_max, slong *wp)
+{
+    slong prec = *wp, guard, tries;
+    _fraction_polys(num, den, u, tab, *parp, prec);
+    *d = acb_poly_degree(den);
     if (acb_poly_is_zero(num))
     {
         /* every term from n = 2 on is exactly 0 (no membrane; or U_r at
            alpha = inf, where only mode 1 moves: the rigid capsule); the head
            n = 1 still counts */
-        zero_tail = 1;
-        N0 = 2;
-        goto head;
+        *zero_tail = 1;
+        return CAPMOB_OK;
     }
-    if (d < 1 || acb_contains_zero(den->coeffs + d) || acb_poly_degree(num) - d > 4)
-    {
-        status = CAPMOB_DECLINED;
-        goto cleanup;
-    }
-    roots = _acb_vec_init(d);
-    acb_poly_find_roots(roots, den, NULL, 4 * prec, prec);
-    {
-        slong guard = _cluster_guard(roots, d);
-        if (guard > guard_max)
-        {
-            /* poles that nearly coincide (alphaB -> 0: 4 log2(1/delta) in the
-               thousands of bits) and a caller with a cheap direct sum: decline */
-            status = CAPMOB_DECLINED;
-            goto cleanup;
-        }
-        wp = prec + guard + 16;
-    }
+    if (*d < 1 || acb_contains_zero(den->coeffs + *d) || acb_poly_degree(num) - *d > 4)
+        return CAPMOB_DECLINED;
+    *roots = _acb_vec_init(*d);
+    acb_poly_find_roots(*roots, den, NULL, 4 * prec, prec);
+    guard = _cluster_guard(*roots, *d);
+    if (guard > guard_max)
+        return CAPMOB_DECLINED;   /* nearly coincident poles (alphaB -> 0) and a cheap direct sum */
+    *wp = prec + guard + 16;
     for (tries = 0; ; tries++)
     {
         if (pt != NULL)
@@ -681,48 +658,47 @@ _capmob_series_fraction_sum_capped(acb_t res, slong *terms, int quantity, const 
                near-double pole pair to about 2^-prec/delta, whatever the
                guard, and the residues to 2^-prec/delta^2 (measured: utheta
                at theta = 0.1, h = 2e-6 needed a second pass for that) */
-            capmob_params_set_point(parw, pt, wp);
-            par = parw;
+            capmob_params_set_point(parw, pt, *wp);
+            *parp = parw;
         }
-        _fraction_polys(num, den, u, tab, par, wp);
-        if (acb_poly_degree(den) == d && _isolate_roots(roots, den, 1, wp))
-            break;
+        _fraction_polys(num, den, u, tab, *parp, *wp);
+        if (acb_poly_degree(den) == *d && _isolate_roots(*roots, den, 1, *wp))
+            return CAPMOB_OK;
         if (tries == 3)
-        {
-            status = CAPMOB_DECLINED;
-            goto cleanup;
-        }
-        wp *= 2;
+            return CAPMOB_DECLINED;
+        *wp *= 2;
     }
-    prec = wp;
+}
+
+/* z and 1 - z of the geometric factor: self z = y (1 - z = u); U_r at the
+   poles z = x cos(theta) = +-x (1 - x = h x, without cancellation) */
+static void
+_fraction_z(arb_t zr, arb_t one_minus_z, int quantity, const capmob_params_t par, const arb_t u, slong prec)
+{
     if (quantity == CAPMOB_SELF)
     {
-        arb_set(zr, par->y);                  /* z = y, 1 - z = u */
+        arb_set(zr, par->y);
         arb_set(one_minus_z, u);
+        return;
     }
-    else
-    {
-        arb_set(zr, par->x);                  /* z = x cos(theta) = +-x */
-        if (arb_is_negative(par->cos_theta))
-            arb_neg(zr, zr);
-        arb_sub_ui(one_minus_z, zr, 1, prec);
-        arb_neg(one_minus_z, one_minus_z);
-        if (arb_is_positive(zr))              /* 1 - x = h x, without cancellation */
-            arb_mul(one_minus_z, par->h, par->x, prec);
-    }
-    if ((N0 = _choose_N0(roots, d, MAX_N0)) < 2)
-    {
-        status = CAPMOB_DECLINED;
-        goto cleanup;
-    }
-    if (legendre && (N0 = _legendre_N0(roots, d, N0, MAX_N0_LEGENDRE)) < 2)
-    {
-        status = CAPMOB_DECLINED;         /* a pole far out near the real axis: direct sum */
-        goto cleanup;
-    }
+    arb_set(zr, par->x);
+    if (arb_is_negative(par->cos_theta))
+        arb_neg(zr, zr);
+    arb_sub_ui(one_minus_z, zr, 1, prec);
+    arb_neg(one_minus_z, one_minus_z);
+    if (arb_is_positive(zr))
+        arb_mul(one_minus_z, par->h, par->x, prec);
+}
 
-head:
-    /* the head, n < N0, term by term */
+/* s += the head, n < N0, term by term */
+static int
+_fraction_head(acb_t s, int quantity, slong N0, const capmob_params_t par, slong prec)
+{
+    acb_t t;
+    arb_t xn;
+    slong n;
+    int status = CAPMOB_OK;
+    acb_init(t); arb_init(xn);
     arb_one(xn);
     for (n = 1; n < N0 && status == CAPMOB_OK; n++)
     {
@@ -730,30 +706,34 @@ head:
         status = _head_term(t, quantity, n, par, xn, prec);
         acb_add(s, s, t, prec);
     }
-    if (status != CAPMOB_OK)
-        goto cleanup;
-    if (zero_tail)
-        goto prefactor;
+    acb_clear(t); arb_clear(xn);
+    return status;
+}
 
-    /* the polynomial part: sum_j Q_j sum_{n>=N0} n^j z^n */
-    acb_poly_divrem(Q, R, num, den, prec);
-    if (legendre)
-    {
-        if (_deformation_tail(s, Q, R, den, roots, d, quantity, par, N0, prec) != CAPMOB_OK)
-            status = CAPMOB_DECLINED;
-        goto prefactor;
-    }
+/* s += the tail sum_{n>=N0} z^n F(n), F = Q + R/DEN: the polynomial part
+   sum_j Q_j sum_{n>=N0} n^j z^n, and the poles z^N0 sum_k r_k Phi(z, 1, N0 - rho_k) */
+static int
+_fraction_geometric_tail(acb_t s, const acb_poly_t Q, const acb_poly_t R, const acb_poly_t den,
+                         acb_srcptr roots, slong d, const arb_t zr, const arb_t one_minus_z,
+                         slong N0, slong prec)
+{
+    acb_poly_t dden;
+    acb_t p, t, r, a, z;
+    arb_t mom, yN;
+    slong j, k;
+    int status = CAPMOB_OK;
+    acb_poly_init(dden);
+    acb_init(p); acb_init(t); acb_init(r); acb_init(a); acb_init(z);
+    arb_init(mom); arb_init(yN);
     for (j = 0; j < acb_poly_length(Q); j++)
     {
         _capmob_sum_nk_geom(mom, zr, one_minus_z, N0, j, prec);
         acb_mul_arb(t, Q->coeffs + j, mom, prec);
         acb_add(s, s, t, prec);
     }
-
-    /* the poles: z^N0 sum_k r_k Phi(z, 1, N0 - rho_k) */
     acb_poly_derivative(dden, den, prec);
     acb_set_arb(z, zr);
-    for (k = 0; k < d; k++)
+    for (k = 0; k < d && status == CAPMOB_OK; k++)
     {
         acb_poly_evaluate(r, R, roots + k, prec);
         acb_poly_evaluate(t, dden, roots + k, prec);
@@ -761,41 +741,91 @@ head:
         acb_sub_si(a, roots + k, N0, prec);
         acb_neg(a, a);
         if (!_lerch_phi_1(t, z, a, prec))
-        {
             status = CAPMOB_DECLINED;
-            goto cleanup;
-        }
-        acb_addmul(p, t, r, prec);
+        else
+            acb_addmul(p, t, r, prec);
     }
     arb_pow_ui(yN, zr, N0, prec);
     acb_addmul_arb(s, p, yN, prec);
+    acb_poly_clear(dden);
+    acb_clear(p); acb_clear(t); acb_clear(r); acb_clear(a); acb_clear(z);
+    arb_clear(mom); arb_clear(yN);
+    return status;
+}
 
-prefactor:
+/* the series' prefactor: dmu/mu0 = (3b/4) sum g_n, U_r = -sum ... */
+static int
+_fraction_prefactor(acb_t res, const acb_t s, int quantity, const capmob_params_t par, slong prec)
+{
     if (quantity == CAPMOB_SELF)
     {
-        /* dmu/mu0 = (3b/4) sum g_n */
-        arb_mul_ui(mom, par->b, 3, prec);
-        arb_mul_2exp_si(mom, mom, -2);
-        acb_mul_arb(res, s, mom, prec);
+        arb_t c;
+        arb_init(c);
+        arb_mul_ui(c, par->b, 3, prec);
+        arb_mul_2exp_si(c, c, -2);
+        acb_mul_arb(res, s, c, prec);
+        arb_clear(c);
     }
     else
-        acb_neg(res, s);                      /* U_r = -sum ... */
+        acb_neg(res, s);
     if (par->is_real)
         arb_zero(acb_imagref(res));           /* every term is real */
-    if (!acb_is_finite(res))
-        status = CAPMOB_DECLINED;
+    return acb_is_finite(res) ? CAPMOB_OK : CAPMOB_DECLINED;
+}
 
-cleanup:
+int
+_capmob_series_fraction_sum_capped(acb_t res, slong *terms, int quantity, const capmob_params_t par_in,
+                                   const capmob_point_struct *pt, slong guard_max, slong prec)
+{
+    const capmob_params_struct *par = par_in;
+    capmob_params_t parw;
+    const capmob_series_table_t *tab = _fraction_table(quantity, par_in);
+    arb_t zr, one_minus_z, u;
+    acb_poly_t num, den, Q, R;
+    acb_ptr roots = NULL;
+    acb_t s;
+    slong d = 0, N0 = 0;
+    /* self: sum_n y^n F(n) times 3b/4; U_r at theta = 0 or pi: -sum_n (+-x)^n F(n);
+       U_r, U_theta elsewhere: -sum_n x^n F(n) W_n (the pole integrals) */
+    int status, zero_tail = 0, legendre = quantity != CAPMOB_SELF && !par_in->theta_pole;
+
+    if (tab == NULL)
+        return acb_indeterminate(res), *terms = 0, CAPMOB_ERR_INPUT;
+    acb_poly_init(num); acb_poly_init(den); acb_poly_init(Q); acb_poly_init(R);
+    acb_init(s); arb_init(zr); arb_init(one_minus_z); arb_init(u);
+    capmob_params_init(parw);
+
+    status = _fraction_isolate(&roots, &d, &zero_tail, num, den, u, tab, &par, parw, pt, guard_max, &prec);
+    if (zero_tail)
+        N0 = 2;
+    else if (status == CAPMOB_OK)
+    {
+        _fraction_z(zr, one_minus_z, quantity, par, u, prec);
+        if ((N0 = _choose_N0(roots, d, MAX_N0)) < 2)
+            status = CAPMOB_DECLINED;
+        else if (legendre && (N0 = _legendre_N0(roots, d, N0, MAX_N0_LEGENDRE)) < 2)
+            status = CAPMOB_DECLINED;         /* a pole far out near the real axis: direct sum */
+    }
+    if (status == CAPMOB_OK)
+        status = _fraction_head(s, quantity, N0, par, prec);
+    if (status == CAPMOB_OK && !zero_tail)
+    {
+        acb_poly_divrem(Q, R, num, den, prec);
+        if (legendre)
+            status = _deformation_tail(s, Q, R, den, roots, d, quantity, par, N0, prec) == CAPMOB_OK
+                ? CAPMOB_OK : CAPMOB_DECLINED;
+        else
+            status = _fraction_geometric_tail(s, Q, R, den, roots, d, zr, one_minus_z, N0, prec);
+    }
+    if (status == CAPMOB_OK)
+        status = _fraction_prefactor(res, s, quantity, par, prec);
     if (status != CAPMOB_OK)
         acb_indeterminate(res);
     *terms = N0 > 0 ? N0 - 1 : 0;
     if (roots != NULL)
         _acb_vec_clear(roots, d);
     acb_poly_clear(num); acb_poly_clear(den); acb_poly_clear(Q); acb_poly_clear(R);
-    acb_poly_clear(dden);
+    acb_clear(s); arb_clear(zr); arb_clear(one_minus_z); arb_clear(u);
     capmob_params_clear(parw);
-    acb_clear(s); acb_clear(p); acb_clear(t); acb_clear(r); acb_clear(a); acb_clear(z);
-    arb_clear(u); arb_clear(mom); arb_clear(xn); arb_clear(yN);
-    arb_clear(zr); arb_clear(one_minus_z);
     return status;
 }
