@@ -58,3 +58,7 @@ if(CAPMOB_LONG_TESTS)
   capmob_test(t-long)
   set_tests_properties(t-long PROPERTIES LABELS long TIMEOUT 1800)
 endif()
+
+# The generated tables are what the generator writes (sympy; skipped without it).
+add_test(NAME regenerate-tables COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regenerate-tables.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(regenerate-tables PROPERTIES SKIP_RETURN_CODE 77)

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Installs, with apt-get, what capmob needs to build and test on Debian:
 # a C compiler, CMake, FLINT/Arb, MPFR, MPC, GMP, inih, json-c, nettle, and for
-# the tests bc, GNU parallel, valgrind and clang-14 with its runtime (libFuzzer).
+# the tests bc, GNU parallel, python3-sympy (the tables regenerated), valgrind
+# and clang-14 with its runtime (libFuzzer).
 # Does nothing when everything is already there.  Needs root (or sudo).
 set -euo pipefail
 
-pkgs=(gcc make cmake libflint-dev libmpfr-dev libmpc-dev libgmp-dev libinih-dev libjson-c-dev nettle-dev bc parallel
+pkgs=(gcc make cmake libflint-dev libmpfr-dev libmpc-dev libgmp-dev libinih-dev libjson-c-dev nettle-dev bc parallel python3-sympy
       valgrind clang-14 libclang-rt-14-dev)
 
 as_root() {

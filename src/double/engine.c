@@ -199,15 +199,16 @@ _compile_tables(void)
        shows the factors); dividing them out saves four Horner steps a term,
        the factor n(n+1)/((2n-1)(2n+3)) is applied in the block loop */
     fmpz_poly_struct f[2];
+    int i;
     fmpz_poly_init(f + 0); fmpz_poly_init(f + 1);
     fmpz_poly_set_coeff_si(f + 0, 2, 1);
     fmpz_poly_set_coeff_si(f + 0, 1, 1);      /* n^2 + n */
     fmpz_poly_set_coeff_si(f + 1, 2, 4);
     fmpz_poly_set_coeff_si(f + 1, 1, 4);
     fmpz_poly_set_coeff_si(f + 1, 0, -3);     /* 4n^2 + 4n - 3 */
-    _compile_one(&_dtab[0], &capmob_table_u_self, f);
-    _compile_one(&_dtab[1], &capmob_table_u_ur, NULL);
-    _compile_one(&_dtab[2], &capmob_table_u_utheta, NULL);
+    for (i = 0; i < 3; i++)
+        _compile_one(&_dtab[i], capmob_quantity_descs[i].table_u,
+                     capmob_quantity_descs[i].quantity == CAPMOB_SELF ? f : NULL);
     fmpz_poly_clear(f + 0); fmpz_poly_clear(f + 1);
 }
 
@@ -222,7 +223,9 @@ _coeffs(double complex *cn, int *dn, double complex *cd, int *dd, const capmob_s
     double cu[DT_C][DT_U];
     int pass, i, l, m;
     pthread_once(&_dtab_once, _compile_tables);
-    d = t == &capmob_table_u_self ? &_dtab[0] : t == &capmob_table_u_ur ? &_dtab[1] : &_dtab[2];
+    for (i = 0; i < 3 && capmob_quantity_descs[i].table_u != t; i++)
+        ;
+    d = &_dtab[i < 3 ? i : 2];
     ap[0] = bp[0] = 1;
     for (i = 1; i < 4; i++)
     {
@@ -405,161 +408,127 @@ _self_blocks(double complex *sum, double *last, const double complex *cn, int dn
     return n;
 }
 
-static int
-_series(double complex *res, double *err, long *terms, int quantity, const dpar_t *P, long max_terms_in)
+/* The running state of a direct sum: the compensated sum, the last term
+   and the one before, the sum of the terms' moduli, and how many terms in a
+   row fell below 2^-58 of the sum. */
+typedef struct
 {
-    long max_terms = max_terms_in;
-    const capmob_series_table_t *t = quantity == CAPMOB_SELF ? &capmob_table_u_self
-        : quantity == CAPMOB_UR ? &capmob_table_u_ur : &capmob_table_u_utheta;
-    double complex cn[MAXDEG], cd[MAXDEG], g, prev = 0;
-    int dn, dd, small = 0, factored, em;
-    double z = t->j == 2 ? P->y : P->x, zn = 1, tail = 0, absum = 0;
-    double Pm = 1, Pn = P->ct, dPm = 0, dPn = 1;       /* P_0, P_1, P'_0, P'_1 */
     ksum_t k;
+    double complex g, prev;
+    double absum;
+    int small;
     long n;
-    memset(&k, 0, sizeof(k));
-    factored = _coeffs(cn, &dn, cd, &dd, t, P);
-    {
-        /* mode 1 in closed form (the tables' limit forms are 0/0 there):
-           A_0 = 0, E_1 = 2s x^3/(5(15+3s)), s = (1+2C) alpha (2x^3/15 for alpha = inf);
-           a_1 = -3E_1 + 2x^3/5, b_1 = 5E_1 - 2x */
-        double x3 = P->x * P->x * P->x;
-        double complex s = (1 + 2 * P->C) * P->alpha;
-        double complex E1 = P->ainf ? 2 * x3 / 15 : 2 * s * x3 / (5 * (15 + 3 * s));
-        double complex a1 = -3 * E1 + 0.4 * x3, b1 = 5 * E1 - 2 * P->x;
-        if (quantity == CAPMOB_SELF)
-            g = -2 * E1 * x3;                 /* nu [A_0 x - E_1 x^3] */
-        else if (quantity == CAPMOB_UR)
-            g = (a1 + b1) * Pn;
-        else
-            g = (2 * a1 + b1) * (-P->st * dPn);
-        _kadd(&k, g);
-        zn = z;
-    }
-    /* near the planar limit: the first terms, then Euler-Maclaurin
-       (src/double/em.c), for self and for U_r at the poles */
-    em = !P->em_off && _tail_method != 2 && (quantity == CAPMOB_SELF || (quantity == CAPMOB_UR && P->pole))
-        && 38 / (-log1p(-(t->j == 2 ? P->u : P->h * P->x))) > EM_THRESHOLD;
-    if (em)
-        max_terms = EM_N0 - 1;
-    else
-        _last_tail = CAPMOB_D_TAIL_DIRECT;
-    if (!P->em_off && _tail_method == 0 && quantity != CAPMOB_SELF && !P->pole
-        && 38 / (-log1p(-P->h * P->x)) > EM_THRESHOLD)
-    {
-        /* U_r, U_theta away from the poles near the plane: the whole series
-           n >= 2 in closed form (src/double/planar_tail.c), or directly if it
-           declines */
-        double complex rest;
-        double e2;
-        if (_capmob_d_planar_legendre(&rest, &e2, cn, dn, cd, dd, factored, P->h * P->x, P->ct, P->st,
-                                      quantity == CAPMOB_UTHETA) == CAPMOB_OK)
-        {
-            _kadd(&k, rest);
-            *res = -_kval(&k);
-            *err = e2 + 0x1p-52 * 4 * cabs(*res);
-            *terms = 26;
-            _last_tail = CAPMOB_D_TAIL_CLOSED;
-            return isfinite(creal(*res)) && isfinite(cimag(*res)) ? CAPMOB_OK : CAPMOB_ERR_SINGULAR;
-        }
-    }
+}
+dsum_t;
+
+/* mode 1 in closed form (the tables' limit forms are 0/0 there):
+   A_0 = 0, E_1 = 2s x^3/(5(15+3s)), s = (1+2C) alpha (2x^3/15 for alpha = inf);
+   a_1 = -3E_1 + 2x^3/5, b_1 = 5E_1 - 2x */
+static double complex
+_mode1(int quantity, const dpar_t *P)
+{
+    double x3 = P->x * P->x * P->x;
+    double complex s = (1 + 2 * P->C) * P->alpha;
+    double complex E1 = P->ainf ? 2 * x3 / 15 : 2 * s * x3 / (5 * (15 + 3 * s));
+    double complex a1 = -3 * E1 + 0.4 * x3, b1 = 5 * E1 - 2 * P->x;
     if (quantity == CAPMOB_SELF)
-    {
-        double complex rest;
-        double big;
-        n = _self_blocks(&rest, &big, cn, dn, cd, dd, factored, z, max_terms);
-        _kadd(&k, rest);
-        g = big;
-        prev = big;
-        small = n < max_terms;
-        goto finish;
-    }
+        return -2 * E1 * x3;                  /* nu [A_0 x - E_1 x^3] */
+    if (quantity == CAPMOB_UR)
+        return (a1 + b1) * P->ct;             /* P_1 = cos theta */
+    return (2 * a1 + b1) * (-P->st);          /* dP_1/dtheta = -sin theta */
+}
+
+/* U_r, U_theta term by term from n = 2, with the Legendre recurrences:
+   (n P_n = (2n-1) t P_{n-1} - (n-1) P_{n-2}), P'_n = P'_{n-2} + (2n-1) P_{n-1};
+   until three terms running are below 2^-58 of the sum, or max_terms */
+static void
+_legendre_terms(dsum_t *S, int quantity, const dpar_t *P, const double complex *cn, int dn,
+                const double complex *cd, int dd, double z, long max_terms)
+{
+    double Pm = 1, Pn = P->ct, dPm = 0, dPn = 1;    /* P_0, P_1, P'_0, P'_1 */
+    double zn = z;
+    long n;
     for (n = 2; n <= max_terms; n++)
     {
-        double w = 1;
+        double w, pn = ((2 * n - 1) * P->ct * Pn - (n - 1) * Pm) / n, dpn = dPm + (2 * n - 1) * Pn;
+        double complex nu_, de;
+        double dr, di, m2, f;
         zn = (n & 63) == 0 ? pow(z, (double) n) : zn * z;
-        if (n >= 2 && quantity != CAPMOB_SELF)
-        {
-            double pn = ((2 * n - 1) * P->ct * Pn - (n - 1) * Pm) / n;
-            double dpn = dPm + (2 * n - 1) * Pn;
-            Pm = Pn; Pn = pn; dPm = dPn; dPn = dpn;
-        }
-        if (quantity == CAPMOB_UR)
-            w = Pn;
-        else if (quantity == CAPMOB_UTHETA)
-            w = -P->st * dPn;
-        {
-            /* num/den as num conj(den)/|den|^2: no call to the library's careful
-               complex division, whose range protection is not needed here */
-            double complex nu_ = _capmob_d_horner(cn, dn, (double) n), de = _capmob_d_horner(cd, dd, (double) n);
-            double dr = creal(de), di = cimag(de), m2 = dr * dr + di * di, f = zn * w / m2;
-            g = ((creal(nu_) * dr + cimag(nu_) * di) + I * (cimag(nu_) * dr - creal(nu_) * di)) * f;
-        }
-        _kadd(&k, g);
-        absum += fabs(creal(g)) + fabs(cimag(g));
+        Pm = Pn; Pn = pn; dPm = dPn; dPn = dpn;
+        w = quantity == CAPMOB_UR ? Pn : -P->st * dPn;
+        /* num/den as num conj(den)/|den|^2: no call to the library's careful
+           complex division, whose range protection is not needed here */
+        nu_ = _capmob_d_horner(cn, dn, (double) n);
+        de = _capmob_d_horner(cd, dd, (double) n);
+        dr = creal(de), di = cimag(de), m2 = dr * dr + di * di, f = zn * w / m2;
+        S->g = ((creal(nu_) * dr + cimag(nu_) * di) + I * (cimag(nu_) * dr - creal(nu_) * di)) * f;
+        _kadd(&S->k, S->g);
+        S->absum += fabs(creal(S->g)) + fabs(cimag(S->g));
         if (zn == 0)
             break;
-        /* three terms running below 2^-58 of the sum (terms decay like z^n n^k);
-           |re| + |im| is enough for the comparison */
-        if (fabs(creal(g)) + fabs(cimag(g)) <= 0x1p-58 * (fabs(k.s[0]) + fabs(k.s[1])) && n > 4)
+        /* terms decay like z^n n^k; |re| + |im| is enough for the comparison */
+        if (fabs(creal(S->g)) + fabs(cimag(S->g)) <= 0x1p-58 * (fabs(S->k.s[0]) + fabs(S->k.s[1])) && n > 4)
         {
-            if (++small >= 3)
+            if (++S->small >= 3)
                 break;
         }
         else
-            small = 0;
-        prev = g;
+            S->small = 0;
+        S->prev = S->g;
     }
-finish:
-    *terms = n;
-    if (em)
+    S->n = n;
+}
+
+/* The head S (n < EM_N0) and the tail from EM_N0 near the planar limit: the
+   closed form first (planar_tail.c), Euler-Maclaurin where its conditions
+   fail (em.c); CAPMOB_DECLINED when neither applies (a pole of F near the
+   summation range), for the caller to sum directly */
+static int
+_planar_tail_sum(double complex *res, double *err, dsum_t *S, int quantity, const dpar_t *P,
+                 const capmob_series_table_t *t, const double complex *cn, int dn,
+                 const double complex *cd, int dd, int factored)
+{
+    double complex rest;
+    double eem;
+    double omz = t->j == 2 ? P->u : P->h * P->x;
+    int sign = quantity == CAPMOB_SELF ? 1 : (P->ct > 0 ? 1 : -1);
+    int st = _tail_method == 1 ? CAPMOB_DECLINED
+        : _capmob_d_planar_tail(&rest, &eem, cn, dn, cd, dd, factored, omz, sign, EM_N0);
+    _last_tail = CAPMOB_D_TAIL_CLOSED;
+    if (st == CAPMOB_DECLINED)
     {
-        double complex rest;
-        double eem;
-        double omz = t->j == 2 ? P->u : P->h * P->x;
-        int sign = quantity == CAPMOB_SELF ? 1 : (P->ct > 0 ? 1 : -1);
-        /* the closed form first (src/double/planar_tail.c), Euler-Maclaurin where
-           its conditions fail */
-        int st = _tail_method == 1 ? CAPMOB_DECLINED
-            : _capmob_d_planar_tail(&rest, &eem, cn, dn, cd, dd, factored, omz, sign, EM_N0);
-        _last_tail = CAPMOB_D_TAIL_CLOSED;
-        if (st == CAPMOB_DECLINED)
-        {
-            st = _capmob_d_em_tail(&rest, &eem, cn, dn, cd, dd, factored, omz, sign, EM_N0);
-            _last_tail = CAPMOB_D_TAIL_EM;
-        }
-        if (st == CAPMOB_DECLINED)
-        {
-            /* a pole of F near the summation range: Euler-Maclaurin is not
-               safe there; sum directly (as far from the planar limit) */
-            dpar_t Q = *P;
-            Q.em_off = 1;
-            _last_tail = CAPMOB_D_TAIL_DIRECT;
-            return _series(res, err, terms, quantity, &Q, max_terms_in);
-        }
-        _kadd(&k, rest);
-        *res = _kval(&k);
-        if (quantity == CAPMOB_SELF)
-        {
-            *res *= 0.75 * P->b;
-            eem *= 0.75 * P->b;
-        }
-        else
-            *res = -*res;
-        /* the head's rounding (a few ulps of each of its 25 terms, which cancel
-           at theta = pi: their sum of moduli counts) and the tail's estimate */
-        *err = 0x1p-52 * (16 * cabs(*res) + 8 * absum) + eem;
-        return st == CAPMOB_OK && isfinite(creal(*res)) && isfinite(cimag(*res)) ? CAPMOB_OK : CAPMOB_ERR_SINGULAR;
+        st = _capmob_d_em_tail(&rest, &eem, cn, dn, cd, dd, factored, omz, sign, EM_N0);
+        _last_tail = CAPMOB_D_TAIL_EM;
     }
+    if (st == CAPMOB_DECLINED)
+        return CAPMOB_DECLINED;
+    _kadd(&S->k, rest);
+    *res = _kval(&S->k);
+    if (quantity == CAPMOB_SELF)
     {
-        /* stopped by max_terms, not by convergence: estimate the rest as a
-           geometric series from the last term, with the n^k growth of F,
-           sum_{m>N} z^m m^k ~ |g| z/(1-z) (1 + (k+1)/(N(1-z))) */
-        double oz = 1 - z;
-        if (oz > 0 && small == 0 && n >= max_terms)
-            tail = cabs(g) * z / oz * (1 + (t->k + 1) / ((double) n * oz));
+        *res *= 0.75 * P->b;
+        eem *= 0.75 * P->b;
     }
-    *res = _kval(&k);
+    else
+        *res = -*res;
+    /* the head's rounding (a few ulps of each of its 25 terms, which cancel
+       at theta = pi: their sum of moduli counts) and the tail's estimate */
+    *err = 0x1p-52 * (16 * cabs(*res) + 8 * S->absum) + eem;
+    return st == CAPMOB_OK && isfinite(creal(*res)) && isfinite(cimag(*res)) ? CAPMOB_OK : CAPMOB_ERR_SINGULAR;
+}
+
+/* the value and error estimate of a direct sum that ran to convergence or to max_terms */
+static int
+_direct_result(double complex *res, double *err, const dsum_t *S, int quantity, const dpar_t *P,
+               const capmob_series_table_t *t, double z, long max_terms)
+{
+    double oz = 1 - z, tail = 0;
+    /* stopped by max_terms, not by convergence: estimate the rest as a
+       geometric series from the last term, with the n^k growth of F,
+       sum_{m>N} z^m m^k ~ |g| z/(1-z) (1 + (k+1)/(N(1-z))) */
+    if (oz > 0 && S->small == 0 && S->n >= max_terms)
+        tail = cabs(S->g) * z / oz * (1 + (t->k + 1) / ((double) S->n * oz));
+    *res = _kval(&S->k);
     if (quantity == CAPMOB_SELF)
         *res *= 0.75 * P->b;
     else
@@ -571,11 +540,76 @@ finish:
     /* ... and at least the rounding of the terms' moduli, where they cancel
        more than that model knows (U_theta at theta ~ 15 h, h = 1.7e-4: 4e-11
        against the model's 2e-11; found by tests/t-double-planar.c) */
-    *err = cabs(*res) * 0x1p-52 * (4 + 8e-5 * pow(P->h, -2.4)) + cabs(prev)
+    *err = cabs(*res) * 0x1p-52 * (4 + 8e-5 * pow(P->h, -2.4)) + cabs(S->prev)
         + (quantity == CAPMOB_SELF ? 0.75 * P->b : 1) * tail;
-    if (quantity != CAPMOB_SELF && *err < 0x1p-52 * absum)
-        *err = 0x1p-52 * absum;
+    if (quantity != CAPMOB_SELF && *err < 0x1p-52 * S->absum)
+        *err = 0x1p-52 * S->absum;
     return isfinite(creal(*res)) && isfinite(cimag(*res)) ? CAPMOB_OK : CAPMOB_ERR_SINGULAR;
+}
+
+static int
+_series(double complex *res, double *err, long *terms, int quantity, const dpar_t *P, long max_terms_in)
+{
+    long max_terms = max_terms_in;
+    const capmob_series_table_t *t = capmob_quantity_desc(quantity)->table_u;
+    double complex cn[MAXDEG], cd[MAXDEG];
+    int dn, dd, factored, em, st;
+    double z = t->j == 2 ? P->y : P->x;
+    dsum_t S;
+    memset(&S, 0, sizeof(S));
+    factored = _coeffs(cn, &dn, cd, &dd, t, P);
+    _kadd(&S.k, _mode1(quantity, P));
+    /* near the planar limit: the first terms, then the tail in closed form or
+       by Euler-Maclaurin, for self and for U_r at the poles */
+    em = !P->em_off && _tail_method != 2 && (quantity == CAPMOB_SELF || (quantity == CAPMOB_UR && P->pole))
+        && 38 / (-log1p(-(t->j == 2 ? P->u : P->h * P->x))) > EM_THRESHOLD;
+    if (em)
+        max_terms = EM_N0 - 1;
+    else
+        _last_tail = CAPMOB_D_TAIL_DIRECT;
+    if (!P->em_off && _tail_method == 0 && quantity != CAPMOB_SELF && !P->pole
+        && 38 / (-log1p(-P->h * P->x)) > EM_THRESHOLD)
+    {
+        /* U_r, U_theta away from the poles near the plane: the whole series
+           n >= 2 in closed form (planar_tail.c), or directly if it declines */
+        double complex rest;
+        double e2;
+        if (_capmob_d_planar_legendre(&rest, &e2, cn, dn, cd, dd, factored, P->h * P->x, P->ct, P->st,
+                                      quantity == CAPMOB_UTHETA) == CAPMOB_OK)
+        {
+            _kadd(&S.k, rest);
+            *res = -_kval(&S.k);
+            *err = e2 + 0x1p-52 * 4 * cabs(*res);
+            *terms = 26;
+            _last_tail = CAPMOB_D_TAIL_CLOSED;
+            return isfinite(creal(*res)) && isfinite(cimag(*res)) ? CAPMOB_OK : CAPMOB_ERR_SINGULAR;
+        }
+    }
+    if (quantity == CAPMOB_SELF)
+    {
+        double complex rest;
+        double big;
+        S.n = _self_blocks(&rest, &big, cn, dn, cd, dd, factored, z, max_terms);
+        _kadd(&S.k, rest);
+        S.g = S.prev = big;
+        S.small = S.n < max_terms;
+    }
+    else
+        _legendre_terms(&S, quantity, P, cn, dn, cd, dd, z, max_terms);
+    *terms = S.n;
+    if (!em)
+        return _direct_result(res, err, &S, quantity, P, t, z, max_terms);
+    st = _planar_tail_sum(res, err, &S, quantity, P, t, cn, dn, cd, dd, factored);
+    if (st == CAPMOB_DECLINED)
+    {
+        /* a pole of F near the summation range: Euler-Maclaurin is not safe
+           there; sum directly (as far from the planar limit) */
+        dpar_t Q = *P;
+        Q.em_off = 1;
+        _last_tail = CAPMOB_D_TAIL_DIRECT;
+        return _series(res, err, terms, quantity, &Q, max_terms_in);
+    }
+    return st;
 }
 
 /* e^z E_s(z) in quadruple precision (libquadmath), for the planar bending

@@ -608,13 +608,10 @@ _capmob_series_fraction_sum(acb_t res, slong *terms, int quantity, const capmob_
 static const capmob_series_table_t *
 _fraction_table(int quantity, const capmob_params_t par)
 {
-    if (quantity == CAPMOB_SELF)
-        return &capmob_table_u_self;
-    if (quantity == CAPMOB_UR)
-        return &capmob_table_u_ur;
-    if (quantity == CAPMOB_UTHETA && !par->theta_pole)
-        return &capmob_table_u_utheta;
-    return NULL;
+    const capmob_quantity_desc_t *d = capmob_quantity_desc(quantity);
+    if (d == NULL || (d->weight == CAPMOB_WEIGHT_DP && par->theta_pole))
+        return NULL;
+    return d->table_u;
 }
 
 /* NUM, DEN and DEN's d roots, isolated (docs/fraction-sum.md, the root
@@ -753,21 +750,22 @@ _fraction_geometric_tail(acb_t s, const acb_poly_t Q, const acb_poly_t R, const 
     return status;
 }
 
-/* the series' prefactor: dmu/mu0 = (3b/4) sum g_n, U_r = -sum ... */
+/* the series' prefactor: dmu/mu0 = (3b/4) sum g_n, U = -sum ... (negation
+   is exact, where a product by the ball -1 would widen the radius by an ulp) */
 static int
 _fraction_prefactor(acb_t res, const acb_t s, int quantity, const capmob_params_t par, slong prec)
 {
-    if (quantity == CAPMOB_SELF)
+    const capmob_quantity_desc_t *d = capmob_quantity_desc(quantity);
+    if (d->pre_b == 0 && d->pre_num == -1 && d->pre_den == 1)
+        acb_neg(res, s);
+    else
     {
         arb_t c;
         arb_init(c);
-        arb_mul_ui(c, par->b, 3, prec);
-        arb_mul_2exp_si(c, c, -2);
+        _capmob_quantity_prefactor(c, d, par, prec);
         acb_mul_arb(res, s, c, prec);
         arb_clear(c);
     }
-    else
-        acb_neg(res, s);
     if (par->is_real)
         arb_zero(acb_imagref(res));           /* every term is real */
     return acb_is_finite(res) ? CAPMOB_OK : CAPMOB_DECLINED;

@@ -34,6 +34,26 @@ typedef struct
 capmob_series_table_t;
 
 extern const capmob_series_table_t capmob_table_self, capmob_table_ur, capmob_table_utheta;
+
+/* What the code needs to know of a series quantity, one descriptor each,
+   generated beside the tables: its tables, the Legendre factor of its terms
+   (term_n = x^{jn} F(n) times 1, P_n(cos theta) or dP_n/dtheta) and its
+   prefactor (pre_num/pre_den) b^pre_b: self 3b/4, ur and utheta -1. */
+enum { CAPMOB_WEIGHT_NONE = 0, CAPMOB_WEIGHT_P = 1, CAPMOB_WEIGHT_DP = 2 };
+typedef struct
+{
+    int quantity, index;        /* index: 0, 1, 2 in capmob_quantity_descs */
+    const capmob_series_table_t *table, *table_u;
+    int weight;
+    int pre_num, pre_den, pre_b;
+}
+capmob_quantity_desc_t;
+extern const capmob_quantity_desc_t capmob_quantity_descs[3];
+/* the descriptor of CAPMOB_SELF, CAPMOB_UR or CAPMOB_UTHETA; NULL otherwise */
+const capmob_quantity_desc_t *capmob_quantity_desc(int quantity);
+/* c = the prefactor at the point (exact but for the rounding of b's product) */
+void _capmob_quantity_prefactor(arb_t c, const capmob_quantity_desc_t *d, const capmob_params_t par,
+                                slong prec);
 /* the same in u = 1 - x^2 (the monomials' x field is the power of u): the double engine */
 extern const capmob_series_table_t capmob_table_u_self, capmob_table_u_ur, capmob_table_u_utheta;
 

@@ -126,32 +126,24 @@ _more_terms(const mag_t bound, const mag_t thr, const capmob_point_t p, int j, s
     return FLINT_MAX(8, (slong) extra);
 }
 
-static const capmob_series_table_t *
-_table(int quantity)
-{
-    return quantity == CAPMOB_SELF ? &capmob_table_self
-        : quantity == CAPMOB_UR ? &capmob_table_ur : &capmob_table_utheta;
-}
-
-/* the tail and the prefactor of a series quantity */
+/* the tail and the prefactor c of a series quantity (dmu/mu0 = (3b/4) sum g_n,
+   U = -sum ...); the tail's bound on |c| is exact for a rational constant */
 static void
-_tail_init(capmob_series_tail_t tail, arb_t c, int quantity, const capmob_params_t par, slong prec)
+_tail_init(capmob_series_tail_t tail, arb_t c, const capmob_quantity_desc_t *d, const capmob_params_t par,
+           slong prec)
 {
-    if (quantity == CAPMOB_SELF)
-    {
-        _capmob_self_tail_init(tail, par, prec);
-        arb_mul_ui(c, par->b, 3, prec);
-        arb_mul_2exp_si(c, c, -2);            /* dmu/mu0 = (3b/4) sum g_n */
-    }
+    mag_t m;
+    mag_init(m);
+    _capmob_quantity_prefactor(c, d, par, prec);
+    if (d->pre_b)
+        arb_get_mag(m, c);
     else
     {
-        mag_t one;
-        mag_init(one);
-        mag_one(one);
-        _capmob_series_tail_init(tail, _table(quantity), quantity == CAPMOB_UTHETA, one, par, prec);
-        arb_set_si(c, -1);                    /* U = -sum ... */
-        mag_clear(one);
+        mag_set_ui(m, FLINT_ABS(d->pre_num));
+        mag_div_ui(m, m, d->pre_den);
     }
+    _capmob_series_tail_init(tail, d->table, d->weight == CAPMOB_WEIGHT_DP, m, par, prec);
+    mag_clear(m);
 }
 
 /* term n (without the prefactor), advancing the Legendre state */
@@ -176,12 +168,13 @@ capmob_series_sum(acb_t res, int quantity, const capmob_params_t par, slong N, s
     mag_t bound;
     slong n;
     int status = CAPMOB_OK;
+    const capmob_quantity_desc_t *d = capmob_quantity_desc(quantity);
 
-    if (quantity != CAPMOB_SELF && quantity != CAPMOB_UR && quantity != CAPMOB_UTHETA)
+    if (d == NULL)
         return CAPMOB_ERR_INPUT;
     acb_init(s); acb_init(g); arb_init(xn); arb_init(c); mag_init(bound);
     _legendre_init(&L, par->cos_theta);
-    _tail_init(tail, c, quantity, par, prec);
+    _tail_init(tail, c, d, par, prec);
     arb_one(xn);
     for (n = 1; n <= N && status == CAPMOB_OK; n++)
     {
@@ -240,17 +233,19 @@ _capmob_series_pass_multi(acb_ptr res, slong *terms, mag_ptr tail_used, const in
     arb_t xn;
     mag_t bound, thr;
     slong n = 0, N, more;
-    int status = CAPMOB_OK, k, done_all, both = (nq == 2), j = _table(quantity[0])->j;
+    int status = CAPMOB_OK, k, done_all, both = (nq == 2), j;
     int exact_zero[2];
 
-    if (nq < 1 || nq > 2 || (both && !(quantity[0] == CAPMOB_UR && quantity[1] == CAPMOB_UTHETA)))
+    if (nq < 1 || nq > 2 || capmob_quantity_desc(quantity[0]) == NULL
+        || (both && !(quantity[0] == CAPMOB_UR && quantity[1] == CAPMOB_UTHETA)))
         return CAPMOB_ERR_INPUT;
+    j = capmob_quantity_desc(quantity[0])->table->j;
     acb_init(z); arb_init(xn); mag_init(bound); mag_init(thr);
     _legendre_init(&L, par->cos_theta);
     for (k = 0; k < nq; k++)
     {
         acb_init(s + k); acb_init(g + k); arb_init(c + k);
-        _tail_init(tail[k], c + k, quantity[k], par, prec);
+        _tail_init(tail[k], c + k, capmob_quantity_desc(quantity[k]), par, prec);
         /* U_theta at a pole: every dP_n/dtheta is an exact 0 */
         exact_zero[k] = quantity[k] == CAPMOB_UTHETA && par->theta_pole;
     }

@@ -1,5 +1,6 @@
 /* Evaluation of the generated coefficient tables (tools/derive_series.py) as
-   polynomials in n with ball coefficients at given parameters. */
+   polynomials in n with ball coefficients at given parameters, and the
+   quantities' descriptors. */
 
 #include "series/series.h"
 
@@ -96,4 +97,27 @@ _capmob_table_poly_var(acb_poly_t P, const capmob_monomial_t *tab, slong len,
         arb_clear(cpow + k); arb_clear(xpow + k);
     }
     acb_clear(term);
+}
+
+const capmob_quantity_desc_t *
+capmob_quantity_desc(int quantity)
+{
+    int i;
+    for (i = 0; i < 3; i++)
+        if (capmob_quantity_descs[i].quantity == quantity)
+            return capmob_quantity_descs + i;
+    return NULL;
+}
+
+void
+_capmob_quantity_prefactor(arb_t c, const capmob_quantity_desc_t *d, const capmob_params_t par, slong prec)
+{
+    if (d->pre_b)
+        arb_mul_si(c, par->b, d->pre_num, prec);
+    else
+        arb_set_si(c, d->pre_num);
+    if ((d->pre_den & (d->pre_den - 1)) == 0)
+        arb_mul_2exp_si(c, c, -(slong) (FLINT_BIT_COUNT(d->pre_den) - 1));    /* exact */
+    else
+        arb_div_ui(c, c, d->pre_den, prec);
 }
