@@ -805,208 +805,267 @@ _legendre_pole_integral(double complex *res, double *mag, double complex rho, do
     return isfinite(creal(*res)) && isfinite(cimag(*res)) ? CAPMOB_OK : CAPMOB_ERR_SINGULAR;
 }
 
+/* The state of one U_r or U_theta sum near the plane: the point, the split
+   of F, which large poles go by quadrature, the moments, and the pieces of
+   the result with the moduli their rounding is measured against. */
+typedef struct
+{
+    pt_split_t sp;
+    double x, omx, c, s, tau, omc, theta, dsing;    /* omx = 1 - x, given (not recomputed) */
+    int utheta, kmax;
+    int quad[EM_MAXDEG];
+    double M[PL_K + 1], w[PL_HEAD];
+    double complex FL, Shead, Stail;
+    double mag, trunc;
+}
+pl_t;
+
+/* which large poles go by quadrature (theta below about 90 h: the asymptotic
+   series would not converge far enough), and how many moments the others
+   need (their terms fall like k!/lam^k; three past 2^-62) */
+static void
+_pl_plan(pl_t *L)
+{
+    double lam = INFINITY, t = 1;
+    int i;
+    for (i = 0; i < L->sp.nl; i++)
+    {
+        double d = creal(L->sp.rho[i]) <= 0 ? cabs(L->sp.rho[i]) : fabs(cimag(L->sp.rho[i]));
+        L->quad[i] = !(d * L->theta >= 45 && cabs(L->sp.rho[i]) * L->dsing >= 45);
+        if (!L->quad[i])
+            lam = cabs(L->sp.rho[i]) * L->dsing < lam ? cabs(L->sp.rho[i]) * L->dsing : lam;
+    }
+    L->kmax = 0;
+    while (L->kmax < PL_K - 3 && (t > 0x1p-62 || L->kmax <= L->sp.dp + 1))
+    {
+        L->kmax++;
+        t *= L->kmax / lam;
+    }
+    L->kmax += 3;
+}
+
+/* the moments M_k = k! [s^k] G(x e^s): G as a power series in s from
+   Q = 1 - 2c x e^s + x^2 e^{2s} and Q^alpha (times -s x e^s for U_theta) */
+static void
+_pl_moments(pl_t *L)
+{
+    double Q[PL_K + 1], F[PL_K + 1], f = 1, p2, fact = 1, alpha = L->utheta ? -1.5 : -0.5, x = L->x;
+    double omx = L->omx;
+    int j, k;
+    Q[0] = omx * omx + 2 * x * L->omc;
+    Q[1] = 2 * x * (L->omc - omx);
+    for (k = 2; k <= L->kmax; k++)
+    {
+        f *= k;
+        p2 = 1;
+        for (j = 0; j < k; j++)
+            p2 *= 2;
+        Q[k] = x * (x * p2 - 2 * L->c) / f;
+    }
+    /* Q^alpha: k Q_0 F_k = sum_{j=1}^k ((alpha + 1) j - k) Q_j F_{k-j} */
+    F[0] = pow(Q[0], alpha);
+    for (k = 1; k <= L->kmax; k++)
+    {
+        double t = 0;
+        for (j = 1; j <= k; j++)
+            t += ((alpha + 1) * j - k) * Q[j] * F[k - j];
+        F[k] = t / (k * Q[0]);
+    }
+    if (L->utheta)
+    {
+        double G[PL_K + 1];
+        for (k = 0; k <= L->kmax; k++)
+        {
+            double t = 0, ik = 1;
+            for (j = 0; j <= k; j++)
+            {
+                t += F[k - j] * ik;
+                ik /= j + 1;
+            }
+            G[k] = -L->s * x * t;
+        }
+        memcpy(F, G, sizeof(F));
+    }
+    for (k = 0; k <= L->kmax; k++)
+    {
+        L->M[k] = F[k] * fact;
+        fact *= k + 1;
+    }
+}
+
+/* sum_n x^n w_n F_L(n) ~ sum_k t_k M_k over the polynomial part and the
+   large poles not taken by quadrature, until the terms fall below 2^-60 of
+   the terms' moduli; if the asymptotic series does not settle by kmax, every
+   large pole goes by quadrature instead (attempt 1) */
+static int
+_pl_asymptotic(pl_t *L)
+{
+    const pt_split_t *sp = &L->sp;
+    int attempt, i, K;
+    for (attempt = 0; attempt < 2; attempt++)
+    {
+        double complex rinv[EM_MAXDEG], rp[EM_MAXDEG];
+        double fl_mag = 0;
+        int small = 0;
+        L->FL = 0;
+        for (i = 0; i < sp->nl; i++)
+        {
+            rinv[i] = 1 / sp->rho[i];
+            rp[i] = sp->cres[i] * rinv[i];    /* c rho^{-k-1} at k = 0 */
+            if (attempt == 1)
+                L->quad[i] = 1;
+        }
+        for (K = 0; K <= L->kmax; K++)
+        {
+            double complex t = K <= sp->dp ? sp->P[K] : 0, v;
+            double tm = K <= sp->dp ? _l1(sp->P[K]) : 0;
+            for (i = 0; i < sp->nl; i++)
+                if (!L->quad[i])
+                {
+                    t -= rp[i];
+                    tm += _l1(rp[i]);
+                    rp[i] *= rinv[i];
+                }
+            v = t * L->M[K];
+            L->FL += v;
+            L->trunc = _l1(v);
+            fl_mag += tm * fabs(L->M[K]);
+            if (K > sp->dp && _l1(v) <= 0x1p-60 * fl_mag)
+            {
+                if (++small >= 2)
+                    break;
+            }
+            else
+                small = 0;
+        }
+        if (K <= L->kmax)
+        {
+            L->mag += fl_mag;
+            return CAPMOB_OK;
+        }
+    }
+    return CAPMOB_DECLINED;                   /* not even the polynomial part settled */
+}
+
+/* the other large poles by quadrature along a rotated ray */
+static int
+_pl_quadrature(pl_t *L)
+{
+    int i;
+    for (i = 0; i < L->sp.nl; i++)
+        if (L->quad[i])
+        {
+            double qm;
+            double complex v;
+            if (_legendre_pole_integral(&v, &qm, L->sp.rho[i], L->tau, L->theta, L->omc, L->s, L->utheta)
+                != CAPMOB_OK)
+                return CAPMOB_DECLINED;
+            L->FL += L->sp.cres[i] * v;
+            L->mag += _l1(L->sp.cres[i]) * qm;
+        }
+    return CAPMOB_OK;
+}
+
+/* the moments start at n = 0, the series at n = 2: remove n = 0, 1 */
+static void
+_pl_low_modes(pl_t *L)
+{
+    double w0 = L->utheta ? 0 : 1, w1 = L->utheta ? -L->s : L->c;
+    int i, j;
+    for (j = 0; j < 2; j++)
+    {
+        double complex fl = L->sp.dp >= 0 ? _capmob_d_horner(L->sp.P, L->sp.dp, (double) j) : 0;
+        for (i = 0; i < L->sp.nl; i++)
+            fl += L->sp.cres[i] / (j - L->sp.rho[i]);
+        L->FL -= (j ? L->x * w1 : w0) * fl;
+        L->mag += fabs(j ? L->x * w1 : w0) * _l1(fl);
+    }
+}
+
+/* w_n for n < 26, and the small-pole part S from 2 to 25 term by term */
+static void
+_pl_head(pl_t *L)
+{
+    const pt_split_t *sp = &L->sp;
+    double pm = 1, pn = L->c, dpm = 0, dpn = 1, xn = L->x, c = L->c;
+    int i, j;
+    L->w[0] = L->utheta ? 0 : 1;
+    L->w[1] = L->utheta ? -L->s : c;
+    for (j = 2; j < PL_HEAD; j++)
+    {
+        double p = ((2 * j - 1) * c * pn - (j - 1) * pm) / j, dp_ = dpm + (2 * j - 1) * pn;
+        double complex sv = _capmob_d_horner(sp->rem, sp->dr, (double) j) / _capmob_d_horner(sp->den, sp->dd, (double) j);
+        pm = pn; pn = p; dpm = dpn; dpn = dp_;
+        L->w[j] = L->utheta ? -L->s * dpn : pn;
+        xn *= L->x;
+        for (i = 0; i < sp->nl; i++)
+            sv -= sp->cres[i] / (j - sp->rho[i]);
+        L->Shead += xn * L->w[j] * sv;
+        L->mag += xn * fabs(L->w[j]) * _l1(sv);
+    }
+}
+
+/* S from 26 on: int_0^U s(u) G_26(x e^{-u}) du, the integrand below
+   e^{5u} (x e^{-u})^26: U = 2.2 leaves e^{-46} */
+static void
+_pl_small_tail(pl_t *L)
+{
+    double a = 0, width = L->dsing < 0.5 ? L->dsing : 0.5, U = 2.2, ifact[PT_S];
+    int j, k;
+    ifact[0] = 1;
+    for (k = 1; k < PT_S; k++)
+        ifact[k] = ifact[k - 1] / k;
+    while (a < U)
+    {
+        double b = a + width < U ? a + width : U, cm = (a + b) / 2, hw = (b - a) / 2;
+        int q;
+        for (q = 0; q < 16; q++)
+        {
+            double u = cm + hw * (q < 8 ? gl16_x[q] : -gl16_x[q - 8]), wt = hw * gl16_w[q % 8];
+            double y = exp(-(u + L->tau)), head = 0, gv;
+            double complex su = 0;
+            for (j = PL_HEAD - 1; j >= 0; j--)
+                head = head * y + L->w[j];
+            gv = _gen(u + L->tau, L->omc, L->s, L->utheta) - head;
+            for (k = PT_S - 1; k >= 0; k--)
+                su = su * u + L->sp.mu[k] * ifact[k];
+            L->Stail += wt * gv * su;
+            L->mag += wt * fabs(gv) * _l1(su);
+        }
+        a = b;
+        width *= 2;
+    }
+}
+
 int
 _capmob_d_planar_legendre(double complex *res, double *err, const double complex *cn, int dn_in,
                           const double complex *cd, int dd_in, int factored, double omx,
                           double c, double s, int utheta)
 {
-    pt_split_t sp;
-    const double complex *P = sp.P, *rho = sp.rho, *cres = sp.cres, *mu = sp.mu;
-    double x = 1 - omx, tau = -log1p(-omx), omc = c > 0 ? s * s / (1 + c) : 1 - c;
-    double theta = atan2(s, c), dsing = hypot(tau, theta), w[PL_HEAD], mag = 0, trunc = 0;
-    double Q[PL_K + 1], F[PL_K + 1], M[PL_K + 1], fact = 1, lam = INFINITY;
-    double complex FL = 0, Shead = 0, Stail = 0;
-    int i, j, k, K, kmax, quad[EM_MAXDEG];
-    if (!(omx > 0 && tau <= PT_TAU_MAX && s > 0))
+    pl_t L;
+    memset(&L, 0, sizeof(L));
+    L.x = 1 - omx;
+    L.omx = omx;
+    L.c = c;
+    L.s = s;
+    L.utheta = utheta;
+    L.tau = -log1p(-omx);
+    L.omc = c > 0 ? s * s / (1 + c) : 1 - c;
+    L.theta = atan2(s, c);
+    L.dsing = hypot(L.tau, L.theta);
+    if (!(omx > 0 && L.tau <= PT_TAU_MAX && s > 0))
         return CAPMOB_DECLINED;
-    if (_pt_split(&sp, cn, dn_in, cd, dd_in, factored) != CAPMOB_OK)
+    if (_pt_split(&L.sp, cn, dn_in, cd, dd_in, factored) != CAPMOB_OK)
         return CAPMOB_DECLINED;
-    for (i = 0; i < sp.nl; i++)
-    {
-        /* the asymptotic series where it converges far enough, else the
-           pole's sum as an integral (theta below about 90 h) */
-        double d = creal(rho[i]) <= 0 ? cabs(rho[i]) : fabs(cimag(rho[i]));
-        quad[i] = !(d * theta >= 45 && cabs(rho[i]) * dsing >= 45);
-        if (!quad[i])
-            lam = cabs(rho[i]) * dsing < lam ? cabs(rho[i]) * dsing : lam;
-    }
-    /* the moments needed: the terms fall like k!/lam^k; three past 2^-62 */
-    {
-        double t = 1;
-        kmax = 0;
-        while (kmax < PL_K - 3 && (t > 0x1p-62 || kmax <= sp.dp + 1))
-        {
-            kmax++;
-            t *= kmax / lam;
-        }
-        kmax += 3;
-    }
-
-    /* the moments: G(x e^s) as a power series in s; Q = 1 - 2c x e^s + x^2 e^{2s} */
-    {
-        double f = 1, p2 = 1, alpha = utheta ? -1.5 : -0.5;
-        Q[0] = omx * omx + 2 * x * omc;
-        Q[1] = 2 * x * (omc - omx);
-        for (k = 2; k <= kmax; k++)
-        {
-            f *= k;
-            p2 = 1;
-            for (j = 0; j < k; j++)
-                p2 *= 2;
-            Q[k] = x * (x * p2 - 2 * c) / f;
-        }
-        /* Q^alpha: k Q_0 F_k = sum_{j=1}^k ((alpha + 1) j - k) Q_j F_{k-j} */
-        F[0] = pow(Q[0], alpha);
-        for (k = 1; k <= kmax; k++)
-        {
-            double t = 0;
-            for (j = 1; j <= k; j++)
-                t += ((alpha + 1) * j - k) * Q[j] * F[k - j];
-            F[k] = t / (k * Q[0]);
-        }
-        if (utheta)
-        {
-            /* times -s x e^s */
-            double G[PL_K + 1];
-            for (k = 0; k <= kmax; k++)
-            {
-                double t = 0, ik = 1;
-                for (j = 0; j <= k; j++)
-                {
-                    t += F[k - j] * ik;
-                    ik /= j + 1;
-                }
-                G[k] = -s * x * t;
-            }
-            memcpy(F, G, sizeof(F));
-        }
-        for (k = 0; k <= kmax; k++)
-        {
-            M[k] = F[k] * fact;
-            fact *= k + 1;
-        }
-    }
-    /* sum_n x^n w_n F_L(n) ~ sum_k t_k M_k, until the terms fall below 2^-60
-       of the terms' moduli; if the asymptotic series does not settle by
-       kmax, every large pole goes by quadrature instead (attempt 1) */
-    {
-        int attempt;
-        for (attempt = 0; attempt < 2; attempt++)
-        {
-            double complex rinv[EM_MAXDEG], rp[EM_MAXDEG];
-            double fl_mag = 0;
-            int small = 0;
-            FL = 0;
-            for (i = 0; i < sp.nl; i++)
-            {
-                rinv[i] = 1 / rho[i];
-                rp[i] = cres[i] * rinv[i];    /* c rho^{-k-1} at k = 0 */
-                if (attempt == 1)
-                    quad[i] = 1;
-            }
-            for (K = 0; K <= kmax; K++)
-            {
-                double complex t = K <= sp.dp ? P[K] : 0, v;
-                double tm = K <= sp.dp ? _l1(P[K]) : 0;
-                for (i = 0; i < sp.nl; i++)
-                    if (!quad[i])
-                    {
-                        t -= rp[i];
-                        tm += _l1(rp[i]);
-                        rp[i] *= rinv[i];
-                    }
-                v = t * M[K];
-                FL += v;
-                trunc = _l1(v);
-                fl_mag += tm * fabs(M[K]);
-                if (K > sp.dp && _l1(v) <= 0x1p-60 * fl_mag)
-                {
-                    if (++small >= 2)
-                        break;
-                }
-                else
-                    small = 0;
-            }
-            if (K <= kmax)
-            {
-                mag += fl_mag;
-                break;
-            }
-        }
-        if (attempt == 2)
-            return CAPMOB_DECLINED;          /* not even the polynomial part settled */
-    }
-    /* the other large poles by quadrature */
-    for (i = 0; i < sp.nl; i++)
-        if (quad[i])
-        {
-            double qm;
-            double complex v;
-            if (_legendre_pole_integral(&v, &qm, rho[i], tau, theta, omc, s, utheta) != CAPMOB_OK)
-                return CAPMOB_DECLINED;
-            FL += cres[i] * v;
-            mag += _l1(cres[i]) * qm;
-        }
-    /* the moments start at n = 0, the series at n = 2 */
-    {
-        double w0 = utheta ? 0 : 1, w1 = utheta ? -s : c;
-        for (j = 0; j < 2; j++)
-        {
-            double complex fl = sp.dp >= 0 ? _capmob_d_horner(P, sp.dp, (double) j) : 0;
-            for (i = 0; i < sp.nl; i++)
-                fl += cres[i] / (j - rho[i]);
-            FL -= (j ? x * w1 : w0) * fl;
-            mag += fabs(j ? x * w1 : w0) * _l1(fl);
-        }
-    }
-    /* w_n for n < 26, and S from 2 to 25 term by term */
-    {
-        double pm = 1, pn = c, dpm = 0, dpn = 1, xn = x;
-        w[0] = utheta ? 0 : 1;
-        w[1] = utheta ? -s : c;
-        for (j = 2; j < PL_HEAD; j++)
-        {
-            double p = ((2 * j - 1) * c * pn - (j - 1) * pm) / j, dp_ = dpm + (2 * j - 1) * pn;
-            double complex sv = _capmob_d_horner(sp.rem, sp.dr, (double) j) / _capmob_d_horner(sp.den, sp.dd, (double) j);
-            pm = pn; pn = p; dpm = dpn; dpn = dp_;
-            w[j] = utheta ? -s * dpn : pn;
-            xn *= x;
-            for (i = 0; i < sp.nl; i++)
-                sv -= cres[i] / (j - rho[i]);
-            Shead += xn * w[j] * sv;
-            mag += xn * fabs(w[j]) * _l1(sv);
-        }
-    }
-    /* S from 26 on: int_0^U s(u) G_26(x e^{-u}) du, the integrand below
-       e^{5u} (x e^{-u})^26: U = 2.2 leaves e^{-46} */
-    {
-        double a = 0, width = dsing < 0.5 ? dsing : 0.5, U = 2.2, ifact[PT_S];
-        ifact[0] = 1;
-        for (k = 1; k < PT_S; k++)
-            ifact[k] = ifact[k - 1] / k;
-        while (a < U)
-        {
-            double b = a + width < U ? a + width : U, cm = (a + b) / 2, hw = (b - a) / 2;
-            int q;
-            for (q = 0; q < 16; q++)
-            {
-                double u = cm + hw * (q < 8 ? gl16_x[q] : -gl16_x[q - 8]), wt = hw * gl16_w[q % 8];
-                double y = exp(-(u + tau)), head = 0, gv;
-                double complex su = 0;
-                for (j = PL_HEAD - 1; j >= 0; j--)
-                    head = head * y + w[j];
-                gv = _gen(u + tau, omc, s, utheta) - head;
-                for (k = PT_S - 1; k >= 0; k--)
-                    su = su * u + mu[k] * ifact[k];
-                Stail += wt * gv * su;
-                mag += wt * fabs(gv) * _l1(su);
-            }
-            a = b;
-            width *= 2;
-        }
-    }
-    *res = FL + Shead + Stail;
-    trunc *= 4;                               /* the last moment terms used */
-    *err = 0x1p-48 * mag + trunc;
+    _pl_plan(&L);
+    _pl_moments(&L);
+    if (_pl_asymptotic(&L) != CAPMOB_OK || _pl_quadrature(&L) != CAPMOB_OK)
+        return CAPMOB_DECLINED;
+    _pl_low_modes(&L);
+    _pl_head(&L);
+    _pl_small_tail(&L);
+    *res = L.FL + L.Shead + L.Stail;
+    L.trunc *= 4;                             /* the last moment terms used */
+    *err = 0x1p-48 * L.mag + L.trunc;
     return isfinite(creal(*res)) && isfinite(cimag(*res)) && isfinite(*err) ? CAPMOB_OK : CAPMOB_ERR_SINGULAR;
 }
