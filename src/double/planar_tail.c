@@ -379,98 +379,106 @@ typedef struct
 }
 pt_split_t;
 
-/* CAPMOB_DECLINED when the poles do not fall into the two groups */
-static int
-_pt_split(pt_split_t *sp, const double complex *cn, int dn_in, const double complex *cd, int dd_in,
-          int factored)
+/* the transforms on the contour: Sz (rem/DEN, for the Laurent coefficients
+   of S) and ps (the small poles' power sums) */
+typedef struct
 {
-    double complex *num = sp->num, *den = sp->den, *P = sp->P, *rem = sp->rem, *rho = sp->rho,
-        *cres = sp->cres, *mu = sp->mu;
-    double complex Dz[PT_M], Sz[PT_M], ps[EM_MAXDEG + 4], e[EM_MAXDEG + 4], qs[EM_MAXDEG + 4];
-    double complex ql[EM_MAXDEG + 4];
-    double rho_min = INFINITY;
-    int dn, dd, dp, dr, ns, nl, i, j, k, m;
-    if (dn_in > EM_MAXDEG - 2 || dd_in > EM_MAXDEG - 2)
-        return CAPMOB_DECLINED;
-    pthread_once(&pt_once, _pt_init);
-    _capmob_d_full_polys(num, &dn, den, &dd, cn, dn_in, cd, dd_in, factored);
-    if (dd < 1)
-        return CAPMOB_DECLINED;
+    double complex Sz[PT_M], ps[EM_MAXDEG + 4], qs[EM_MAXDEG + 4], ql[EM_MAXDEG + 4];
+}
+pt_work_t;
 
-    /* polynomial part: NUM = P DEN + rem, deg rem < deg DEN */
-    memcpy(rem, num, sizeof(sp->num));
-    dp = dn - dd;
-    if (dp > 4)
+/* polynomial part: NUM = P DEN + rem, deg rem < deg DEN */
+static int
+_pt_polynomial_part(pt_split_t *sp)
+{
+    int i, j;
+    memcpy(sp->rem, sp->num, sizeof(sp->num));
+    sp->dp = sp->dn - sp->dd;
+    if (sp->dp > 4)
         return CAPMOB_DECLINED;
-    for (i = dp; i >= 0; i--)
+    for (i = sp->dp; i >= 0; i--)
     {
-        P[i] = rem[i + dd] / den[dd];
-        for (j = 0; j <= dd; j++)
-            rem[i + j] -= P[i] * den[j];
+        sp->P[i] = sp->rem[i + sp->dd] / sp->den[sp->dd];
+        for (j = 0; j <= sp->dd; j++)
+            sp->rem[i + j] -= sp->P[i] * sp->den[j];
     }
-    dr = dd - 1;
+    sp->dr = sp->dd - 1;
+    return CAPMOB_OK;
+}
 
-    /* the contour w_j = R e^{2 pi i j/M}: DEN, DEN' and rem there by three
-       transforms of their scaled coefficients; DEN'/DEN gives the small
-       poles' power sums p_q = (1/M) sum_j w_j^{q+1} DEN'/DEN(w_j), rem/DEN
-       the Laurent coefficients of S (below), each one more transform */
+/* the contour w_j = R e^{2 pi i j/M}: DEN, DEN' and rem there by three
+   transforms of their scaled coefficients; DEN'/DEN gives the small poles'
+   power sums p_q = (1/M) sum_j w_j^{q+1} DEN'/DEN(w_j), rem/DEN the Laurent
+   coefficients of S (below), each one more transform */
+static int
+_pt_contour(pt_work_t *W, const pt_split_t *sp)
+{
+    double complex fd[PT_M], fd1[PT_M], Dz[PT_M];
+    int i, j, k, dd = sp->dd;
+    memset(fd, 0, sizeof(fd));
+    memset(fd1, 0, sizeof(fd1));
+    memset(W->Sz, 0, sizeof(W->Sz));
+    for (i = 0; i <= dd; i++)
     {
-        double complex fd[PT_M], fd1[PT_M];
-        memset(fd, 0, sizeof(fd));
-        memset(fd1, 0, sizeof(fd1));
-        memset(Sz, 0, sizeof(Sz));
-        for (i = 0; i <= dd; i++)
-        {
-            fd[i] = den[i] * pt.rpow[i];
-            if (i > 0)
-                fd1[i - 1] = i * den[i] * pt.rpow[i - 1];
-            if (i <= dr)
-                Sz[i] = rem[i] * pt.rpow[i];
-        }
-        _fft(fd);
-        _fft(fd1);
-        _fft(Sz);
-        for (j = 0; j < PT_M; j++)
-        {
-            if (fd[j] == 0)
-                return CAPMOB_DECLINED;
-            Dz[j] = _cdiv(fd1[j], fd[j]);
-            Sz[j] = _cdiv(Sz[j], fd[j]);
-        }
-        _fft(Dz);
-        for (k = 0; k <= dd; k++)
-            ps[k] = Dz[(k + 1) % PT_M] * (pt.rpow[k + 1] / PT_M);
+        fd[i] = sp->den[i] * pt.rpow[i];
+        if (i > 0)
+            fd1[i - 1] = i * sp->den[i] * pt.rpow[i - 1];
+        if (i <= sp->dr)
+            W->Sz[i] = sp->rem[i] * pt.rpow[i];
     }
-    if (!(fabs(creal(ps[0])) <= PT_DEG_SMALL_MAX + 1))
+    _fft(fd);
+    _fft(fd1);
+    _fft(W->Sz);
+    for (j = 0; j < PT_M; j++)
+    {
+        if (fd[j] == 0)
+            return CAPMOB_DECLINED;
+        Dz[j] = _cdiv(fd1[j], fd[j]);
+        W->Sz[j] = _cdiv(W->Sz[j], fd[j]);
+    }
+    _fft(Dz);
+    for (k = 0; k <= dd; k++)
+        W->ps[k] = Dz[(k + 1) % PT_M] * (pt.rpow[k + 1] / PT_M);
+    return CAPMOB_OK;
+}
+
+/* the small poles: their count (ps_0), their monic polynomial qs (Newton's
+   identities, ascending), and Fujiwara's bound on them about their mean (they
+   sit near 1/2, -1/2, -3/2: about -1/2 they are within 1, about 0 the bound
+   would be 2 |sum| = 7): below 5, for the contour at 20 */
+static int
+_pt_small_poles(pt_work_t *W, pt_split_t *sp)
+{
+    double complex e[EM_MAXDEG + 4];
+    int i, j, k, ns;
+    if (!(fabs(creal(W->ps[0])) <= PT_DEG_SMALL_MAX + 1))
         return CAPMOB_DECLINED;              /* also NaN: before the cast to int */
-    ns = (int) lround(creal(ps[0]));
-    if (fabs(creal(ps[0]) - ns) > 1e-6 || fabs(cimag(ps[0])) > 1e-6 || ns < 0 || ns > PT_DEG_SMALL_MAX)
+    ns = (int) lround(creal(W->ps[0]));
+    if (fabs(creal(W->ps[0]) - ns) > 1e-6 || fabs(cimag(W->ps[0])) > 1e-6 || ns < 0 || ns > PT_DEG_SMALL_MAX)
         return CAPMOB_DECLINED;
-    nl = dd - ns;
-    /* Newton's identities: the small poles' monic polynomial, ascending */
+    sp->ns = ns;
+    sp->nl = sp->dd - ns;
     e[0] = 1;
     for (k = 1; k <= ns; k++)
     {
         double complex s = 0;
         for (i = 1; i <= k; i++)
-            s += (i % 2 ? 1 : -1) * e[k - i] * ps[i];
+            s += (i % 2 ? 1 : -1) * e[k - i] * W->ps[i];
         e[k] = s / k;
     }
     for (k = 0; k <= ns; k++)
-        qs[ns - k] = (k % 2 ? -1 : 1) * e[k];
-    /* Fujiwara's bound on the small poles, about their mean (they sit near
-       1/2, -1/2, -3/2: about -1/2 they are within 1, about 0 the bound would
-       be 2 |sum| = 7): below 5, for the contour at 20 */
+        W->qs[ns - k] = (k % 2 ? -1 : 1) * e[k];
     if (ns > 0)
     {
         double complex sh[PT_DEG_SMALL_MAX + 1], cm = e[1] / ns;
+        double g, gk = 1;
         for (k = 0; k <= ns; k++)
-            sh[k] = qs[k];
+            sh[k] = W->qs[k];
         for (i = 0; i < ns; i++)               /* sh(t) = qs(t + cm), by synthetic division */
             for (j = ns - 1; j >= i; j--)
                 sh[j] += cm * sh[j + 1];
         /* 2 max_k |sh_{ns-k}|^{1/k} (the last halved) + |cm| <= 5, as powers */
-        double g = (5 - cabs(cm)) / 2, gk = 1;
+        g = (5 - cabs(cm)) / 2;
         for (k = 1; k <= ns && g > 0; k++)
         {
             gk *= g;
@@ -480,76 +488,104 @@ _pt_split(pt_split_t *sp, const double complex *cn, int dn_in, const double comp
         if (g <= 0)
             return CAPMOB_DECLINED;
     }
-    /* DEN / (small poles' polynomial), exactly in theory: the large poles */
+    return CAPMOB_OK;
+}
+
+/* the large poles: DEN / (small poles' polynomial), exactly in theory (the
+   remainder must be negligible); its roots, polished on the full DEN (one
+   Newton step: the roots of the well-separated large-pole polynomial are
+   already good to 1e-15), and the residues of rem/DEN.  Long double here was
+   measured to buy nothing: the pieces' errors come from NUM's and DEN's
+   coefficients. */
+static int
+_pt_large_poles(pt_work_t *W, pt_split_t *sp)
+{
+    double complex r2[EM_MAXDEG + 4];
+    double rmax = 0, dmax = 0, rho_min = INFINITY;
+    int i, j, k, ns = sp->ns, nl = sp->nl, dd = sp->dd;
+    memcpy(r2, sp->den, sizeof(sp->den));
+    for (i = nl; i >= 0; i--)
     {
-        double complex r2[EM_MAXDEG + 4];
-        double rmax = 0, dmax = 0;
-        memcpy(r2, den, sizeof(sp->den));
-        for (i = nl; i >= 0; i--)
-        {
-            ql[i] = r2[i + ns];
-            for (j = 0; j < ns; j++)
-                r2[i + j] -= ql[i] * qs[j];
-            r2[i + ns] = 0;
-        }
-        for (i = 0; i <= dd; i++)
-            dmax = _l1(den[i]) > dmax ? _l1(den[i]) : dmax;
-        for (i = 0; i < ns; i++)
-            rmax = _l1(r2[i]) > rmax ? _l1(r2[i]) : rmax;
-        if (!(rmax <= 1e-8 * dmax))
-            return CAPMOB_DECLINED;
+        W->ql[i] = r2[i + ns];
+        for (j = 0; j < ns; j++)
+            r2[i + j] -= W->ql[i] * W->qs[j];
+        r2[i + ns] = 0;
     }
-    if (nl > 0 && !_large_roots(rho, ql, nl))
+    for (i = 0; i <= dd; i++)
+        dmax = _l1(sp->den[i]) > dmax ? _l1(sp->den[i]) : dmax;
+    for (i = 0; i < ns; i++)
+        rmax = _l1(r2[i]) > rmax ? _l1(r2[i]) : rmax;
+    if (!(rmax <= 1e-8 * dmax))
+        return CAPMOB_DECLINED;
+    if (nl > 0 && !_large_roots(sp->rho, W->ql, nl))
         return CAPMOB_DECLINED;
     for (i = 0; i < nl; i++)
     {
-        /* polish on the full DEN (one Newton step: the roots of the
-           well-separated large-pole polynomial are already good to 1e-15),
-           then the residue of rem/DEN.  Long double here was measured to buy
-           nothing: the pieces' errors come from NUM's and DEN's coefficients. */
-        double complex r = rho[i], d, d1, v;
+        double complex r = sp->rho[i], d = 0, d1 = 0, v;
         for (k = 0; k < 2; k++)
         {
-            d = den[dd]; d1 = 0;
+            d = sp->den[dd]; d1 = 0;
             for (j = dd - 1; j >= 0; j--)
             {
                 d1 = d1 * r + d;
-                d = d * r + den[j];
+                d = d * r + sp->den[j];
             }
             if (k == 0)
                 r -= _cdiv(d, d1);
         }
-        v = rem[dr];
-        for (j = dr - 1; j >= 0; j--)
-            v = v * r + rem[j];
-        rho[i] = r;
-        cres[i] = _cdiv(v, d1);
-        rho_min = _norm2(rho[i]) < rho_min ? _norm2(rho[i]) : rho_min;
+        v = sp->rem[sp->dr];
+        for (j = sp->dr - 1; j >= 0; j--)
+            v = v * r + sp->rem[j];
+        sp->rho[i] = r;
+        sp->cres[i] = _cdiv(v, d1);
+        rho_min = _norm2(sp->rho[i]) < rho_min ? _norm2(sp->rho[i]) : rho_min;
     }
     /* the contour's aliasing: (5/R)^M = 5e-20 and (R/rho_min)^M below 1e-17 */
     if (nl > 0 && !(rho_min > PT_RHO_MIN * PT_RHO_MIN))          /* rho_min: squared */
         return CAPMOB_DECLINED;
+    return CAPMOB_OK;
+}
 
-    /* S = rem/DEN - sum_rho c/(w - rho): its Laurent coefficients
-       mu_m = (1/M) sum_j S(w_j) w_j^{m+1}.  Each large pole adds to the
-       transform of rem/DEN exactly (1/M) sum_j w_j^q c/(w_j - rho)
-       = -c rho^{q-1} t/(1 - t), t = (R/rho)^M (expand 1/(w - rho) in w/rho;
-       only the powers w^{lM - q} survive the sum), so it is taken off in
-       closed form rather than at every w_j. */
-    _fft(Sz);
+/* S = rem/DEN - sum_rho c/(w - rho): its Laurent coefficients
+   mu_m = (1/M) sum_j S(w_j) w_j^{m+1}.  Each large pole adds to the
+   transform of rem/DEN exactly (1/M) sum_j w_j^q c/(w_j - rho)
+   = -c rho^{q-1} t/(1 - t), t = (R/rho)^M (expand 1/(w - rho) in w/rho;
+   only the powers w^{lM - q} survive the sum), so it is taken off in
+   closed form rather than at every w_j. */
+static void
+_pt_laurent(pt_work_t *W, pt_split_t *sp)
+{
+    int i, k, m;
+    _fft(W->Sz);
     for (m = 0; m < PT_S; m++)
-        mu[m] = Sz[m + 1] * (pt.rpow[m + 1] / PT_M);
-    for (i = 0; i < nl; i++)
+        sp->mu[m] = W->Sz[m + 1] * (pt.rpow[m + 1] / PT_M);
+    for (i = 0; i < sp->nl; i++)
     {
-        double complex t = PT_R / rho[i], f, rp;
+        double complex t = PT_R / sp->rho[i], f, rp;
         for (k = 0; k < 5; k++)               /* t^32 */
             t *= t;
-        f = cres[i] * t / (1 - t);
-        for (m = 0, rp = 1; m < PT_S; m++, rp *= rho[i])
-            mu[m] += f * rp;
+        f = sp->cres[i] * t / (1 - t);
+        for (m = 0, rp = 1; m < PT_S; m++, rp *= sp->rho[i])
+            sp->mu[m] += f * rp;
     }
+}
 
-    sp->dn = dn; sp->dd = dd; sp->dp = dp; sp->dr = dr; sp->ns = ns; sp->nl = nl;
+/* CAPMOB_DECLINED when the poles do not fall into the two groups */
+static int
+_pt_split(pt_split_t *sp, const double complex *cn, int dn_in, const double complex *cd, int dd_in,
+          int factored)
+{
+    pt_work_t W;
+    if (dn_in > EM_MAXDEG - 2 || dd_in > EM_MAXDEG - 2)
+        return CAPMOB_DECLINED;
+    pthread_once(&pt_once, _pt_init);
+    _capmob_d_full_polys(sp->num, &sp->dn, sp->den, &sp->dd, cn, dn_in, cd, dd_in, factored);
+    if (sp->dd < 1)
+        return CAPMOB_DECLINED;
+    if (_pt_polynomial_part(sp) != CAPMOB_OK || _pt_contour(&W, sp) != CAPMOB_OK
+        || _pt_small_poles(&W, sp) != CAPMOB_OK || _pt_large_poles(&W, sp) != CAPMOB_OK)
+        return CAPMOB_DECLINED;
+    _pt_laurent(&W, sp);
     return CAPMOB_OK;
 }
 
