@@ -114,36 +114,38 @@ _par_clear(mp_par_t *P)
     mpc_clear(P->alphaB);
 }
 
-/* Solve mode n: A = A_{n-1}, E = E_n, given xn = x^n. */
-static void
-_mode(mpc_t A, mpc_t E, long n, const mp_par_t *P, const mpfr_t xn)
+/* The traction equations of mode n as coefficient vectors over
+   (u, v, x^n, x^{n+2}), u = A_{n-1}, v = E_n, written as they stand:
+   Eq1 = L1 + alpha S1 + alphaB B1, Eq2 = L2 + alpha S2 + alphaB B2, all "= 0". */
+typedef struct
 {
-    mpfr_prec_t pr = P->prec;
-    /* the integer factors, exact in mpz: products of n leave a word (and a
-       double's 53 bits) long before the largest n a sum reaches */
-    mpz_t nu, b1, b2, z;
-    /* coefficient vectors over (u, v, x^n, x^{n+2}), as SPEC.md writes them */
-    mpfr_t X[4], Y[4], Z[4], L1[4], L2[4], S1[4], S2[4], B1[4], B2[4], t, cs, cy;
-    mpc_t r1[4], r2[4], w, det, c1, c2;
+    mpfr_t L1[4], L2[4], S1[4], S2[4], B1[4], B2[4];
+    mpz_t nu;
+}
+mp_eqs_t;
+
+static void
+_eqs_init(mp_eqs_t *Q, mpfr_prec_t pr)
+{
     int k;
     for (k = 0; k < 4; k++)
-    {
-        mpfr_inits2(pr, X[k], Y[k], Z[k], L1[k], L2[k], S1[k], S2[k], B1[k], B2[k], (mpfr_ptr) 0);
-        mpc_init2(r1[k], pr);
-        mpc_init2(r2[k], pr);
-    }
-    mpfr_inits2(pr, t, cs, cy, (mpfr_ptr) 0);
-    mpc_init2(w, pr); mpc_init2(det, pr); mpc_init2(c1, pr); mpc_init2(c2, pr);
-    mpz_inits(nu, b1, b2, z, (mpz_ptr) 0);
-    mpz_set_si(nu, n);
-    mpz_mul_si(nu, nu, n + 1);                          /* nu = n(n+1) */
-    mpz_sub_ui(b1, nu, 2);
-    mpz_mul(b1, b1, nu);                                /* -nu(2-nu) */
-    mpz_set_si(b2, -(n - 1));
-    mpz_mul_si(b2, b2, n + 2);
-    mpz_mul(b2, b2, nu);
-    mpz_mul(b2, b2, nu);                                /* -(n-1)(n+2) nu^2 */
+        mpfr_inits2(pr, Q->L1[k], Q->L2[k], Q->S1[k], Q->S2[k], Q->B1[k], Q->B2[k], (mpfr_ptr) 0);
+    mpz_init(Q->nu);
+}
 
+static void
+_eqs_clear(mp_eqs_t *Q)
+{
+    int k;
+    for (k = 0; k < 4; k++)
+        mpfr_clears(Q->L1[k], Q->L2[k], Q->S1[k], Q->S2[k], Q->B1[k], Q->B2[k], (mpfr_ptr) 0);
+    mpz_clear(Q->nu);
+}
+
+/* X, Y, Z, the projected velocity combinations */
+static void
+_xyz(mpfr_t *X, mpfr_t *Y, mpfr_t *Z, long n)
+{
     /* X = v - u/(2n-1) - x^n/(2n-1) + x^{n+2}/(2n+3) */
     mpfr_set_si(X[0], -1, RNDR); mpfr_div_si(X[0], X[0], 2 * n - 1, RNDR);
     mpfr_set_ui(X[1], 1, RNDR);
@@ -159,79 +161,122 @@ _mode(mpc_t A, mpc_t E, long n, const mp_par_t *P, const mpfr_t xn)
     mpfr_set_si(Z[1], n + 2, RNDR);
     mpfr_set_si(Z[2], n - 1, RNDR); mpfr_div_si(Z[2], Z[2], 2 * n - 1, RNDR);
     mpfr_set_si(Z[3], -(n + 1), RNDR); mpfr_div_si(Z[3], Z[3], 2 * n + 3, RNDR);
-    /* Eq1 = L1 + alpha S1 + alphaB B1, Eq2 = L2 + alpha S2 + alphaB B2, all "= 0":
-       L1 = (2n+1)((2n+3) v - u),  S1 = (1+2C) nu X + (1-(1+C) nu) Y,  B1 = -nu(2-nu) X
-       L2 = (2n+1)(n+3) u - (2n+1)(n+1)(2n+3) v,  S2 = -(1+2C) nu Z,  B2 = -(n-1)(n+2) nu^2 X */
-    mpfr_mul_ui(cs, P->C, 2, RNDR); mpfr_add_ui(cs, cs, 1, RNDR); mpfr_mul_z(cs, cs, nu, RNDR);
-    mpfr_add_ui(cy, P->C, 1, RNDR); mpfr_mul_z(cy, cy, nu, RNDR); mpfr_ui_sub(cy, 1, cy, RNDR);
+}
+
+/* L1 = (2n+1)((2n+3) v - u),  S1 = (1+2C) nu X + (1-(1+C) nu) Y,  B1 = -nu(2-nu) X
+   L2 = (2n+1)(n+3) u - (2n+1)(n+1)(2n+3) v,  S2 = -(1+2C) nu Z,  B2 = -(n-1)(n+2) nu^2 X;
+   the integer factors exact in mpz: products of n leave a word (and a
+   double's 53 bits) long before the largest n a sum reaches */
+static void
+_eqs(mp_eqs_t *Q, long n, const mp_par_t *P)
+{
+    mpfr_t X[4], Y[4], Z[4], t, cs, cy;
+    mpz_t b1, b2, z;
+    int k;
+    for (k = 0; k < 4; k++)
+        mpfr_inits2(P->prec, X[k], Y[k], Z[k], (mpfr_ptr) 0);
+    mpfr_inits2(P->prec, t, cs, cy, (mpfr_ptr) 0);
+    mpz_inits(b1, b2, z, (mpz_ptr) 0);
+    mpz_set_si(Q->nu, n);
+    mpz_mul_si(Q->nu, Q->nu, n + 1);                    /* nu = n(n+1) */
+    mpz_sub_ui(b1, Q->nu, 2);
+    mpz_mul(b1, b1, Q->nu);                             /* -nu(2-nu) */
+    mpz_set_si(b2, -(n - 1));
+    mpz_mul_si(b2, b2, n + 2);
+    mpz_mul(b2, b2, Q->nu);
+    mpz_mul(b2, b2, Q->nu);                             /* -(n-1)(n+2) nu^2 */
+    _xyz(X, Y, Z, n);
+    mpfr_mul_ui(cs, P->C, 2, RNDR); mpfr_add_ui(cs, cs, 1, RNDR); mpfr_mul_z(cs, cs, Q->nu, RNDR);
+    mpfr_add_ui(cy, P->C, 1, RNDR); mpfr_mul_z(cy, cy, Q->nu, RNDR); mpfr_ui_sub(cy, 1, cy, RNDR);
     for (k = 0; k < 4; k++)
     {
-        mpfr_set_ui(L1[k], 0, RNDR);
-        mpfr_set_ui(L2[k], 0, RNDR);
-        mpfr_mul(S1[k], cs, X[k], RNDR);
+        mpfr_set_ui(Q->L1[k], 0, RNDR);
+        mpfr_set_ui(Q->L2[k], 0, RNDR);
+        mpfr_mul(Q->S1[k], cs, X[k], RNDR);
         mpfr_mul(t, cy, Y[k], RNDR);
-        mpfr_add(S1[k], S1[k], t, RNDR);
-        mpfr_mul(S2[k], cs, Z[k], RNDR);
-        mpfr_neg(S2[k], S2[k], RNDR);
-        mpfr_mul_z(B1[k], X[k], b1, RNDR);
-        mpfr_mul_z(B2[k], X[k], b2, RNDR);
+        mpfr_add(Q->S1[k], Q->S1[k], t, RNDR);
+        mpfr_mul(Q->S2[k], cs, Z[k], RNDR);
+        mpfr_neg(Q->S2[k], Q->S2[k], RNDR);
+        mpfr_mul_z(Q->B1[k], X[k], b1, RNDR);
+        mpfr_mul_z(Q->B2[k], X[k], b2, RNDR);
     }
-    mpfr_set_si(L1[0], -(2 * n + 1), RNDR);
+    mpfr_set_si(Q->L1[0], -(2 * n + 1), RNDR);
     mpz_set_si(z, 2 * n + 1);
     mpz_mul_si(z, z, 2 * n + 3);
-    mpfr_set_z(L1[1], z, RNDR);                         /* (2n+1)(2n+3) */
+    mpfr_set_z(Q->L1[1], z, RNDR);                      /* (2n+1)(2n+3) */
     mpz_set_si(z, 2 * n + 1);
     mpz_mul_si(z, z, n + 3);
-    mpfr_set_z(L2[0], z, RNDR);                         /* (2n+1)(n+3) */
+    mpfr_set_z(Q->L2[0], z, RNDR);                      /* (2n+1)(n+3) */
     mpz_set_si(z, -(2 * n + 1));
     mpz_mul_si(z, z, n + 1);
     mpz_mul_si(z, z, 2 * n + 3);
-    mpfr_set_z(L2[1], z, RNDR);                         /* -(2n+1)(n+1)(2n+3) */
+    mpfr_set_z(Q->L2[1], z, RNDR);                      /* -(2n+1)(n+1)(2n+3) */
+    for (k = 0; k < 4; k++)
+        mpfr_clears(X[k], Y[k], Z[k], (mpfr_ptr) 0);
+    mpfr_clears(t, cs, cy, (mpfr_ptr) 0);
+    mpz_clears(b1, b2, z, (mpz_ptr) 0);
+}
 
-    /* the rows to solve */
+/* the rows to solve, with the limits: alpha -> inf, each equation by its
+   alpha coefficient (at n = 1 those are proportional, S2 = -2 S1, and
+   Eq2 + 2 Eq1 = 6 A_0 replaces Eq2); alphaB -> inf, Eq1 by its alphaB
+   coefficient (X = 0) and for Eq2 the combination free of alphaB, nu Eq1 + Eq2 */
+static void
+_rows(mpc_t *r1, mpc_t *r2, const mp_eqs_t *Q, long n, const mp_par_t *P)
+{
+    mpfr_t t;
+    mpc_t w;
+    int k;
+    mpfr_init2(t, P->prec);
+    mpc_init2(w, P->prec);
     for (k = 0; k < 4; k++)
     {
         if (P->ainf)
         {
-            /* alpha -> inf: each row by its alpha coefficient; at n = 1 those are
-               proportional (S2 = -2 S1) and Eq2 + 2 Eq1 = 6 A_0 replaces Eq2 */
-            mpc_set_fr(r1[k], S1[k], RND);
+            mpc_set_fr(r1[k], Q->S1[k], RND);
             if (n == 1)
             {
-                mpfr_mul_ui(t, L1[k], 2, RNDR);
-                mpfr_add(t, t, L2[k], RNDR);
+                mpfr_mul_ui(t, Q->L1[k], 2, RNDR);
+                mpfr_add(t, t, Q->L2[k], RNDR);
                 mpc_set_fr(r2[k], t, RND);
             }
             else
-                mpc_set_fr(r2[k], S2[k], RND);
+                mpc_set_fr(r2[k], Q->S2[k], RND);
             continue;
         }
-        mpc_set_fr(r1[k], L1[k], RND);
-        mpc_set_fr(r2[k], L2[k], RND);
+        mpc_set_fr(r1[k], Q->L1[k], RND);
+        mpc_set_fr(r2[k], Q->L2[k], RND);
         if (P->shear)
         {
-            mpc_mul_fr(w, P->alpha, S1[k], RND); mpc_add(r1[k], r1[k], w, RND);
-            mpc_mul_fr(w, P->alpha, S2[k], RND); mpc_add(r2[k], r2[k], w, RND);
+            mpc_mul_fr(w, P->alpha, Q->S1[k], RND); mpc_add(r1[k], r1[k], w, RND);
+            mpc_mul_fr(w, P->alpha, Q->S2[k], RND); mpc_add(r2[k], r2[k], w, RND);
         }
         if (P->bend && !P->binf)
         {
-            mpc_mul_fr(w, P->alphaB, B1[k], RND); mpc_add(r1[k], r1[k], w, RND);
-            mpc_mul_fr(w, P->alphaB, B2[k], RND); mpc_add(r2[k], r2[k], w, RND);
+            mpc_mul_fr(w, P->alphaB, Q->B1[k], RND); mpc_add(r1[k], r1[k], w, RND);
+            mpc_mul_fr(w, P->alphaB, Q->B2[k], RND); mpc_add(r2[k], r2[k], w, RND);
         }
     }
     if (P->binf && n >= 2)
-    {
-        /* alphaB -> inf: Eq1 by its alphaB coefficient (X = 0), and for Eq2 the
-           combination free of alphaB: nu Eq1 + Eq2 */
         for (k = 0; k < 4; k++)
         {
-            mpfr_set_z(t, nu, RNDR);
+            mpfr_set_z(t, Q->nu, RNDR);
             mpc_mul_fr(w, r1[k], t, RND);
             mpc_add(r2[k], r2[k], w, RND);
-            mpc_set_fr(r1[k], B1[k], RND);
+            mpc_set_fr(r1[k], Q->B1[k], RND);
         }
-    }
-    /* Cramer */
+    mpfr_clear(t);
+    mpc_clear(w);
+}
+
+/* Cramer's rule, the x^n, x^{n+2} columns on the right-hand side */
+static void
+_cramer(mpc_t A, mpc_t E, mpc_t *r1, mpc_t *r2, const mp_par_t *P, const mpfr_t xn)
+{
+    mpfr_t t;
+    mpc_t w, det, c1, c2;
+    mpfr_init2(t, P->prec);
+    mpc_init2(w, P->prec); mpc_init2(det, P->prec); mpc_init2(c1, P->prec); mpc_init2(c2, P->prec);
     mpfr_mul(t, xn, P->y, RNDR);
     mpc_mul_fr(c1, r1[2], xn, RND); mpc_mul_fr(w, r1[3], t, RND); mpc_add(c1, c1, w, RND); mpc_neg(c1, c1, RND);
     mpc_mul_fr(c2, r2[2], xn, RND); mpc_mul_fr(w, r2[3], t, RND); mpc_add(c2, c2, w, RND); mpc_neg(c2, c2, RND);
@@ -246,16 +291,32 @@ _mode(mpc_t A, mpc_t E, long n, const mp_par_t *P, const mpfr_t xn)
     mpc_mul(w, c1, r2[0], RND);
     mpc_sub(E, E, w, RND);
     mpc_div(E, E, det, RND);
+    mpfr_clear(t);
+    mpc_clear(w); mpc_clear(det); mpc_clear(c1); mpc_clear(c2);
+}
 
+/* Solve mode n: A = A_{n-1}, E = E_n, given xn = x^n. */
+static void
+_mode(mpc_t A, mpc_t E, long n, const mp_par_t *P, const mpfr_t xn)
+{
+    mp_eqs_t Q;
+    mpc_t r1[4], r2[4];
+    int k;
+    _eqs_init(&Q, P->prec);
     for (k = 0; k < 4; k++)
     {
-        mpfr_clears(X[k], Y[k], Z[k], L1[k], L2[k], S1[k], S2[k], B1[k], B2[k], (mpfr_ptr) 0);
+        mpc_init2(r1[k], P->prec);
+        mpc_init2(r2[k], P->prec);
+    }
+    _eqs(&Q, n, P);
+    _rows(r1, r2, &Q, n, P);
+    _cramer(A, E, r1, r2, P, xn);
+    for (k = 0; k < 4; k++)
+    {
         mpc_clear(r1[k]);
         mpc_clear(r2[k]);
     }
-    mpfr_clears(t, cs, cy, (mpfr_ptr) 0);
-    mpc_clear(w); mpc_clear(det); mpc_clear(c1); mpc_clear(c2);
-    mpz_clears(nu, b1, b2, z, (mpz_ptr) 0);
+    _eqs_clear(&Q);
 }
 
 /* |z| as a double */
@@ -472,44 +533,145 @@ done:
     mpfr_clear(ab);
 }
 
+/* the reduced shear frequency beta (from the physical inputs: 12 eta omega h~/((1+C) kS)) */
+static void
+_planar_beta(mpfr_t beta, const capmob_point_t p, const mpfr_t pi)
+{
+    fmpq_t r, q;
+    if (!p->phys)
+    {
+        _q(beta, p->beta);
+        return;
+    }
+    fmpq_init(r); fmpq_init(q);
+    fmpq_mul(r, p->h, p->a);
+    fmpq_mul(r, r, p->eta);
+    fmpq_mul(r, r, p->freq);
+    fmpq_div(r, r, p->kS);
+    fmpq_add_si(q, p->C, 1);
+    fmpq_div(r, r, q);
+    _q(beta, r);
+    mpfr_mul_ui(beta, beta, 12, RNDR);
+    if (p->freq_is_f)
+    {
+        mpfr_mul(beta, beta, pi, RNDR);
+        mpfr_mul_ui(beta, beta, 2, RNDR);
+    }
+    fmpq_clear(r); fmpq_clear(q);
+}
+
+/* the reduced bending frequency betaB: given, from the physical inputs
+   (2 h~ (4 eta omega/kB)^{1/3}), or from beta and EB ((8 (1+C) beta/(3 EB))^{1/3}) */
+static void
+_planar_betaB(mpfr_t bB, const capmob_point_t p, const mpfr_t pi, mpfr_prec_t pr)
+{
+    fmpq_t r;
+    mpfr_t t;
+    if (p->has_betaB)
+    {
+        _q(bB, p->betaB);
+        return;
+    }
+    fmpq_init(r);
+    mpfr_init2(t, pr);
+    if (p->phys)
+    {
+        fmpq_mul_ui(r, p->eta, 4);
+        fmpq_mul(r, r, p->freq);
+        fmpq_div(r, r, p->kB);
+        _q(t, r);
+        if (p->freq_is_f)
+        {
+            mpfr_mul(t, t, pi, RNDR);
+            mpfr_mul_ui(t, t, 2, RNDR);
+        }
+        mpfr_cbrt(t, t, RNDR);
+        fmpq_mul(r, p->h, p->a);
+        _q(bB, r);
+        mpfr_mul(bB, bB, t, RNDR);
+        mpfr_mul_ui(bB, bB, 2, RNDR);
+    }
+    else
+    {
+        fmpq_add_si(r, p->C, 1);
+        fmpq_mul(r, r, p->beta);
+        fmpq_mul_ui(r, r, 8);
+        fmpq_div(r, r, p->EB);
+        _q(t, r);
+        mpfr_div_ui(t, t, 3, RNDR);
+        mpfr_cbrt(bB, t, RNDR);
+    }
+    fmpq_clear(r);
+    mpfr_clear(t);
+}
+
+/* res += the bending part, (3 i bB/8)(b/h) [(bB^2/12 + i bB/6 + 1/6)(f1 + f2)
+   + (sqrt3/6)(bB + i)(f1 - f2) + 5i/(2 bB) + (bB^2/12 - i bB/3 - 1/3) fm],
+   f1, f2, fm the e^z E_1(z) at -i conj(zB), -i zB, -i bB, zB = bB e^{2 i pi/3} */
+static void
+_planar_bending(mpc_t res, const mpfr_t bB, const mpfr_t bh, mpfr_prec_t pr)
+{
+    mpfr_t t, s3;
+    mpc_t w, z, f1, f2, fm, c, acc;
+    mpfr_inits2(pr, t, s3, (mpfr_ptr) 0);
+    mpc_init2(w, pr); mpc_init2(z, pr); mpc_init2(f1, pr); mpc_init2(f2, pr);
+    mpc_init2(fm, pr); mpc_init2(c, pr); mpc_init2(acc, pr);
+    mpfr_sqrt_ui(s3, 3, RNDR);
+    mpfr_div_si(mpc_realref(z), bB, -2, RNDR);
+    mpfr_mul(mpc_imagref(z), bB, s3, RNDR);
+    mpfr_div_ui(mpc_imagref(z), mpc_imagref(z), 2, RNDR);
+    mpc_conj(w, z, RND); mpc_mul_i(w, w, -1, RND);         /* -i conj(zB) */
+    _eexpint(f1, 1, w, pr);
+    mpc_mul_i(w, z, -1, RND);                               /* -i zB */
+    _eexpint(f2, 1, w, pr);
+    mpc_set_ui(w, 0, RND);
+    mpfr_neg(mpc_imagref(w), bB, RNDR);                     /* -i bB */
+    _eexpint(fm, 1, w, pr);
+    mpfr_sqr(t, bB, RNDR); mpfr_add_ui(t, t, 2, RNDR); mpfr_div_ui(mpc_realref(c), t, 12, RNDR);
+    mpfr_div_ui(mpc_imagref(c), bB, 6, RNDR);
+    mpc_add(w, f1, f2, RND);
+    mpc_mul(acc, c, w, RND);
+    mpfr_set(mpc_realref(c), bB, RNDR); mpfr_set_ui(mpc_imagref(c), 1, RNDR);
+    mpc_mul_fr(c, c, s3, RND); mpc_div_ui(c, c, 6, RND);
+    mpc_sub(w, f1, f2, RND);
+    mpc_mul(w, c, w, RND);
+    mpc_add(acc, acc, w, RND);
+    mpc_set_ui(c, 0, RND);
+    mpfr_ui_div(mpc_imagref(c), 5, bB, RNDR);
+    mpfr_div_ui(mpc_imagref(c), mpc_imagref(c), 2, RNDR);
+    mpc_add(acc, acc, c, RND);
+    mpfr_sqr(t, bB, RNDR); mpfr_sub_ui(t, t, 4, RNDR); mpfr_div_ui(mpc_realref(c), t, 12, RNDR);
+    mpfr_div_si(mpc_imagref(c), bB, -3, RNDR);
+    mpc_mul(w, c, fm, RND);
+    mpc_add(acc, acc, w, RND);
+    mpc_mul_i(acc, acc, 1, RND);
+    mpc_mul_fr(acc, acc, bB, RND);
+    mpc_mul_ui(acc, acc, 3, RND);
+    mpc_div_ui(acc, acc, 8, RND);
+    mpc_mul_fr(acc, acc, bh, RND);
+    mpc_add(res, res, acc, RND);
+    mpfr_clears(t, s3, (mpfr_ptr) 0);
+    mpc_clear(w); mpc_clear(z); mpc_clear(f1); mpc_clear(f2);
+    mpc_clear(fm); mpc_clear(c); mpc_clear(acc);
+}
+
 static void
 _planar(mpc_t res, const capmob_point_t p, mpfr_prec_t pr)
 {
-    mpfr_t bh, beta, bB, t, s3, pi;
-    mpc_t w, z, f1, f2, fm, c, acc;
+    mpfr_t bh, beta, bB, pi;
+    mpc_t w, f1;
     fmpq_t q;
     fmpq_init(q);
-    mpfr_inits2(pr, bh, beta, bB, t, s3, pi, (mpfr_ptr) 0);
-    mpc_init2(w, pr); mpc_init2(z, pr); mpc_init2(f1, pr); mpc_init2(f2, pr);
-    mpc_init2(fm, pr); mpc_init2(c, pr); mpc_init2(acc, pr);
+    mpfr_inits2(pr, bh, beta, bB, pi, (mpfr_ptr) 0);
+    mpc_init2(w, pr); mpc_init2(f1, pr);
     fmpq_div(q, p->b, p->h);
     _q(bh, q);
     mpc_set_ui(res, 0, RND);
     mpfr_const_pi(pi, RNDR);
     if (p->has_beta || (p->phys && !fmpq_is_zero(p->kS)))
     {
-        if (p->phys)
-        {
-            /* beta = 12 eta omega h~/((1+C) kS) */
-            fmpq_t r;
-            fmpq_init(r);
-            fmpq_mul(r, p->h, p->a);
-            fmpq_mul(r, r, p->eta);
-            fmpq_mul(r, r, p->freq);
-            fmpq_div(r, r, p->kS);
-            fmpq_add_si(q, p->C, 1);
-            fmpq_div(r, r, q);
-            _q(beta, r);
-            mpfr_mul_ui(beta, beta, 12, RNDR);
-            if (p->freq_is_f)
-            {
-                mpfr_mul(beta, beta, pi, RNDR);
-                mpfr_mul_ui(beta, beta, 2, RNDR);
-            }
-            fmpq_clear(r);
-        }
-        else
-            _q(beta, p->beta);
+        /* the shear part: -(9/16)(b/h) e^{i beta} E_4(i beta) */
+        _planar_beta(beta, p, pi);
         mpc_set_ui(w, 0, RND);
         mpfr_set(mpc_imagref(w), beta, RNDR);
         _eexpint(f1, 4, w, pr);
@@ -520,82 +682,11 @@ _planar(mpc_t res, const capmob_point_t p, mpfr_prec_t pr)
     }
     if (p->has_betaB || (p->has_EB && !fmpq_is_zero(p->EB)) || (p->phys && !fmpq_is_zero(p->kB)))
     {
-        if (p->has_betaB)
-            _q(bB, p->betaB);
-        else if (p->phys)
-        {
-            fmpq_t r;
-            fmpq_init(r);
-            fmpq_mul_ui(r, p->eta, 4);
-            fmpq_mul(r, r, p->freq);
-            fmpq_div(r, r, p->kB);
-            _q(t, r);
-            if (p->freq_is_f)
-            {
-                mpfr_mul(t, t, pi, RNDR);
-                mpfr_mul_ui(t, t, 2, RNDR);
-            }
-            mpfr_cbrt(t, t, RNDR);
-            fmpq_mul(r, p->h, p->a);
-            _q(bB, r);
-            mpfr_mul(bB, bB, t, RNDR);
-            mpfr_mul_ui(bB, bB, 2, RNDR);
-            fmpq_clear(r);
-        }
-        else
-        {
-            fmpq_add_si(q, p->C, 1);
-            fmpq_mul(q, q, p->beta);
-            fmpq_mul_ui(q, q, 8);
-            fmpq_div(q, q, p->EB);
-            _q(t, q);
-            mpfr_div_ui(t, t, 3, RNDR);
-            mpfr_cbrt(bB, t, RNDR);
-        }
-        /* zB = bB e^{2 i pi/3} */
-        mpfr_sqrt_ui(s3, 3, RNDR);
-        mpfr_div_si(mpc_realref(z), bB, -2, RNDR);
-        mpfr_mul(mpc_imagref(z), bB, s3, RNDR);
-        mpfr_div_ui(mpc_imagref(z), mpc_imagref(z), 2, RNDR);
-        mpc_conj(w, z, RND); mpc_mul_i(w, w, -1, RND);         /* -i conj(zB) */
-        _eexpint(f1, 1, w, pr);
-        mpc_mul_i(w, z, -1, RND);                               /* -i zB */
-        _eexpint(f2, 1, w, pr);
-        mpc_set_ui(w, 0, RND);
-        mpfr_neg(mpc_imagref(w), bB, RNDR);                     /* -i bB */
-        _eexpint(fm, 1, w, pr);
-        /* (bB^2/12 + i bB/6 + 1/6)(f1 + f2) */
-        mpfr_sqr(t, bB, RNDR); mpfr_add_ui(t, t, 2, RNDR); mpfr_div_ui(mpc_realref(c), t, 12, RNDR);
-        mpfr_div_ui(mpc_imagref(c), bB, 6, RNDR);
-        mpc_add(w, f1, f2, RND);
-        mpc_mul(acc, c, w, RND);
-        /* (sqrt3/6)(bB + i)(f1 - f2) */
-        mpfr_set(mpc_realref(c), bB, RNDR); mpfr_set_ui(mpc_imagref(c), 1, RNDR);
-        mpc_mul_fr(c, c, s3, RND); mpc_div_ui(c, c, 6, RND);
-        mpc_sub(w, f1, f2, RND);
-        mpc_mul(w, c, w, RND);
-        mpc_add(acc, acc, w, RND);
-        /* 5i/(2 bB) */
-        mpc_set_ui(c, 0, RND);
-        mpfr_ui_div(mpc_imagref(c), 5, bB, RNDR);
-        mpfr_div_ui(mpc_imagref(c), mpc_imagref(c), 2, RNDR);
-        mpc_add(acc, acc, c, RND);
-        /* (bB^2/12 - i bB/3 - 1/3) fm */
-        mpfr_sqr(t, bB, RNDR); mpfr_sub_ui(t, t, 4, RNDR); mpfr_div_ui(mpc_realref(c), t, 12, RNDR);
-        mpfr_div_si(mpc_imagref(c), bB, -3, RNDR);
-        mpc_mul(w, c, fm, RND);
-        mpc_add(acc, acc, w, RND);
-        /* (3 i bB/8)(b/h) */
-        mpc_mul_i(acc, acc, 1, RND);
-        mpc_mul_fr(acc, acc, bB, RND);
-        mpc_mul_ui(acc, acc, 3, RND);
-        mpc_div_ui(acc, acc, 8, RND);
-        mpc_mul_fr(acc, acc, bh, RND);
-        mpc_add(res, res, acc, RND);
+        _planar_betaB(bB, p, pi, pr);
+        _planar_bending(res, bB, bh, pr);
     }
-    mpfr_clears(bh, beta, bB, t, s3, pi, (mpfr_ptr) 0);
-    mpc_clear(w); mpc_clear(z); mpc_clear(f1); mpc_clear(f2);
-    mpc_clear(fm); mpc_clear(c); mpc_clear(acc);
+    mpfr_clears(bh, beta, bB, pi, (mpfr_ptr) 0);
+    mpc_clear(w); mpc_clear(f1);
     fmpq_clear(q);
 }
 
