@@ -91,114 +91,138 @@ _fmpq_str(char *out, size_t len, const fmpq_t q)
     flint_free(s);
 }
 
-/* a value list: "v1, v2, ...", "lin A B N", "log A B N" */
-static int
-_values(parse_ctx_t *c, scene_grid_t *g, int k, const char *key, const char *value)
+/* strips "pi" (and a '*' next to it) from an angle bound in place: "3*pi/4" -> "3/4" */
+static void
+_strip_pi(char *sa)
 {
-    char buf[1024], *tok, *save = NULL, m[200];
+    char *p = strstr(sa, "pi");
+    size_t l;
+    memmove(p, p + 2, strlen(p + 2) + 1);
+    if (sa[0] == '\0' || !strcmp(sa, "*"))
+        strcpy(sa, "1");
+    l = strlen(sa);
+    if (l && sa[l - 1] == '*')
+        sa[l - 1] = '\0';
+}
+
+/* START and STOP of a range as exact rationals (an angle range in units of
+   pi: both as multiples of pi, or 0); 1, or 0 after a message */
+static int
+_range_bounds(parse_ctx_t *c, fmpq_t qa, fmpq_t qb, int *pi_range, const char *key, const char *value,
+              const char *a, const char *b, int lg)
+{
+    char m[200], sa[128], sb[128];
+    int pi_a = strstr(a, "pi") != NULL, pi_b = strstr(b, "pi") != NULL;
     int is_angle = !strcmp(key, "theta") || !strcmp(key, "phase");
-    snprintf(buf, sizeof(buf), "%s", value);
-    g->nvals[k] = 0;
-    g->vals[k] = NULL;
-    if (!strncmp(buf, "lin ", 4) || !strncmp(buf, "log ", 4))
+    *pi_range = (pi_a || pi_b) && is_angle;
+    if ((pi_a || pi_b) && is_angle && !lg)
     {
-        int lg = buf[1] == 'o';
-        char *a = strtok_r(buf + 4, " \t", &save), *b = strtok_r(NULL, " \t", &save),
-             *n = strtok_r(NULL, " \t", &save), *extra = strtok_r(NULL, " \t", &save);
-        fmpq_t qa, qb, q;
-        long count, i;
-        char *end;
-        int pi_a, pi_b;
-        if (a == NULL || b == NULL || n == NULL || extra != NULL)
-            return _fail(c, "key '%s': '%s' is not 'lin START STOP COUNT' or 'log START STOP COUNT'", key, value);
-        count = strtol(n, &end, 10);
-        if (*end != '\0' || count < 1 || count > 100000)
-            return _fail(c, "key '%s': COUNT '%s' must be a whole number from 1 to 100000", key, n);
-        pi_a = strstr(a, "pi") != NULL;
-        pi_b = strstr(b, "pi") != NULL;
-        fmpq_init(qa); fmpq_init(qb); fmpq_init(q);
-        if ((pi_a || pi_b) && is_angle && !lg)
+        snprintf(sa, sizeof(sa), "%s", a);
+        snprintf(sb, sizeof(sb), "%s", b);
+        if (pi_a)
+            _strip_pi(sa);
+        if (pi_b)
+            _strip_pi(sb);
+        if ((pi_a && capmob_parse_rational(qa, sa, m, sizeof(m))) || (pi_b && capmob_parse_rational(qb, sb, m, sizeof(m)))
+            || (!pi_a && (capmob_parse_rational(qa, a, m, sizeof(m)) || !fmpq_is_zero(qa)))
+            || (!pi_b && (capmob_parse_rational(qb, b, m, sizeof(m)) || !fmpq_is_zero(qb))))
+            return _fail(c, "key '%s': the range '%s' mixes multiples of pi with other numbers", key, value);
+    }
+    else if (capmob_parse_rational(qa, a, m, sizeof(m)) || capmob_parse_rational(qb, b, m, sizeof(m)))
+        return _fail(c, "key '%s': %s", key, m);
+    return 1;
+}
+
+/* value i of count: log ranges at 6 significant digits with exact end points
+   (each value is exactly what is printed); lin ranges exact,
+   A + i (B - A)/(N - 1), as multiples of pi for an angle range */
+static void
+_range_value(char *v, size_t len, int lg, int pi_range, const fmpq_t qa, const fmpq_t qb,
+             const char *a, const char *b, long i, long count)
+{
+    fmpq_t q;
+    if (lg)
+    {
+        if (i == 0 || i == count - 1)
+            snprintf(v, len, "%s", i == 0 ? a : b);
+        else
         {
-            /* an angle range in units of pi: START and STOP as multiples of pi */
-            char sa[128], sb[128];
-            snprintf(sa, sizeof(sa), "%s", a);
-            snprintf(sb, sizeof(sb), "%s", b);
-            if (pi_a) { char *p = strstr(sa, "pi"); memmove(p, p + 2, strlen(p + 2) + 1); if (sa[0] == '\0' || !strcmp(sa, "*")) strcpy(sa, "1"); }
-            if (pi_b) { char *p = strstr(sb, "pi"); memmove(p, p + 2, strlen(p + 2) + 1); if (sb[0] == '\0' || !strcmp(sb, "*")) strcpy(sb, "1"); }
-            {
-                size_t la = strlen(sa), lb = strlen(sb);
-                if (la && sa[la - 1] == '*') sa[la - 1] = '\0';
-                if (lb && sb[lb - 1] == '*') sb[lb - 1] = '\0';
-            }
-            if ((pi_a && capmob_parse_rational(qa, sa, m, sizeof(m))) || (pi_b && capmob_parse_rational(qb, sb, m, sizeof(m)))
-                || (!pi_a && (capmob_parse_rational(qa, a, m, sizeof(m)) || !fmpq_is_zero(qa)))
-                || (!pi_b && (capmob_parse_rational(qb, b, m, sizeof(m)) || !fmpq_is_zero(qb))))
-            {
-                fmpq_clear(qa); fmpq_clear(qb); fmpq_clear(q);
-                return _fail(c, "key '%s': the range '%s' mixes multiples of pi with other numbers", key, value);
-            }
+            double la = log10(fmpq_get_d(qa)), lb = log10(fmpq_get_d(qb));
+            snprintf(v, len, "%.6g", pow(10, la + (lb - la) * i / (count - 1)));
         }
-        else if (capmob_parse_rational(qa, a, m, sizeof(m)) || capmob_parse_rational(qb, b, m, sizeof(m)))
-        {
-            fmpq_clear(qa); fmpq_clear(qb); fmpq_clear(q);
-            return _fail(c, "key '%s': %s", key, m);
-        }
-        if (count > 1 && fmpq_cmp(qa, qb) >= 0)
-        {
-            fmpq_clear(qa); fmpq_clear(qb); fmpq_clear(q);
-            return _fail(c, "key '%s': the range '%s' has a non-positive step (START must be below STOP)", key, value);
-        }
-        if (lg && fmpq_sgn(qa) <= 0)
-        {
-            fmpq_clear(qa); fmpq_clear(qb); fmpq_clear(q);
-            return _fail(c, "key '%s': a log range needs START > 0, not '%s'", key, a);
-        }
+        return;
+    }
+    fmpq_init(q);
+    fmpq_sub(q, qb, qa);
+    if (count > 1)
+    {
+        fmpq_mul_si(q, q, i);
+        fmpz_mul_si(fmpq_denref(q), fmpq_denref(q), count - 1);
+        fmpq_canonicalise(q);
+    }
+    else
+        fmpq_zero(q);
+    fmpq_add(q, q, qa);
+    if (pi_range)
+    {
+        char t[128];
+        _fmpq_str(t, sizeof(t), q);
+        if (fmpq_is_zero(q))
+            snprintf(v, len, "0");
+        else
+            snprintf(v, len, "%s*pi", t);
+    }
+    else
+        _fmpq_str(v, len, q);
+    fmpq_clear(q);
+}
+
+/* "lin A B N" or "log A B N" (buf holds it, modified) */
+static int
+_range_values(parse_ctx_t *c, scene_grid_t *g, int k, const char *key, const char *value, char *buf)
+{
+    int lg = buf[1] == 'o', pi_range, ok = 1;
+    char *save = NULL, *a = strtok_r(buf + 4, " \t", &save), *b = strtok_r(NULL, " \t", &save),
+         *n = strtok_r(NULL, " \t", &save), *extra = strtok_r(NULL, " \t", &save), *end;
+    fmpq_t qa, qb;
+    long count, i;
+    if (a == NULL || b == NULL || n == NULL || extra != NULL)
+        return _fail(c, "key '%s': '%s' is not 'lin START STOP COUNT' or 'log START STOP COUNT'", key, value);
+    count = strtol(n, &end, 10);
+    if (*end != '\0' || count < 1 || count > 100000)
+        return _fail(c, "key '%s': COUNT '%s' must be a whole number from 1 to 100000", key, n);
+    fmpq_init(qa); fmpq_init(qb);
+    if (!_range_bounds(c, qa, qb, &pi_range, key, value, a, b, lg))
+        ok = 0;
+    else if (count > 1 && fmpq_cmp(qa, qb) >= 0)
+        ok = _fail(c, "key '%s': the range '%s' has a non-positive step (START must be below STOP)", key, value);
+    else if (lg && fmpq_sgn(qa) <= 0)
+        ok = _fail(c, "key '%s': a log range needs START > 0, not '%s'", key, a);
+    if (ok)
+    {
         g->vals[k] = io_malloc(count * sizeof(char *));
         for (i = 0; i < count; i++)
         {
             char v[160];
-            if (lg)
-            {
-                /* 6 significant digits, exact end points: each value is exactly what is printed */
-                if (i == 0 || i == count - 1)
-                    snprintf(v, sizeof(v), "%s", i == 0 ? a : b);
-                else
-                {
-                    double la = log10(fmpq_get_d(qa)), lb = log10(fmpq_get_d(qb));
-                    snprintf(v, sizeof(v), "%.6g", pow(10, la + (lb - la) * i / (count - 1)));
-                }
-            }
-            else
-            {
-                /* exact: A + i (B - A)/(N - 1) */
-                fmpq_sub(q, qb, qa);
-                if (count > 1)
-                {
-                    fmpq_mul_si(q, q, i);
-                    fmpz_mul_si(fmpq_denref(q), fmpq_denref(q), count - 1);
-                    fmpq_canonicalise(q);
-                }
-                else
-                    fmpq_zero(q);
-                fmpq_add(q, q, qa);
-                if ((pi_a || pi_b) && is_angle)
-                {
-                    char t[128];
-                    _fmpq_str(t, sizeof(t), q);
-                    if (fmpq_is_zero(q))
-                        snprintf(v, sizeof(v), "0");
-                    else
-                        snprintf(v, sizeof(v), "%s*pi", t);
-                }
-                else
-                    _fmpq_str(v, sizeof(v), q);
-            }
+            _range_value(v, sizeof(v), lg, pi_range, qa, qb, a, b, i, count);
             g->vals[k][i] = strdup(v);
         }
         g->nvals[k] = count;
-        fmpq_clear(qa); fmpq_clear(qb); fmpq_clear(q);
-        return 1;
     }
+    fmpq_clear(qa); fmpq_clear(qb);
+    return ok;
+}
+
+/* a value list: "v1, v2, ...", "lin A B N", "log A B N" */
+static int
+_values(parse_ctx_t *c, scene_grid_t *g, int k, const char *key, const char *value)
+{
+    char buf[1024], *tok;
+    snprintf(buf, sizeof(buf), "%s", value);
+    g->nvals[k] = 0;
+    g->vals[k] = NULL;
+    if (!strncmp(buf, "lin ", 4) || !strncmp(buf, "log ", 4))
+        return _range_values(c, g, k, key, value, buf);
     /* a list, split on commas; so a complex alpha is written with a space, "1 -2" */
     g->vals[k] = io_malloc((strlen(buf) + 2) * sizeof(char *));
     for (tok = buf; tok != NULL; )
@@ -217,7 +241,6 @@ _values(parse_ctx_t *c, scene_grid_t *g, int k, const char *key, const char *val
         g->vals[k][g->nvals[k]++] = strdup(t);
         tok = comma ? comma + 1 : NULL;
     }
-    (void) save;
     if (g->nvals[k] == 0)
         return _fail(c, "key '%s': an empty grid", key, "");
     return 1;
