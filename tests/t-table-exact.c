@@ -338,6 +338,17 @@ _grid(int g[4], const capmob_series_table_t *tab)
 
 static const char *qname[] = { "self", "ur", "utheta" };
 
+/* grid point (i0, i1, i2, i3): distinct values of each variable (the lemma
+   needs nothing else) */
+static void
+_grid_point(fmpq_t a, fmpq_t b, fmpq_t C, fmpq_t x, int i0, int i1, int i2, int i3)
+{
+    fmpq_set_si(a, 2 * i0 + 1, 3);
+    fmpq_set_si(b, -(i1 + 1), 7);
+    fmpq_set_si(C, i2, 2);
+    fmpq_set_si(x, 1, i3 + 2);
+}
+
 /* the table of quantity q against the solve, in the limit lim, on the grid */
 static void
 _check_table(int q, const capmob_series_table_t *tab, int lim)
@@ -362,11 +373,7 @@ _check_table(int q, const capmob_series_table_t *tab, int lim)
     for (i2 = 0; i2 < g[2]; i2++)
     for (i3 = 0; i3 < g[3]; i3++)
     {
-        /* distinct values of each variable (the lemma needs nothing else) */
-        fmpq_set_si(a, 2 * i0 + 1, 3);
-        fmpq_set_si(b, -(i1 + 1), 7);
-        fmpq_set_si(C, i2, 2);
-        fmpq_set_si(x, 1, i3 + 2);
+        _grid_point(a, b, C, x, i0, i1, i2, i3);
         fmpq_mul(y, x, x);
         _rows(&r1, &r2, a, b, C, lim);
         _solve(Ns, Ds, q, &r1, &r2, y);
@@ -413,10 +420,7 @@ _check_u_table(int q, const capmob_series_table_t *tab, const capmob_series_tabl
     for (i2 = 0; i2 < g[2]; i2++)
     for (i3 = 0; i3 < g[3]; i3++)
     {
-        fmpq_set_si(a, 2 * i0 + 1, 3);
-        fmpq_set_si(b, -(i1 + 1), 7);
-        fmpq_set_si(C, i2, 2);
-        fmpq_set_si(x, 1, i3 + 2);
+        _grid_point(a, b, C, x, i0, i1, i2, i3);
         fmpq_mul(u, x, x);
         fmpq_sub_si(u, u, 1);
         fmpq_neg(u, u);
