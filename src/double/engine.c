@@ -440,7 +440,8 @@ _mode1(int quantity, const dpar_t *P)
 
 /* U_r, U_theta term by term from n = 2, with the Legendre recurrences:
    (n P_n = (2n-1) t P_{n-1} - (n-1) P_{n-2}), P'_n = P'_{n-2} + (2n-1) P_{n-1};
-   until three terms running are below 2^-58 of the sum, or max_terms */
+   until three terms running are below 2^-58 of the sum, or max_terms (at
+   most 1e8: the longs 2n-1, n-1 are exact, and every product is a double) */
 static void
 _legendre_terms(dsum_t *S, int quantity, const dpar_t *P, const double complex *cn, int dn,
                 const double complex *cd, int dd, double z, long max_terms)

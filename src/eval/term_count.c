@@ -84,6 +84,7 @@ capmob_terms_estimate(const capmob_point_t p, const fmpq_t eps)
         {
             lo = peak <= 32 ? 64 : peak;
             hi = 2 * lo;
+            /* hi stays at most 2^41; N^2 is formed in balls (_estimate_below) */
             while (hi < (WORD(1) << 40) && (r = _estimate_below(hi, b, x, e, prec)) == 0)
                 lo = hi, hi *= 2;
             if (r < 0)

@@ -43,7 +43,8 @@ _legendre_clear(legendre_t *L)
     arb_clear(L->Pm); arb_clear(L->P); arb_clear(L->dPm); arb_clear(L->dP);
 }
 
-/* from (P_{n-1}, P_n) to (P_n, P_{n+1}):
+/* from (P_{n-1}, P_n) to (P_n, P_{n+1}) (n <= CAPMOB_MAX_TERMS_LIMIT: the
+   slongs 2n+1, n, n+1 below are linear in n, |.| < 2^42):
    (n+1) P_{n+1} = (2n+1) t P_n - n P_{n-1},  P'_{n+1} = P'_{n-1} + (2n+1) P_n */
 static void
 _legendre_next(legendre_t *L, slong n, const arb_t t, slong prec)

@@ -18,6 +18,8 @@
 #include "series/series.h"
 
 #define PIECE_BUDGET 4000
+/* piece ends stay below 2^50, so 4 na (the next piece) and 2 na (the weight)
+   are far inside a ulong: the only products of n in this file */
 #define NA_LIMIT (UWORD(1) << 50)
 
 /* sum_{n>=na} n^K z^n = z^na sum_{i<=K} binom(K,i) na^{K-i} S_i(z), exactly, for
