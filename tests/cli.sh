@@ -142,5 +142,19 @@ refuse "max-terms" eval self b=1/1000000 h=2/1000000 beta=1 --method direct --ma
     && ! grep -q "failed" "$out" && ok || bad "report --quick: $(cat "$err")"
 refuse "'--b-min'" planar-study --b-min -1
 
+# issue 12: the term limit is the proved integer range, 2^40, and says so
+refuse "1099511627776" eval self $base beta=1 --max-terms 1099511627777
+refuse "1099511627776" eval self $base beta=1 --max-terms 1e18
+# auto's fallback to the direct sum runs with its own term limit: a closed
+# form that cannot be certified (a real pole near n = 2e5) and a direct sum
+# the double estimate puts at 7.7e5 terms while it needs 6e6; this printed a
+# certified -1.0423e-2 (truth -0.01052811218083) when the terms overflowed
+refuse "method direct" eval self b=1e-7 h=3e-6 alpha=-1/100003 --rel-tol 1e-2
+# a relative tolerance below the double range prints its digits (a cast of
+# -log10(0) had made it 1 digit and refused the value)
+"$capmob" eval self $base beta=1 --rel-tol 1e-400 >"$out" 2>"$err" \
+    && [ "$(tail -1 "$out" | cut -d, -f1 | tr -d -- '-.' | sed 's/e.*//' | wc -c)" -ge 400 ] && ok \
+    || bad "--rel-tol 1e-400: $(cat "$err")"
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
