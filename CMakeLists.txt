@@ -6,7 +6,9 @@ set(CMAKE_C_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# an implicit declaration is always a bug (FLINT 3's headers do not pull in
+# math.h as Arb 2.23's did: pow() declared implicitly returns an int)
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -Werror=implicit-function-declaration)
 # GCC 12 misreads FLINT's one-element array parameters (fmpq_t, acb_t) as
 # buffers of the element size and warns on every call through a struct member;
 # these two warnings are false positives there.

@@ -4,6 +4,7 @@
 #ifndef CAPMOB_TESTLIB_H
 #define CAPMOB_TESTLIB_H
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include "capmob.h"

@@ -1,9 +1,10 @@
 /* capmob eval QUANTITY key=value ... : the point query of SPEC.md. */
 
+#include <complex.h>
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
-#include <complex.h>
 #include "cli/cli.h"
 #include "io/ball.h"
 
