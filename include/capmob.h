@@ -217,13 +217,26 @@ int capmob_self_peaks(capmob_peak_t *peaks, slong *npeaks, slong maxpeaks, const
    of its error; *terms the terms summed. */
 int capmob_mpfr_eval(acb_t res, double *rad, long *terms, int quantity, const capmob_point_t p, long prec_bits);
 
-/* The double-precision engine (src/double/engine.c, docs/double-engine.md):
-   any quantity at a point, with an error estimate (not a bound) in *err, the
-   terms summed in *terms and a status; and the self-mobility for finite
-   alpha, alphaB directly from doubles. */
-#include <complex.h>
-double complex capmob_d_eval(int quantity, const capmob_point_t p, double *err, long *terms, int *status);
-double complex capmob_d_self(double b, double h, double C, double complex alpha, double complex alphaB);
+/* The double-precision engine (src/double/engine.c, docs/double-engine.md),
+   GSL-style: a result struct and a status.  The value is re + i im; err is
+   an estimate of its error (not a bound); terms the series terms summed;
+   status CAPMOB_OK or why there is no trustworthy value (also returned).
+   capmob_d_eval takes any quantity at a point; capmob_d_self the
+   self-mobility for finite alpha, alphaB directly from doubles (the call for
+   simulations).  The parts are separate doubles, not a C99 complex, so that
+   the header compiles as C++ and the functions can be called through ctypes
+   or a Fortran interface. */
+typedef struct
+{
+    double re, im;              /* the value */
+    double err;                 /* an estimate of its error, not a bound */
+    long terms;                 /* series terms summed */
+    int status;                 /* CAPMOB_OK, or a CAPMOB_ERR_ / CAPMOB_DECLINED status */
+}
+capmob_d_result_t;
+int capmob_d_eval(capmob_d_result_t *res, int quantity, const capmob_point_t p);
+int capmob_d_self(capmob_d_result_t *res, double b, double h, double C, double alpha_re, double alpha_im,
+                  double alphaB_re, double alphaB_im);
 
 /* How self, ur and utheta are summed: the direct series with a
    proved tail bound (docs/tail-bound.md), or the first terms and the rest in

@@ -138,7 +138,7 @@ check_against_arb(int quantity, const capmob_point_t p, int must_close)
     {
         ref = arf_get_d(arb_midref(acb_realref(z)), ARF_RND_NEAR)
             + I * arf_get_d(arb_midref(acb_imagref(z)), ARF_RND_NEAR);
-        d = capmob_d_eval(quantity, p, &err, &terms, &s2);
+        d = _capmob_d_eval_c(quantity, p, &err, &terms, &s2);
         tail = _capmob_d_last_tail();
         e = cabs(d - ref) / cabs(ref);
         CHECKP(s2 == CAPMOB_OK, p, "double status %d", s2);
@@ -186,7 +186,7 @@ check_against_arb(int quantity, const capmob_point_t p, int must_close)
         if (at_pole(p))
         {
             _capmob_d_set_tail_method(1);
-            dem = capmob_d_eval(quantity, p, &eem, &terms, &s2);
+            dem = _capmob_d_eval_c(quantity, p, &eem, &terms, &s2);
             _capmob_d_set_tail_method(0);
             e2 = cabs(dem - ref) / cabs(ref);
             CHECKP(_capmob_d_last_tail() == CAPMOB_D_TAIL_EM, p, "Euler-Maclaurin not taken");

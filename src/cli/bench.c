@@ -196,7 +196,7 @@ _bench_engines(int quick)
                 t0 = cli_now();
                 for (k = 0; k < n; k++)
                 {
-                    dv = capmob_d_eval(CAPMOB_SELF, p, NULL, &terms, &st);
+                    dv = _capmob_d_eval_c(CAPMOB_SELF, p, NULL, &terms, &st);
                     acc += dv;
                 }
                 t[r] = (cli_now() - t0) / n;
@@ -205,7 +205,8 @@ _bench_engines(int quick)
             med = t[reps / 2];
             e = _rel_err(dv, ref);
             printf("double,%s,2b,1,16,%.3e,%.3g,%.2e,%ld%s\n", bs[i], med, 1 / med, e, terms, creal(acc) == 0.12345 ? " " : "");
-            /* the C API for simulations, from doubles: capmob_d_self(b, h, C, alpha, alphaB) */
+            /* the C API for simulations, from doubles: capmob_d_self (timed through its
+               complex core _capmob_d_self_c, which the public call wraps) */
             {
                 double bd = fmpq_get_d(p->b), hd = 2 * bd;
                 double complex al = -4 * I * hd;  /* -4iBh/beta, B = 1 (C = 1), beta = 1 */
@@ -213,12 +214,12 @@ _bench_engines(int quick)
                 {
                     t0 = cli_now();
                     for (k = 0; k < n; k++)
-                        acc += capmob_d_self(bd, hd, 1.0, al * (1 + 1e-12 * k), 0);
+                        acc += _capmob_d_self_c(bd, hd, 1.0, al * (1 + 1e-12 * k), 0);
                     t[r] = (cli_now() - t0) / n;
                 }
                 qsort(t, reps, sizeof(double), _cmp);
                 med = t[reps / 2];
-                dv = capmob_d_self(bd, hd, 1.0, al, 0);
+                dv = _capmob_d_self_c(bd, hd, 1.0, al, 0);
                 e = _rel_err(dv, ref);
                 printf("double capmob_d_self,%s,2b,1,16,%.3e,%.3g,%.2e,%ld%s\n", bs[i], med, 1 / med, e, terms,
                        creal(acc) == 0.12345 ? " " : "");
@@ -287,10 +288,10 @@ _bench_double_planar(int quick)
                 {
                     double t0 = cli_now();
                     for (k = 0; k < n; k++)
-                        acc += capmob_d_self(bd, hd, 1.0, al * (1 + 1e-12 * k), ab * (1 + 1e-12 * k));
+                        acc += _capmob_d_self_c(bd, hd, 1.0, al * (1 + 1e-12 * k), ab * (1 + 1e-12 * k));
                     t[r] = (cli_now() - t0) / n;
                 }
-                v = capmob_d_self(bd, hd, 1.0, al, ab);
+                v = _capmob_d_self_c(bd, hd, 1.0, al, ab);
                 _capmob_d_set_tail_method(0);
                 qsort(t, reps, sizeof(double), _cmp);
                 med = t[reps / 2];
@@ -346,12 +347,12 @@ _bench_double_deformation(int quick)
                        hs[i], info->reason);
             else
             {
-                v = capmob_d_eval(qs[iq].q, p, &err, &terms, &st);   /* tables made on first use */
+                v = _capmob_d_eval_c(qs[iq].q, p, &err, &terms, &st);   /* tables made on first use */
                 for (r = 0; r < reps; r++)
                 {
                     double t0 = cli_now();
                     for (k = 0; k < n; k++)
-                        acc += capmob_d_eval(qs[iq].q, p, &err, &terms, &st);
+                        acc += _capmob_d_eval_c(qs[iq].q, p, &err, &terms, &st);
                     t[r] = (cli_now() - t0) / n;
                 }
                 qsort(t, reps, sizeof(double), _cmp);

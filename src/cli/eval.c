@@ -220,11 +220,14 @@ cli_eval_point(cli_row_t *row, int quantity, const capmob_point_t p, const io_op
         status = capmob_point_check(p, quantity, info->reason, sizeof(info->reason));
         if (status == CAPMOB_OK)
         {
-            double complex v = capmob_d_eval(quantity, p, &err, &terms, &status);
+            capmob_d_result_t v;
             mag_t m;
+            status = capmob_d_eval(&v, quantity, p);
+            err = v.err;
+            terms = v.terms;
             acb_zero(z);
-            arf_set_d(arb_midref(acb_realref(z)), creal(v));
-            arf_set_d(arb_midref(acb_imagref(z)), cimag(v));
+            arf_set_d(arb_midref(acb_realref(z)), v.re);
+            arf_set_d(arb_midref(acb_imagref(z)), v.im);
             mag_init(m);
             mag_set_d(m, err);
             acb_add_error_mag(z, m);

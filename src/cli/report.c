@@ -206,22 +206,20 @@ _report_mpfr(report_t *R)
 static void
 _report_double(report_t *R)
 {
-    double complex v = 0;
-    double t0, sec, err, est_err = 0;
-    long terms = 0;
-    int st, n = R->quick ? 3 : 1000, r;
-    v = capmob_d_eval(CAPMOB_SELF, R->p, NULL, &terms, &st);
+    capmob_d_result_t v;
+    double t0, sec, err;
+    int n = R->quick ? 3 : 1000, r;
+    capmob_d_eval(&v, CAPMOB_SELF, R->p);
     t0 = cli_now();
     for (r = 0; r < n; r++)
-        v = capmob_d_eval(CAPMOB_SELF, R->p, NULL, &terms, &st);
+        capmob_d_eval(&v, CAPMOB_SELF, R->p);
     sec = (cli_now() - t0) / n;
-    v = capmob_d_eval(CAPMOB_SELF, R->p, &est_err, &terms, &st);
     acb_zero(R->z);
-    arf_set_d(arb_midref(acb_realref(R->z)), creal(v));
-    arf_set_d(arb_midref(acb_imagref(R->z)), cimag(v));
+    arf_set_d(arb_midref(acb_realref(R->z)), v.re);
+    arf_set_d(arb_midref(acb_imagref(R->z)), v.im);
     err = _rel_error(R->z, R->ref);
-    printf("double,auto,1/%ld,16,%.3e,%.2e,%ld,53,error against arb%s\n", (long) R->b, sec, err, terms,
-           st == CAPMOB_OK && est_err <= 1e-13 * cabs(v) ? ""
+    printf("double,auto,1/%ld,16,%.3e,%.2e,%ld,53,error against arb%s\n", (long) R->b, sec, err, v.terms,
+           v.status == CAPMOB_OK && v.err <= 1e-13 * hypot(v.re, v.im) ? ""
            : " (its own estimate is above 1e-13: eval --engine double refuses)");
     if (R->tab != NULL)
         fprintf(R->tab, "\"double, b = 1/%ld\"\n16 %.3e %.3e\n\n\n", (long) R->b, err > 0 ? err : 1e-17, sec);

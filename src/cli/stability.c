@@ -71,17 +71,16 @@ cmd_stability(int argc, char **argv)
             out_of_reach = cli_direct_terms(p, s.quantity[q], s.opts.digits) > CLI_DIRECT_TERMS_MAX;
             {
                 /* the other engines' errors against the certified value, relative to |z| */
-                double complex dv;
-                double derr, rad, zr = strtod(row.re, NULL), zi = strtod(row.im, NULL), za;
+                capmob_d_result_t dv;
+                double rad, zr = strtod(row.re, NULL), zi = strtod(row.im, NULL), za;
                 long tt;
-                int st;
                 acb_t mv, ref;
                 fmpq_t fq;
                 char m2[64];
                 acb_init(mv); acb_init(ref); fmpq_init(fq);
                 za = hypot(zr, zi);
-                dv = capmob_d_eval(s.quantity[q], p, &derr, &tt, &st);
-                dbl_err = za > 0 ? hypot(creal(dv) - zr, cimag(dv) - zi) / za : hypot(creal(dv), cimag(dv));
+                capmob_d_eval(&dv, s.quantity[q], p);
+                dbl_err = za > 0 ? hypot(dv.re - zr, dv.im - zi) / za : hypot(dv.re, dv.im);
                 if (!out_of_reach)
                     capmob_mpfr_eval(mv, &rad, &tt, s.quantity[q], p, 2 * (slong) (s.opts.digits * 3.33) + 64);
                 else

@@ -9,6 +9,11 @@
 
 #include "series/series.h"
 
+/* The engine with a C99 complex value (the public capmob_d_eval and
+   capmob_d_self wrap these): value, error estimate, terms, status. */
+double complex _capmob_d_eval_c(int quantity, const capmob_point_t p, double *err, long *terms, int *status);
+double complex _capmob_d_self_c(double b, double h, double C, double complex alpha, double complex alphaB);
+
 /* e^z E_s(z), |arg z| < pi (expint.c) */
 double complex _capmob_d_eexpint(int s, double complex z);
 

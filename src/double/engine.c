@@ -717,7 +717,7 @@ _params(dpar_t *P, const capmob_point_t p)
 }
 
 double complex
-capmob_d_eval(int quantity, const capmob_point_t p, double *err, long *terms, int *status)
+_capmob_d_eval_c(int quantity, const capmob_point_t p, double *err, long *terms, int *status)
 {
     dpar_t P;
     double complex r = 0;
@@ -783,13 +783,12 @@ capmob_d_eval(int quantity, const capmob_point_t p, double *err, long *terms, in
     return r;
 }
 
-double complex
-capmob_d_self(double b, double h, double C, double complex alpha, double complex alphaB)
+/* the self series from doubles; its status */
+static int
+_d_self(double complex *r, double *e, long *nt, double b, double h, double C, double complex alpha,
+        double complex alphaB)
 {
     dpar_t P;
-    double complex r;
-    double e;
-    long nt;
     memset(&P, 0, sizeof(P));
     P.b = b; P.h = h; P.C = C;
     P.x = 1 / (1 + h);
@@ -799,8 +798,40 @@ capmob_d_self(double b, double h, double C, double complex alpha, double complex
     P.alphaB = alphaB;
     P.shear = alpha != 0;
     P.bend = alphaB != 0;
+    *r = 0;
+    *e = 0;
+    *nt = 0;
     if (!P.shear && !P.bend)
-        return 0;
-    _series(&r, &e, &nt, CAPMOB_SELF, &P, 100000000);
+        return CAPMOB_OK;
+    return _series(r, e, nt, CAPMOB_SELF, &P, 100000000);
+}
+
+double complex
+_capmob_d_self_c(double b, double h, double C, double complex alpha, double complex alphaB)
+{
+    double complex r;
+    double e;
+    long nt;
+    _d_self(&r, &e, &nt, b, h, C, alpha, alphaB);
     return r;
+}
+
+int
+capmob_d_eval(capmob_d_result_t *res, int quantity, const capmob_point_t p)
+{
+    double complex v = _capmob_d_eval_c(quantity, p, &res->err, &res->terms, &res->status);
+    res->re = creal(v);
+    res->im = cimag(v);
+    return res->status;
+}
+
+int
+capmob_d_self(capmob_d_result_t *res, double b, double h, double C, double alpha_re, double alpha_im,
+              double alphaB_re, double alphaB_im)
+{
+    double complex v;
+    res->status = _d_self(&v, &res->err, &res->terms, b, h, C, alpha_re + I * alpha_im, alphaB_re + I * alphaB_im);
+    res->re = creal(v);
+    res->im = cimag(v);
+    return res->status;
 }
