@@ -75,8 +75,10 @@ if(NOT CAPMOB_GIT_REVISION)
 endif()
 
 set(ARB_LIBRARIES "")
+set(CAPMOB_FLINT3 0)
 if(EXISTS "${FLINT_INCLUDE_DIR}/flint/arb.h")
   # FLINT 3: Arb is part of libflint; its headers live in flint/.
+  set(CAPMOB_FLINT3 1)
   set(ARB_INCLUDE_DIR "${FLINT_INCLUDE_DIR}/flint")
   message(STATUS "capmob: using FLINT 3 (Arb inside libflint)")
 else()
@@ -102,28 +104,93 @@ set(CAPMOB_EVAL   src/eval/eval.c src/eval/peaks.c src/eval/term_count.c)
 set(CAPMOB_MPFR   src/mpfr/engine.c)
 set(CAPMOB_DOUBLE src/double/engine.c src/double/em.c src/double/planar_tail.c
                   src/double/expint.c)
-add_library(capmob ${CAPMOB_CORE} ${CAPMOB_MODES} ${CAPMOB_SERIES} ${CAPMOB_PLANAR}
+# capmob_config.h: the version and the FLINT shape, for capmob.h
+configure_file(include/capmob_config.h.in ${CMAKE_BINARY_DIR}/include/capmob_config.h @ONLY)
+
+# The library's objects once (position independent), as a static library
+# (the tool and the tests, which also call internal functions) and a shared
+# one (installed as libcapmob.so beside libcapmob.a).
+add_library(capmob_objects OBJECT ${CAPMOB_CORE} ${CAPMOB_MODES} ${CAPMOB_SERIES} ${CAPMOB_PLANAR}
             ${CAPMOB_EVAL} ${CAPMOB_MPFR} ${CAPMOB_DOUBLE})
+set_target_properties(capmob_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # the closed-form tail's complex products and transforms see finite values only
 # (its result is checked with isfinite): no C99 Annex G inf/nan recovery
 set_source_files_properties(src/double/planar_tail.c PROPERTIES COMPILE_OPTIONS "-fcx-limited-range")
-target_include_directories(capmob PUBLIC include ${ARB_INCLUDE_DIR} ${FLINT_INCLUDE_DIR}
-                           ${MPC_INCLUDE_DIR} ${MPFR_INCLUDE_DIR} ${GMP_INCLUDE_DIR}
-                           PRIVATE src)
+# In the build tree Arb's own directory is on the path (the sources include
+# "arb.h", "acb_poly.h", ...); installed, capmob.h finds Arb through
+# capmob_config.h and needs only FLINT's top directory.
+set(CAPMOB_PUBLIC_INCLUDES $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/include> $<BUILD_INTERFACE:${ARB_INCLUDE_DIR}>
+    $<INSTALL_INTERFACE:include> ${FLINT_INCLUDE_DIR} ${MPC_INCLUDE_DIR} ${MPFR_INCLUDE_DIR} ${GMP_INCLUDE_DIR})
 # Threads: the library makes its constant tables once under pthread_once
 # (core/version.c, double/expint.c) and keeps per-thread state (__thread)
-target_link_libraries(capmob PUBLIC ${ARB_LIBRARIES} ${FLINT_LIBRARY} ${MPC_LIBRARY}
-                      ${MPFR_LIBRARY} ${GMP_LIBRARY} quadmath m Threads::Threads)
+set(CAPMOB_PUBLIC_LIBS ${ARB_LIBRARIES} ${FLINT_LIBRARY} ${MPC_LIBRARY} ${MPFR_LIBRARY} ${GMP_LIBRARY}
+    quadmath m Threads::Threads)
+target_include_directories(capmob_objects PUBLIC ${CAPMOB_PUBLIC_INCLUDES} PRIVATE src)
+add_library(capmob STATIC $<TARGET_OBJECTS:capmob_objects>)
+add_library(capmob_shared SHARED $<TARGET_OBJECTS:capmob_objects>)
+foreach(t capmob capmob_shared)
+  target_include_directories(${t} PUBLIC ${CAPMOB_PUBLIC_INCLUDES})
+  target_link_libraries(${t} PUBLIC ${CAPMOB_PUBLIC_LIBS})
+endforeach()
+set_target_properties(capmob PROPERTIES EXPORT_NAME capmob_static)
+# installed, the shared library and the tool keep a run path to dependencies
+# outside the system's directories (FLINT 3 from a private prefix)
+set_target_properties(capmob_shared PROPERTIES OUTPUT_NAME capmob EXPORT_NAME capmob
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+                      INSTALL_RPATH_USE_LINK_PATH TRUE)
 
 set(CAPMOB_IO  src/io/alloc.c src/io/args.c src/io/ball.c src/io/manifest.c src/io/csv.c src/io/scene.c src/io/output.c)
 set(CAPMOB_CLI src/cli/main.c src/cli/eval.c src/cli/sweep.c src/cli/bench.c src/cli/terms.c
                src/cli/peaks.c src/cli/verify.c src/cli/run.c src/cli/merge.c src/cli/pool.c src/cli/check.c src/cli/stability.c
                src/cli/planar_study.c src/cli/report.c)
 add_executable(capmob_cli ${CAPMOB_IO} ${CAPMOB_CLI})
-set_target_properties(capmob_cli PROPERTIES OUTPUT_NAME capmob)
+set_target_properties(capmob_cli PROPERTIES OUTPUT_NAME capmob INSTALL_RPATH_USE_LINK_PATH TRUE)
 target_include_directories(capmob_cli PRIVATE src ${INIH_INCLUDE_DIR} ${JSONC_INCLUDE_DIR} ${NETTLE_INCLUDE_DIR})
 target_compile_definitions(capmob_cli PRIVATE CAPMOB_GIT_REVISION="${CAPMOB_GIT_REVISION}")
 target_link_libraries(capmob_cli capmob ${INIH_LIBRARY} ${JSONC_LIBRARY} ${NETTLE_LIBRARY} Threads::Threads)
+
+# --- install: like Arb and GSL --------------------------------------------
+# libcapmob.so and .a, capmob.h and capmob_config.h, the capmob tool, capmob.pc
+# (pkg-config) and capmobConfig.cmake (find_package(capmob), target
+# capmob::capmob, and capmob::capmob_static), the docs, scenes and golden
+# tables under share/capmob.  tests/install.sh builds a consumer both ways.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS capmob capmob_shared EXPORT capmobTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS capmob_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES include/capmob.h ${CMAKE_BINARY_DIR}/include/capmob_config.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY docs scenes reference_data DESTINATION ${CMAKE_INSTALL_DATADIR}/capmob)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/capmob)
+install(EXPORT capmobTargets NAMESPACE capmob:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/capmob)
+configure_package_config_file(cmake/capmobConfig.cmake.in ${CMAKE_BINARY_DIR}/capmobConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/capmob)
+# 0.x: a minor version may change the API
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/capmobConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/capmobConfig.cmake ${CMAKE_BINARY_DIR}/capmobConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/capmob)
+# pkg-config: the dependencies as link flags (Debian's FLINT 2.9 and Arb ship
+# no .pc files); FLINT's include directory only when it is not a system one
+set(CAPMOB_PC_CFLAGS "")
+if(NOT FLINT_INCLUDE_DIR STREQUAL "/usr/include")
+  set(CAPMOB_PC_CFLAGS "-I${FLINT_INCLUDE_DIR}")
+endif()
+set(CAPMOB_PC_LIBS "")
+foreach(lib ${ARB_LIBRARIES} ${FLINT_LIBRARY} ${MPC_LIBRARY} ${MPFR_LIBRARY} ${GMP_LIBRARY})
+  get_filename_component(dir ${lib} DIRECTORY)
+  get_filename_component(name ${lib} NAME_WE)
+  string(REGEX REPLACE "^lib" "" name ${name})
+  if(NOT dir MATCHES "^/usr/lib" AND NOT dir MATCHES "^/lib")
+    string(APPEND CAPMOB_PC_LIBS " -L${dir} -Wl,-rpath,${dir}")
+  endif()
+  string(APPEND CAPMOB_PC_LIBS " -l${name}")
+endforeach()
+file(RELATIVE_PATH CAPMOB_PC_RELPREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
+configure_file(cmake/capmob.pc.in ${CMAKE_BINARY_DIR}/capmob.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/capmob.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 # --- tests -----------------------------------------------------------------
 enable_testing()

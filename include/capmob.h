@@ -11,15 +11,19 @@
 #define CAPMOB_H
 
 #include <stddef.h>
+#include "capmob_config.h"          /* CAPMOB_VERSION_MAJOR/MINOR/PATCH, the FLINT shape */
 #include "flint/fmpq.h"
+#if CAPMOB_FLINT3
+#include "flint/arb.h"
+#include "flint/acb.h"
+#else
 #include "arb.h"
 #include "acb.h"
+#endif
 
 #ifdef __cplusplus
 extern "C" {
 #endif
-
-#define CAPMOB_VERSION "0.1.0"
 
 /* Status codes (distinct, never a global abort). */
 enum {

@@ -62,3 +62,6 @@ endif()
 # The generated tables are what the generator writes (sympy; skipped without it).
 add_test(NAME regenerate-tables COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regenerate-tables.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(regenerate-tables PROPERTIES SKIP_RETURN_CODE 77)
+
+# Installed, capmob builds and links for C and C++ consumers (pkg-config, find_package).
+add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})

@@ -9,11 +9,18 @@ src=$1
 secs=${FUZZ_SECONDS:-15}
 cc=$(command -v clang || command -v clang-14 || true)
 if [ -z "$cc" ]; then
-    echo "fuzz.sh: clang is not installed (tools/install-deps.sh installs clang-14)"; echo "0 passed, 1 failed"; exit 1
+    echo "fuzz.sh: clang is not installed (tools/install-deps.sh --test installs clang)"; echo "0 passed, 1 failed"; exit 1
 fi
 w=$(mktemp -d)
 trap 'rm -rf "$w"' EXIT
-inc="-I$src/include -I$src/src -I/usr/include/flint"
+# capmob_config.h, as CMake writes it from include/capmob_config.h.in
+ver=$(sed -n 's/^project(capmob VERSION \([0-9.]*\).*/\1/p' "$src/CMakeLists.txt")
+flint3=0
+[ -e /usr/include/flint/arb.h ] && flint3=1
+sed -e "s/@PROJECT_VERSION_MAJOR@/${ver%%.*}/" -e "s/@PROJECT_VERSION_MINOR@/$(echo "$ver" | cut -d. -f2)/" \
+    -e "s/@PROJECT_VERSION_PATCH@/${ver##*.}/" -e "s/@PROJECT_VERSION@/$ver/" -e "s/@CAPMOB_FLINT3@/$flint3/" \
+    "$src/include/capmob_config.h.in" >"$w/capmob_config.h"
+inc="-I$src/include -I$w -I$src/src -I/usr/include/flint"
 # quadmath.h (the double engine) lives in GCC's own include directory: after clang's
 gccinc=$(gcc -print-file-name=include 2>/dev/null || true)
 [ -n "$gccinc" ] && inc="$inc -idirafter $gccinc"

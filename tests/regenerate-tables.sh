@@ -4,7 +4,7 @@
 # records the sympy version, since sympy 1.11 and 1.14 write the same tables).
 # A generator edited without regenerating fails here (its SHA-256 is in the
 # file).  Skipped (exit 77) when no python3 with sympy is installed
-# (tools/install-deps.sh installs python3-sympy for the tests).
+# (tools/install-deps.sh --test installs python3-sympy).
 # Usage: regenerate-tables.sh SOURCE_DIR
 set -u
 src=$1

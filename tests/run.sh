@@ -70,7 +70,7 @@ if command -v parallel >/dev/null; then
     "$capmob" merge "$d/shard1" "$d/shard2" "$d/shard3" -o "$d/m4" 2>"$d/err" && bad "merge of a tampered shard" || ok
     grep -q "SHA-256" "$d/err" && ok || bad "merge reports the checksum: $(cat "$d/err")"
 else
-    bad "GNU parallel is not installed (tools/install-deps.sh installs it)"
+    bad "GNU parallel is not installed (tools/install-deps.sh --test installs it)"
 fi
 
 # bad scenes: a message with file:line and the key, non-zero exit, no output
