@@ -2,7 +2,7 @@
 # -DCMAKE_PREFIX_PATH=<capmob's prefix>, then run self and self_cpp.
 cmake_minimum_required(VERSION 3.18)
 project(capmob_examples LANGUAGES C CXX)
-find_package(capmob 0.1 REQUIRED)
+find_package(capmob 0.2 REQUIRED)
 add_executable(self self.c)
 target_link_libraries(self capmob::capmob)
 set_target_properties(self PROPERTIES C_STANDARD 11)

@@ -65,3 +65,6 @@ set_tests_properties(regenerate-tables PROPERTIES SKIP_RETURN_CODE 77)
 
 # Installed, capmob builds and links for C and C++ consumers (pkg-config, find_package).
 add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+
+# The golden tables pack into a reproducible, versioned archive.
+add_test(NAME pack-reference COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pack-reference.sh ${CMAKE_SOURCE_DIR})

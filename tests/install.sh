@@ -25,15 +25,19 @@ cfg=$(find "$prefix" -name capmobConfig.cmake | head -1)
 [ -n "$pc" ] && ok || bad "no capmob.pc"
 [ -n "$cfg" ] && ok || bad "no capmobConfig.cmake"
 libdir=$(dirname "$(ls "$prefix"/lib*/libcapmob.so | head -1)")
+# a library built with ASan/UBSan (tests/sanitizers.sh) needs its consumers
+# built with them too (the ASan runtime must come first)
+san=
+grep -q '^CAPMOB_SANITIZE:BOOL=ON' "$build/CMakeCache.txt" 2>/dev/null && san="-fsanitize=address,undefined"
 
 # pkg-config: C11 and C++17, warnings as errors
 if command -v pkg-config >/dev/null 2>&1 && [ -n "$pc" ]; then
     export PKG_CONFIG_PATH=$(dirname "$pc")
     flags=$(pkg-config --cflags --libs capmob)
-    if cc -std=c11 -Wall -Werror "$src/examples/self.c" $flags -o "$w/self_c" 2>"$w/cc.log" \
+    if cc -std=c11 -Wall -Werror $san "$src/examples/self.c" $flags -o "$w/self_c" 2>"$w/cc.log" \
         && LD_LIBRARY_PATH=$libdir "$w/self_c" >"$w/out" 2>&1 && grep -q "^ok" "$w/out"; then ok
     else bad "C example with pkg-config: $(cat "$w/cc.log" "$w/out" 2>/dev/null | head -20)"; fi
-    if c++ -std=c++17 -Wall -Werror "$src/examples/self.cpp" $flags -o "$w/self_cpp" 2>"$w/cxx.log" \
+    if c++ -std=c++17 -Wall -Werror $san "$src/examples/self.cpp" $flags -o "$w/self_cpp" 2>"$w/cxx.log" \
         && LD_LIBRARY_PATH=$libdir "$w/self_cpp" >"$w/out" 2>&1 && grep -q "^ok" "$w/out"; then ok
     else bad "C++ example with pkg-config: $(cat "$w/cxx.log" "$w/out" 2>/dev/null | head -20)"; fi
 else
@@ -41,7 +45,8 @@ else
 fi
 
 # find_package(capmob): the examples' own CMake project
-if cmake -S "$src/examples" -B "$w/cmake" -DCMAKE_PREFIX_PATH="$prefix" >"$w/cm.log" 2>&1 \
+if cmake -S "$src/examples" -B "$w/cmake" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_C_FLAGS="$san" \
+        -DCMAKE_CXX_FLAGS="$san" -DCMAKE_EXE_LINKER_FLAGS="$san" >"$w/cm.log" 2>&1 \
     && cmake --build "$w/cmake" >"$w/cb.log" 2>&1; then
     ok
     for e in self self_cpp; do
