@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """A plain mpmath loop over the self-mobility series, for comparison with
 capmob's certified engine (bench/compare.sh).  Same per-mode 2x2 system
-(SPEC.md), same regrouped general term, no error bound: it sums N terms at
+(docs/definitions.md), same regrouped general term, no error bound: it sums N terms at
 35 digits, N given (capmob's own N at 30 digits, so both do the same work).
 
 usage: mpmath_self.py B BETA N [REPEATS]   (h = 2B, C = 1, shear only)
@@ -22,7 +22,7 @@ def self_mobility(b, beta, N, C=1):
         xn *= x
         nu = n * (n + 1)
         m1, p3 = 2 * n - 1, 2 * n + 3
-        # rows over (u, v, x^n, x^{n+2}), as in SPEC.md
+        # rows over (u, v, x^n, x^{n+2}), as in docs/definitions.md
         X = [-1 / mp.mpf(m1), 1, -1 / mp.mpf(m1), 1 / mp.mpf(p3)]
         Y = [mp.mpf(n - 2) / m1, -n, -mp.mpf(n + 1) / m1, mp.mpf(n + 3) / p3]
         Z = [-mp.mpf(n) / m1, n + 2, mp.mpf(n - 1) / m1, -mp.mpf(n + 1) / p3]

@@ -1,7 +1,7 @@
 /* capmob: certified frequency-dependent mobility of a small particle moving
    perpendicular to a spherical elastic capsule (Daddi-Moussa-Ider & Gekle).
 
-   Conventions are those of SPEC.md: lengths in units of the capsule radius,
+   Conventions are those of docs/definitions.md: lengths in units of the capsule radius,
    x = xi = 1/(1+h), alpha and alphaB the shear and bending parameters.
 
    Everything is computed in Arb ball arithmetic.  A function that returns a
@@ -38,7 +38,7 @@ enum {
 };
 
 /* ----------------------------------------------------------- quantities --
-   What capmob computes (SPEC.md, "Quantities"). */
+   What capmob computes (docs/definitions.md, "The quantities"). */
 enum {
     CAPMOB_SELF = 0,            /* dmu/mu0, the particle self-mobility correction */
     CAPMOB_PAIR,                /* 6 pi eta a mu12, the pair mobility */
@@ -144,7 +144,7 @@ void capmob_params_clear(capmob_params_t par);
 void capmob_params_set_point(capmob_params_t par, const capmob_point_t p, slong prec);
 
 /* ----------------------------------------------------------------- modes --
-   Solves the per-mode 2x2 system of SPEC.md for mode n >= 1:
+   Solves the per-mode 2x2 system of docs/definitions.md for mode n >= 1:
    A = A_{n-1}, E = E_n = 2B_{n-1} + A_{n+1}/(2n+3), given xn = x^n.
    Returns CAPMOB_OK, or CAPMOB_ERR_SINGULAR when the determinant ball
    contains zero. */

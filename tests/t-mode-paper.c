@@ -1,4 +1,4 @@
-/* The per-mode system of SPEC.md against the paper's closed forms:
+/* The per-mode system of docs/definitions.md against the paper's closed forms:
    A_n_Shearing, B_n_Shearing (alphaB = 0), A_n_Bending, B_n_Bending
    (alpha = 0), the hard-sphere limit A_n_hardSphere, B_n_hardSphere
    (alpha = inf) and the alphaB -> inf limits, at random complex alpha,

@@ -2,7 +2,7 @@
    For random physical inputs (a, b, h in m, eta, kappaS, kappaB, omega), the
    physical evaluation must equal the dimensionless one at b/a, h/a,
    beta = 6B eta omega h/kappaS, EB = kappaB/(kappaS h^2) (reduced inputs of
-   SPEC.md, an independent route to alpha, alphaB), times the unit factor written
+   docs/definitions.md, an independent route to alpha, alphaB), times the unit factor written
    out here: mu0 = 1/(6 pi eta b) for self and planar-self, 1/(6 pi eta a) for
    pair, 1/(8 pi eta a i omega) for ur, utheta.  For f in Hz the mapping
    alpha = -i kappaS/(3 pi eta f a) is set by hand and summed with

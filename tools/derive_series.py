@@ -3,7 +3,7 @@
 
 Development-time tool (not needed to build or run capmob).  It
 
-  1. solves the per-mode 2x2 system of SPEC.md symbolically for (A_{n-1}, E_n),
+  1. solves the per-mode 2x2 system of docs/definitions.md symbolically for (A_{n-1}, E_n),
   2. checks the solution against the paper's closed forms A_n_Shearing and
      A_n_Bending (aborts if they differ),
   3. forms the general terms of the series capmob sums: the self-mobility

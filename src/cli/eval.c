@@ -1,4 +1,4 @@
-/* capmob eval QUANTITY key=value ... : the point query of SPEC.md. */
+/* capmob eval QUANTITY key=value ... : the point query of docs/definitions.md. */
 
 #include <complex.h>
 #include <math.h>

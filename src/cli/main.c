@@ -27,7 +27,7 @@ _usage(FILE *f)
         "\n"
         "Quantities: self (dmu/mu0), pair (6 pi eta a mu12), ur, utheta (membrane velocity),\n"
         "            planar-self (the planar-membrane reference).\n"
-        "Conventions: SPEC.md; method and proofs: docs/.\n", CAPMOB_VERSION);
+        "Conventions: docs/definitions.md; method and proofs: docs/.\n", CAPMOB_VERSION);
 }
 
 int

@@ -13,7 +13,7 @@ capmob_point_init(capmob_point_t p)
     fmpq_init(p->theta); fmpq_init(p->phase);
     fmpq_init(p->a); fmpq_init(p->eta); fmpq_init(p->kS); fmpq_init(p->kB); fmpq_init(p->freq);
     p->phys = p->freq_is_f = p->over_pi = 0;
-    fmpq_one(p->C);                         /* SPEC default C = 1 */
+    fmpq_one(p->C);                         /* the default C = 1 (docs/definitions.md) */
     p->alpha_inf = p->alphaB_inf = 0;
     p->has_beta = p->has_EB = p->has_betaB = 0;
     p->has_theta = p->theta_pi = p->has_phase = p->phase_pi = 0;

@@ -1,6 +1,6 @@
 /* key=value arguments of the command line, turned into an exact point.
 
-   The rules of SPEC.md: beta alone -> shear only; beta + EB -> both;
+   The rules of docs/definitions.md: beta alone -> shear only; beta + EB -> both;
    betaB alone -> bending only; alpha / alphaB as given.  A quantity given
    twice (alpha with beta, alphaB with EB or betaB, ...) is an error, and so
    is a key the quantity does not use. */
@@ -29,7 +29,7 @@ io_kv_is_physical(const io_kv_t *kv)
     return 0;
 }
 
-/* the keys each quantity uses (SPEC.md: any other key is an error) */
+/* the keys each quantity uses (docs/definitions.md: any other key is an error) */
 int
 io_key_used(int quantity, const char *key)
 {

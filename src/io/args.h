@@ -29,7 +29,7 @@ typedef struct
 io_opts_t;
 
 int io_key_is_known(const char *key);
-/* does the quantity use this key (SPEC.md: any other key is an error) */
+/* does the quantity use this key (docs/definitions.md: any other key is an error) */
 int io_key_used(int quantity, const char *key);
 int io_kv_add(io_kv_t *kv, const char *arg, char *msg, size_t len);
 const char *io_kv_get(const io_kv_t *kv, const char *key);

@@ -1,10 +1,10 @@
-/* The per-mode 2x2 linear system of SPEC.md for (A_{n-1}, E_n).
+/* The per-mode 2x2 linear system of docs/definitions.md for (A_{n-1}, E_n).
 
    Every row is a vector of coefficients of (u, v, x^n, x^{n+2}), u = A_{n-1},
    v = E_n, and means  row . (u, v, x^n, x^{n+2}) = 0.  All rows are scaled by
    d = (2n-1)(2n+3) so that the membrane-free parts are integers.
 
-     X, Y, Z      the projected velocity combinations of SPEC.md,
+     X, Y, Z      the projected velocity combinations of docs/definitions.md,
      L1, L2       the fluid (left-hand) sides of the two traction equations,
      S1, S2       their shear parts (times alpha),
      B1, B2       their bending parts (times alphaB): B1 = nu(nu-2) X and

@@ -4,7 +4,7 @@
    high precision against the certified tables, so that an error in how the
    Arb code is written and an error in the formulas can be told apart.
 
-   Written from SPEC.md directly: for each mode, the two traction equations
+   Written from docs/definitions.md directly: for each mode, the two traction equations
    Eq1, Eq2 in (A_{n-1}, E_n) are solved as they stand (Cramer's rule on the
    2x2 system of Eq1 and Eq2; the Arb code pairs nu Eq1 + Eq2 instead), except
    for the limits, where the equation that carries the infinite parameter is
