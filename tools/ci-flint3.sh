@@ -6,10 +6,20 @@
 # directory whose source is this machine's own Debian archive with only the
 # suite changed (trixie), and unpacked into a prefix: nothing is installed on
 # the system.  .ci/run calls it after the main suite.
-# Usage: tools/ci-flint3.sh [WORK_DIR]   (default: build-flint3 in the checkout)
+# Usage: tools/ci-flint3.sh [WORK_DIR]   (default: a temporary directory,
+# removed at the end).  WORK_DIR must lie outside the checkout: CMake refuses
+# to export a dependency's include directory from inside the source tree.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
-work=${1:-$top/build-flint3}
+if [ $# -ge 1 ]; then
+    work=$(mkdir -p "$1" && cd "$1" && pwd)
+else
+    work=$(mktemp -d)
+    trap 'rm -rf "$work"' EXIT
+fi
+case "$work/" in
+    "$top"/*) echo "ci-flint3: the work directory $work is inside the checkout $top; give one outside it" >&2; exit 2 ;;
+esac
 suite=${CAPMOB_FLINT3_SUITE:-trixie}
 apt_dir=$work/apt
 prefix=$work/prefix
