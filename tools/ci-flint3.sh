@@ -12,7 +12,7 @@
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 if [ $# -ge 1 ]; then
-    work=$(mkdir -p "$1" && cd "$1" && pwd)
+    work=$(realpath -m "$1")                  # checked before anything is made
 else
     work=$(mktemp -d)
     trap 'rm -rf "$work"' EXIT
@@ -20,6 +20,7 @@ fi
 case "$work/" in
     "$top"/*) echo "ci-flint3: the work directory $work is inside the checkout $top; give one outside it" >&2; exit 2 ;;
 esac
+mkdir -p "$work"
 suite=${CAPMOB_FLINT3_SUITE:-trixie}
 apt_dir=$work/apt
 prefix=$work/prefix
