@@ -50,7 +50,7 @@ _grid(char ***vals, int *nvals, const char *kind, const char *spec, char *key,
         {
             if (*nvals >= MAX_POINTS)
                 break;
-            (*vals)[(*nvals)++] = strdup(tok);
+            (*vals)[(*nvals)++] = io_strdup(tok);
         }
         if (*nvals == 0)
             snprintf(msg, len, "option '--list': no values for key '%s'", key);
@@ -103,7 +103,7 @@ _grid(char ***vals, int *nvals, const char *kind, const char *spec, char *key,
             double da = fmpq_get_d(qa), db = fmpq_get_d(qb);
             snprintf(v, sizeof(v), "%.6g", da + (db - da) * k / (n - 1));
         }
-        (*vals)[k] = strdup(v);
+        (*vals)[k] = io_strdup(v);
     }
     ret = 0;
 out:

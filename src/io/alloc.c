@@ -1,6 +1,7 @@
 /* Checked malloc, calloc and realloc (src/io/alloc.h). */
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include "io/alloc.h"
 
 static void
@@ -35,4 +36,11 @@ io_realloc(void *p, size_t size)
     if (q == NULL)
         _out_of_memory(1, size);
     return q;
+}
+
+char *
+io_strdup(const char *s)
+{
+    size_t n = strlen(s) + 1;
+    return memcpy(io_malloc(n), s, n);
 }

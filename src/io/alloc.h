@@ -10,5 +10,6 @@
 void *io_malloc(size_t size);
 void *io_calloc(size_t n, size_t size);
 void *io_realloc(void *p, size_t size);
+char *io_strdup(const char *s);
 
 #endif

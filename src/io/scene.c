@@ -205,7 +205,7 @@ _range_values(parse_ctx_t *c, scene_grid_t *g, int k, const char *key, const cha
         {
             char v[160];
             _range_value(v, sizeof(v), lg, pi_range, qa, qb, a, b, i, count);
-            g->vals[k][i] = strdup(v);
+            g->vals[k][i] = io_strdup(v);
         }
         g->nvals[k] = count;
     }
@@ -238,7 +238,7 @@ _values(parse_ctx_t *c, scene_grid_t *g, int k, const char *key, const char *val
             *sp = ',';                         /* "1 -2" is the complex 1 - 2i */
             memmove(sp + 1, _trim(sp + 1), strlen(_trim(sp + 1)) + 1);
         }
-        g->vals[k][g->nvals[k]++] = strdup(t);
+        g->vals[k][g->nvals[k]++] = io_strdup(t);
         tok = comma ? comma + 1 : NULL;
     }
     if (g->nvals[k] == 0)
