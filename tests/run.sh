@@ -69,6 +69,19 @@ if command -v parallel >/dev/null; then
     echo "tampered" >>"$d/shard2/self.csv"
     "$capmob" merge "$d/shard1" "$d/shard2" "$d/shard3" -o "$d/m4" 2>"$d/err" && bad "merge of a tampered shard" || ok
     grep -q "SHA-256" "$d/err" && ok || bad "merge reports the checksum: $(cat "$d/err")"
+    # a shard whose manifest names a file outside its directory (with a
+    # matching checksum) is refused, and nothing is written there (issue 15)
+    for k in 1 2 3; do cp -r "$d/shard$k" "$d/evil$k"; done
+    mkdir -p "$d/evil_out/deep"
+    cp "$d/evil1/self.csv" "$d/evil_out/stolen.csv"
+    sed -i 's|"file":"self.csv"|"file":"../evil_out/stolen.csv"|' "$d/evil1/manifest.json"
+    "$capmob" merge "$d/evil1" "$d/evil2" "$d/evil3" -o "$d/evil_out/deep/m" 2>"$d/err" \
+        && bad "merge followed a manifest's '../' file name" || ok
+    grep -q "QUANTITY.csv" "$d/err" && [ ! -e "$d/evil_out/deep/m/stolen.csv" ] && ok \
+        || bad "merge's refusal of '../': $(cat "$d/err")"
+    "$capmob" check "$d/evil1" 2>"$d/err" >/dev/null && bad "check followed a manifest's '../' file name" || ok
+    "$capmob" merge "$d/shard1" "$d/shard1" "$d/shard3" -o "$d/m5" 2>"$d/err" && bad "merge of a shard given twice" || ok
+    grep -q "both shard 1" "$d/err" && ok || bad "merge names the doubled shard: $(cat "$d/err")"
 else
     bad "GNU parallel is not installed (tools/install-deps.sh --test installs it)"
 fi
@@ -106,6 +119,14 @@ printf '[scene]\nquantities = self\n\0\001binary' >"$d/bin.ini"
 "$capmob" run "$d/nonexistent.ini" -o "$d/x" 2>/dev/null && bad "missing scene accepted" || ok
 "$capmob" run "$d/s.ini" -o "$d/x" --jobs 0 2>/dev/null && bad "--jobs 0 accepted" || ok
 "$capmob" run "$d/s.ini" -o "$d/x" --shard 4/3 2>/dev/null && bad "--shard 4/3 accepted" || ok
+# an empty output directory is an error (it wrote /self.csv, /manifest.json)
+"$capmob" run "$d/s.ini" -o "" 2>"$d/err" && bad "-o '' accepted" || { grep -q "empty" "$d/err" && ok || bad "-o '': $(cat "$d/err")"; }
+# a directory or a FIFO as the scene: said as such, not "over 1 MiB"
+"$capmob" run "$d" -o "$d/x" 2>"$d/err" && bad "a directory accepted as a scene" \
+    || { grep -q "a directory" "$d/err" && ok || bad "directory as scene: $(cat "$d/err")"; }
+mkfifo "$d/fifo.ini"
+"$capmob" run "$d/fifo.ini" -o "$d/x" 2>"$d/err" && bad "a FIFO accepted as a scene" \
+    || { grep -q "not a regular file" "$d/err" && ok || bad "FIFO as scene: $(cat "$d/err")"; }
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

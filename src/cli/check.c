@@ -13,6 +13,7 @@
 #include "cli/pool.h"
 #include "io/ball.h"
 #include "io/csv.h"
+#include "io/manifest.h"
 #include "io/output.h"
 #include "io/scene.h"
 
@@ -218,6 +219,10 @@ _check_table(json_object *e, const scene_t *s, const check_args_t *a, char *msg,
     if (!json_object_object_get_ex(e, "file", &f) || !json_object_object_get_ex(e, "sha256", &h)
         || !json_object_object_get_ex(e, "quantity", &qn))
         return snprintf(msg, len, "%s/manifest.json: a table entry lacks file, sha256 or quantity", a->dir), -1;
+    if (!io_manifest_table_name_ok(json_object_get_string(f), json_object_get_string(qn)))
+        return snprintf(msg, len, "%s/manifest.json: a table names the file '%s', not QUANTITY.csv for its "
+                        "quantity (a manifest may not point outside its directory)", a->dir,
+                        json_object_get_string(f)), -1;
     snprintf(path, sizeof(path), "%s/%s", a->dir, json_object_get_string(f));
     if ((data = out_read_file(path, &dl, msg, len)) == NULL)
         return -1;

@@ -43,7 +43,7 @@ _merge_args(merge_t *M, int argc, char **argv, char *msg, size_t len)
         }
         if (!strcmp(argv[i], "-o"))
         {
-            if (i + 1 >= argc)
+            if (i + 1 >= argc || argv[i + 1][0] == '\0')
                 return snprintf(msg, len, "option '-o' needs a directory"), -1;
             M->out = argv[++i];
         }
@@ -153,6 +153,10 @@ _merge_table(json_object **entry, const merge_t *M, size_t t, char *msg, size_t 
     json_object_object_get_ex(M->man[M->order[0]], "tables", &tl0);
     e0 = json_object_array_get_idx(tl0, t);
     file = io_json_str(e0, "file");
+    if (!io_manifest_table_name_ok(file, io_json_str(e0, "quantity")))
+        return snprintf(msg, len, "%s/manifest.json: table %zu names the file '%s', not QUANTITY.csv "
+                        "for its quantity (a manifest may not point outside its directory)",
+                        M->dir[M->order[0]], t + 1, file), -1;
     for (k = 0; k < M->n; k++)
     {
         json_object *tl, *e;

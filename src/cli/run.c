@@ -172,7 +172,11 @@ static int
 _run_value_option(run_args_t *a, const char *opt, const char *v, char *msg, size_t len)
 {
     if (!strcmp(opt, "-o"))
+    {
+        if (*v == '\0')
+            return snprintf(msg, len, "option '-o': the output directory is empty"), -1;
         a->dir = v;
+    }
     else if (!strcmp(opt, "--jobs"))
     {
         char *end;

@@ -44,3 +44,13 @@ io_json_write(const char *path, json_object *o, char *msg, size_t len)
     free(withnl);
     return r;
 }
+
+int
+io_manifest_table_name_ok(const char *file, const char *quantity)
+{
+    char want[64];
+    if (capmob_quantity_from_name(quantity) < 0)
+        return 0;
+    snprintf(want, sizeof(want), "%s.csv", quantity);
+    return !strcmp(file, want);
+}

@@ -9,6 +9,10 @@
 json_object *io_manifest_libraries(void);
 /* the string at key, or "" when it is missing */
 const char *io_json_str(json_object *o, const char *key);
+/* 1 when a manifest's table file is the plain name QUANTITY.csv of its
+   (known) quantity: no directory part, no "..", so that a manifest cannot
+   make merge or check read or write outside its directory */
+int io_manifest_table_name_ok(const char *file, const char *quantity);
 /* o as pretty JSON plus a newline, written atomically; 0 or -1 with a message */
 int io_json_write(const char *path, json_object *o, char *msg, size_t len);
 

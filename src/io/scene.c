@@ -16,6 +16,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <ini.h>
 #include "io/alloc.h"
 #include "io/scene.h"
@@ -353,11 +354,17 @@ int
 scene_read(scene_t *s, const char *path, char *msg, size_t len)
 {
     FILE *fp;
+    struct stat st;
     long size;
     char *text;
     int r;
 
     memset(s, 0, sizeof(*s));
+    if (stat(path, &st) != 0)
+        return snprintf(msg, len, "%s: cannot open the scene file", path), -1;
+    if (!S_ISREG(st.st_mode))
+        return snprintf(msg, len, "%s: not a scene file (%s)", path,
+                        S_ISDIR(st.st_mode) ? "a directory" : "not a regular file"), -1;
     fp = fopen(path, "rb");
     if (fp == NULL)
         return snprintf(msg, len, "%s: cannot open the scene file", path), -1;
