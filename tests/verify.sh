@@ -27,6 +27,9 @@ expect 0 "$dir/ref.csv" "$dir/copy.csv"
 expect 0 "$dir/ref.csv" "$dir/copy.csv" --max-ulps 0.5          # correctly rounded: within half an ulp
 (head -1 "$dir/copy.csv"; tail -n +2 "$dir/copy.csv" | tac) >"$dir/reordered.csv"
 expect 0 "$dir/ref.csv" "$dir/reordered.csv"
+# a spreadsheet's export: a UTF-8 byte order mark and CRLF line ends (issue 15)
+printf '\357\273\277' >"$dir/bom.csv"; sed 's/$/\r/' "$dir/copy.csv" >>"$dir/bom.csv"
+expect 0 "$dir/ref.csv" "$dir/bom.csv"
 sed 's|^1/10,1/5,|0.1,0.2,|' "$dir/copy.csv" >"$dir/decimal.csv"  # the same inputs, as decimals
 expect 0 "$dir/ref.csv" "$dir/decimal.csv"
 awk -F, 'NR == 1 { print; next } { printf "%s,%s,%s,%s,%s,%a,%a\n", $1, $2, $3, $4, $5, $6, $7 }' "$dir/copy.csv" \

@@ -89,6 +89,8 @@ csv_read(csv_table_t *t, const char *path, char *msg, size_t len)
         return snprintf(msg, len, "%s: not a text file (it has NUL bytes)", path), -1;
     }
     p = data;
+    if (!strncmp(p, "\xef\xbb\xbf", 3))
+        p += 3;                               /* a UTF-8 byte order mark (spreadsheets write one) */
     if (*p == '\0')
     {
         free(data);
