@@ -113,6 +113,14 @@ refuse_scene "bad.ini:6: key 'quantities' is given twice" "$hdr" "quantities = s
 refuse_scene "bad.ini:3: key 'digits'" "$hdr" "quantities = self" "digits = many"
 refuse_scene "bad.ini:4: not of the form" "$hdr" "quantities = self" "[grid]" "this line has no equals sign"
 refuse_scene "'theta'" "$hdr" "quantities = ur" "[grid]" "h = 1/5" "beta = 1"
+# nothing cut silently (issue 15): a line past inih's buffer (its tail had
+# become a live "C = 1000"), a value past 127 characters (computed as 0.1),
+# a range whose values would be cut (rows 100 times too large)
+long=$(printf '%0210d' 0)
+refuse_scene "bad.ini:3: the line has 220 characters" "$hdr" "quantities = self" ";$long C = 1000" "[grid]" "b = 1/10" "h = 1/5" "beta = 1"
+refuse_scene "bad.ini:4: key 'b': a value of more than 127" "$hdr" "quantities = self" "[grid]" "b = 0.1$(printf '%0150d' 0)1" "h = 1/5" "beta = 1"
+refuse_scene "bad.ini:5: key 'h': the range" "$hdr" "quantities = self" "[grid]" "b = 1/10" \
+    "h = lin 1/3 1234567890123456789012345678901234567890123456789012345678901234567890/123456789012345678901234567890123456789012345678901234567 7" "beta = 1"
 printf '[scene]\nquantities = self\n\0\001binary' >"$d/bin.ini"
 "$capmob" run "$d/bin.ini" -o "$d/binout" 2>"$d/err" && bad "binary scene accepted" \
     || { grep -q "not a text file" "$d/err" && [ ! -e "$d/binout" ] && ok || bad "binary scene: $(cat "$d/err")"; }

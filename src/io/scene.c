@@ -41,14 +41,29 @@ typedef struct
 }
 parse_ctx_t;
 
-/* the line-counting reader: one line per call, as fgets */
+static int _fail(parse_ctx_t *c, const char *fmt, const char *a, const char *b);
+
+/* the line-counting reader: one line per call, as fgets.  inih takes lines
+   of at most num - 1 bytes and would parse the rest of a longer line as a
+   line of its own (a long comment ending in "C = 1000" would set C): a line
+   that does not fit is refused, with its number and length. */
 static char *
 _reader(char *str, int num, void *stream)
 {
     parse_ctx_t *c = stream;
+    size_t l = strcspn(c->text + c->pos, "\n");
     int k = 0;
-    if (c->text[c->pos] == '\0')
+    if (c->text[c->pos] == '\0' || c->failed)
         return NULL;
+    if (l + 1 > (size_t) num - 1)
+    {
+        char a[32], b[32];
+        c->line++;
+        snprintf(a, sizeof(a), "%zu", l);
+        snprintf(b, sizeof(b), "%d", num - 2);
+        _fail(c, "the line has %s characters, more than the %s a scene line may have", a, b);
+        return NULL;
+    }
     while (k < num - 1 && c->text[c->pos] != '\0')
     {
         char ch = c->text[c->pos++];
@@ -202,13 +217,16 @@ _range_values(parse_ctx_t *c, scene_grid_t *g, int k, const char *key, const cha
     if (ok)
     {
         g->vals[k] = io_malloc(count * sizeof(char *));
-        for (i = 0; i < count; i++)
+        for (i = 0; i < count && ok; i++)
         {
-            char v[160];
+            char v[256];                      /* longer than any value kept: a cut one is seen */
             _range_value(v, sizeof(v), lg, pi_range, qa, qb, a, b, i, count);
-            g->vals[k][i] = io_strdup(v);
+            if (strlen(v) > SCENE_MAX_VALUE)
+                ok = _fail(c, "key '%s': the range '%s' makes values of more than " SCENE_MAX_VALUE_STR
+                           " characters (write its end points with smaller numbers)", key, value);
+            else
+                g->vals[k][g->nvals[k]++] = io_strdup(v);
         }
-        g->nvals[k] = count;
     }
     fmpq_clear(qa); fmpq_clear(qb);
     return ok;
@@ -234,6 +252,8 @@ _values(parse_ctx_t *c, scene_grid_t *g, int k, const char *key, const char *val
         t = _trim(tok);
         if (*t == '\0')
             return _fail(c, "key '%s': an empty value in the list '%s'", key, value);
+        if (strlen(t) > SCENE_MAX_VALUE)
+            return _fail(c, "key '%s': a value of more than " SCENE_MAX_VALUE_STR " characters: '%s'", key, t);
         if ((!strcmp(key, "alpha") || !strcmp(key, "alphaB")) && (sp = strchr(t, ' ')) != NULL)
         {
             *sp = ',';                         /* "1 -2" is the complex 1 - 2i */

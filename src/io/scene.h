@@ -9,6 +9,9 @@
 #define SCENE_MAX_KEYS 16
 #define SCENE_MAX_GRIDS 16
 #define SCENE_MAX_COLS 24
+/* the longest value a grid may hold (refused beyond, never cut) */
+#define SCENE_MAX_VALUE 127
+#define SCENE_MAX_VALUE_STR "127"
 
 /* one grid: keys with their value lists, the last key varying fastest */
 typedef struct
