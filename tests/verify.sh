@@ -54,5 +54,25 @@ printf 'a,b\n1\n' >"$dir/ragged.csv"
 expect 2 "$dir/ref.csv" "$dir/ragged.csv"
 expect 2 "$dir/copy.csv" "$dir/copy.csv"                          # not a certified table
 expect 2 "$dir/ref.csv" "$dir/copy.csv" --rel-tol -1
+# nothing fools it (issue 14): a reference that is not certified (an estimating
+# engine's table passed without a word), a reference cell that is not a number
+# (a stale value from the row before was used), a column twice (the first was
+# read), header-only files (PASS), a candidate cell that is text
+sed '1!s/,1,direct$/,0,direct/' "$dir/ref.csv" >"$dir/uncert.csv"
+expect 2 "$dir/uncert.csv" "$dir/copy.csv"
+grep -q "not certified" "$dir/out" && ok || bad "uncertified reference: $(cat "$dir/out")"
+expect 0 "$dir/uncert.csv" "$dir/copy.csv" --allow-uncertified
+awk -F, 'BEGIN { OFS = "," } NR == 3 { $6 = "abc" } { print }' "$dir/ref.csv" >"$dir/refabc.csv"
+expect 2 "$dir/refabc.csv" "$dir/copy.csv"
+grep -q "row 3, column 're': 'abc'" "$dir/out" && ok || bad "reference cell named: $(cat "$dir/out")"
+awk -F, 'NR == 1 { print $0 ",re"; next } { print $0 ",12345" }' "$dir/copy.csv" >"$dir/twore.csv"
+expect 2 "$dir/ref.csv" "$dir/twore.csv"
+grep -q "appears twice" "$dir/out" && ok || bad "a column twice: $(cat "$dir/out")"
+head -1 "$dir/ref.csv" >"$dir/ref0.csv"; head -1 "$dir/copy.csv" >"$dir/copy0.csv"
+expect 2 "$dir/ref0.csv" "$dir/copy0.csv"
+awk -F, 'BEGIN { OFS = "," } NR == 2 { $6 = "abc" } { print }' "$dir/copy.csv" >"$dir/candabc.csv"
+expect 2 "$dir/ref.csv" "$dir/candabc.csv"
+awk -F, 'BEGIN { OFS = "," } NR == 2 { $6 = "nan" } { print }' "$dir/copy.csv" >"$dir/candnan.csv"
+expect 1 "$dir/ref.csv" "$dir/candnan.csv"
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

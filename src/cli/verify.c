@@ -113,13 +113,17 @@ _usage(FILE *f)
 {
     fprintf(f,
         "usage: capmob verify REFERENCE.csv CANDIDATE.csv [--rel-tol X] [--abs-tol X] [--max-ulps U]\n"
-        "                     [--declined-ok]\n"
+        "                     [--declined-ok] [--allow-uncertified]\n"
         "  REFERENCE: a certified table (capmob run or sweep): inputs, then re,re_rad,im,im_rad,...\n"
         "  CANDIDATE: any CSV with the same input columns and columns re, im (decimal or %%a)\n"
         "  passes when every value is within max(abs_tol, rel_tol |z|) of the exact value\n"
         "  (default rel_tol 1e-12) and, with --max-ulps, within U ulps; exit 1 otherwise.\n"
         "  --declined-ok: a value whose own estimate (the candidate's re_rad, im_rad) is above\n"
-        "  the tolerance is declined, not failed, if that estimate covers its actual error.\n");
+        "  the tolerance is declined, not failed, if that estimate covers its actual error.\n"
+        "  --allow-uncertified: accept a reference whose rows are not certified (certified = 0,\n"
+        "  written by --engine mpfr or double); refused otherwise.\n"
+        "  Exit 2 for a malformed file: an empty table, a column twice, a reference cell that\n"
+        "  is not a number, a candidate cell that is not a number (nan and inf are values, and fail).\n");
 }
 
 static const char *vname[2] = { "re", "im" }, *rname[2] = { "re_rad", "im_rad" };
@@ -130,7 +134,7 @@ typedef struct
     const char *rpath, *cpath;
     fmpq_t rel_tol, abs_tol;
     double max_ulps;            /* < 0: not limited */
-    int declined_ok;
+    int declined_ok, allow_uncertified;
     csv_table_t ref, cand;
     long icols_r[64], icols_c[64], vr[2], vrad[2], vc[2], vcr[2];
     size_t nin;
@@ -209,6 +213,8 @@ _verify_args(verify_t *V, int argc, char **argv, char *msg, size_t len)
         }
         else if (!strcmp(a, "--declined-ok"))
             V->declined_ok = 1;
+        else if (!strcmp(a, "--allow-uncertified"))
+            V->allow_uncertified = 1;
         else if (a[0] == '-' && a[1] == '-')
             return snprintf(msg, len, "unknown option '%s'", a), -1;
         else if (V->rpath == NULL)
@@ -252,6 +258,60 @@ _verify_layout(verify_t *V, char *msg, size_t len)
         V->nin++;
     }
     return 0;
+}
+
+/* A table either file holds: some rows, and no column name twice (a second
+   `re` would be ignored). */
+static int
+_verify_shape(const csv_table_t *t, const char *path, char *msg, size_t len)
+{
+    size_t a, b;
+    if (t->nrows == 0)
+        return snprintf(msg, len, "%s: no rows (only a header): nothing to verify", path), -1;
+    for (a = 0; a < t->ncols; a++)
+        for (b = a + 1; b < t->ncols; b++)
+            if (!strcmp(t->header[a], t->header[b]))
+                return snprintf(msg, len, "%s: the column '%s' appears twice (columns %zu and %zu)", path,
+                                t->header[a], a + 1, b + 1), -1;
+    return 0;
+}
+
+/* every reference value and radius a number, every row certified (unless
+   --allow-uncertified); every candidate value a number or a non-finite
+   double (nan, inf: a value, which then fails), not text */
+static int
+_verify_cells(const verify_t *V, char *msg, size_t len)
+{
+    long cert = csv_column(&V->ref, "certified");
+    arb_t x;
+    size_t i;
+    int j, bad = 0;
+    arb_init(x);
+    for (i = 0; i < V->ref.nrows && !bad; i++)
+    {
+        for (j = 0; j < 4 && !bad; j++)
+        {
+            long c = j < 2 ? V->vr[j] : V->vrad[j - 2];
+            if (!io_parse_number(x, NULL, V->ref.cell[i][c], 1, V->prec))
+                bad = snprintf(msg, len, "%s: row %zu, column '%s': '%s' is not a number", V->rpath, i + 2,
+                               V->ref.header[c], V->ref.cell[i][c]) > 0;
+        }
+        if (!bad && cert >= 0 && strcmp(V->ref.cell[i][cert], "1") && !V->allow_uncertified)
+            bad = snprintf(msg, len, "%s: row %zu is not certified (certified = %s: an estimating engine's "
+                           "table); use --allow-uncertified to compare with it anyway", V->rpath, i + 2,
+                           V->ref.cell[i][cert]) > 0;
+    }
+    for (i = 0; i < V->cand.nrows && !bad; i++)
+        for (j = 0; j < 2 && !bad; j++)
+        {
+            const char *s = V->cand.cell[i][V->vc[j]];
+            char *end;
+            if (!io_parse_number(x, NULL, s, 1, V->prec) && (strtod(s, &end), *s == '\0' || *end != '\0'))
+                bad = snprintf(msg, len, "%s: row %zu, column '%s': '%s' is not a number", V->cpath, i + 2,
+                               vname[j], s) > 0;
+        }
+    arb_clear(x);
+    return bad ? -1 : 0;
 }
 
 /* the reference rows sorted by their canonical inputs, for the join */
@@ -495,7 +555,8 @@ cmd_verify(int argc, char **argv)
         goto done;
     }
     if (csv_read(&V.ref, V.rpath, msg, sizeof(msg)) || csv_read(&V.cand, V.cpath, msg, sizeof(msg))
-        || _verify_layout(&V, msg, sizeof(msg)) != 0)
+        || _verify_shape(&V.ref, V.rpath, msg, sizeof(msg)) != 0 || _verify_shape(&V.cand, V.cpath, msg, sizeof(msg)) != 0
+        || _verify_layout(&V, msg, sizeof(msg)) != 0 || _verify_cells(&V, msg, sizeof(msg)) != 0)
         goto error;
     printf("capmob verify: %s against %s\n", V.cpath, V.rpath);
     _verify_keys(&V);
