@@ -92,7 +92,7 @@ endif()
 
 # --- library and tool ----------------------------------------------------
 # One folder per module (docs/architecture.md); dependencies point one way:
-# cli -> io -> library;  eval -> series -> modes -> core;  eval -> planar -> core;
+# cli -> io -> library;  text -> eval -> series -> modes -> core;  eval -> planar -> core;
 # double -> series (tables) -> core;  mpfr -> core.
 set(CAPMOB_CORE   src/core/point.c src/core/tol.c src/core/physical.c src/core/parse_number.c
                   src/core/format.c src/core/version.c)
@@ -104,6 +104,7 @@ set(CAPMOB_EVAL   src/eval/eval.c src/eval/peaks.c src/eval/term_count.c)
 set(CAPMOB_MPFR   src/mpfr/engine.c)
 set(CAPMOB_DOUBLE src/double/engine.c src/double/em.c src/double/planar_tail.c
                   src/double/expint.c)
+set(CAPMOB_TEXT   src/text/args.c src/text/row.c src/text/api.c)
 # capmob_config.h: the version and the FLINT shape, for capmob.h
 configure_file(include/capmob_config.h.in ${CMAKE_BINARY_DIR}/include/capmob_config.h @ONLY)
 
@@ -111,7 +112,7 @@ configure_file(include/capmob_config.h.in ${CMAKE_BINARY_DIR}/include/capmob_con
 # (the tool and the tests, which also call internal functions) and a shared
 # one (installed as libcapmob.so beside libcapmob.a).
 add_library(capmob_objects OBJECT ${CAPMOB_CORE} ${CAPMOB_MODES} ${CAPMOB_SERIES} ${CAPMOB_PLANAR}
-            ${CAPMOB_EVAL} ${CAPMOB_MPFR} ${CAPMOB_DOUBLE})
+            ${CAPMOB_EVAL} ${CAPMOB_MPFR} ${CAPMOB_DOUBLE} ${CAPMOB_TEXT})
 set_target_properties(capmob_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # the closed-form tail's complex products and transforms see finite values only
 # (its result is checked with isfinite): no C99 Annex G inf/nan recovery
@@ -140,7 +141,7 @@ set_target_properties(capmob_shared PROPERTIES OUTPUT_NAME capmob EXPORT_NAME ca
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
                       INSTALL_RPATH_USE_LINK_PATH TRUE)
 
-set(CAPMOB_IO  src/io/alloc.c src/io/args.c src/io/ball.c src/io/manifest.c src/io/csv.c src/io/scene.c src/io/output.c)
+set(CAPMOB_IO  src/io/alloc.c src/io/ball.c src/io/manifest.c src/io/csv.c src/io/scene.c src/io/output.c)
 set(CAPMOB_CLI src/cli/main.c src/cli/eval.c src/cli/sweep.c src/cli/bench.c src/cli/terms.c
                src/cli/peaks.c src/cli/verify.c src/cli/run.c src/cli/merge.c src/cli/pool.c src/cli/check.c src/cli/stability.c
                src/cli/planar_study.c src/cli/report.c)

@@ -242,6 +242,20 @@ int capmob_d_eval(capmob_d_result_t *res, int quantity, const capmob_point_t p);
 int capmob_d_self(capmob_d_result_t *res, double b, double h, double C, double alpha_re, double alpha_im,
                   double alphaB_re, double alphaB_im);
 
+/* The point query as text, for other languages (Python's ctypes, Fortran's
+   iso_c_binding): quantity is a name ("self", "pair", "ur", "utheta",
+   "planar-self"); keys the point as capmob eval takes it, blank-separated
+   key=value words ("b=1/10 h=1/5 beta=1"); options, which may be NULL, its
+   options ("--digits 30 --engine arb").  On success *header and *row are the
+   CSV header and the row of capmob eval, without newlines, and CAPMOB_OK is
+   returned.  Otherwise *error says why and the status is returned:
+   CAPMOB_ERR_INPUT for bad input (the message names the key or option), the
+   evaluation's status when the tolerance is not met.  Free each non-NULL
+   string with capmob_free. */
+int capmob_eval_text(char **header, char **row, char **error, const char *quantity, const char *keys,
+                     const char *options);
+void capmob_free(void *ptr);
+
 /* How self, ur and utheta are summed: the direct series with a
    proved tail bound (docs/tail-bound.md), or the first terms and the rest in
    closed form by partial fractions and Lerch transcendents

@@ -26,7 +26,7 @@ gccinc=$(gcc -print-file-name=include 2>/dev/null || true)
 [ -n "$gccinc" ] && inc="$inc -idirafter $gccinc"
 gcclib=$(dirname "$(gcc -print-file-name=libquadmath.so 2>/dev/null)" 2>/dev/null || true)
 # the library and the io module (the targets call the scene and argument parsers)
-libsrc=$(ls "$src"/src/{core,modes,series,planar,eval,mpfr,double,io}/*.c)
+libsrc=$(ls "$src"/src/{core,modes,series,planar,eval,mpfr,double,text,io}/*.c)
 libs="-lflint-arb -lflint -lmpc -lmpfr -lgmp -linih -ljson-c -lnettle -lpthread -lquadmath -lm"
 [ -e /usr/include/flint/arb.h ] && libs="-lflint -lmpc -lmpfr -lgmp -linih -ljson-c -lnettle -lpthread -lquadmath -lm"
 pass=0 fail=0

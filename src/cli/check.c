@@ -56,7 +56,7 @@ _stored_row(scene_row_t *r, const check_job_t *j, size_t i)
 
 /* the recomputed row overlaps the stored balls */
 static int
-_row_agrees(const check_job_t *j, size_t i, const cli_row_t *row, char *msg, size_t len)
+_row_agrees(const check_job_t *j, size_t i, const text_row_t *row, char *msg, size_t len)
 {
     arb_t a, b;
     int good;
@@ -81,7 +81,7 @@ _check_item(void *ctx, size_t k)
     size_t i = k * j->every;
     scene_row_t r;
     capmob_point_t p;
-    cli_row_t row;
+    text_row_t row;
     char msg[256];
     int good = 0, parsed;
 
@@ -98,10 +98,10 @@ _check_item(void *ctx, size_t k)
         pthread_mutex_unlock(&j->lock);
         return;
     }
-    if (parsed && cli_eval_point(&row, j->quantity, p, &j->s->opts) == CAPMOB_OK)
+    if (parsed && text_eval_point(&row, j->quantity, p, &j->s->opts) == CAPMOB_OK)
     {
         good = _row_agrees(j, i, &row, msg, sizeof(msg));
-        cli_row_clear(&row);
+        text_row_clear(&row);
     }
     capmob_point_clear(p);
     pthread_mutex_lock(&j->lock);

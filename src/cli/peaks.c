@@ -64,7 +64,7 @@ _peaks(const capmob_point_t p, const fmpq_t bmin, const fmpq_t bmax, slong digit
 int
 cmd_peaks(int argc, char **argv)
 {
-    io_kv_t kv;
+    text_kv_t kv;
     capmob_point_t p;
     fmpq_t bmin, bmax, one;
     char msg[320], m[200];
@@ -116,7 +116,7 @@ cmd_peaks(int argc, char **argv)
             }
             i++;
         }
-        else if (io_kv_add(&kv, argv[i], msg, sizeof(msg)) != 0)
+        else if (text_kv_add(&kv, argv[i], msg, sizeof(msg)) != 0)
             goto error;
     }
     if (fmpq_cmp(bmin, bmax) >= 0)
@@ -149,14 +149,14 @@ cmd_peaks(int argc, char **argv)
     }
     /* a beta is needed by the key rules; it is ignored for the scan */
     {
-        io_kv_t kk = kv;
-        if (io_kv_get(&kv, "beta") != NULL)
+        text_kv_t kk = kv;
+        if (text_kv_get(&kv, "beta") != NULL)
         {
             snprintf(msg, sizeof(msg), "key 'beta' is what 'peaks' scans: give --beta-min/--beta-max instead");
             goto error;
         }
-        if (io_kv_add(&kk, "beta=1", msg, sizeof(msg)) != 0
-            || io_point_from_kv(p, &kk, CAPMOB_SELF, msg, sizeof(msg)) != 0)
+        if (text_kv_add(&kk, "beta=1", msg, sizeof(msg)) != 0
+            || text_point_from_kv(p, &kk, CAPMOB_SELF, msg, sizeof(msg)) != 0)
             goto error;
         if (!p->has_beta)
         {

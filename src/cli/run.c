@@ -68,7 +68,7 @@ job_t;
 
 /* a row's CSV line: the input values, then the computed columns */
 static char *
-_format_row(const job_t *j, size_t i, const cli_row_t *row)
+_format_row(const job_t *j, size_t i, const text_row_t *row)
 {
     char vals[SCENE_MAX_COLS][128], *buf;
     size_t len = 64, used = 0;
@@ -91,7 +91,7 @@ _format_row(const job_t *j, size_t i, const cli_row_t *row)
 
 /* the outcome of row i of job j */
 static void
-_store(job_t *j, size_t i, int status, const cli_row_t *row)
+_store(job_t *j, size_t i, int status, const text_row_t *row)
 {
     j->status[i - j->lo] = status;
     snprintf(j->reason[i - j->lo], 256, "%s", row->reason);
@@ -106,7 +106,7 @@ _job_item(void *ctx, size_t k)
     job_t *j = ctx;
     size_t i = j->lo + k;
     capmob_point_t p;
-    cli_row_t row, rt;
+    text_row_t row, rt;
     char msg[256];
     int st;
 
@@ -123,21 +123,21 @@ _job_item(void *ctx, size_t k)
         /* U_r and U_theta at the same point: one sum for both */
         job_t *u = j->twin_job;
         size_t t = (size_t) j->twin[k];
-        st = cli_eval_deformation(&row, &rt, p, &j->s->opts);
+        st = text_eval_deformation(&row, &rt, p, &j->s->opts);
         _store(j, i, st, &row);
         _store(u, t, st, &rt);
         u->filled[t - u->lo] = 1;
-        cli_row_clear(&row);
-        cli_row_clear(&rt);
+        text_row_clear(&row);
+        text_row_clear(&rt);
     }
     else
     {
-        st = cli_eval_point(&row, j->quantity, p, &j->s->opts);
+        st = text_eval_point(&row, j->quantity, p, &j->s->opts);
         /* the estimating engines are judged by capmob verify, not by the scene's tolerance */
         if (j->s->opts.engine != CAPMOB_ENGINE_ARB && st == CAPMOB_DECLINED)
             st = CAPMOB_OK;
         _store(j, i, st, &row);
-        cli_row_clear(&row);
+        text_row_clear(&row);
     }
     capmob_point_clear(p);
 }
@@ -356,7 +356,7 @@ _run_collect(job_t *j, const char *scene_path, char *msg, size_t len)
                             j->lo + r + 1, j->reason[r]), 1;
     for (k = 0; k < j->ncols; k++)
         hl += snprintf(head + hl, sizeof(head) - hl, "%s,", j->cols[k]);
-    snprintf(head + hl, sizeof(head) - hl, "%s%s\n", RUN_HEADER, cli_row_extra_header(j->quantity, j->physical));
+    snprintf(head + hl, sizeof(head) - hl, "%s%s\n", RUN_HEADER, text_row_extra_header(j->quantity, j->physical));
     cap = strlen(head) + 1;
     for (r = 0; r < n; r++)
         cap += strlen(j->lines[r]);

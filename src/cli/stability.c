@@ -53,7 +53,7 @@ cmd_stability(int argc, char **argv)
         for (i = 0; i < n; i++)
         {
             capmob_point_t p;
-            cli_row_t row;
+            text_row_t row;
             char in[512] = "";
             size_t used = 0;
             double acc, dbl_err = 0, mp_err = 0;
@@ -65,7 +65,7 @@ cmd_stability(int argc, char **argv)
                     used += snprintf(in + used, sizeof(in) - used, "%s%s=%s", used ? " " : "", cols[k], vals[k]);
             capmob_point_init(p);
             scene_row_point(p, rows + i, s.quantity[q], &s, msg, sizeof(msg));
-            cli_eval_point(&row, s.quantity[q], p, &s.opts);
+            text_eval_point(&row, s.quantity[q], p, &s.opts);
             /* the MPFR engine sums directly; the double engine has closed
                forms near the planar limit for self, ur and utheta */
             out_of_reach = cli_direct_terms(p, s.quantity[q], s.opts.digits) > CLI_DIRECT_TERMS_MAX;
@@ -122,7 +122,7 @@ cmd_stability(int argc, char **argv)
                        in, strtod(row.re, NULL), strtod(row.im, NULL), terms, (long) row.prec, acc,
                        row.prec - acc, row.seconds, engines, row.status == CAPMOB_OK ? "" : " FAILED |");
             }
-            cli_row_clear(&row);
+            text_row_clear(&row);
             capmob_point_clear(p);
         }
         free(rows);

@@ -34,7 +34,7 @@ _grid(char ***vals, int *nvals, const char *kind, const char *spec, char *key,
     }
     memcpy(key, spec, eq - spec);
     key[eq - spec] = '\0';
-    if (!io_key_is_known(key))
+    if (!text_key_is_known(key))
     {
         snprintf(msg, len, "option '--%s': unknown key '%s'", kind, key);
         return -1;
@@ -114,12 +114,12 @@ out:
 /* Everything one sweep reads and computes. */
 typedef struct
 {
-    io_kv_t kv;                 /* the fixed keys */
-    io_opts_t o;
+    text_kv_t kv;                 /* the fixed keys */
+    text_opts_t o;
     int quantity;
     char key[32], **vals;       /* the swept key and its values */
     int nvals;
-    cli_row_t *rows;
+    text_row_t *rows;
     int nrows;                  /* rows computed (and to be cleared) */
 }
 sweep_t;
@@ -140,7 +140,7 @@ static int
 _sweep_args(sweep_t *S, int argc, char **argv, char *msg, size_t len)
 {
     int i;
-    if ((S->quantity = io_quantity(argv[2], msg, len)) < 0)
+    if ((S->quantity = text_quantity(argv[2], msg, len)) < 0)
         return -1;
     for (i = 3; i < argc; i++)
     {
@@ -156,13 +156,13 @@ _sweep_args(sweep_t *S, int argc, char **argv, char *msg, size_t len)
             i++;
             continue;
         }
-        r = io_opts_parse_argv(&S->o, argc, argv, &i, msg, len);
-        if (r < 0 || (r == 1 && io_kv_add(&S->kv, argv[i], msg, len) != 0))
+        r = text_opts_parse_argv(&S->o, argc, argv, &i, msg, len);
+        if (r < 0 || (r == 1 && text_kv_add(&S->kv, argv[i], msg, len) != 0))
             return -1;
     }
     if (S->vals == NULL)
         return snprintf(msg, len, "missing --log, --lin or --list: nothing to sweep"), -1;
-    if (io_kv_get(&S->kv, S->key) != NULL)
+    if (text_kv_get(&S->kv, S->key) != NULL)
         return snprintf(msg, len, "key '%s' is both fixed and swept", S->key), -1;
     return 0;
 }
@@ -171,10 +171,10 @@ _sweep_args(sweep_t *S, int argc, char **argv, char *msg, size_t len)
 static int
 _sweep_point(capmob_point_t p, const sweep_t *S, int k, char *msg, size_t len)
 {
-    io_kv_t kk = S->kv;
+    text_kv_t kk = S->kv;
     char arg[128];
     snprintf(arg, sizeof(arg), "%s=%s", S->key, S->vals[k]);
-    return io_kv_add(&kk, arg, msg, len) || io_point_from_kv(p, &kk, S->quantity, msg, len) ? -1 : 0;
+    return text_kv_add(&kk, arg, msg, len) || text_point_from_kv(p, &kk, S->quantity, msg, len) ? -1 : 0;
 }
 
 /* every point, checked before any is computed */
@@ -199,13 +199,13 @@ _sweep_compute(sweep_t *S, char *msg, size_t len)
 {
     int k, progress = isatty(2);
     double started = (double) clock() / CLOCKS_PER_SEC;
-    S->rows = io_calloc(S->nvals, sizeof(cli_row_t));
+    S->rows = io_calloc(S->nvals, sizeof(text_row_t));
     for (k = 0; k < S->nvals; k++)
     {
         capmob_point_t p;
         capmob_point_init(p);
         _sweep_point(p, S, k, msg, len);
-        cli_eval_point(S->rows + k, S->quantity, p, &S->o);
+        text_eval_point(S->rows + k, S->quantity, p, &S->o);
         S->nrows = k + 1;
         capmob_point_clear(p);
         if (progress && (double) clock() / CLOCKS_PER_SEC - started > 1.0)
@@ -234,20 +234,20 @@ _sweep_compute(sweep_t *S, char *msg, size_t len)
 static void
 _sweep_print(const sweep_t *S)
 {
-    io_kv_t kk = S->kv;
+    text_kv_t kk = S->kv;
     char arg[128], msg[64];
     int i, k;
     for (i = 0; i < S->kv.n; i++)
         printf("%s,", S->kv.key[i]);
     snprintf(arg, sizeof(arg), "%s=%s", S->key, S->vals[0]);
-    io_kv_add(&kk, arg, msg, sizeof(msg));
-    printf("%s,%s\n", S->key, cli_row_header(S->quantity, io_kv_is_physical(&kk)));
+    text_kv_add(&kk, arg, msg, sizeof(msg));
+    printf("%s,%s\n", S->key, text_row_header(S->quantity, text_kv_is_physical(&kk)));
     for (k = 0; k < S->nvals; k++)
     {
         for (i = 0; i < S->kv.n; i++)
             printf(strchr(S->kv.val[i], ',') ? "\"%s\"," : "%s,", S->kv.val[i]);
         printf("%s,", S->vals[k]);
-        cli_row_print(stdout, S->rows + k);
+        text_row_print(stdout, S->rows + k);
     }
 }
 
@@ -264,7 +264,7 @@ cmd_sweep(int argc, char **argv)
         return argc < 3 ? 2 : 0;
     }
     memset(&S, 0, sizeof(S));
-    io_opts_init(&S.o);
+    text_opts_init(&S.o);
     if (_sweep_args(&S, argc, argv, msg, sizeof(msg)) != 0 || _sweep_check(&S, msg, sizeof(msg)) != 0)
     {
         fprintf(stderr, "capmob: error: %s\n", msg);
@@ -274,7 +274,7 @@ cmd_sweep(int argc, char **argv)
         _sweep_print(&S);
 cleanup:
     for (k = 0; k < S.nrows; k++)
-        cli_row_clear(S.rows + k);
+        text_row_clear(S.rows + k);
     free(S.rows);
     if (S.vals != NULL)
     {
@@ -282,6 +282,6 @@ cleanup:
             free(S.vals[k]);
         free(S.vals);
     }
-    io_opts_clear(&S.o);
+    text_opts_clear(&S.o);
     return ret;
 }

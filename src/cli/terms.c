@@ -22,15 +22,15 @@ int
 cmd_terms(int argc, char **argv)
 {
     static const char *header = "case,b,h,eps,N_estimate,N_bound,N_true";
-    io_kv_t kv;
-    io_opts_t o;
+    text_kv_t kv;
+    text_opts_t o;
     capmob_point_t p;
     fmpq_t eps;
     char msg[320], m[200];
     int i, ret = 2, paper = 0;
 
     memset(&kv, 0, sizeof(kv));
-    io_opts_init(&o);
+    text_opts_init(&o);
     capmob_point_init(p);
     fmpq_init(eps);
     fmpq_set_si(eps, 1, 10000);
@@ -58,7 +58,7 @@ cmd_terms(int argc, char **argv)
             }
             i++;
         }
-        else if (io_kv_add(&kv, argv[i], msg, sizeof(msg)) != 0)
+        else if (text_kv_add(&kv, argv[i], msg, sizeof(msg)) != 0)
             goto error;
     }
     if (paper)
@@ -85,7 +85,7 @@ cmd_terms(int argc, char **argv)
         ret = ok ? 0 : 1;
         goto done;
     }
-    if (io_point_from_kv(p, &kv, CAPMOB_SELF, msg, sizeof(msg)) != 0)
+    if (text_point_from_kv(p, &kv, CAPMOB_SELF, msg, sizeof(msg)) != 0)
         goto error;
     printf("%s\n", header);
     ret = _row(p, eps, "point") ? 0 : 1;
@@ -95,6 +95,6 @@ error:
 done:
     fmpq_clear(eps);
     capmob_point_clear(p);
-    io_opts_clear(&o);
+    text_opts_clear(&o);
     return ret;
 }

@@ -303,7 +303,7 @@ _handler(void *user, const char *section, const char *name, const char *value)
         {
             const char *opt = !strcmp(name, "digits") ? "--digits" : !strcmp(name, "rel_tol") ? "--rel-tol"
                 : !strcmp(name, "method") ? "--method" : "--abs-tol";
-            if (io_opts_set(&s->opts, opt, value, m, sizeof(m)) != 0)
+            if (text_opts_set(&s->opts, opt, value, m, sizeof(m)) != 0)
                 return _fail(c, "key '%s': %s", name, m);
             snprintf(s->tol_desc + strlen(s->tol_desc), sizeof(s->tol_desc) - strlen(s->tol_desc),
                      "%s%s = %s", s->tol_desc[0] ? ", " : "", name, value);
@@ -419,7 +419,7 @@ scene_read_text(scene_t *s, const char *label, const char *text, size_t size, ch
     const char *path = label;
 
     memset(s, 0, sizeof(*s));
-    io_opts_init(&s->opts);
+    text_opts_init(&s->opts);
     snprintf(s->path, sizeof(s->path), "%s", label);
     s->text = io_malloc(size + 1);
     memcpy(s->text, text, size);
@@ -469,7 +469,7 @@ scene_clear(scene_t *s)
         free(s->grid[g].only);
     }
     free(s->text);
-    io_opts_clear(&s->opts);
+    text_opts_clear(&s->opts);
     memset(s, 0, sizeof(*s));
 }
 
@@ -478,7 +478,7 @@ scene_clear(scene_t *s)
 static int
 _uses(int quantity, const char *key)
 {
-    return !strcmp(key, "model") || !strcmp(key, "h_over_b") || io_key_used(quantity, key);
+    return !strcmp(key, "model") || !strcmp(key, "h_over_b") || text_key_used(quantity, key);
 }
 
 /* is this grid for the quantity? (a grid's own 'quantities' key restricts it) */
@@ -536,7 +536,7 @@ int
 scene_row_point(capmob_point_t p, const scene_row_t *r, int quantity, const scene_t *s,
                 char *msg, size_t len)
 {
-    io_kv_t kv;
+    text_kv_t kv;
     char m[400], args[SCENE_MAX_KEYS + 1][200], hval[128] = "", bval[128] = "";
     const char *model = "";
     int i, hob = -1, line = 0;
@@ -571,19 +571,19 @@ scene_row_point(capmob_point_t p, const scene_row_t *r, int quantity, const scen
     {
         if (!strcmp(r->key[i], "model") || !strcmp(r->key[i], "h_over_b"))
             continue;
-        if (!io_key_used(quantity, r->key[i]))
+        if (!text_key_used(quantity, r->key[i]))
             continue;                         /* another quantity's key (b may only set h here) */
         snprintf(args[i], sizeof(args[i]), "%s=%s", r->key[i], r->val[i]);
-        if (io_kv_add(&kv, args[i], m, sizeof(m)) != 0)
+        if (text_kv_add(&kv, args[i], m, sizeof(m)) != 0)
             goto bad;
     }
     if (hob >= 0)
     {
         snprintf(args[r->n], sizeof(args[r->n]), "h=%s", hval);
-        if (io_kv_add(&kv, args[r->n], m, sizeof(m)) != 0)
+        if (text_kv_add(&kv, args[r->n], m, sizeof(m)) != 0)
             goto bad;
     }
-    if (io_point_from_kv(p, &kv, quantity, m, sizeof(m)) != 0)
+    if (text_point_from_kv(p, &kv, quantity, m, sizeof(m)) != 0)
         goto bad;
     /* the model: with beta + EB, keep one membrane part only */
     if (!strcmp(model, "bending"))

@@ -4,7 +4,7 @@
 #ifndef CAPMOB_SCENE_H
 #define CAPMOB_SCENE_H
 
-#include "io/args.h"
+#include "text/args.h"
 
 #define SCENE_MAX_KEYS 16
 #define SCENE_MAX_GRIDS 16
@@ -34,7 +34,7 @@ typedef struct
     int nquantities;
     int quantity[CAPMOB_NUM_QUANTITIES];
     int quantities_line;
-    io_opts_t opts;            /* the tolerance */
+    text_opts_t opts;            /* the tolerance */
     char tol_desc[128];         /* as written: "digits = 20" ... */
     int ngrids;
     scene_grid_t grid[SCENE_MAX_GRIDS];

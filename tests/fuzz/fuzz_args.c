@@ -6,15 +6,15 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "io/args.h"
+#include "text/args.h"
 
 int
 LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     char *buf, *argv[32], *tok, *save = NULL, msg[400];
     int argc = 0, i, quantity;
-    io_kv_t kv;
-    io_opts_t o;
+    text_kv_t kv;
+    text_opts_t o;
     capmob_point_t p;
     if (size > 2048)
         return 0;
@@ -29,23 +29,23 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         return 0;
     }
     memset(&kv, 0, sizeof(kv));
-    io_opts_init(&o);
+    text_opts_init(&o);
     capmob_point_init(p);
-    quantity = io_quantity(argv[0], msg, sizeof(msg));
+    quantity = text_quantity(argv[0], msg, sizeof(msg));
     if (quantity >= 0)
     {
         int bad = 0;
         for (i = 1; i < argc && !bad; i++)
         {
-            int r = io_opts_parse_argv(&o, argc, argv, &i, msg, sizeof(msg));
-            if (r < 0 || (r == 1 && io_kv_add(&kv, argv[i], msg, sizeof(msg)) != 0))
+            int r = text_opts_parse_argv(&o, argc, argv, &i, msg, sizeof(msg));
+            if (r < 0 || (r == 1 && text_kv_add(&kv, argv[i], msg, sizeof(msg)) != 0))
                 bad = 1;
         }
         if (!bad)
-            io_point_from_kv(p, &kv, quantity, msg, sizeof(msg));
+            text_point_from_kv(p, &kv, quantity, msg, sizeof(msg));
     }
     capmob_point_clear(p);
-    io_opts_clear(&o);
+    text_opts_clear(&o);
     free(buf);
     return 0;
 }

@@ -10,7 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
-#include "io/args.h"
+#include "text/args.h"
 
 static const char *known_keys[] = {
     "b", "h", "C", "alpha", "beta", "alphaB", "EB", "betaB", "theta", "phase",
@@ -20,18 +20,18 @@ static const char *known_keys[] = {
 static const char *physical_keys[] = { "a", "eta", "kS", "kB", "omega", "f", NULL };
 
 int
-io_kv_is_physical(const io_kv_t *kv)
+text_kv_is_physical(const text_kv_t *kv)
 {
     int i;
     for (i = 0; physical_keys[i] != NULL; i++)
-        if (io_kv_get(kv, physical_keys[i]) != NULL)
+        if (text_kv_get(kv, physical_keys[i]) != NULL)
             return 1;
     return 0;
 }
 
 /* the keys each quantity uses (docs/definitions.md: any other key is an error) */
 int
-io_key_used(int quantity, const char *key)
+text_key_used(int quantity, const char *key)
 {
     int membrane = !strcmp(key, "alpha") || !strcmp(key, "beta") || !strcmp(key, "alphaB")
         || !strcmp(key, "EB") || !strcmp(key, "betaB");
@@ -57,7 +57,7 @@ io_key_used(int quantity, const char *key)
 }
 
 int
-io_key_is_known(const char *key)
+text_key_is_known(const char *key)
 {
     int i;
     for (i = 0; known_keys[i] != NULL; i++)
@@ -67,7 +67,7 @@ io_key_is_known(const char *key)
 }
 
 int
-io_kv_add(io_kv_t *kv, const char *arg, char *msg, size_t len)
+text_kv_add(text_kv_t *kv, const char *arg, char *msg, size_t len)
 {
     const char *eq = strchr(arg, '=');
     size_t klen;
@@ -83,14 +83,14 @@ io_kv_add(io_kv_t *kv, const char *arg, char *msg, size_t len)
         snprintf(msg, len, "argument '%s': key too long", arg);
         return -1;
     }
-    if (kv->n >= IO_MAX_KEYS)
+    if (kv->n >= TEXT_MAX_KEYS)
     {
         snprintf(msg, len, "too many key=value arguments");
         return -1;
     }
     memcpy(kv->key[kv->n], arg, klen);
     kv->key[kv->n][klen] = '\0';
-    if (!io_key_is_known(kv->key[kv->n]))
+    if (!text_key_is_known(kv->key[kv->n]))
     {
         snprintf(msg, len, "unknown key '%s' (known: b, h, C, alpha, beta, alphaB, EB, betaB, theta, phase; "
                  "physical: a, eta, kS, kB, omega, f)",
@@ -109,7 +109,7 @@ io_kv_add(io_kv_t *kv, const char *arg, char *msg, size_t len)
 }
 
 const char *
-io_kv_get(const io_kv_t *kv, const char *key)
+text_kv_get(const text_kv_t *kv, const char *key)
 {
     int i;
     for (i = 0; i < kv->n; i++)
@@ -119,10 +119,10 @@ io_kv_get(const io_kv_t *kv, const char *key)
 }
 
 static int
-_rational(fmpq_t q, const io_kv_t *kv, const char *key, char *msg, size_t len)
+_rational(fmpq_t q, const text_kv_t *kv, const char *key, char *msg, size_t len)
 {
     char m[200];
-    if (capmob_parse_rational(q, io_kv_get(kv, key), m, sizeof(m)) != 0)
+    if (capmob_parse_rational(q, text_kv_get(kv, key), m, sizeof(m)) != 0)
     {
         snprintf(msg, len, "key '%s': %s", key, m);
         return -1;
@@ -170,9 +170,9 @@ bad:
 /* an angle: a rational or decimal, or a multiple of pi written
    pi, -pi, pi/2, 3pi/4, 3*pi/4, 0.5pi, 2/3*pi */
 static int
-_angle(fmpq_t q, int *is_pi, const io_kv_t *kv, const char *key, char *msg, size_t len)
+_angle(fmpq_t q, int *is_pi, const text_kv_t *kv, const char *key, char *msg, size_t len)
 {
-    const char *v = io_kv_get(kv, key), *pi = strstr(v, "pi");
+    const char *v = text_kv_get(kv, key), *pi = strstr(v, "pi");
     char pre[128], m[200];
     fmpq_t d;
     int ret = 0;
@@ -212,15 +212,15 @@ _angle(fmpq_t q, int *is_pi, const io_kv_t *kv, const char *key, char *msg, size
 
 /* theta and phase, when given */
 static int
-_angles(capmob_point_t p, const io_kv_t *kv, char *msg, size_t len)
+_angles(capmob_point_t p, const text_kv_t *kv, char *msg, size_t len)
 {
-    if (io_kv_get(kv, "theta") != NULL)
+    if (text_kv_get(kv, "theta") != NULL)
     {
         if (_angle(p->theta, &p->theta_pi, kv, "theta", msg, len))
             return -1;
         p->has_theta = 1;
     }
-    if (io_kv_get(kv, "phase") != NULL)
+    if (text_kv_get(kv, "phase") != NULL)
     {
         if (_angle(p->phase, &p->phase_pi, kv, "phase", msg, len))
             return -1;
@@ -231,7 +231,7 @@ _angles(capmob_point_t p, const io_kv_t *kv, char *msg, size_t len)
 
 /* a value that must be > 0 (strict) or >= 0 */
 static int
-_positive(fmpq_t q, const io_kv_t *kv, const char *key, int strict, const char *what,
+_positive(fmpq_t q, const text_kv_t *kv, const char *key, int strict, const char *what,
           char *msg, size_t len)
 {
     if (_rational(q, kv, key, msg, len))
@@ -247,36 +247,36 @@ _positive(fmpq_t q, const io_kv_t *kv, const char *key, int strict, const char *
 /* physical inputs: a, b, h in m, eta in Pa s, kS in N/m, kB in J, omega in
    rad/s or f in Hz (docs/physical-units.md) */
 static int
-_physical(capmob_point_t p, const io_kv_t *kv, int quantity, int uses_b, char *msg, size_t len)
+_physical(capmob_point_t p, const text_kv_t *kv, int quantity, int uses_b, char *msg, size_t len)
 {
     static const char *reduced[] = { "alpha", "beta", "alphaB", "EB", "betaB", NULL };
     fmpq_t a, b, h, eta, kS, kB, w;
-    int i, ret = -1, is_f = io_kv_get(kv, "f") != NULL;
+    int i, ret = -1, is_f = text_kv_get(kv, "f") != NULL;
     fmpq_init(a); fmpq_init(b); fmpq_init(h); fmpq_init(eta); fmpq_init(kS); fmpq_init(kB); fmpq_init(w);
     for (i = 0; reduced[i] != NULL; i++)
-        if (io_kv_get(kv, reduced[i]) != NULL)
+        if (text_kv_get(kv, reduced[i]) != NULL)
         {
             snprintf(msg, len, "key '%s' is a reduced input; with physical keys (a, eta, kS, kB, omega/f) "
                      "give the membrane as kS and kB", reduced[i]);
             goto out;
         }
-    if (io_kv_get(kv, "a") == NULL || io_kv_get(kv, "eta") == NULL)
+    if (text_kv_get(kv, "a") == NULL || text_kv_get(kv, "eta") == NULL)
     {
         snprintf(msg, len, "missing key '%s': physical inputs need a (m), eta (Pa s), omega (rad/s) or f (Hz), "
-                 "kS (N/m) and/or kB (J)", io_kv_get(kv, "a") == NULL ? "a" : "eta");
+                 "kS (N/m) and/or kB (J)", text_kv_get(kv, "a") == NULL ? "a" : "eta");
         goto out;
     }
-    if (is_f && io_kv_get(kv, "omega") != NULL)
+    if (is_f && text_kv_get(kv, "omega") != NULL)
     {
         snprintf(msg, len, "keys 'omega' and 'f' both give the frequency: give one");
         goto out;
     }
-    if (!is_f && io_kv_get(kv, "omega") == NULL)
+    if (!is_f && text_kv_get(kv, "omega") == NULL)
     {
         snprintf(msg, len, "missing key 'omega' (rad/s) or 'f' (Hz)");
         goto out;
     }
-    if (io_kv_get(kv, "kS") == NULL && io_kv_get(kv, "kB") == NULL)
+    if (text_kv_get(kv, "kS") == NULL && text_kv_get(kv, "kB") == NULL)
     {
         snprintf(msg, len, "missing key: the membrane needs 'kS' (N/m) and/or 'kB' (J)");
         goto out;
@@ -285,14 +285,14 @@ _physical(capmob_point_t p, const io_kv_t *kv, int quantity, int uses_b, char *m
         || _positive(h, kv, "h", 1, "the distance to the membrane", msg, len)
         || _positive(eta, kv, "eta", 1, "the viscosity", msg, len)
         || _positive(w, kv, is_f ? "f" : "omega", 1, "the frequency", msg, len)
-        || (io_kv_get(kv, "kS") && _positive(kS, kv, "kS", 0, "the shear modulus", msg, len))
-        || (io_kv_get(kv, "kB") && _positive(kB, kv, "kB", 0, "the bending modulus", msg, len)))
+        || (text_kv_get(kv, "kS") && _positive(kS, kv, "kS", 0, "the shear modulus", msg, len))
+        || (text_kv_get(kv, "kB") && _positive(kB, kv, "kB", 0, "the bending modulus", msg, len)))
         goto out;
     if (uses_b && _positive(b, kv, "b", 1, "the particle radius", msg, len))
         goto out;
     if (!uses_b)
         fmpq_zero(b);
-    if (io_kv_get(kv, "C") != NULL && _rational(p->C, kv, "C", msg, len))
+    if (text_kv_get(kv, "C") != NULL && _rational(p->C, kv, "C", msg, len))
         goto out;
     capmob_point_set_physical(p, a, b, h, eta, kS, kB, w, is_f);
     if (_angles(p, kv, msg, len))
@@ -306,39 +306,39 @@ out:
 }
 
 int
-io_point_from_kv(capmob_point_t p, const io_kv_t *kv, int quantity, char *msg, size_t len)
+text_point_from_kv(capmob_point_t p, const text_kv_t *kv, int quantity, char *msg, size_t len)
 {
     fmpq_t beta, EB, betaB;
     int ret = -1, i, uses_b = (quantity == CAPMOB_SELF || quantity == CAPMOB_PLANAR_SELF);
     const char *qname = capmob_quantity_name(quantity);
-    int has_alpha = io_kv_get(kv, "alpha") != NULL, has_beta = io_kv_get(kv, "beta") != NULL;
-    int has_alphaB = io_kv_get(kv, "alphaB") != NULL, has_EB = io_kv_get(kv, "EB") != NULL;
-    int has_betaB = io_kv_get(kv, "betaB") != NULL;
+    int has_alpha = text_kv_get(kv, "alpha") != NULL, has_beta = text_kv_get(kv, "beta") != NULL;
+    int has_alphaB = text_kv_get(kv, "alphaB") != NULL, has_EB = text_kv_get(kv, "EB") != NULL;
+    int has_betaB = text_kv_get(kv, "betaB") != NULL;
 
     fmpq_init(beta); fmpq_init(EB); fmpq_init(betaB);
 
     for (i = 0; i < kv->n; i++)
-        if (!io_key_used(quantity, kv->key[i]))
+        if (!text_key_used(quantity, kv->key[i]))
         {
             snprintf(msg, len, "key '%s' is not used by quantity '%s'", kv->key[i], qname);
             goto out;
         }
-    if (uses_b && io_kv_get(kv, "b") == NULL)
+    if (uses_b && text_kv_get(kv, "b") == NULL)
     {
         snprintf(msg, len, "missing key 'b'");
         goto out;
     }
-    if (io_kv_get(kv, "h") == NULL)
+    if (text_kv_get(kv, "h") == NULL)
     {
         snprintf(msg, len, "missing key 'h'");
         goto out;
     }
-    if ((quantity == CAPMOB_UR || quantity == CAPMOB_UTHETA) && io_kv_get(kv, "theta") == NULL)
+    if ((quantity == CAPMOB_UR || quantity == CAPMOB_UTHETA) && text_kv_get(kv, "theta") == NULL)
     {
         snprintf(msg, len, "missing key 'theta' (the polar angle, 0 <= theta <= pi)");
         goto out;
     }
-    if (io_kv_is_physical(kv))
+    if (text_kv_is_physical(kv))
     {
         ret = _physical(p, kv, quantity, uses_b, msg, len);
         goto out;
@@ -371,7 +371,7 @@ io_point_from_kv(capmob_point_t p, const io_kv_t *kv, int quantity, char *msg, s
         goto out;
     if (_rational(p->h, kv, "h", msg, len))
         goto out;
-    if (io_kv_get(kv, "C") != NULL && _rational(p->C, kv, "C", msg, len))
+    if (text_kv_get(kv, "C") != NULL && _rational(p->C, kv, "C", msg, len))
         goto out;
     if (_angles(p, kv, msg, len))
         goto out;
@@ -390,7 +390,7 @@ io_point_from_kv(capmob_point_t p, const io_kv_t *kv, int quantity, char *msg, s
         capmob_point_set_beta(p, beta);
     }
     if (has_alpha && _complex(p->alpha_re, p->alpha_im, &p->alpha_inf, "alpha",
-                              io_kv_get(kv, "alpha"), msg, len))
+                              text_kv_get(kv, "alpha"), msg, len))
         goto out;
     if (has_EB)
     {
@@ -415,7 +415,7 @@ io_point_from_kv(capmob_point_t p, const io_kv_t *kv, int quantity, char *msg, s
         capmob_point_set_betaB(p, betaB);
     }
     if (has_alphaB && _complex(p->alphaB_re, p->alphaB_im, &p->alphaB_inf, "alphaB",
-                               io_kv_get(kv, "alphaB"), msg, len))
+                               text_kv_get(kv, "alphaB"), msg, len))
         goto out;
     if (capmob_point_check(p, quantity, msg, len) != CAPMOB_OK)
         goto out;
@@ -444,7 +444,7 @@ _digits_for(const fmpq_t q)
 }
 
 int
-io_opts_set(io_opts_t *o, const char *a, const char *v, char *msg, size_t len)
+text_opts_set(text_opts_t *o, const char *a, const char *v, char *msg, size_t len)
 {
     char m[200];
     fmpq_t q;
@@ -536,7 +536,7 @@ io_opts_set(io_opts_t *o, const char *a, const char *v, char *msg, size_t len)
 }
 
 int
-io_opts_parse_argv(io_opts_t *o, int argc, char **argv, int *i, char *msg, size_t len)
+text_opts_parse_argv(text_opts_t *o, int argc, char **argv, int *i, char *msg, size_t len)
 {
     const char *a = argv[*i];
     if (strncmp(a, "--", 2) != 0)
@@ -546,14 +546,14 @@ io_opts_parse_argv(io_opts_t *o, int argc, char **argv, int *i, char *msg, size_
         snprintf(msg, len, "option '%s' needs a value", a);
         return -1;
     }
-    if (io_opts_set(o, a, argv[*i + 1], msg, len) != 0)
+    if (text_opts_set(o, a, argv[*i + 1], msg, len) != 0)
         return -1;
     *i += 1;
     return 0;
 }
 
 void
-io_opts_init(io_opts_t *o)
+text_opts_init(text_opts_t *o)
 {
     capmob_tol_init(o->tol);
     o->digits = 30;
@@ -562,13 +562,13 @@ io_opts_init(io_opts_t *o)
 }
 
 void
-io_opts_clear(io_opts_t *o)
+text_opts_clear(text_opts_t *o)
 {
     capmob_tol_clear(o->tol);
 }
 
 int
-io_quantity(const char *q, char *msg, size_t len)
+text_quantity(const char *q, char *msg, size_t len)
 {
     int quantity = capmob_quantity_from_name(q);
     if (quantity < 0)

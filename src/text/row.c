@@ -1,0 +1,398 @@
+/* A point's CSV row (docs/definitions.md, "A point's row"): the value
+   computed by the engine the options name, formatted as decimal midpoints
+   and radii that cover them, the correctly rounded doubles, the method and
+   the quantity's extra columns, and whether the printed radii meet the
+   tolerance.  Shared by capmob eval, sweep, run and check, and by the text
+   API (text/api.c). */
+
+#include <complex.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include "text/text.h"
+
+#define BASE_HEADER "re,re_rad,im,im_rad,terms,seconds,prec,tail_bound,re_double,im_double,certified"
+
+const char *
+text_row_extra_header(int quantity, int physical)
+{
+    switch (quantity)
+    {
+        case CAPMOB_PAIR:
+            return physical ? ",debye_tau,unit" : ",debye_tau";
+        case CAPMOB_SELF:
+            return physical ? ",method,unit" : ",method";
+        case CAPMOB_UR: case CAPMOB_UTHETA:
+            return physical ? ",u_re,u_re_rad,u_im,u_im_rad,u_t,u_t_rad,method,unit"
+                            : ",u_re,u_re_rad,u_im,u_im_rad,u_t,u_t_rad,method";
+        default:
+            return physical ? ",unit" : "";
+    }
+}
+
+const char *
+text_row_header(int quantity, int physical)
+{
+    static __thread char buf[256];
+    snprintf(buf, sizeof(buf), "%s%s", BASE_HEADER, text_row_extra_header(quantity, physical));
+    return buf;
+}
+
+static double
+_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/* Is the printed radius (an exact decimal) within the tolerance? */
+static int
+_printed_rad_ok(const char *rad, const mag_t thr, slong prec)
+{
+    fmpq_t q;
+    arb_t r;
+    mag_t m;
+    char msg[64];
+    int ok;
+    if (!strcmp(rad, "0"))
+        return 1;
+    fmpq_init(q); arb_init(r); mag_init(m);
+    ok = capmob_parse_rational(q, rad, msg, sizeof(msg)) == 0;
+    if (ok)
+    {
+        arb_set_fmpq(r, q, prec);
+        arb_get_mag(m, r);
+        ok = mag_cmp(m, thr) <= 0;
+    }
+    fmpq_clear(q); arb_clear(r); mag_clear(m);
+    return ok;
+}
+
+static void
+_double_str(char *buf, char *hex, size_t len, const arb_t x)
+{
+    double d;
+    if (capmob_ball_get_double(&d, x))
+    {
+        snprintf(buf, len, "%.17g", d);
+        snprintf(hex, len, "%a", d);
+    }
+    else
+    {
+        snprintf(buf, len, "undetermined");
+        snprintf(hex, len, "undetermined");
+    }
+}
+
+/* ",mid,rad" of a ball, appended to *buf */
+static void
+_append_ball(char **buf, const arb_t x, slong digits)
+{
+    char *m, *r, *nb;
+    size_t len;
+    capmob_format_ball(&m, &r, x, digits);
+    len = strlen(*buf) + strlen(m) + strlen(r) + 3;
+    nb = flint_malloc(len);
+    snprintf(nb, len, "%s,%s,%s", *buf, m, r);
+    flint_free(*buf); flint_free(m); flint_free(r);
+    *buf = nb;
+}
+
+static char *
+_strdup_f(const char *s)
+{
+    char *r = flint_malloc(strlen(s) + 1);
+    strcpy(r, s);
+    return r;
+}
+
+/* the extra columns of a quantity */
+static void
+_extra_columns(text_row_t *row, int quantity, const acb_t z, const capmob_point_t p,
+               const text_opts_t *o, slong prec)
+{
+    row->extra = _strdup_f("");
+    if (quantity == CAPMOB_PAIR)
+    {
+        /* the Debye time tau = 15 eta a/(2(1+2C) kappaS), in units of eta a/kappaS
+           (in seconds for physical inputs): exact, as a fraction */
+        fmpq_t t;
+        char *str, *nb;
+        fmpq_init(t);
+        fmpq_mul_2exp(t, p->C, 1);
+        fmpq_add_si(t, t, 1);
+        fmpq_mul_2exp(t, t, 1);
+        fmpq_inv(t, t);
+        fmpq_mul_ui(t, t, 15);
+        if (p->phys)
+        {
+            /* physical inputs: tau in seconds, 15 eta a/(2(1+2C) kappaS), exact */
+            if (fmpq_is_zero(p->kS))
+                fmpq_zero(t);                 /* no shear: no relaxation */
+            else
+            {
+                fmpq_mul(t, t, p->eta);
+                fmpq_mul(t, t, p->a);
+                fmpq_div(t, t, p->kS);
+            }
+        }
+        str = fmpq_get_str(NULL, 10, t);
+        nb = flint_malloc(strlen(str) + 2);
+        snprintf(nb, strlen(str) + 2, ",%s", str);
+        flint_free(row->extra);
+        row->extra = nb;
+        flint_free(str);
+        fmpq_clear(t);
+    }
+    else if (quantity == CAPMOB_UR || quantity == CAPMOB_UTHETA)
+    {
+        capmob_params_t par;
+        acb_t u;
+        arb_t r;
+        slong wp = FLINT_MAX(prec, 64) + 32;
+        capmob_params_init(par); acb_init(u); arb_init(r);
+        capmob_params_set_point(par, p, wp);
+        if (capmob_displacement_scaled(u, z, par, wp))
+        {
+            _append_ball(&row->extra, acb_realref(u), o->digits + 3);
+            _append_ball(&row->extra, acb_imagref(u), o->digits + 3);
+            if (p->has_phase)
+            {
+                capmob_displacement_at_phase(r, u, p->phase, p->phase_pi, wp);
+                _append_ball(&row->extra, r, o->digits + 3);
+            }
+            else
+            {
+                char *nb = flint_malloc(strlen(row->extra) + 3);
+                snprintf(nb, strlen(row->extra) + 3, "%s,,", row->extra);
+                flint_free(row->extra);
+                row->extra = nb;
+            }
+        }
+        else
+        {
+            flint_free(row->extra);
+            row->extra = _strdup_f(",,,,,,");
+        }
+        capmob_params_clear(par); acb_clear(u); arb_clear(r);
+    }
+}
+
+static int _row_from_value(text_row_t *row, int quantity, const capmob_point_t p, const text_opts_t *o,
+                           acb_t z, capmob_info_t info, int status, double seconds);
+
+int
+text_eval_point(text_row_t *row, int quantity, const capmob_point_t p, const text_opts_t *o)
+{
+    acb_t z;
+    capmob_info_t info;
+    double t0;
+    int status;
+
+    acb_init(z);
+    capmob_info_init(info);
+    t0 = _now();
+    if (o->engine == CAPMOB_ENGINE_MPFR)
+    {
+        /* MPFR: an estimate, not an enclosure (certified = 0) */
+        double rad;
+        long terms;
+        /* twice the bits asked for: the plain floating-point sums have no radius
+           to warn of their cancellation (Cramer's rule at large n, docs/stability.md) */
+        slong prec = 2 * (slong) (o->digits * 3.33) + 64;
+        status = capmob_point_check(p, quantity, info->reason, sizeof(info->reason));
+        if (status == CAPMOB_OK)
+        {
+            status = capmob_mpfr_eval(z, &rad, &terms, quantity, p, prec);
+            {
+                mag_t m;
+                mag_init(m);
+                mag_set_d(m, rad);
+                acb_add_error_mag(z, m);
+                mag_clear(m);
+            }
+            info->terms = terms;
+            info->prec = prec;
+            if (status != CAPMOB_OK)
+                snprintf(info->reason, sizeof(info->reason), "the MPFR engine did not converge within its term limit");
+        }
+    }
+    else if (o->engine == CAPMOB_ENGINE_DOUBLE)
+    {
+        /* double: a value and an estimate (certified = 0) */
+        double err;
+        long terms;
+        status = capmob_point_check(p, quantity, info->reason, sizeof(info->reason));
+        if (status == CAPMOB_OK)
+        {
+            capmob_d_result_t v;
+            mag_t m;
+            status = capmob_d_eval(&v, quantity, p);
+            err = v.err;
+            terms = v.terms;
+            acb_zero(z);
+            arf_set_d(arb_midref(acb_realref(z)), v.re);
+            arf_set_d(arb_midref(acb_imagref(z)), v.im);
+            mag_init(m);
+            mag_set_d(m, err);
+            acb_add_error_mag(z, m);
+            mag_clear(m);
+            info->terms = terms;
+            info->prec = 53;
+            if (status != CAPMOB_OK)
+                snprintf(info->reason, sizeof(info->reason), "the double engine did not converge");
+        }
+    }
+    else
+        status = capmob_eval(z, info, quantity, p, o->tol);
+    status = _row_from_value(row, quantity, p, o, z, info, status, _now() - t0);
+    capmob_info_clear(info);
+    acb_clear(z);
+    return status;
+}
+
+int
+text_eval_deformation(text_row_t *row_r, text_row_t *row_t, const capmob_point_t p, const text_opts_t *o)
+{
+    acb_t zr, zt;
+    capmob_info_t info;
+    double t0, dt;
+    int status, sr, st;
+
+    acb_init(zr); acb_init(zt);
+    capmob_info_init(info);
+    t0 = _now();
+    status = capmob_eval_deformation(zr, zt, info, p, o->tol);
+    dt = _now() - t0;
+    sr = _row_from_value(row_r, CAPMOB_UR, p, o, zr, info, status, dt);
+    st = _row_from_value(row_t, CAPMOB_UTHETA, p, o, zt, info, status, dt);
+    capmob_info_clear(info);
+    acb_clear(zr); acb_clear(zt);
+    return sr != CAPMOB_OK ? sr : st;
+}
+
+/* a row's strings from an evaluated value (z is modified) */
+static int
+_row_from_value(text_row_t *row, int quantity, const capmob_point_t p, const text_opts_t *o,
+                acb_t z, capmob_info_t info, int status, double seconds)
+{
+    char reason[256];
+    memset(row, 0, sizeof(*row));
+    row->seconds = seconds;
+    row->certified = o->engine == CAPMOB_ENGINE_ARB;
+    snprintf(reason, sizeof(reason), "%s", info->reason);
+    /* the extra columns come from the scaled value; the main one may be physical */
+    _extra_columns(row, quantity, z, p, o, info->prec);
+    if (quantity == CAPMOB_SELF || quantity == CAPMOB_UR || quantity == CAPMOB_UTHETA)
+    {
+        /* how the value was summed (docs/fraction-sum.md); the other engines sum directly */
+        const char *m = (o->engine == CAPMOB_ENGINE_ARB && info->method == CAPMOB_METHOD_FRACTION) ? "fraction" : "direct";
+        size_t l = strlen(row->extra) + strlen(m) + 2;
+        char *nb = flint_malloc(l);
+        snprintf(nb, l, "%s,%s", row->extra, m);
+        flint_free(row->extra);
+        row->extra = nb;
+    }
+    if (p->phys)
+    {
+        acb_t s;
+        acb_init(s);
+        capmob_physical_scale(s, quantity, p, info->prec + 64);
+        acb_mul(z, z, s, info->prec + 64);
+        acb_clear(s);
+    }
+    row->terms = info->terms;
+    row->prec = info->prec;
+    {
+        arf_t t;
+        arf_init(t);
+        arf_set_mag(t, info->tail);
+        if (arf_is_zero(t))
+            snprintf(row->tail, sizeof(row->tail), "0");
+        else if (!arf_is_finite(t))
+            snprintf(row->tail, sizeof(row->tail), "inf");
+        else
+            snprintf(row->tail, sizeof(row->tail), "%.3e", arf_get_d(t, ARF_RND_UP));
+        arf_clear(t);
+    }
+    capmob_format_ball(&row->re, &row->re_rad, acb_realref(z), o->digits + 3);
+    capmob_format_ball(&row->im, &row->im_rad, acb_imagref(z), o->digits + 3);
+    _double_str(row->re_double, row->re_hex, sizeof(row->re_double), acb_realref(z));
+    _double_str(row->im_double, row->im_hex, sizeof(row->im_double), acb_imagref(z));
+
+    if (status == CAPMOB_OK)
+    {
+        /* the contract is on the printed radii, after the midpoint's rounding */
+        mag_t thr, a;
+        arb_t t;
+        mag_init(thr); mag_init(a); arb_init(t);
+        arb_set_fmpq(t, o->tol->abs_tol, 64);
+        arb_get_mag_lower(thr, t);
+        arb_set_fmpq(t, o->tol->rel_tol, 64);
+        arb_get_mag_lower(a, t);
+        {
+            mag_t zm;
+            mag_init(zm);
+            acb_get_mag_lower(zm, z);
+            mag_mul_lower(a, a, zm);
+            mag_clear(zm);
+        }
+        mag_max(thr, thr, a);
+        if (!_printed_rad_ok(row->re_rad, thr, 64) || !_printed_rad_ok(row->im_rad, thr, 64))
+        {
+            /* an estimating engine declines; Arb's radii are proved, only too wide */
+            status = o->engine == CAPMOB_ENGINE_ARB ? CAPMOB_ERR_TOLERANCE : CAPMOB_DECLINED;
+            snprintf(reason, sizeof(reason), "%s", o->engine == CAPMOB_ENGINE_DOUBLE
+                     ? "the double engine's error estimate exceeds the tolerance (it reaches 1e-13 for self and "
+                       "ur at the poles at any h, for ur and utheta elsewhere too, except with almost no "
+                       "bending (EB ~ 1e-6) near the plane; docs/double-engine.md): use --engine arb"
+                     : o->engine == CAPMOB_ENGINE_MPFR ? "the MPFR engine's error estimate exceeds the tolerance"
+                     : "the printed radii exceed the tolerance after rounding the midpoint");
+        }
+        mag_clear(thr); mag_clear(a); arb_clear(t);
+    }
+    if (p->phys)
+    {
+        size_t l = strlen(row->extra) + 16;
+        char *nb = flint_malloc(l);
+        snprintf(nb, l, "%s,%s", row->extra, capmob_physical_unit(quantity));
+        flint_free(row->extra);
+        row->extra = nb;
+    }
+    row->status = status;
+    snprintf(row->reason, sizeof(row->reason), "%s", reason);
+    return status;
+}
+
+void
+text_row_clear(text_row_t *row)
+{
+    flint_free(row->re); flint_free(row->re_rad);
+    flint_free(row->im); flint_free(row->im_rad);
+    flint_free(row->extra);
+}
+
+/* the row's columns after the inputs, without a newline */
+#define ROW_FMT "%s,%s,%s,%s,%ld,%.6e,%ld,%s,%s,%s,%d%s"
+#define ROW_ARGS(row) (row)->re, (row)->re_rad, (row)->im, (row)->im_rad, (long) (row)->terms, \
+    (row)->seconds, (long) (row)->prec, (row)->tail, (row)->re_double, (row)->im_double, \
+    (row)->certified, (row)->extra ? (row)->extra : ""
+
+char *
+text_row_format(const text_row_t *row)
+{
+    int n = snprintf(NULL, 0, ROW_FMT, ROW_ARGS(row));
+    char *s = malloc(n + 1);
+    if (s != NULL)
+        snprintf(s, n + 1, ROW_FMT, ROW_ARGS(row));
+    return s;
+}
+
+void
+text_row_print(FILE *f, const text_row_t *row)
+{
+    fprintf(f, ROW_FMT "\n", ROW_ARGS(row));
+}
