@@ -69,3 +69,11 @@ add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${CMAKE_BIN
 
 # The golden tables pack into a reproducible, versioned archive.
 add_test(NAME pack-reference COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pack-reference.sh ${CMAKE_SOURCE_DIR})
+
+# The Python package (python/capmob, ctypes on the shared library; unittest).
+# Not in a sanitizer build: an ASan library cannot be loaded into python3.
+if(NOT CAPMOB_SANITIZE)
+  add_test(NAME python COMMAND python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/python -v)
+  set_tests_properties(python PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${CMAKE_SOURCE_DIR}/python;CAPMOB_LIB=$<TARGET_FILE:capmob_shared>;CAPMOB_CLI=$<TARGET_FILE:capmob_cli>")
+endif()
