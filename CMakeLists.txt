@@ -165,6 +165,9 @@ install(FILES include/capmob.h ${CMAKE_BINARY_DIR}/include/capmob_config.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY docs scenes reference_data DESTINATION ${CMAKE_INSTALL_DATADIR}/capmob)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/capmob)
+# the Python package, for PYTHONPATH=<prefix>/share/capmob/python (or pip install ./python)
+install(DIRECTORY python/capmob DESTINATION ${CMAKE_INSTALL_DATADIR}/capmob/python
+        PATTERN __pycache__ EXCLUDE)
 install(EXPORT capmobTargets NAMESPACE capmob:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/capmob)
 configure_package_config_file(cmake/capmobConfig.cmake.in ${CMAKE_BINARY_DIR}/capmobConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/capmob)

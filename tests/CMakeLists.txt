@@ -73,7 +73,7 @@ add_test(NAME pack-reference COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pack-reference.
 # The Python package (python/capmob, ctypes on the shared library; unittest).
 # Not in a sanitizer build: an ASan library cannot be loaded into python3.
 if(NOT CAPMOB_SANITIZE)
-  add_test(NAME python COMMAND python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/python -v)
+  add_test(NAME python COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python/run.sh ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python PROPERTIES ENVIRONMENT
     "PYTHONPATH=${CMAKE_SOURCE_DIR}/python;CAPMOB_LIB=$<TARGET_FILE:capmob_shared>;CAPMOB_CLI=$<TARGET_FILE:capmob_cli>")
 endif()

@@ -57,6 +57,13 @@ else
     bad "find_package(capmob): $(tail -20 "$w/cm.log" "$w/cb.log" 2>/dev/null)"
 fi
 
+# the Python package against the installed library (not with the sanitizers:
+# an ASan library cannot be loaded into python3)
+if [ -z "$san" ] && command -v python3 >/dev/null 2>&1; then
+    CAPMOB_LIB=$libdir/libcapmob.so PYTHONPATH=$prefix/share/capmob/python python3 "$src/examples/self.py" \
+        >"$w/out" 2>&1 && grep -q "^ok" "$w/out" && ok || bad "Python example against the installed tree: $(cat "$w/out")"
+fi
+
 # the installed tool
 LD_LIBRARY_PATH=$libdir "$prefix/bin/capmob" eval self b=1/10 h=1/5 beta=1 --digits 10 >"$w/out" 2>&1 \
     && grep -q ",direct$" "$w/out" && ok || bad "installed capmob eval: $(cat "$w/out")"
