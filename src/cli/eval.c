@@ -1,6 +1,7 @@
 /* capmob eval QUANTITY key=value ... : the point query (docs/definitions.md,
    "A point's row"); the row itself is made by text/row.c. */
 
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
