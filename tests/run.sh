@@ -113,6 +113,10 @@ refuse_scene "bad.ini:6: key 'quantities' is given twice" "$hdr" "quantities = s
 refuse_scene "bad.ini:3: key 'digits'" "$hdr" "quantities = self" "digits = many"
 refuse_scene "bad.ini:4: not of the form" "$hdr" "quantities = self" "[grid]" "this line has no equals sign"
 refuse_scene "'theta'" "$hdr" "quantities = ur" "[grid]" "h = 1/5" "beta = 1"
+# one [scene], each of its keys once (the last had silently won; issue 15)
+refuse_scene "bad.ini:3: key 'quantities' is given twice in \[scene\]" "$hdr" "quantities = self" "quantities = pair" "[grid]" "b = 1/10" "h = 1/5" "beta = 1"
+refuse_scene "bad.ini:4: key 'digits' is given twice in \[scene\]" "$hdr" "quantities = self" "digits = 20" "digits = 3" "[grid]" "b = 1/10" "h = 1/5" "beta = 1"
+refuse_scene "bad.ini:7: \[scene\] comes again" "$hdr" "quantities = self" "[grid]" "b = 1/10" "h = 1/5" "[scene]" "digits = 3" "beta = 1"
 # nothing cut silently (issue 15): a line past inih's buffer (its tail had
 # become a live "C = 1000"), a value past 127 characters (computed as 0.1),
 # a range whose values would be cut (rows 100 times too large)

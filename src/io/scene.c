@@ -36,8 +36,8 @@ typedef struct
     char *msg;
     size_t len;
     int grid_index;             /* current [grid] section, -1 in [scene] */
-    int in_scene;
-    int seen_tol;
+    char scene_keys[16][32];    /* the [scene] keys seen, each allowed once */
+    int nscene_keys;
 }
 parse_ctx_t;
 
@@ -278,6 +278,15 @@ _handler(void *user, const char *section, const char *name, const char *value)
         return 0;
     if (!strcmp(section, "scene"))
     {
+        /* one [scene] section, before the grids, each key once (the last
+           had silently won) */
+        if (s->ngrids > 0)
+            return _fail(c, "[scene] comes again after a [grid] section (key '%s'): give one [scene], first", name, "");
+        for (i = 0; i < c->nscene_keys; i++)
+            if (!strcmp(c->scene_keys[i], name))
+                return _fail(c, "key '%s' is given twice in [scene]", name, "");
+        if (c->nscene_keys < 16)
+            snprintf(c->scene_keys[c->nscene_keys++], 32, "%s", name);
         if (!strcmp(name, "quantities"))
         {
             char buf[512], *tok, *save = NULL;
