@@ -104,7 +104,7 @@ set(CAPMOB_EVAL   src/eval/eval.c src/eval/peaks.c src/eval/term_count.c)
 set(CAPMOB_MPFR   src/mpfr/engine.c)
 set(CAPMOB_DOUBLE src/double/engine.c src/double/em.c src/double/planar_tail.c
                   src/double/expint.c)
-set(CAPMOB_TEXT   src/text/args.c src/text/row.c src/text/api.c)
+set(CAPMOB_TEXT   src/text/args.c src/text/inputs.c src/text/row.c src/text/table.c src/text/api.c)
 # capmob_config.h: the version and the FLINT shape, for capmob.h
 configure_file(include/capmob_config.h.in ${CMAKE_BINARY_DIR}/include/capmob_config.h @ONLY)
 

@@ -87,7 +87,7 @@ for q in "pair h=1/5 beta=1" "ur h=1/5 beta=1 theta=pi/3 phase=pi/2" "utheta h=1
         && ok || bad "eval $q: $(cat "$out" "$err")"
 done
 "$capmob" eval pair h=1/5 C=1 beta=1 >"$out" && head -1 "$out" | grep -q ',debye_tau$' \
-    && tail -1 "$out" | grep -q ',5/2$' && ok || bad "pair reports the Debye time 15/(2(1+2C)) = 5/2"
+    && tail -1 "$out" | grep -q ',2.5e0$' && ok || bad "pair reports the Debye time 15/(2(1+2C)) = 5/2"
 "$capmob" eval utheta h=1/5 beta=1 theta=pi >"$out" && tail -1 "$out" | grep -q '^0,0,0,0,' \
     && ok || bad "U_theta(pi) is an exact 0: $(cat "$out")"
 

@@ -45,13 +45,13 @@ ls "$d/j1" | grep -q '\.tmp$' && bad "a temporary file was left" || ok
 # rows: self has 2 b x 4 beta (theta unused) + 1 = 9; pair drops b but h = 2b differs: 9; utheta 2x4x3 + 1 = 25
 [ "$(($(wc -l <"$d/j1/self.csv") - 1))" -eq 9 ] && ok || bad "self rows: $(wc -l <"$d/j1/self.csv")"
 [ "$(($(wc -l <"$d/j1/utheta.csv") - 1))" -eq 25 ] && ok || bad "utheta rows: $(wc -l <"$d/j1/utheta.csv")"
-head -1 "$d/j1/self.csv" | grep -q '^b,h,C,beta,EB,model,re,re_rad,im,im_rad,' && ok || bad "self columns: $(head -1 "$d/j1/self.csv")"
+head -1 "$d/j1/self.csv" | grep -q '^b,h,C,beta,EB,betaB,alpha_re,alpha_im,alphaB_re,alphaB_im,re,re_rad,im,im_rad,' && ok || bad "self columns: $(head -1 "$d/j1/self.csv")"
 grep -q '"text":' "$d/j1/manifest.json" && grep -q '"git_revision"' "$d/j1/manifest.json" \
     && grep -q '"mpfr"' "$d/j1/manifest.json" && grep -q '"date":"2023-11-14T22:13:20Z"' "$d/j1/manifest.json" \
     && ok || bad "manifest fields"
 # model = bending: the row equals eval with alphaB = -6iB EB h^3/beta = -12i (1/5)^3/2 = -0.048i and no alpha
 ref=$("$capmob" eval self b=1/10 h=1/5 alphaB=0,-0.048 --digits 20 | tail -1 | cut -d, -f1,3)
-row=$(grep ',bending,' "$d/j1/self.csv" | cut -d, -f7,9)
+row=$(grep ',bending,' "$d/j1/self.csv" | cut -d, -f11,13)
 [ -n "$row" ] && [ "$ref" = "$row" ] && ok || bad "model = bending row '$row' vs eval '$ref'"
 
 # shards under GNU parallel, then merge

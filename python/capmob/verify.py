@@ -34,6 +34,18 @@ def _key(values):
     return tuple(_exact(v) for v in values)
 
 
+def _ref_inputs(head, rows, cand_head=None):
+    """the reference's input columns (those before re, and model) that the
+    candidate has (all when cand_head is None), and for each row the exact
+    form of each (its COL_exact cell when the table has one): docs/table-format.md"""
+    nin = head.index("re")
+    names = [h for h in head[:nin] if cand_head is None or h in cand_head]
+    if "model" in head and cand_head is not None and "model" in cand_head:
+        names.append("model")
+    src = [head.index(n + "_exact") if n + "_exact" in head else head.index(n) for n in names]
+    return names, [[r[i] for i in src] for r in rows]
+
+
 def _number(v):
     """a candidate value as an exact Fraction (a float exactly, a string as written)"""
     if isinstance(v, str):
@@ -67,8 +79,6 @@ def assert_matches(reference_csv, candidate, rel_tol=1e-12, abs_tol=0, max_ulps=
     head, rows = _read(reference_csv)
     if "re" not in head:
         raise ValueError("%s: not a capmob table (no column re)" % reference_csv)
-    nin = head.index("re")
-    names = head[:nin]
     col = {h: i for i, h in enumerate(head)}
     for need in ("re_rad", "im", "im_rad"):
         if need not in col:
@@ -78,22 +88,38 @@ def assert_matches(reference_csv, candidate, rel_tol=1e-12, abs_tol=0, max_ulps=
     rt, at = F(rel_tol), F(abs_tol)
 
     if callable(candidate):
+        names, exact = _ref_inputs(head, rows)
+        nin = head.index("re")
+        shown = [[r[i] for i in range(nin)] for r in rows]
         values = {}
-        for r in rows:
-            values[_key(r[:nin])] = _parts(candidate(**dict(zip(names, r[:nin]))))
+        for r, e in zip(rows, exact):
+            kw = dict(zip(head[:nin], r[:nin]))
+            if "model" in col:
+                kw["model"] = r[col["model"]]
+            values[_key(e)] = _parts(candidate(**kw))
         missing = []
     else:
         ch, crows = _read(candidate)
-        for n in names + ["re", "im"]:
+        for n in ("re", "im"):
             if n not in ch:
                 raise ValueError("%s: no column %s" % (candidate, n))
+        names, exact = _ref_inputs(head, rows, ch)
+        if not names:
+            raise ValueError("%s: none of the reference's input columns" % candidate)
+        keys = [_key(e) for e in exact]
+        if len(set(keys)) != len(keys):
+            raise ValueError("%s: lacks an input column that tells the reference's rows apart" % candidate)
         idx = [ch.index(n) for n in names]
         values = {_key([c[i] for i in idx]): (c[ch.index("re")], c[ch.index("im")]) for c in crows}
-        missing = [r for r in rows if _key(r[:nin]) not in values]
+        missing = [r for r, e in zip(rows, exact) if _key(e) not in values]
+        shown = [[r[head.index(n)] for n in names] for r in rows]
+    by_row = {id(r): s for r, s in zip(rows, shown)}
+    keys_of = {id(r): _key(e) for r, e in zip(rows, exact)}
+    shown_names = head[:head.index("re")] if callable(candidate) else names
 
     failures = []                              # (relative error, text)
     for r in rows:
-        k = _key(r[:nin])
+        k = keys_of[id(r)]
         if k not in values:
             continue
         mids = [F(r[col["re"]]), F(r[col["im"]])]
@@ -103,7 +129,7 @@ def assert_matches(reference_csv, candidate, rel_tol=1e-12, abs_tol=0, max_ulps=
         for part, v, m, d in zip(("re", "im"), values[k], mids, rads):
             c = _number(v)
             if isinstance(c, float):           # nan or inf
-                failures.append((math.inf, "%s: %s = %r is not finite" % (_fmt_inputs(names, r[:nin]), part, v)))
+                failures.append((math.inf, "%s: %s = %r is not finite" % (_fmt_inputs(shown_names, by_row[id(r)]), part, v)))
                 continue
             up = abs(c - m) + d                # >= |c - exact|
             ok = up <= at or up * up <= rt * rt * zl2
@@ -113,7 +139,7 @@ def assert_matches(reference_csv, candidate, rel_tol=1e-12, abs_tol=0, max_ulps=
             if not ok:
                 rel = float(up) / math.sqrt(float(zl2)) if zl2 > 0 else math.inf
                 failures.append((rel, "%s: %s = %.17g, reference %s +/- %s, error <= %.3g relative, %.3g ulps"
-                                 % (_fmt_inputs(names, r[:nin]), part, float(c), r[col[part]],
+                                 % (_fmt_inputs(shown_names, by_row[id(r)]), part, float(c), r[col[part]],
                                     r[col[part + "_rad"]], rel, float(up) / ulp)))
     if failures or missing:
         failures.sort(key=lambda t: -t[0])
@@ -123,5 +149,5 @@ def assert_matches(reference_csv, candidate, rel_tol=1e-12, abs_tol=0, max_ulps=
         lines += ["  " + t for _, t in failures[:10]]
         if missing:
             lines.append("Reference rows with no candidate row: %d, first %s"
-                         % (len(missing), _fmt_inputs(names, missing[0][:nin])))
+                         % (len(missing), _fmt_inputs(shown_names, by_row[id(missing[0])])))
         raise AssertionError("\n".join(lines))

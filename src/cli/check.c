@@ -30,7 +30,7 @@ typedef struct
 {
     const scene_t *s;
     const csv_table_t *t;
-    int quantity;
+    int quantity, physical;
     long col_re, col_rr, col_im, col_ir;
     size_t every;
     size_t checked, bad, skipped;
@@ -39,19 +39,28 @@ typedef struct
 }
 check_job_t;
 
-/* the stored row i as the scene's key=value strings (its input columns) */
-static void
-_stored_row(scene_row_t *r, const check_job_t *j, size_t i)
+/* the point of stored row i, from the exact forms of its input columns
+   (a column COL_exact when the table has one, else COL itself) and its
+   model (text/inputs.c) */
+static int
+_stored_point(capmob_point_t p, const check_job_t *j, size_t i, char *msg, size_t len)
 {
-    long c;
-    memset(r, 0, sizeof(*r));
-    for (c = 0; c < j->col_re && r->n < SCENE_MAX_KEYS; c++)
-        if (j->t->cell[i][c][0] != '\0')
-        {
-            snprintf(r->key[r->n], 32, "%s", j->t->header[c]);
-            snprintf(r->val[r->n], 128, "%s", j->t->cell[i][c]);
-            r->n++;
-        }
+    const char **cols = text_input_columns(j->quantity, j->physical);
+    char *exact[32], name[64];
+    long c, m = csv_column(j->t, "model");
+    int k;
+    for (k = 0; cols[k] != NULL; k++)
+    {
+        snprintf(name, sizeof(name), "%s_exact", cols[k]);
+        if ((c = csv_column(j->t, name)) < 0)
+            c = csv_column(j->t, cols[k]);
+        if (c < 0)
+            return snprintf(msg, len, "no column '%s'", cols[k]), -1;
+        exact[k] = j->t->cell[i][c];
+    }
+    if (m < 0)
+        return snprintf(msg, len, "no column 'model'"), -1;
+    return text_point_from_columns(p, j->quantity, j->physical, exact, j->t->cell[i][m], msg, len);
 }
 
 /* the recomputed row overlaps the stored balls */
@@ -79,15 +88,13 @@ _check_item(void *ctx, size_t k)
 {
     check_job_t *j = ctx;
     size_t i = k * j->every;
-    scene_row_t r;
     capmob_point_t p;
     text_row_t row;
     char msg[256];
     int good = 0, parsed;
 
-    _stored_row(&r, j, i);
     capmob_point_init(p);
-    parsed = scene_row_point(p, &r, j->quantity, j->s, msg, sizeof(msg)) == 0;
+    parsed = _stored_point(p, j, i, msg, sizeof(msg)) == 0;
     if (parsed && (j->s->opts.engine != CAPMOB_ENGINE_ARB || j->s->opts.tol->method == CAPMOB_METHOD_DIRECT)
         && cli_direct_terms(p, j->quantity, j->s->opts.digits) > CLI_DIRECT_TERMS_MAX)
     {
@@ -240,6 +247,13 @@ _check_table(json_object *e, const scene_t *s, const check_args_t *a, char *msg,
     j.col_rr = csv_column(&tab, "re_rad");
     j.col_im = csv_column(&tab, "im");
     j.col_ir = csv_column(&tab, "im_rad");
+    if (j.col_rr < 0)
+    {
+        /* a table of an estimating engine (docs/table-format.md) */
+        j.col_rr = csv_column(&tab, "re_err_est");
+        j.col_ir = csv_column(&tab, "im_err_est");
+    }
+    j.physical = csv_column(&tab, "unit") >= 0;
     if (j.quantity < 0 || j.col_re < 0 || j.col_rr < 0 || j.col_im < 0 || j.col_ir < 0)
         return csv_free(&tab), snprintf(msg, len, "%s: not a capmob table", path), -1;
     j.every = a->every;

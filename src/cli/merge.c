@@ -170,6 +170,9 @@ _merge_table(json_object **entry, const merge_t *M, size_t t, char *msg, size_t 
         if ((data = _merge_read_shard(&dl, M, d, e, msg, len)) == NULL)
             return free(buf), -1;
         body = strchr(data, '\n');
+        if (k > 0 && (body == NULL || buf == NULL || strncmp(buf, data, body - data + 1) != 0))
+            return free(buf), free(data), snprintf(msg, len, "%s/%s: its header differs from shard 1's (another "
+                                                   "capmob version or scene)", M->dir[d], file), -1;
         body = (k == 0 || body == NULL) ? (k == 0 ? data : data + dl) : body + 1;
         buf = io_realloc(buf, used + (dl - (body - data)) + 1);
         memcpy(buf + used, body, dl - (body - data));
@@ -188,7 +191,6 @@ _merge_table(json_object **entry, const merge_t *M, size_t t, char *msg, size_t 
     if (out_write_atomic(path, buf, used, msg, len) != 0)
         return free(buf), -1;
     out_sha256_hex(hex, buf, used);
-    free(buf);
     *entry = json_object_new_object();
     json_object_object_add(*entry, "quantity", json_object_new_string(io_json_str(e0, "quantity")));
     json_object_object_add(*entry, "file", json_object_new_string(file));
@@ -196,6 +198,8 @@ _merge_table(json_object **entry, const merge_t *M, size_t t, char *msg, size_t 
     json_object_object_add(*entry, "rows_in_scene", json_object_new_int64(json_object_get_int64(v)));
     json_object_object_add(*entry, "sha256", json_object_new_string(hex));
     json_object_object_add(*entry, "max_prec_bits", json_object_new_int64(mp));
+    json_object_object_add(*entry, "columns", io_manifest_columns(buf));
+    free(buf);
     return 0;
 }
 

@@ -29,12 +29,10 @@
 #define CAPMOB_GIT_REVISION "unknown"
 #endif
 
-#define RUN_HEADER "re,re_rad,im,im_rad,terms,prec,tail_bound,re_double,im_double,re_hex,im_hex,certified"
-
 typedef struct
 {
     const char *scene_path, *dir;
-    int jobs, shard_k, shard_n, sharded, progress;
+    int jobs, shard_k, shard_n, sharded, progress, timing;
     capmob_engine_t engine;
 }
 run_args_t;
@@ -49,6 +47,8 @@ typedef struct job_s
     char cols[SCENE_MAX_COLS][32];
     int ncols, physical;
     char **lines;               /* one formatted row each */
+    int need_exact[32];         /* input k gets a column k_exact (any row of the table
+                                   not a finite decimal: the same in every shard) */
     int *status;
     char (*reason)[256];
     slong *prec;
@@ -66,37 +66,26 @@ typedef struct job_s
 }
 job_t;
 
-/* a row's CSV line: the input values, then the computed columns */
-static char *
-_format_row(const job_t *j, size_t i, const text_row_t *row)
-{
-    char vals[SCENE_MAX_COLS][128], *buf;
-    size_t len = 64, used = 0;
-    int k;
-    scene_row_values(vals, j->rows + i, (char (*)[32]) j->cols, j->ncols);
-    for (k = 0; k < j->ncols; k++)
-        len += strlen(vals[k]) + 3;
-    len += strlen(row->re) + strlen(row->re_rad) + strlen(row->im) + strlen(row->im_rad)
-        + strlen(row->tail) + strlen(row->re_double) + strlen(row->im_double) + strlen(row->re_hex)
-        + strlen(row->im_hex) + (row->extra ? strlen(row->extra) : 0) + 64;
-    buf = io_malloc(len);                     /* sized to the row: no line is cut */
-    for (k = 0; k < j->ncols; k++)
-        used += snprintf(buf + used, len - used, strchr(vals[k], ',') ? "\"%s\"," : "%s,", vals[k]);
-    snprintf(buf + used, len - used, "%s,%s,%s,%s,%ld,%ld,%s,%s,%s,%s,%s,%d%s\n",
-             row->re, row->re_rad, row->im, row->im_rad, (long) row->terms, (long) row->prec,
-             row->tail, row->re_double, row->im_double, row->re_hex, row->im_hex,
-             row->certified, row->extra ? row->extra : "");
-    return buf;
-}
-
-/* the outcome of row i of job j */
+/* the outcome of row i of job j at point p: its line (text/table.c) */
 static void
-_store(job_t *j, size_t i, int status, const text_row_t *row)
+_store(job_t *j, size_t i, int status, const capmob_point_t p, const text_row_t *row)
 {
-    j->status[i - j->lo] = status;
-    snprintf(j->reason[i - j->lo], 256, "%s", row->reason);
-    j->prec[i - j->lo] = row->prec;
-    j->lines[i - j->lo] = _format_row(j, i, row);
+    text_table_inputs_t in;
+    size_t r = i - j->lo, l;
+    char *a, *b;
+    j->status[r] = status;
+    snprintf(j->reason[r], 256, "%s", row->reason);
+    j->prec[r] = row->prec;
+    if (status != CAPMOB_OK)
+        return;
+    text_table_inputs_init(&in, p, j->quantity);
+    a = text_table_row(&in, row, 0);
+    b = text_table_exact_cells(&in, j->need_exact);
+    l = strlen(a) + strlen(b) + 2;
+    j->lines[r] = io_malloc(l);               /* sized to the row: no line is cut */
+    snprintf(j->lines[r], l, "%s%s\n", a, b);
+    flint_free(a); flint_free(b);
+    text_table_inputs_clear(&in);
 }
 
 /* the pool's item k: row lo + k of the job */
@@ -124,8 +113,8 @@ _job_item(void *ctx, size_t k)
         job_t *u = j->twin_job;
         size_t t = (size_t) j->twin[k];
         st = text_eval_deformation(&row, &rt, p, &j->s->opts);
-        _store(j, i, st, &row);
-        _store(u, t, st, &rt);
+        _store(j, i, st, p, &row);
+        _store(u, t, st, p, &rt);
         u->filled[t - u->lo] = 1;
         text_row_clear(&row);
         text_row_clear(&rt);
@@ -136,7 +125,7 @@ _job_item(void *ctx, size_t k)
         /* the estimating engines are judged by capmob verify, not by the scene's tolerance */
         if (j->s->opts.engine != CAPMOB_ENGINE_ARB && st == CAPMOB_DECLINED)
             st = CAPMOB_OK;
-        _store(j, i, st, &row);
+        _store(j, i, st, p, &row);
         text_row_clear(&row);
     }
     capmob_point_clear(p);
@@ -161,10 +150,12 @@ static void
 _run_usage(void)
 {
     printf("usage: capmob run SCENE -o DIR [--jobs N] [--shard K/N] [--progress|--no-progress]\n"
-           "                  [--engine arb|mpfr|double]\n"
+           "                  [--engine arb|mpfr|double] [--timing]\n"
            "  writes DIR/QUANTITY.csv for each quantity of the scene and DIR/manifest.json\n"
-           "  (docs/scenes.md); all tables or none.  mpfr and double write estimates\n"
-           "  (certified = 0), to be checked with capmob verify.\n");
+           "  (docs/scenes.md, docs/table-format.md); all tables or none.  mpfr and double\n"
+           "  write estimates (certified = 0), to be checked with capmob verify.  Two runs\n"
+           "  of one scene with SOURCE_DATE_EPOCH set write the same bytes; --timing adds\n"
+           "  DIR/timing.json, the one file that differs.\n");
 }
 
 /* an option that takes a value: -o, --jobs, --shard */
@@ -209,6 +200,8 @@ _run_args(run_args_t *a, int argc, char **argv, char *msg, size_t len)
             return _run_usage(), 1;
         if (!strcmp(o, "--progress") || !strcmp(o, "--no-progress"))
             a->progress = o[2] == 'p';
+        else if (!strcmp(o, "--timing"))
+            a->timing = 1;
         else if (!strcmp(o, "--engine") && i + 1 < argc)
         {
             int e = capmob_engine_from_name(argv[++i]);
@@ -258,6 +251,8 @@ _plan_table(job_t *j, const scene_t *s, int quantity, const run_args_t *a, char 
     capmob_point_init(p);
     for (r = 0; r < j->nrows && ret == 0; r++)
     {
+        text_table_inputs_t in;
+        int k;
         scene_row_point(p, rows + r, quantity, s, msg, len);
         if (r == 0)
             j->physical = p->phys;
@@ -266,6 +261,10 @@ _plan_table(job_t *j, const scene_t *s, int quantity, const run_args_t *a, char 
             snprintf(msg, len, "%s: a table mixes physical and reduced inputs", a->scene_path);
             ret = -1;
         }
+        text_table_inputs_init(&in, p, quantity);
+        for (k = 0; k < in.n; k++)
+            j->need_exact[k] |= !in.is_decimal[k];
+        text_table_inputs_clear(&in);
     }
     capmob_point_clear(p);
     return ret;
@@ -347,21 +346,19 @@ _run_plan(job_t *J, const scene_t *s, const run_args_t *a, int *qr, int *qt, cha
 static int
 _run_collect(job_t *j, const char *scene_path, char *msg, size_t len)
 {
-    char head[1024];
-    size_t n = j->hi - j->lo, r, cap, used, hl = 0;
-    int k;
+    size_t n = j->hi - j->lo, r, cap, used;
+    char *head;
     for (r = 0; r < n; r++)
         if (j->status[r] != CAPMOB_OK)
             return snprintf(msg, len, "%s: %s row %zu: %s", scene_path, capmob_quantity_name(j->quantity),
                             j->lo + r + 1, j->reason[r]), 1;
-    for (k = 0; k < j->ncols; k++)
-        hl += snprintf(head + hl, sizeof(head) - hl, "%s,", j->cols[k]);
-    snprintf(head + hl, sizeof(head) - hl, "%s%s\n", RUN_HEADER, text_row_extra_header(j->quantity, j->physical));
-    cap = strlen(head) + 1;
+    head = text_table_header(j->quantity, j->physical, j->s->opts.engine == CAPMOB_ENGINE_ARB, 0, j->need_exact);
+    cap = strlen(head) + 2;
     for (r = 0; r < n; r++)
         cap += strlen(j->lines[r]);
     j->table = io_malloc(cap);
-    used = snprintf(j->table, cap, "%s", head);
+    used = snprintf(j->table, cap, "%s\n", head);
+    flint_free(head);
     for (r = 0; r < n; r++)
     {
         size_t l = strlen(j->lines[r]);
@@ -399,28 +396,70 @@ _run_compute(job_t *J, int nq, int qr, int qt, const run_args_t *a, double t0, c
     return 0;
 }
 
-/* the manifest's description of the run, without its tables */
+/* the command line as recorded: what decides the bytes of the tables, the
+   scene by its file name, the output directory as "DIR" (the directory of
+   the manifest) and the engine; --jobs, --shard (the manifest's "shard"),
+   --progress and --timing are left out, so that two runs of one scene write
+   the same manifest whatever their directory, threads or shards */
+static json_object *
+_run_command(const run_args_t *a)
+{
+    json_object *c = json_object_new_array();
+    const char *base = strrchr(a->scene_path, '/');
+    json_object_array_add(c, json_object_new_string("capmob"));
+    json_object_array_add(c, json_object_new_string("run"));
+    json_object_array_add(c, json_object_new_string(base ? base + 1 : a->scene_path));
+    json_object_array_add(c, json_object_new_string("-o"));
+    json_object_array_add(c, json_object_new_string("DIR"));
+    if (a->engine != CAPMOB_ENGINE_ARB)
+    {
+        json_object_array_add(c, json_object_new_string("--engine"));
+        json_object_array_add(c, json_object_new_string(capmob_engine_name(a->engine)));
+    }
+    return c;
+}
+
+/* a tolerance as a decimal string, with the exact fraction when it is not one */
+static void
+_tol_add(json_object *tol, const char *key, const fmpq_t q)
+{
+    int exact;
+    char *d = text_format_fmpq(q, &exact), name[32];
+    json_object_object_add(tol, key, json_object_new_string(d));
+    if (!exact)
+    {
+        char *f = fmpq_get_str(NULL, 10, q);
+        snprintf(name, sizeof(name), "%s_exact", key);
+        json_object_object_add(tol, name, json_object_new_string(f));
+        flint_free(f);
+    }
+    flint_free(d);
+}
+
+/* the manifest's description of the run, without its tables (format 1,
+   docs/table-format.md) */
 static json_object *
 _run_manifest(const scene_t *s, const run_args_t *a)
 {
     json_object *m = json_object_new_object(), *sc = json_object_new_object(),
                 *tol = json_object_new_object();
     const char *base = strrchr(a->scene_path, '/');
-    char hex[65], date[32], *rt, *at;
+    char hex[65], date[32];
+    json_object_object_add(m, "format_version", json_object_new_int(1));
     json_object_object_add(m, "capmob_version", json_object_new_string(CAPMOB_VERSION));
     json_object_object_add(m, "git_revision", json_object_new_string(CAPMOB_GIT_REVISION));
     json_object_object_add(m, "libraries", io_manifest_libraries());
+    json_object_object_add(m, "engine", json_object_new_string(capmob_engine_name(a->engine)));
+    json_object_object_add(m, "certified", json_object_new_boolean(a->engine == CAPMOB_ENGINE_ARB));
+    json_object_object_add(m, "command", _run_command(a));
     out_sha256_hex(hex, s->text, strlen(s->text));
     json_object_object_add(sc, "file", json_object_new_string(base ? base + 1 : a->scene_path));
     json_object_object_add(sc, "sha256", json_object_new_string(hex));
     json_object_object_add(sc, "text", json_object_new_string(s->text));
     json_object_object_add(m, "scene", sc);
-    rt = fmpq_get_str(NULL, 10, s->opts.tol->rel_tol);
-    at = fmpq_get_str(NULL, 10, s->opts.tol->abs_tol);
     json_object_object_add(tol, "as_written", json_object_new_string(s->tol_desc));
-    json_object_object_add(tol, "rel_tol", json_object_new_string(rt));
-    json_object_object_add(tol, "abs_tol", json_object_new_string(at));
-    flint_free(rt); flint_free(at);
+    _tol_add(tol, "rel_tol", s->opts.tol->rel_tol);
+    _tol_add(tol, "abs_tol", s->opts.tol->abs_tol);
     json_object_object_add(m, "tolerance", tol);
     out_date(date);
     json_object_object_add(m, "date", json_object_new_string(date));
@@ -461,12 +500,24 @@ _run_write(job_t *J, const scene_t *s, const run_args_t *a, double t0, char *msg
         json_object_object_add(t, "rows_in_scene", json_object_new_int64((int64_t) J[q].nrows));
         json_object_object_add(t, "sha256", json_object_new_string(hex));
         json_object_object_add(t, "max_prec_bits", json_object_new_int64(J[q].maxprec));
+        json_object_object_add(t, "columns", io_manifest_columns(J[q].table));
         json_object_array_add(tl, t);
         maxp = FLINT_MAX(maxp, J[q].maxprec);
     }
     json_object_object_add(m, "tables", tl);
     json_object_object_add(m, "max_prec_bits", json_object_new_int64(maxp));
-    json_object_object_add(m, "seconds", json_object_new_double(cli_now() - t0));
+    if (a->timing)
+    {
+        /* the wall time apart: the manifest and tables stay reproducible */
+        json_object *tm = json_object_new_object();
+        json_object_object_add(tm, "seconds", json_object_new_double(cli_now() - t0));
+        json_object_object_add(tm, "jobs", json_object_new_int(a->jobs));
+        snprintf(path, sizeof(path), "%s/timing.json", a->dir);
+        r = io_json_write(path, tm, msg, len);
+        json_object_put(tm);
+        if (r != 0)
+            return json_object_put(m), r;
+    }
     snprintf(path, sizeof(path), "%s/manifest.json", a->dir);
     r = io_json_write(path, m, msg, len);
     json_object_put(m);

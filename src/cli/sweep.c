@@ -121,6 +121,7 @@ typedef struct
     int nvals;
     text_row_t *rows;
     int nrows;                  /* rows computed (and to be cleared) */
+    int timing;                 /* --timing: a seconds column */
 }
 sweep_t;
 
@@ -130,8 +131,9 @@ _sweep_usage(FILE *f)
     fprintf(f,
         "usage: capmob sweep QUANTITY key=value ... (--log KEY=A:B:N | --lin KEY=A:B:N | --list KEY=v1,v2,...)\n"
         "                    [--digits D] [--rel-tol X] [--abs-tol X] [--max-terms N]\n"
-        "                    [--engine arb|mpfr|double] [--method auto|direct|fraction]\n"
-        "  Prints a CSV table: the swept key, then the columns of 'capmob eval'.\n"
+        "                    [--engine arb|mpfr|double] [--method auto|direct|fraction] [--timing]\n"
+        "  Prints a CSV table (docs/table-format.md): the quantity's input columns, the\n"
+        "  value, its radii and doubles; --timing adds the seconds of each row.\n"
         "  Example (the default job): capmob sweep self b=1/10 h=1/5 C=1 --log beta=1e-3:1e3:13\n");
 }
 
@@ -154,6 +156,11 @@ _sweep_args(sweep_t *S, int argc, char **argv, char *msg, size_t len)
             if (_grid(&S->vals, &S->nvals, argv[i] + 2, argv[i + 1], S->key, sizeof(S->key), msg, len))
                 return -1;
             i++;
+            continue;
+        }
+        if (!strcmp(argv[i], "--timing"))
+        {
+            S->timing = 1;
             continue;
         }
         r = text_opts_parse_argv(&S->o, argc, argv, &i, msg, len);
@@ -230,25 +237,39 @@ _sweep_compute(sweep_t *S, char *msg, size_t len)
     return 0;
 }
 
-/* header (fixed keys, swept key, the eval columns), then the rows */
+/* the table of docs/table-format.md: the quantity's fixed input columns
+   (whatever was fixed or swept), the computed columns, and the exact forms
+   of the inputs that are not finite decimals */
 static void
 _sweep_print(const sweep_t *S)
 {
-    text_kv_t kk = S->kv;
-    char arg[128], msg[64];
-    int i, k;
-    for (i = 0; i < S->kv.n; i++)
-        printf("%s,", S->kv.key[i]);
-    snprintf(arg, sizeof(arg), "%s=%s", S->key, S->vals[0]);
-    text_kv_add(&kk, arg, msg, sizeof(msg));
-    printf("%s,%s\n", S->key, text_row_header(S->quantity, text_kv_is_physical(&kk)));
+    text_table_inputs_t *in = io_calloc(S->nvals, sizeof(text_table_inputs_t));
+    int need[32] = { 0 }, k, c, physical = 0;
+    char msg[256], *line;
     for (k = 0; k < S->nvals; k++)
     {
-        for (i = 0; i < S->kv.n; i++)
-            printf(strchr(S->kv.val[i], ',') ? "\"%s\"," : "%s,", S->kv.val[i]);
-        printf("%s,", S->vals[k]);
-        text_row_print(stdout, S->rows + k);
+        capmob_point_t p;
+        capmob_point_init(p);
+        _sweep_point(p, S, k, msg, sizeof(msg));   /* checked before (_sweep_check) */
+        text_table_inputs_init(in + k, p, S->quantity);
+        physical = p->phys;
+        for (c = 0; c < in[k].n; c++)
+            need[c] |= !in[k].is_decimal[c];
+        capmob_point_clear(p);
     }
+    line = text_table_header(S->quantity, physical, S->o.engine == CAPMOB_ENGINE_ARB, S->timing, need);
+    printf("%s\n", line);
+    flint_free(line);
+    for (k = 0; k < S->nvals; k++)
+    {
+        char *cells = text_table_exact_cells(in + k, need);
+        line = text_table_row(in + k, S->rows + k, S->timing);
+        printf("%s%s\n", line, cells);
+        flint_free(line);
+        flint_free(cells);
+        text_table_inputs_clear(in + k);
+    }
+    free(in);
 }
 
 int

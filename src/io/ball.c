@@ -1,7 +1,25 @@
 /* Stored numbers and balls (src/io/ball.h). */
 #include <math.h>
 #include <stdlib.h>
+#include <mpfr.h>
 #include "io/ball.h"
+
+/* the double nearest to q (fmpq_get_d is not correctly rounded) */
+static double
+_nearest_double(const fmpq_t q)
+{
+    mpfr_t x;
+    mpq_t m;
+    double d;
+    mpfr_init2(x, 53);
+    mpq_init(m);
+    fmpq_get_mpq(m, q);
+    mpfr_set_q(x, m, MPFR_RNDN);
+    d = mpfr_get_d(x, MPFR_RNDN);             /* exact: x has 53 bits */
+    mpfr_clear(x);
+    mpq_clear(m);
+    return d;
+}
 
 int
 io_parse_number(arb_t x, double *d, const char *s, int allow_double, slong prec)
@@ -15,7 +33,7 @@ io_parse_number(arb_t x, double *d, const char *s, int allow_double, slong prec)
     {
         arb_set_fmpq(x, q, prec);
         if (d != NULL)
-            *d = fmpq_get_d(q);
+            *d = _nearest_double(q);
         ok = 1;
     }
     else if (allow_double)

@@ -6,6 +6,7 @@
 #include "io/alloc.h"
 #include "io/manifest.h"
 #include "io/output.h"
+#include "text/text.h"
 
 json_object *
 io_manifest_libraries(void)
@@ -53,4 +54,29 @@ io_manifest_table_name_ok(const char *file, const char *quantity)
         return 0;
     snprintf(want, sizeof(want), "%s.csv", quantity);
     return !strcmp(file, want);
+}
+
+json_object *
+io_manifest_columns(const char *table)
+{
+    json_object *a = json_object_new_array();
+    const char *p = table;
+    while (*p != '\0' && *p != '\n')
+    {
+        size_t l = strcspn(p, ",\n");
+        char name[64];
+        const char *meaning = "", *unit = "", *type = "";
+        json_object *c = json_object_new_object();
+        snprintf(name, sizeof(name), "%.*s", (int) FLINT_MIN(l, sizeof(name) - 1), p);
+        text_column_describe(&meaning, &unit, &type, name);
+        json_object_object_add(c, "name", json_object_new_string(name));
+        json_object_object_add(c, "meaning", json_object_new_string(meaning));
+        json_object_object_add(c, "unit", json_object_new_string(unit));
+        json_object_object_add(c, "type", json_object_new_string(type));
+        json_object_array_add(a, c);
+        p += l;
+        if (*p == ',')
+            p++;
+    }
+    return a;
 }

@@ -7,6 +7,9 @@
 
 /* the library versions (capmob_library_versions) as a JSON object */
 json_object *io_manifest_libraries(void);
+/* the column dictionary of a table (name, meaning, unit, type), from its
+   header line (the text up to the first newline) */
+json_object *io_manifest_columns(const char *table);
 /* the string at key, or "" when it is missing */
 const char *io_json_str(json_object *o, const char *key);
 /* 1 when a manifest's table file is the plain name QUANTITY.csv of its

@@ -20,6 +20,7 @@
 #include <ini.h>
 #include "io/alloc.h"
 #include "io/scene.h"
+#include "text/text.h"
 
 static const char *grid_keys[] = {
     "b", "h", "h_over_b", "C", "alpha", "beta", "alphaB", "EB", "betaB", "theta", "phase",
@@ -595,10 +596,7 @@ scene_row_point(capmob_point_t p, const scene_row_t *r, int quantity, const scen
     if (text_point_from_kv(p, &kv, quantity, m, sizeof(m)) != 0)
         goto bad;
     /* the model: with beta + EB, keep one membrane part only */
-    if (!strcmp(model, "bending"))
-        fmpq_zero(p->alpha_re), fmpq_zero(p->alpha_im), p->alpha_inf = 0, p->has_beta = 0;
-    else if (!strcmp(model, "shear"))
-        fmpq_zero(p->alphaB_re), fmpq_zero(p->alphaB_im), p->alphaB_inf = 0, p->has_EB = 0, p->has_betaB = 0;
+    text_point_apply_model(p, model);
     return 0;
 bad:
     /* name the line of the key the message is about */
@@ -626,16 +624,86 @@ scene_row_values(char vals[][128], const scene_row_t *r, char cols[][32], int nc
         _resolved(vals[j], 128, r, cols[j]);
 }
 
-int
-scene_rows(scene_row_t **rows, size_t *nrows, char cols[][32], int *ncols,
-           const scene_t *s, int quantity, char *msg, size_t len)
+/* A set of the rows' exact inputs, to drop repeated points in linear time
+   (open addressing, FNV-1a; the load stays below one half). */
+typedef struct
 {
-    size_t cap = 64, n = 0, i;
-    int g, k, j;
-    scene_row_t *out = io_malloc(cap * sizeof(scene_row_t));
-    char (*seen)[SCENE_MAX_COLS][128] = io_malloc(cap * sizeof(*seen));
+    char **slot;
+    size_t cap, n;
+}
+row_set_t;
 
-    /* columns: the resolved keys the quantity uses, in order of appearance */
+static size_t
+_fnv(const char *s)
+{
+    size_t h = (size_t) 1469598103934665603ULL;
+    for (; *s; s++)
+        h = (h ^ (unsigned char) *s) * (size_t) 1099511628211ULL;
+    return h;
+}
+
+/* 1 when key was new (the set keeps it), 0 when already there (key freed) */
+static int
+_set_add(row_set_t *S, char *key)
+{
+    size_t i;
+    if (2 * (S->n + 1) > S->cap)
+    {
+        row_set_t T;
+        T.cap = S->cap ? 2 * S->cap : 1024;
+        T.n = 0;
+        T.slot = io_calloc(T.cap, sizeof(char *));
+        for (i = 0; i < S->cap; i++)
+            if (S->slot[i] != NULL)
+                _set_add(&T, S->slot[i]);
+        free(S->slot);
+        *S = T;
+    }
+    for (i = _fnv(key) & (S->cap - 1); S->slot[i] != NULL; i = (i + 1) & (S->cap - 1))
+        if (!strcmp(S->slot[i], key))
+        {
+            free(key);
+            return 0;
+        }
+    S->slot[i] = key;
+    S->n++;
+    return 1;
+}
+
+static void
+_set_clear(row_set_t *S)
+{
+    size_t i;
+    for (i = 0; i < S->cap; i++)
+        free(S->slot[i]);
+    free(S->slot);
+}
+
+/* the point's identity: the exact forms of its table columns and its model */
+static char *
+_point_key(const capmob_point_t p, int quantity)
+{
+    text_table_inputs_t in;
+    size_t len = 16;
+    char *key;
+    int k;
+    text_table_inputs_init(&in, p, quantity);
+    for (k = 0; k < in.n; k++)
+        len += strlen(in.exact[k]) + 1;
+    key = io_malloc(len);
+    key[0] = '\0';
+    for (k = 0; k < in.n; k++)
+        strcat(strcat(key, in.exact[k]), ",");
+    strcat(key, in.model);
+    text_table_inputs_clear(&in);
+    return key;
+}
+
+/* the table columns: the resolved keys the quantity uses, in order of appearance */
+static void
+_scene_cols(char cols[][32], int *ncols, const scene_t *s, int quantity)
+{
+    int g, k, j;
     *ncols = 0;
     for (g = 0; g < s->ngrids; g++)
         for (k = 0; k < s->grid[g].nkeys && _grid_for(s->grid + g, quantity); k++)
@@ -651,7 +719,18 @@ scene_rows(scene_row_t **rows, size_t *nrows, char cols[][32], int *ncols,
             if (!have && *ncols < SCENE_MAX_COLS)
                 snprintf(cols[(*ncols)++], 32, "%s", key);
         }
+}
 
+int
+scene_rows(scene_row_t **rows, size_t *nrows, char cols[][32], int *ncols,
+           const scene_t *s, int quantity, char *msg, size_t len)
+{
+    size_t cap = 64, n = 0;
+    int g, k;
+    scene_row_t *out = io_malloc(cap * sizeof(scene_row_t));
+    row_set_t seen = { NULL, 0, 0 };
+
+    _scene_cols(cols, ncols, s, quantity);
     for (g = 0; g < s->ngrids; g++)
     {
         const scene_grid_t *G = s->grid + g;
@@ -662,8 +741,7 @@ scene_rows(scene_row_t **rows, size_t *nrows, char cols[][32], int *ncols,
         {
             scene_row_t r;
             capmob_point_t p;
-            char vals[SCENE_MAX_COLS][128];
-            int bad, dup = 0;
+            int bad, fresh = 0;
             memset(&r, 0, sizeof(r));
             for (k = 0; k < G->nkeys; k++)
             {
@@ -674,31 +752,24 @@ scene_rows(scene_row_t **rows, size_t *nrows, char cols[][32], int *ncols,
             }
             capmob_point_init(p);
             bad = scene_row_point(p, &r, quantity, s, msg, len);
+            /* rows at the same point (keys the quantity does not use, a key
+               the model drops, 0.1 and 1/10) are one row */
+            if (!bad)
+                fresh = _set_add(&seen, _point_key(p, quantity));
             capmob_point_clear(p);
             if (bad)
             {
                 free(out);
-                free(seen);
+                _set_clear(&seen);
                 return -1;
             }
-            /* rows that differ only in keys the quantity does not use are one row */
-            scene_row_values(vals, &r, cols, *ncols);
-            for (i = 0; i < n && !dup; i++)
-            {
-                int same = 1;
-                for (j = 0; same && j < *ncols; j++)
-                    same = !strcmp(seen[i][j], vals[j]);
-                dup = same;
-            }
-            if (!dup)
+            if (fresh)
             {
                 if (n == cap)
                 {
                     cap *= 2;
                     out = io_realloc(out, cap * sizeof(scene_row_t));
-                    seen = io_realloc(seen, cap * sizeof(*seen));
                 }
-                memcpy(seen[n], vals, sizeof(vals));
                 out[n++] = r;
             }
             /* next index, last key fastest */
@@ -712,7 +783,7 @@ scene_rows(scene_row_t **rows, size_t *nrows, char cols[][32], int *ncols,
                 break;
         }
     }
-    free(seen);
+    _set_clear(&seen);
     *rows = out;
     *nrows = n;
     return 0;

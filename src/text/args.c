@@ -169,21 +169,18 @@ bad:
 
 /* an angle: a rational or decimal, or a multiple of pi written
    pi, -pi, pi/2, 3pi/4, 3*pi/4, 0.5pi, 2/3*pi */
-static int
-_angle(fmpq_t q, int *is_pi, const text_kv_t *kv, const char *key, char *msg, size_t len)
+int
+text_parse_angle(fmpq_t q, int *is_pi, const char *v, char *msg, size_t len)
 {
-    const char *v = text_kv_get(kv, key), *pi = strstr(v, "pi");
+    const char *pi = strstr(v, "pi");
     char pre[128], m[200];
     fmpq_t d;
     int ret = 0;
     *is_pi = 0;
     if (pi == NULL)
-        return _rational(q, kv, key, msg, len);
+        return capmob_parse_rational(q, v, msg, len) == 0 ? 0 : -1;
     if ((size_t) (pi - v) >= sizeof(pre))
-    {
-        snprintf(msg, len, "key '%s': value too long", key);
-        return -1;
-    }
+        return snprintf(msg, len, "value too long"), -1;
     memcpy(pre, v, pi - v);
     pre[pi - v] = '\0';
     if (pi > v && pre[pi - v - 1] == '*')
@@ -203,11 +200,19 @@ _angle(fmpq_t q, int *is_pi, const text_kv_t *kv, const char *key, char *msg, si
             fmpq_div(q, q, d);
     }
     if (ret != 0)
-        snprintf(msg, len, "key '%s': '%s' is not an angle (a number, or a multiple of pi such as pi/2 or 3*pi/4)",
-                 key, v);
+        snprintf(msg, len, "'%s' is not an angle (a number, or a multiple of pi such as pi/2 or 3*pi/4)", v);
     *is_pi = 1;
     fmpq_clear(d);
     return ret;
+}
+
+static int
+_angle(fmpq_t q, int *is_pi, const text_kv_t *kv, const char *key, char *msg, size_t len)
+{
+    char m[300];
+    if (text_parse_angle(q, is_pi, text_kv_get(kv, key), m, sizeof(m)) != 0)
+        return snprintf(msg, len, "key '%s': %s", key, m), -1;
+    return 0;
 }
 
 /* theta and phase, when given */

@@ -71,7 +71,9 @@ _printed_rad_ok(const char *rad, const mag_t thr, slong prec)
     return ok;
 }
 
-static void
+/* the correctly rounded double of the ball, when the ball decides it
+   (returns 1); else "nan" and 0 (docs/table-format.md: nan plus a flag) */
+static int
 _double_str(char *buf, char *hex, size_t len, const arb_t x)
 {
     double d;
@@ -79,12 +81,11 @@ _double_str(char *buf, char *hex, size_t len, const arb_t x)
     {
         snprintf(buf, len, "%.17g", d);
         snprintf(hex, len, "%a", d);
+        return 1;
     }
-    else
-    {
-        snprintf(buf, len, "undetermined");
-        snprintf(hex, len, "undetermined");
-    }
+    snprintf(buf, len, "nan");
+    snprintf(hex, len, "nan");
+    return 0;
 }
 
 /* ",mid,rad" of a ball, appended to *buf */
@@ -139,7 +140,10 @@ _extra_columns(text_row_t *row, int quantity, const acb_t z, const capmob_point_
                 fmpq_div(t, t, p->kS);
             }
         }
-        str = fmpq_get_str(NULL, 10, t);
+        {
+            int exact;
+            str = text_format_fmpq(t, &exact);   /* exact, or 17 digits */
+        }
         nb = flint_malloc(strlen(str) + 2);
         snprintf(nb, strlen(str) + 2, ",%s", str);
         flint_free(row->extra);
@@ -166,8 +170,8 @@ _extra_columns(text_row_t *row, int quantity, const acb_t z, const capmob_point_
             }
             else
             {
-                char *nb = flint_malloc(strlen(row->extra) + 3);
-                snprintf(nb, strlen(row->extra) + 3, "%s,,", row->extra);
+                char *nb = flint_malloc(strlen(row->extra) + 9);
+                snprintf(nb, strlen(row->extra) + 9, "%s,nan,nan", row->extra);
                 flint_free(row->extra);
                 row->extra = nb;
             }
@@ -175,10 +179,104 @@ _extra_columns(text_row_t *row, int quantity, const acb_t z, const capmob_point_
         else
         {
             flint_free(row->extra);
-            row->extra = _strdup_f(",,,,,,");
+            row->extra = _strdup_f(",nan,nan,nan,nan,nan,nan");
         }
         capmob_params_clear(par); acb_clear(u); arb_clear(r);
     }
+}
+
+/* does the ball decide its correctly rounded double */
+static int
+_decided(const arb_t x)
+{
+    double d;
+    return capmob_ball_get_double(&d, x);
+}
+
+/* Settling the doubles (docs/table-format.md): when the tolerance asks for
+   16 digits or more, a part whose ball straddles a rounding boundary of the
+   doubles is recomputed with the tolerance 2^-32 finer, up to three times
+   (about 29 more digits); a part still undecided is written nan with its
+   flag 0.  The tolerance of the contract is relative to |z|: a part much
+   smaller than |z| (Im at low frequency) needs the finer passes. */
+#define SETTLE_ROUNDS 3
+#define SETTLE_BITS 32
+
+static int
+_settle_wanted(const text_opts_t *o, const acb_t z, int status)
+{
+    return status == CAPMOB_OK && o->engine == CAPMOB_ENGINE_ARB && o->digits >= 16
+        && (!_decided(acb_realref(z)) || !_decided(acb_imagref(z)));
+}
+
+static void
+_tol_finer(capmob_tol_t t, const capmob_tol_t tol, int round)
+{
+    fmpq_set(t->rel_tol, tol->rel_tol);
+    fmpq_set(t->abs_tol, tol->abs_tol);
+    fmpq_div_2exp(t->rel_tol, t->rel_tol, SETTLE_BITS * round);
+    fmpq_div_2exp(t->abs_tol, t->abs_tol, SETTLE_BITS * round);
+    t->max_terms = tol->max_terms;
+    t->max_prec = tol->max_prec;
+    t->start_prec = tol->start_prec;
+    t->method = tol->method;
+}
+
+/* capmob_eval, then the finer passes while a double is undecided; a finer
+   pass that fails leaves the first value (its doubles stay undecided) */
+static int
+_eval_arb(acb_t z, capmob_info_t info, int quantity, const capmob_point_t p, const text_opts_t *o)
+{
+    int status = capmob_eval(z, info, quantity, p, o->tol), round;
+    for (round = 1; round <= SETTLE_ROUNDS && _settle_wanted(o, z, status); round++)
+    {
+        capmob_tol_t t;
+        capmob_info_t i2;
+        acb_t z2;
+        capmob_tol_init(t); capmob_info_init(i2); acb_init(z2);
+        _tol_finer(t, o->tol, round);
+        if (capmob_eval(z2, i2, quantity, p, t) == CAPMOB_OK)
+        {
+            acb_swap(z, z2);
+            info->terms = i2->terms;
+            info->prec = i2->prec;
+            info->method = i2->method;
+            mag_set(info->tail, i2->tail);
+        }
+        else
+            round = SETTLE_ROUNDS;
+        capmob_tol_clear(t); capmob_info_clear(i2); acb_clear(z2);
+    }
+    return status;
+}
+
+/* the same for U_r and U_theta from one sum */
+static int
+_eval_deformation_arb(acb_t zr, acb_t zt, capmob_info_t info, const capmob_point_t p, const text_opts_t *o)
+{
+    int status = capmob_eval_deformation(zr, zt, info, p, o->tol), round;
+    for (round = 1; round <= SETTLE_ROUNDS && (_settle_wanted(o, zr, status) || _settle_wanted(o, zt, status));
+         round++)
+    {
+        capmob_tol_t t;
+        capmob_info_t i2;
+        acb_t r2, t2;
+        capmob_tol_init(t); capmob_info_init(i2); acb_init(r2); acb_init(t2);
+        _tol_finer(t, o->tol, round);
+        if (capmob_eval_deformation(r2, t2, i2, p, t) == CAPMOB_OK)
+        {
+            acb_swap(zr, r2);
+            acb_swap(zt, t2);
+            info->terms = i2->terms;
+            info->prec = i2->prec;
+            info->method = i2->method;
+            mag_set(info->tail, i2->tail);
+        }
+        else
+            round = SETTLE_ROUNDS;
+        capmob_tol_clear(t); capmob_info_clear(i2); acb_clear(r2); acb_clear(t2);
+    }
+    return status;
 }
 
 static int _row_from_value(text_row_t *row, int quantity, const capmob_point_t p, const text_opts_t *o,
@@ -247,7 +345,7 @@ text_eval_point(text_row_t *row, int quantity, const capmob_point_t p, const tex
         }
     }
     else
-        status = capmob_eval(z, info, quantity, p, o->tol);
+        status = _eval_arb(z, info, quantity, p, o);
     status = _row_from_value(row, quantity, p, o, z, info, status, _now() - t0);
     capmob_info_clear(info);
     acb_clear(z);
@@ -265,7 +363,7 @@ text_eval_deformation(text_row_t *row_r, text_row_t *row_t, const capmob_point_t
     acb_init(zr); acb_init(zt);
     capmob_info_init(info);
     t0 = _now();
-    status = capmob_eval_deformation(zr, zt, info, p, o->tol);
+    status = _eval_deformation_arb(zr, zt, info, p, o);
     dt = _now() - t0;
     sr = _row_from_value(row_r, CAPMOB_UR, p, o, zr, info, status, dt);
     st = _row_from_value(row_t, CAPMOB_UTHETA, p, o, zt, info, status, dt);
@@ -282,20 +380,15 @@ _row_from_value(text_row_t *row, int quantity, const capmob_point_t p, const tex
     char reason[256];
     memset(row, 0, sizeof(*row));
     row->seconds = seconds;
+    row->quantity = quantity;
     row->certified = o->engine == CAPMOB_ENGINE_ARB;
     snprintf(reason, sizeof(reason), "%s", info->reason);
     /* the extra columns come from the scaled value; the main one may be physical */
     _extra_columns(row, quantity, z, p, o, info->prec);
-    if (quantity == CAPMOB_SELF || quantity == CAPMOB_UR || quantity == CAPMOB_UTHETA)
-    {
-        /* how the value was summed (docs/fraction-sum.md); the other engines sum directly */
-        const char *m = (o->engine == CAPMOB_ENGINE_ARB && info->method == CAPMOB_METHOD_FRACTION) ? "fraction" : "direct";
-        size_t l = strlen(row->extra) + strlen(m) + 2;
-        char *nb = flint_malloc(l);
-        snprintf(nb, l, "%s,%s", row->extra, m);
-        flint_free(row->extra);
-        row->extra = nb;
-    }
+    /* how the value was summed (docs/fraction-sum.md); the other engines sum
+       directly; the planar reference is a closed form */
+    row->method = quantity == CAPMOB_PLANAR_SELF ? "closed-form"
+        : (o->engine == CAPMOB_ENGINE_ARB && info->method == CAPMOB_METHOD_FRACTION) ? "fraction" : "direct";
     if (p->phys)
     {
         acb_t s;
@@ -318,10 +411,14 @@ _row_from_value(text_row_t *row, int quantity, const capmob_point_t p, const tex
             snprintf(row->tail, sizeof(row->tail), "%.3e", arf_get_d(t, ARF_RND_UP));
         arf_clear(t);
     }
-    capmob_format_ball(&row->re, &row->re_rad, acb_realref(z), o->digits + 3);
-    capmob_format_ball(&row->im, &row->im_rad, acb_imagref(z), o->digits + 3);
-    _double_str(row->re_double, row->re_hex, sizeof(row->re_double), acb_realref(z));
-    _double_str(row->im_double, row->im_hex, sizeof(row->im_double), acb_imagref(z));
+    {
+        /* the double engine's value is a double: all of its 17 digits */
+        slong d = o->engine == CAPMOB_ENGINE_DOUBLE ? FLINT_MAX(o->digits + 3, 17) : o->digits + 3;
+        capmob_format_ball(&row->re, &row->re_rad, acb_realref(z), d);
+        capmob_format_ball(&row->im, &row->im_rad, acb_imagref(z), d);
+    }
+    row->re_ok = _double_str(row->re_double, row->re_hex, sizeof(row->re_double), acb_realref(z));
+    row->im_ok = _double_str(row->im_double, row->im_hex, sizeof(row->im_double), acb_imagref(z));
 
     if (status == CAPMOB_OK)
     {
@@ -354,14 +451,7 @@ _row_from_value(text_row_t *row, int quantity, const capmob_point_t p, const tex
         }
         mag_clear(thr); mag_clear(a); arb_clear(t);
     }
-    if (p->phys)
-    {
-        size_t l = strlen(row->extra) + 16;
-        char *nb = flint_malloc(l);
-        snprintf(nb, l, "%s,%s", row->extra, capmob_physical_unit(quantity));
-        flint_free(row->extra);
-        row->extra = nb;
-    }
+    row->unit = p->phys ? capmob_physical_unit(quantity) : NULL;
     row->status = status;
     snprintf(row->reason, sizeof(row->reason), "%s", reason);
     return status;
@@ -375,11 +465,14 @@ text_row_clear(text_row_t *row)
     flint_free(row->extra);
 }
 
-/* the row's columns after the inputs, without a newline */
-#define ROW_FMT "%s,%s,%s,%s,%ld,%.6e,%ld,%s,%s,%s,%d%s"
+/* eval's row (docs/definitions.md, "A point's row"), without a newline */
+#define ROW_FMT "%s,%s,%s,%s,%ld,%.6e,%ld,%s,%s,%s,%d%s%s%s%s%s"
 #define ROW_ARGS(row) (row)->re, (row)->re_rad, (row)->im, (row)->im_rad, (long) (row)->terms, \
     (row)->seconds, (long) (row)->prec, (row)->tail, (row)->re_double, (row)->im_double, \
-    (row)->certified, (row)->extra ? (row)->extra : ""
+    (row)->certified, (row)->extra ? (row)->extra : "", \
+    strcmp((row)->method, "closed-form") && (row)->quantity != CAPMOB_PAIR ? "," : "", \
+    strcmp((row)->method, "closed-form") && (row)->quantity != CAPMOB_PAIR ? (row)->method : "", \
+    (row)->unit ? "," : "", (row)->unit ? (row)->unit : ""
 
 char *
 text_row_format(const text_row_t *row)

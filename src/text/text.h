@@ -18,10 +18,14 @@ typedef struct
     double seconds;
     char tail[32];
     char re_double[40], im_double[40];
-    char re_hex[40], im_hex[40];    /* the same doubles as %a, or "undetermined" */
+    char re_hex[40], im_hex[40];    /* the same doubles as %a, or "nan" */
+    int re_ok, im_ok;           /* 1: the ball decides the double (else "nan") */
+    int quantity;
+    const char *method;         /* "direct", "fraction" or "closed-form" */
+    const char *unit;           /* physical inputs: the value's unit, else NULL */
     int status;
     char reason[256];
-    char *extra;                /* the quantity's extra columns, ",..." */
+    char *extra;                /* the quantity's extra numeric columns, ",..." */
     int certified;              /* 1: the radii are proved (arb); 0: estimates */
 }
 text_row_t;
@@ -38,5 +42,47 @@ const char *text_row_extra_header(int quantity, int physical);
 void text_row_print(FILE *f, const text_row_t *row);
 /* the row as one malloc'ed line without a newline (free it) */
 char *text_row_format(const text_row_t *row);
+
+/* ---- inputs.c: a point's inputs as table columns (docs/table-format.md) */
+/* the input columns of a quantity's table (NULL-terminated), reduced or physical */
+const char **text_input_columns(int quantity, int physical);
+int text_input_count(int quantity, int physical);
+/* q as a table writes it (flint_free it): a finite decimal exactly, in
+   scientific notation with the shortest mantissa, anything else correctly
+   rounded to 17 significant digits; *exact says which */
+char *text_format_fmpq(const fmpq_t q, int *exact);
+/* the point's input columns: the numbers (val), their exact forms (exact,
+   in the key=value grammar) and whether the number is exact (is_decimal);
+   the strings are flint_malloc'ed */
+void text_input_values(char **val, char **exact, int *is_decimal, const capmob_point_t p, int quantity);
+/* "shear", "bending", "both" or "none", from the parameters themselves */
+const char *text_point_model(const capmob_point_t p);
+/* a scene's or a table's model key: bending drops the shear, shear the bending */
+void text_point_apply_model(capmob_point_t p, const char *model);
+/* the point of a table row, from the exact forms of its input columns and
+   its model: 0, or -1 with a message */
+int text_point_from_columns(capmob_point_t p, int quantity, int physical, char **exact, const char *model,
+                            char *msg, size_t len);
+
+/* ---- table.c: a quantity's table, format 1 (docs/table-format.md) */
+typedef struct
+{
+    int n;                      /* the input columns of text_input_columns */
+    char **val, **exact;        /* numbers and exact forms */
+    int *is_decimal;            /* the number is the exact value */
+    const char *model;
+}
+text_table_inputs_t;
+
+void text_table_inputs_init(text_table_inputs_t *in, const capmob_point_t p, int quantity);
+void text_table_inputs_clear(text_table_inputs_t *in);
+/* the header; need_exact[k] adds the column COL_exact for input k (may be NULL) */
+char *text_table_header(int quantity, int physical, int certified, int timing, const int *need_exact);
+/* a row without its exact-form cells and without a newline (flint_free it) */
+char *text_table_row(const text_table_inputs_t *in, const text_row_t *row, int timing);
+/* the row's exact-form cells ",v,..." for the columns need_exact names */
+char *text_table_exact_cells(const text_table_inputs_t *in, const int *need_exact);
+/* a column's meaning, unit and type ("number", "integer", "text"): 1, or 0 for an unknown name */
+int text_column_describe(const char **meaning, const char **unit, const char **type, const char *name);
 
 #endif
