@@ -116,7 +116,10 @@ add_library(capmob_objects OBJECT ${CAPMOB_CORE} ${CAPMOB_MODES} ${CAPMOB_SERIES
 set_target_properties(capmob_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # the closed-form tail's complex products and transforms see finite values only
 # (its result is checked with isfinite): no C99 Annex G inf/nan recovery
-set_source_files_properties(src/double/planar_tail.c PROPERTIES COMPILE_OPTIONS "-fcx-limited-range")
+set_source_files_properties(src/double/planar_tail.c PROPERTIES COMPILE_OPTIONS "-fcx-limited-range;-frounding-math")
+# the double engine runs again rounded up and down (its estimate, engine.c):
+# no constant folding that assumes round-to-nearest
+set_source_files_properties(src/double/engine.c src/double/em.c src/double/expint.c PROPERTIES COMPILE_OPTIONS "-frounding-math")
 # In the build tree Arb's own directory is on the path (the sources include
 # "arb.h", "acb_poly.h", ...); installed, capmob.h finds Arb through
 # capmob_config.h and needs only FLINT's top directory.

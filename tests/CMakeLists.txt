@@ -37,8 +37,12 @@ capmob_test(t-terms)
 capmob_test(t-physical)
 capmob_test(t-peaks)
 capmob_test(t-fraction paper.c)
+capmob_test(t-double-honest)
 add_test(NAME verify COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/verify.sh $<TARGET_FILE:capmob_cli>)
 add_test(NAME run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run.sh $<TARGET_FILE:capmob_cli>)
+add_executable(strtod-cells strtod-cells.c)
+add_test(NAME table-readers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/table-readers.sh $<TARGET_FILE:capmob_cli>
+  $<TARGET_FILE:strtod-cells> ${CMAKE_SOURCE_DIR})
 add_test(NAME reference-data COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reference.sh $<TARGET_FILE:capmob_cli> ${CMAKE_SOURCE_DIR})
 
 # Hardening (label "hardening"): the suite under ASan/UBSan, valgrind, fuzzing,

@@ -20,8 +20,8 @@ for dir in "$src"/reference_data/*/; do
         # would refuse is reported as such (and checked to be honest), and
         # then the count of declined values must be 0 as well
         if "$capmob" verify "$t" "$d/$name/$q" --rel-tol 1e-13 --declined-ok >"$d/out" 2>&1 \
-            && grep -q "^declined: 0 values" "$d/out"; then
-            pass=$((pass + 1)); echo "$name/$q: $(grep '^column' "$d/out" | sed 's/ at .*//' | tr '\n' ';') $(grep "^declined" "$d/out")"
+            && grep -q "^values: .*, declined 0$" "$d/out"; then
+            pass=$((pass + 1)); echo "$name/$q: $(grep '^column' "$d/out" | sed 's/ at .*//' | tr '\n' ';') $(grep "^values" "$d/out")"
         else
             fail=$((fail + 1)); echo "FAIL: $name/$q"; head -20 "$d/out"
         fi

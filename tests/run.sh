@@ -39,8 +39,22 @@ for t in self pair ur utheta; do
     [ "$(sha256sum <"$d/j1/$t.csv" | cut -c1-64)" = "$(grep -A4 "\"file\":\"$t.csv\"" "$d/j1/manifest.json" | grep sha256 | sed 's/.*"sha256":"\([0-9a-f]*\)".*/\1/')" ] \
         && ok || bad "$t.csv: the manifest's SHA-256 is not the file's"
 done
-diff <(grep -v '"seconds"' "$d/j1/manifest.json") <(grep -v '"seconds"' "$d/j3/manifest.json") >/dev/null \
-    && ok || bad "manifests differ beyond the run time"
+# reproducible (docs/table-format.md): with SOURCE_DATE_EPOCH two runs, in two
+# directories, with other threads, are byte-identical directories; --timing
+# adds timing.json and nothing else
+diff -r "$d/j1" "$d/j3" >/dev/null && ok || bad "the runs with --jobs 1 and 3 differ: $(diff -r "$d/j1" "$d/j3" | head -5)"
+"$capmob" run "$d/s.ini" -o "$d/t1" --jobs 2 --timing --no-progress 2>"$d/err" && ok || bad "run --timing: $(cat "$d/err")"
+[ -f "$d/t1/timing.json" ] && [ ! -f "$d/j1/timing.json" ] && grep -q '"seconds"' "$d/t1/timing.json" \
+    && ok || bad "timing.json only with --timing"
+diff -r -x timing.json "$d/j1" "$d/t1" >/dev/null && ok || bad "--timing changed more than timing.json"
+grep -q '"seconds"' "$d/j1/manifest.json" && bad "the manifest holds the wall time" || ok
+grep -q '"format_version":1' "$d/j1/manifest.json" && grep -q '"engine":"arb"' "$d/j1/manifest.json" \
+    && grep -q '"certified":true' "$d/j1/manifest.json" && grep -q '"rel_tol":"1e-20"' "$d/j1/manifest.json" \
+    && grep -q '"columns":' "$d/j1/manifest.json" && grep -q '"DIR"' "$d/j1/manifest.json" \
+    && ok || bad "manifest v1 fields: $(head -40 "$d/j1/manifest.json")"
+"$capmob" run "$d/s.ini" -o "$d/e1" --engine double --no-progress 2>"$d/err" && grep -q '"certified":false' "$d/e1/manifest.json" \
+    && grep -q '"engine":"double"' "$d/e1/manifest.json" && head -1 "$d/e1/self.csv" | grep -q ',re_err_est,' \
+    && ok || bad "an estimating engine's run says so: $(cat "$d/err")"
 ls "$d/j1" | grep -q '\.tmp$' && bad "a temporary file was left" || ok
 # rows: self has 2 b x 4 beta (theta unused) + 1 = 9; pair drops b but h = 2b differs: 9; utheta 2x4x3 + 1 = 25
 [ "$(($(wc -l <"$d/j1/self.csv") - 1))" -eq 9 ] && ok || bad "self rows: $(wc -l <"$d/j1/self.csv")"

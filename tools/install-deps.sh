@@ -28,7 +28,7 @@ installed() {
 
 pkgs=(gcc make cmake libflint-dev libmpfr-dev libmpc-dev libgmp-dev libinih-dev libjson-c-dev nettle-dev)
 if [ $mode = test ]; then
-    pkgs+=(bc parallel python3-sympy pkgconf g++ valgrind clang)
+    pkgs+=(bc parallel python3-sympy python3-numpy gnuplot-nox pkgconf g++ valgrind clang)
 fi
 
 missing=()

@@ -9,6 +9,8 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 capmob=${1:-$top/build/capmob}
 shift || true
 names=("$@")
+# reproducible bytes (docs/table-format.md): the date of the last commit
+export SOURCE_DATE_EPOCH=${SOURCE_DATE_EPOCH:-$(git -C "$top" log -1 --format=%ct 2>/dev/null || echo 0)}
 if [ ${#names[@]} -eq 0 ]; then
     for f in "$top"/scenes/*.ini; do names+=("$(basename "$f" .ini)"); done
 fi

@@ -382,7 +382,7 @@ _rad_column(const csv_table_t *t, int j)
 }
 
 /* the join: the reference's inputs (the columns before re, then model) the
-   candidate has; a reference value is read from COL_exact when there is one */
+   candidate has; a value is read from COL_exact when its table has one */
 static void
 _verify_inputs(verify_t *V)
 {
@@ -401,7 +401,8 @@ _verify_inputs(verify_t *V)
         e = csv_column(&V->ref, name);
         V->iname[V->nin] = V->ref.header[j];
         V->icols_r[V->nin] = e >= 0 ? e : j;
-        V->icols_c[V->nin] = c;
+        e = csv_column(&V->cand, name);       /* a capmob table as the candidate */
+        V->icols_c[V->nin] = e >= 0 ? e : c;
         V->itext[V->nin] = 0;
         V->nin++;
     }

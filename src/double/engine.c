@@ -17,6 +17,7 @@
    from its power series for small |z| and its continued fraction otherwise. */
 
 #include <complex.h>
+#include <fenv.h>
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
@@ -538,10 +539,12 @@ _direct_result(double complex *res, double *err, const dsum_t *S, int quantity, 
        3.4e-14 relative at h = 0.002, 7.7e-12 at h = 0.0002 (the rounding of
        ~1/h terms that nearly cancel); the model 8e-5 h^-2.4 ulps over-estimates
        both by about 1.5x (docs/double-engine.md) */
+    /* (8 ulps, not 4: self with alpha or alphaB infinite at h ~ 0.2 reaches
+       4.7 ulps of |z|, tests/t-double-honest.c) */
     /* ... and at least the rounding of the terms' moduli, where they cancel
        more than that model knows (U_theta at theta ~ 15 h, h = 1.7e-4: 4e-11
        against the model's 2e-11; found by tests/t-double-planar.c) */
-    *err = cabs(*res) * 0x1p-52 * (4 + 8e-5 * pow(P->h, -2.4)) + cabs(S->prev)
+    *err = cabs(*res) * 0x1p-52 * (8 + 8e-5 * pow(P->h, -2.4)) + cabs(S->prev)
         + (quantity == CAPMOB_SELF ? 0.75 * P->b : 1) * tail;
     if (quantity != CAPMOB_SELF && *err < 0x1p-52 * S->absum)
         *err = 0x1p-52 * S->absum;
@@ -673,6 +676,45 @@ _planar_bending_q(double bh, double bB_d)
     return (double) crealq(r) + I * (double) cimagq(r);
 }
 
+/* An input as a double: the nearest, or one ulp up or down when the
+   evaluation runs rounded up or down (_d_honest): the spread of the three
+   values then covers the inputs' own rounding as well, which the value
+   inherits through its condition number (self near h ~ 0.03 with alpha or
+   alphaB infinite: 2e-15 relative, beyond the rounding of the sum) */
+static double
+_nudge(double x)
+{
+    int m = fegetround();
+    return m == FE_UPWARD ? nextafter(x, INFINITY) : m == FE_DOWNWARD ? nextafter(x, -INFINITY) : x;
+}
+
+static double
+_q2d(const fmpq_t q)
+{
+    return fmpq_is_zero(q) ? 0 : _nudge(fmpq_get_d(q));
+}
+
+/* cos theta and sin theta correctly rounded from the exact theta (a ball
+   at 128 bits, then the nearest doubles): cos(double(theta)) near pi/2 and
+   sin near pi are off by the rounding of theta itself, 1e-17 absolute, which
+   is 3e6 times the value's ulp at theta = pi/2 - 4e-7 (issue 14) */
+static void
+_cos_sin(double *ct, double *st, const capmob_point_t p)
+{
+    arb_t th, c, s;
+    arb_init(th); arb_init(c); arb_init(s);
+    arb_set_fmpq(th, p->theta, 128);
+    if (p->theta_pi)
+    {
+        arb_const_pi(c, 128);
+        arb_mul(th, th, c, 128);
+    }
+    arb_sin_cos(s, c, th, 128);
+    *ct = _nudge(arf_get_d(arb_midref(c), ARF_RND_NEAR));
+    *st = _nudge(arf_get_d(arb_midref(s), ARF_RND_NEAR));
+    arb_clear(th); arb_clear(c); arb_clear(s);
+}
+
 static void
 _params(dpar_t *P, const capmob_point_t p)
 {
@@ -680,21 +722,21 @@ _params(dpar_t *P, const capmob_point_t p)
     double pi = 3.14159265358979323846;
     fmpq_init(t);
     memset(P, 0, sizeof(*P));
-    P->b = fmpq_get_d(p->b);
-    P->h = fmpq_get_d(p->h);
-    P->C = fmpq_get_d(p->C);
+    P->b = _q2d(p->b);
+    P->h = _q2d(p->h);
+    P->C = _q2d(p->C);
     fmpq_add_si(t, p->h, 1);
     fmpq_inv(t, t);
-    P->x = fmpq_get_d(t);
+    P->x = _q2d(t);
     fmpq_mul(t, t, t);
-    P->y = fmpq_get_d(t);
+    P->y = _q2d(t);
     fmpq_sub_si(t, t, 1);
     fmpq_neg(t, t);
-    P->u = fmpq_get_d(t);                     /* 1 - x^2 from the exact rational: no cancellation */
+    P->u = _q2d(t);                     /* 1 - x^2 from the exact rational: no cancellation */
     P->ainf = p->alpha_inf;
     P->binf = p->alphaB_inf;
-    P->alpha = fmpq_get_d(p->alpha_re) + I * fmpq_get_d(p->alpha_im);
-    P->alphaB = fmpq_get_d(p->alphaB_re) + I * fmpq_get_d(p->alphaB_im);
+    P->alpha = _q2d(p->alpha_re) + I * _q2d(p->alpha_im);
+    P->alphaB = _q2d(p->alphaB_re) + I * _q2d(p->alphaB_im);
     if (p->over_pi)
     {
         P->alpha /= pi;
@@ -708,16 +750,12 @@ _params(dpar_t *P, const capmob_point_t p)
     else if (p->theta_pi && fmpq_is_one(p->theta))
         P->ct = -1, P->st = 0, P->pole = 1;
     else
-    {
-        double th = fmpq_get_d(p->theta) * (p->theta_pi ? pi : 1);
-        P->ct = cos(th);
-        P->st = sin(th);
-    }
+        _cos_sin(&P->ct, &P->st, p);
     fmpq_clear(t);
 }
 
-double complex
-_capmob_d_eval_c(int quantity, const capmob_point_t p, double *err, long *terms, int *status)
+static double complex
+_d_eval_once(int quantity, const capmob_point_t p, double *err, long *terms, int *status)
 {
     dpar_t P;
     double complex r = 0;
@@ -744,23 +782,23 @@ _capmob_d_eval_c(int quantity, const capmob_point_t p, double *err, long *terms,
         int sh = p->has_beta, be = p->has_betaB || (p->has_EB && !fmpq_is_zero(p->EB));
         if (p->phys)
         {
-            double w = fmpq_get_d(p->freq) * (p->freq_is_f ? 2 * 3.14159265358979323846 : 1);
-            double ht = P.h * fmpq_get_d(p->a), eta = fmpq_get_d(p->eta);
+            double w = _q2d(p->freq) * (p->freq_is_f ? 2 * 3.14159265358979323846 : 1);
+            double ht = P.h * _q2d(p->a), eta = _q2d(p->eta);
             sh = !fmpq_is_zero(p->kS);
             be = !fmpq_is_zero(p->kB);
             if (sh)
-                beta = 12 * eta * w * ht / ((1 + P.C) * fmpq_get_d(p->kS));
+                beta = 12 * eta * w * ht / ((1 + P.C) * _q2d(p->kS));
             if (be)
-                bB = 2 * ht * cbrt(4 * eta * w / fmpq_get_d(p->kB));
+                bB = 2 * ht * cbrt(4 * eta * w / _q2d(p->kB));
         }
         else
         {
             if (sh)
-                beta = fmpq_get_d(p->beta);
+                beta = _q2d(p->beta);
             if (p->has_betaB)
-                bB = fmpq_get_d(p->betaB);
+                bB = _q2d(p->betaB);
             else if (be)
-                bB = cbrt(8 * fmpq_get_d(p->beta) * (1 + P.C) / (3 * fmpq_get_d(p->EB)));
+                bB = cbrt(8 * _q2d(p->beta) * (1 + P.C) / (3 * _q2d(p->EB)));
         }
         if (sh)
             r += -9.0 / 16 * bh * _capmob_d_eexpint(4, I * beta);
@@ -781,6 +819,87 @@ _capmob_d_eval_c(int quantity, const capmob_point_t p, double *err, long *terms,
     if (status != NULL)
         *status = st;
     return r;
+}
+
+/* The estimate made honest (docs/double-engine.md, "The estimate"): the
+   evaluation again with every operation rounded up, then down.  Their
+   spread from the value measures what the rounding of this computation can
+   do here, cancellations in the coefficients, the Legendre sums and the
+   closed forms included, which the a priori model of each path misses
+   (U_r at theta ~ pi/2, alphaB = inf: 8e5 times).  The estimate is the
+   larger of the model and SPREAD_SAFETY times the spread, a factor measured
+   on the random sample of tests/t-double-honest.c.  Not a proof: the
+   certified engine is arb. */
+#define SPREAD_SAFETY 2.0
+
+typedef struct
+{
+    int quantity;
+    const capmob_point_struct *p;   /* a point, or NULL for the doubles below (capmob_d_self) */
+    double b, h, C;
+    double complex alpha, alphaB;
+}
+d_job_t;
+
+static int _d_self(double complex *r, double *e, long *nt, double b, double h, double C, double complex alpha,
+                   double complex alphaB);
+
+static double complex
+_d_job(const d_job_t *J, double *err, long *terms, int *status)
+{
+    double complex v;
+    if (J->p != NULL)
+        return _d_eval_once(J->quantity, J->p, err, terms, status);
+    *status = _d_self(&v, err, terms, J->b, J->h, J->C, J->alpha, J->alphaB);
+    return v;
+}
+
+static double complex
+_d_honest(const d_job_t *J, double *err, long *terms, int *status)
+{
+    double e0, e1;
+    long t1;
+    int s1, mode = fegetround();
+    double complex v = _d_job(J, &e0, terms, status), w;
+    double spread = 0;
+    /* the series only: pair and planar-self are closed forms whose models
+       hold (tests/double.sh), and E_4's directed-rounding spread is wide */
+    if (*status == CAPMOB_OK && J->quantity != CAPMOB_PAIR && J->quantity != CAPMOB_PLANAR_SELF)
+    {
+        int dir;
+        for (dir = 0; dir < 2; dir++)
+        {
+            fesetround(dir ? FE_DOWNWARD : FE_UPWARD);
+            w = _d_job(J, &e1, &t1, &s1);
+            fesetround(mode);
+            if (s1 != CAPMOB_OK || !isfinite(creal(w)) || !isfinite(cimag(w)))
+                spread = INFINITY;
+            else
+                spread = fmax(spread, cabs(w - v));
+        }
+        e0 = fmax(e0, SPREAD_SAFETY * spread);
+    }
+    if (err != NULL)
+        *err = e0;
+    return v;
+}
+
+double complex
+_capmob_d_eval_c(int quantity, const capmob_point_t p, double *err, long *terms, int *status)
+{
+    d_job_t J;
+    long t;
+    int st;
+    double complex v;
+    memset(&J, 0, sizeof(J));
+    J.quantity = quantity;
+    J.p = p;
+    v = _d_honest(&J, err, &t, &st);
+    if (terms != NULL)
+        *terms = t;
+    if (status != NULL)
+        *status = st;
+    return v;
 }
 
 /* the self series from doubles; its status */
@@ -830,7 +949,13 @@ capmob_d_self(capmob_d_result_t *res, double b, double h, double C, double alpha
               double alphaB_re, double alphaB_im)
 {
     double complex v;
-    res->status = _d_self(&v, &res->err, &res->terms, b, h, C, alpha_re + I * alpha_im, alphaB_re + I * alphaB_im);
+    d_job_t J;
+    memset(&J, 0, sizeof(J));
+    J.quantity = CAPMOB_SELF;
+    J.b = b; J.h = h; J.C = C;
+    J.alpha = alpha_re + I * alpha_im;
+    J.alphaB = alphaB_re + I * alphaB_im;
+    v = _d_honest(&J, &res->err, &res->terms, &res->status);
     res->re = creal(v);
     res->im = cimag(v);
     return res->status;
