@@ -14,9 +14,9 @@ bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
 # refuse WORD ARGS...: non-zero exit, WORD in stderr, empty stdout
 refuse() {
     local word=$1; shift
-    "$capmob" "$@" >"$out" 2>"$err"
+    timeout 120 "$capmob" "$@" >"$out" 2>"$err"
     local rc=$?
-    if [ $rc -ne 0 ] && grep -q -- "$word" "$err" && [ ! -s "$out" ] && ! grep -qi "segmentation\|abort" "$err"; then
+    if [ $rc -ne 0 ] && [ $rc -ne 124 ] && grep -q -- "$word" "$err" && [ ! -s "$out" ] && ! grep -qi "segmentation\|abort" "$err"; then
         ok
     else
         bad "capmob $* -> rc=$rc, stderr: $(cat "$err"), stdout: $(head -c 200 "$out")"
@@ -31,6 +31,21 @@ refuse "'h'" eval self b=1/10 h=-1 beta=1
 refuse "'b'" eval self b=0 h=1/5 beta=1                   # b <= 0
 refuse "'b'" eval self b=-0.1 h=1/5 beta=1
 refuse "'C'" eval self $base C=-1 beta=1                  # C < 0
+# the supported range (docs/definitions.md, "Range"), refused at once: these
+# had run for minutes before failing (issue 15)
+refuse "outside the supported range \[1e-30, 1e30\]" eval self $base beta=1e999999
+refuse "the limit alpha=0 (no shear)" eval self $base beta=1e100
+refuse "the limit alpha=inf (the hard sphere)" eval self $base alpha=0,-1e31
+refuse "|alphaB| is outside" eval self $base alphaB=0,1e-31
+refuse "'h': h is beyond the supported range h <= 1e12" eval ur h=1e300 beta=1 theta=1
+refuse "'h': h is below the supported range" eval self b=1e-300 h=2e-300 beta=1
+# |alpha| = 8e19 by the closed form (the direct sum had run for 6 minutes):
+# within 1e-15 of the hard sphere, as O(1/|alpha|) says
+v1=$(timeout 60 "$capmob" eval self $base beta=1e-20 --digits 20 | tail -1 | cut -d, -f1)
+v2=$("$capmob" eval self $base alpha=inf --digits 20 | tail -1 | cut -d, -f1)
+[ -n "$v1" ] && [ "$(echo "scale = 40; d = ($v1) - ($v2); if (d < 0) d = -d; m = $v2; if (m < 0) m = -m; d < 10^-15 * m" \
+    | sed 's/\([0-9]\)e\([-+]*[0-9]*\)/\1*10^(\2)/g' | bc -l)" = 1 ] \
+    && ok || bad "beta = 1e-20 against the hard sphere: '$v1' vs '$v2'"
 refuse "'beta'" eval self $base beta=0                    # beta <= 0
 refuse "'beta'" eval self $base beta=-2
 refuse "'EB'" eval self $base beta=1 EB=-1                # EB < 0

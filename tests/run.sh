@@ -139,6 +139,18 @@ refuse_scene "bad.ini:3: the line has 220 characters" "$hdr" "quantities = self"
 refuse_scene "bad.ini:4: key 'b': a value of more than 127" "$hdr" "quantities = self" "[grid]" "b = 0.1$(printf '%0150d' 0)1" "h = 1/5" "beta = 1"
 refuse_scene "bad.ini:5: key 'h': the range" "$hdr" "quantities = self" "[grid]" "b = 1/10" \
     "h = lin 1/3 1234567890123456789012345678901234567890123456789012345678901234567890/123456789012345678901234567890123456789012345678901234567 7" "beta = 1"
+# keys no quantity of the grid reads are refused, not ignored (theta = 5 for
+# self was never checked); model = bending with only beta (a table of exact
+# zeros marked certified); a scene that is not UTF-8 (invalid JSON in the
+# manifest) (issue 15)
+refuse_scene "bad.ini:7: key 'theta' is not used by the quantities of \[grid\] (self)" "$hdr" "quantities = self" "[grid]" "b = 1/10" "h = 1/5" "beta = 1" "theta = 5"
+refuse_scene "bad.ini:4: key 'b' is not used by the quantities of \[grid\] (pair)" "$hdr" "quantities = pair" "[grid]" "b = 5" "h = 1/5" "beta = 1"
+refuse_scene "bad.ini:7: key 'theta': the polar angle" "$hdr" "quantities = self, ur" "[grid]" "b = 1/10" "h = 1/5" "beta = 1" "theta = 5"
+refuse_scene "bad.ini:7: key 'model': 'bending' leaves no membrane" "$hdr" "quantities = self" "[grid]" "b = 1/10" "h = 1/5" "beta = 1" "model = bending"
+refuse_scene "bad.ini:3: not UTF-8" "$hdr" "quantities = self" "$(printf 'figure = \377\376')" "[grid]" "b = 1/10" "h = 1/5" "beta = 1"
+# a grid past the row limit is refused at once, with the count (1e9 points
+# had planned until memory ran out, then crashed)
+refuse_scene "makes the 'self' table 1000000000 rows, more than the limit 200000" "$hdr" "quantities = self" "[grid]" "b = 1/10" "h = 1/5" "beta = log 1e-3 1e3 100000" "C = lin 0 10 10000"
 printf '[scene]\nquantities = self\n\0\001binary' >"$d/bin.ini"
 "$capmob" run "$d/bin.ini" -o "$d/binout" 2>"$d/err" && bad "binary scene accepted" \
     || { grep -q "not a text file" "$d/err" && [ ! -e "$d/binout" ] && ok || bad "binary scene: $(cat "$d/err")"; }

@@ -1,7 +1,7 @@
 /* The estimating engines are honest (issue 14, docs/double-engine.md): at a
    fixed-seed random sample of points, the regions of the known failures
    included (U_r near theta = pi/2, U_theta near the poles, alpha = inf or
-   alphaB = inf, h from 1e-3 to 10), every value the double engine returns
+   alphaB = inf, h from 2e-3 to 10), every value the double engine returns
    lies within its error estimate of the certified value (the lower bound of
    |v - exact|, from the Arb ball, is at most the estimate), and so does the
    MPFR engine's at 30 digits.  An estimate above 1e-13 |z| is a refusal
@@ -37,7 +37,7 @@ rand_point(capmob_point_t p, int *q, flint_rand_t st)
     int kind = (int) n_randint(st, 10), membrane = (int) n_randint(st, 6);
     fmpq_init(beta); fmpq_init(EB); fmpq_init(t);
     *q = kind < 3 ? CAPMOB_SELF : kind < 7 ? CAPMOB_UR : CAPMOB_UTHETA;
-    rand_dec(p->h, st, -3, 1);
+    rand_dec(p->h, st, -2.7, 1);               /* h from 2e-3 to 10 (t-double-planar: below) */
     if (*q == CAPMOB_SELF)
     {
         fmpq_set(p->b, p->h);
@@ -116,7 +116,7 @@ main(void)
     capmob_tol_t tol;
     flint_randinit(st);
     capmob_tol_init(tol);
-    capmob_tol_set_digits(tol, 20);
+    capmob_tol_set_digits(tol, 17);            /* far below the estimates (>= 4 ulps) */
     for (i = 0; i < n; i++)
     {
         capmob_point_t p;

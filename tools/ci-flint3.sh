@@ -55,4 +55,7 @@ cmake -S "$top" -B "$work/build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=
     || { cat "$work/cmake.log"; exit 1; }
 grep -q "using FLINT 3" "$work/cmake.log" || { echo "ci-flint3: CMake did not pick FLINT 3"; cat "$work/cmake.log"; exit 1; }
 cmake --build "$work/build" -j2 >"$work/build.log" 2>&1 || { tail -40 "$work/build.log"; exit 1; }
-ctest --test-dir "$work/build" --output-on-failure -j2 -LE hardening
+# the honesty sample of the double engine (the same code on both shapes; only
+# its Arb references differ) at a tenth of its 10^4 points here
+ctest --test-dir "$work/build" --output-on-failure -j2 -LE hardening -E '^t-double-honest$'
+CAPMOB_TEST_MULTIPLIER=0.1 ctest --test-dir "$work/build" --output-on-failure -R '^t-double-honest$'

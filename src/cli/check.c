@@ -4,12 +4,14 @@
    the manifest at the scene's tolerance, gives a ball that overlaps the stored
    one.  Exit 0 when all holds, 1 otherwise, 2 for unreadable input. */
 
+#include <math.h>
 #include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <json-c/json.h>
 #include "cli/cli.h"
+#include "io/alloc.h"
 #include "cli/pool.h"
 #include "io/ball.h"
 #include "io/csv.h"
@@ -191,38 +193,227 @@ _check_args(check_args_t *a, int argc, char **argv, char *msg, size_t len)
     return 0;
 }
 
+/* the manifest's scene is the text it keeps (SHA-256), and its tables are
+   the scene's quantities, each once, in the scene's order */
+static int
+_check_lists(json_object *man, json_object *sc, json_object *tl, const scene_t *s, const char *path,
+             char *msg, size_t len)
+{
+    json_object *fv;
+    char hex[65];
+    size_t t, n = json_object_array_length(tl);
+    out_sha256_hex(hex, s->text, strlen(s->text));
+    if (strcmp(hex, io_json_str(sc, "sha256")))
+        return snprintf(msg, len, "%s: the scene's SHA-256 is %s, the manifest says %s (the scene text was edited)",
+                        path, hex, io_json_str(sc, "sha256")), -1;
+    {
+        /* the manifest's tolerance is the scene's (an edited rel_tol would loosen the radii check) */
+        json_object *tol;
+        int exact;
+        char *rt = text_format_fmpq(s->opts.tol->rel_tol, &exact), *at = text_format_fmpq(s->opts.tol->abs_tol, &exact);
+        int same = json_object_object_get_ex(man, "tolerance", &tol) && !strcmp(rt, io_json_str(tol, "rel_tol"))
+            && !strcmp(at, io_json_str(tol, "abs_tol"));
+        flint_free(rt); flint_free(at);
+        if (!same)
+            return snprintf(msg, len, "%s: the tolerance is not the scene's (rel_tol %s, abs_tol %s)", path,
+                            io_json_str(tol, "rel_tol"), io_json_str(tol, "abs_tol")), -1;
+    }
+    if (!json_object_object_get_ex(man, "format_version", &fv) || json_object_get_int(fv) != 1)
+        return snprintf(msg, len, "%s: not a format-1 manifest (docs/table-format.md): regenerate it with "
+                        "this capmob", path), -1;
+    if (n != (size_t) s->nquantities)
+        return snprintf(msg, len, "%s: %zu tables, the scene has %d quantities", path, n, s->nquantities), -1;
+    for (t = 0; t < n; t++)
+        if (strcmp(io_json_str(json_object_array_get_idx(tl, t), "quantity"), capmob_quantity_name(s->quantity[t])))
+            return snprintf(msg, len, "%s: table %zu is '%s', the scene's quantity %zu is '%s'", path, t + 1,
+                            io_json_str(json_object_array_get_idx(tl, t), "quantity"), t + 1,
+                            capmob_quantity_name(s->quantity[t])), -1;
+    return 0;
+}
+
 /* the manifest, and the scene it keeps (to recompute rows with) */
 static int
 _check_manifest(json_object **man, json_object **tl, scene_t *s, const check_args_t *a, char *msg, size_t len)
 {
     json_object *sc, *v;
-    char path[1100], label[1200];
+    char *path = out_join(a->dir, "manifest.json"), *label;
     const char *text;
-    snprintf(path, sizeof(path), "%s/manifest.json", a->dir);
+    int r;
     *man = json_object_from_file(path);
     if (*man == NULL || !json_object_object_get_ex(*man, "scene", &sc)
         || !json_object_object_get_ex(sc, "text", &v) || !json_object_object_get_ex(*man, "tables", tl))
-        return snprintf(msg, len, "%s: not a capmob manifest", path), -1;
+        return snprintf(msg, len, "%s: not a capmob manifest", path), free(path), -1;
     text = json_object_get_string(v);
-    snprintf(label, sizeof(label), "%s (scene)", path);
-    if (scene_read_text(s, label, text, strlen(text), msg, len) != 0)
+    label = io_malloc(strlen(path) + 16);
+    sprintf(label, "%s (scene)", path);
+    r = scene_read_text(s, label, text, strlen(text), msg, len);
+    free(label);
+    if (r != 0)
+        return free(path), -1;
+    r = _check_lists(*man, sc, *tl, s, path, msg, len);
+    free(path);
+    if (r != 0)
         return -1;
     s->opts.engine = a->engine;               /* mpfr: the second opinion, recomputed without Arb */
+    s->max_rows = 100000000;                  /* the run planned these rows already */
     if (a->method >= 0)
         s->opts.tol->method = a->method;      /* the other Arb method, as a second route */
     return 0;
 }
 
+/* the double a stored ball decides, with its flag and the two columns
+   that write it (docs/table-format.md): a ball that decides a double must
+   say so and write that double (decimal and hex); a flag 1 the printed ball
+   does not decide (the printed radius covers the midpoint's rounding too)
+   needs a double whose rounding interval meets the ball; flag 0 is nan */
+static int
+_double_ok(const char *mid, const char *rad, const char *dbl, const char *flag, const char *hexs, char *why,
+           size_t len)
+{
+    arb_t x, lo;
+    double d, v = strtod(dbl, NULL), hv = strtod(hexs, NULL);
+    int ok = 1;
+    arb_init(x); arb_init(lo);
+    if (!io_parse_ball(x, mid, rad, 256))
+        ok = 0, snprintf(why, len, "the ball %s +/- %s is not a number", mid, rad);
+    else if (capmob_ball_get_double(&d, x))
+    {
+        if (strcmp(flag, "1") || v != d || hv != d)
+            ok = 0, snprintf(why, len, "the ball decides the double %.17g, the row says %s (flag %s, hex %s)", d,
+                             dbl, flag, hexs);
+    }
+    else if (!strcmp(flag, "1"))
+    {
+        /* the double's rounding interval [v - u/2, v + u/2] must meet the ball */
+        int e;
+        frexp(v, &e);
+        arb_set_d(lo, v);
+        mag_set_d(arb_radref(lo), ldexp(1.0, e - 54));
+        if (!isfinite(v) || hv != v || !arb_overlaps(lo, x))
+            ok = 0, snprintf(why, len, "the double %s (hex %s) is not a rounding of %s +/- %s", dbl, hexs, mid, rad);
+    }
+    else if (strcmp(flag, "0") || strcmp(dbl, "nan") || strcmp(hexs, "nan"))
+        ok = 0, snprintf(why, len, "an undecided double is nan with flag 0 (the row: %s, %s, %s)", dbl, flag, hexs);
+    arb_clear(x); arb_clear(lo);
+    return ok;
+}
+
+/* the printed radii within the manifest's tolerance, max(abs, rel |z|) */
+static int
+_radii_ok(const csv_table_t *t, size_t i, const check_job_t *j, const fmpq_t rel, const fmpq_t abs_, char *why,
+          size_t len)
+{
+    arb_t zr, zi, z, thr, a;
+    int ok;
+    arb_init(zr); arb_init(zi); arb_init(z); arb_init(thr); arb_init(a);
+    ok = io_parse_ball(zr, t->cell[i][j->col_re], t->cell[i][j->col_rr], 256)
+        && io_parse_ball(zi, t->cell[i][j->col_im], t->cell[i][j->col_ir], 256);
+    if (ok)
+    {
+        mag_t zl, r, tm;
+        mag_init(zl); mag_init(r); mag_init(tm);
+        arb_hypot(z, zr, zi, 256);
+        arb_get_mag_lower(zl, z);
+        arb_set_fmpq(thr, rel, 256);
+        arb_get_mag_lower(tm, thr);
+        mag_mul_lower(tm, tm, zl);
+        arb_set_fmpq(a, abs_, 256);
+        arb_get_mag_lower(zl, a);
+        mag_max(tm, tm, zl);
+        mag_max(r, arb_radref(zr), arb_radref(zi));
+        ok = mag_cmp(r, tm) <= 0;
+        if (!ok)
+            snprintf(why, len, "radii %s, %s exceed the tolerance", t->cell[i][j->col_rr], t->cell[i][j->col_ir]);
+        mag_clear(zl); mag_clear(r); mag_clear(tm);
+    }
+    else
+        snprintf(why, len, "a value or radius is not a number");
+    arb_clear(zr); arb_clear(zi); arb_clear(z); arb_clear(thr); arb_clear(a);
+    return ok;
+}
+
+/* The table as a whole (not only the sampled rows): its row count, its rows
+   the scene's rows in the scene's order (the shard's slice), every double
+   and flag consistent with its ball, every radius within the tolerance.
+   0 holds, 1 with the first reason said on stdout. */
+static int
+_check_structure(const check_job_t *j, json_object *man, json_object *e, const char *path)
+{
+    scene_row_t *rows;
+    size_t nrows, lo = 0, hi, i;
+    char cols[SCENE_MAX_COLS][32], msg[512], why[512];
+    int ncols, k, bad = 0, certified = csv_column(j->t, "re_rad") >= 0;
+    long dc[2][3];
+    json_object *v, *sh, *tol;
+    fmpq_t rel, abs_;
+    if (scene_rows(&rows, &nrows, cols, &ncols, j->s, j->quantity, msg, sizeof(msg)) != 0)
+        return printf("%s: the manifest's scene does not plan: %s\n", path, msg), 1;
+    hi = nrows;
+    if (json_object_object_get_ex(man, "shard", &sh) && sh != NULL)
+    {
+        json_object *ki, *ni;
+        json_object_object_get_ex(sh, "index", &ki);
+        json_object_object_get_ex(sh, "count", &ni);
+        lo = nrows * (size_t) (json_object_get_int(ki) - 1) / (size_t) json_object_get_int(ni);
+        hi = nrows * (size_t) json_object_get_int(ki) / (size_t) json_object_get_int(ni);
+    }
+    json_object_object_get_ex(e, "rows", &v);
+    if (j->t->nrows != (size_t) json_object_get_int64(v) || j->t->nrows != hi - lo)
+        bad = printf("%s: %zu rows; the manifest says %lld, the scene plans %zu\n", path, j->t->nrows,
+                     (long long) json_object_get_int64(v), hi - lo) > 0;
+    for (k = 0; k < 2; k++)
+    {
+        dc[k][0] = csv_column(j->t, k ? "im_double" : "re_double");
+        dc[k][1] = csv_column(j->t, k ? "im_double_ok" : "re_double_ok");
+        dc[k][2] = csv_column(j->t, k ? "im_hex" : "re_hex");
+        if (dc[k][0] < 0 || dc[k][1] < 0 || dc[k][2] < 0)
+            bad = printf("%s: no column %s (format 1, docs/table-format.md)\n", path,
+                         dc[k][0] < 0 ? "re_double" : dc[k][1] < 0 ? "re_double_ok" : "re_hex") > 0;
+    }
+    fmpq_init(rel); fmpq_init(abs_);
+    json_object_object_get_ex(man, "tolerance", &tol);
+    if (capmob_parse_rational(rel, io_json_str(tol, "rel_tol"), msg, sizeof(msg)) != 0
+        || capmob_parse_rational(abs_, io_json_str(tol, "abs_tol"), msg, sizeof(msg)) != 0)
+        bad = printf("%s: the manifest's tolerance is not a pair of decimals\n", path) > 0;
+    for (i = 0; i < j->t->nrows && !bad; i++)
+    {
+        capmob_point_t p, q;
+        char *ks = NULL, *kt = NULL;
+        capmob_point_init(p); capmob_point_init(q);
+        if (lo + i < hi && scene_row_point(p, rows + lo + i, j->quantity, j->s, msg, sizeof(msg)) == 0
+            && _stored_point(q, j, i, msg, sizeof(msg)) == 0)
+        {
+            ks = scene_point_key(p, j->quantity);
+            kt = scene_point_key(q, j->quantity);
+        }
+        if (ks == NULL || strcmp(ks, kt))
+            bad = printf("%s: row %zu is not the scene's row %zu (%s)\n", path, i + 2, lo + i + 1,
+                         kt ? kt : msg) > 0;
+        for (k = 0; k < 2 && !bad && certified && dc[k][0] >= 0; k++)
+            if (!_double_ok(j->t->cell[i][k ? j->col_im : j->col_re], j->t->cell[i][k ? j->col_ir : j->col_rr],
+                            j->t->cell[i][dc[k][0]], j->t->cell[i][dc[k][1]], j->t->cell[i][dc[k][2]], why, sizeof(why)))
+                bad = printf("%s: row %zu, %s: %s\n", path, i + 2, k ? "im" : "re", why) > 0;
+        if (!bad && certified && !_radii_ok(j->t, i, j, rel, abs_, why, sizeof(why)))
+            bad = printf("%s: row %zu: %s\n", path, i + 2, why) > 0;
+        free(ks); free(kt);
+        capmob_point_clear(p); capmob_point_clear(q);
+    }
+    fmpq_clear(rel); fmpq_clear(abs_);
+    free(rows);
+    return bad;
+}
+
+static int _check_table_file(json_object *man, json_object *e, const scene_t *s, const check_args_t *a,
+                             const char *path, char *msg, size_t len);
+
 /* one table: its checksum, then every K-th row recomputed; 0 agrees, 1
    disagrees (said on stdout), -1 unreadable (msg) */
 static int
-_check_table(json_object *e, const scene_t *s, const check_args_t *a, char *msg, size_t len)
+_check_table(json_object *man, json_object *e, const scene_t *s, const check_args_t *a, char *msg, size_t len)
 {
     json_object *f, *h, *qn;
-    csv_table_t tab;
-    check_job_t j;
-    char path[1100], *data, hex[65];
-    size_t dl;
+    char *path = NULL;
+    int r;
     if (!json_object_object_get_ex(e, "file", &f) || !json_object_object_get_ex(e, "sha256", &h)
         || !json_object_object_get_ex(e, "quantity", &qn))
         return snprintf(msg, len, "%s/manifest.json: a table entry lacks file, sha256 or quantity", a->dir), -1;
@@ -230,7 +421,24 @@ _check_table(json_object *e, const scene_t *s, const check_args_t *a, char *msg,
         return snprintf(msg, len, "%s/manifest.json: a table names the file '%s', not QUANTITY.csv for its "
                         "quantity (a manifest may not point outside its directory)", a->dir,
                         json_object_get_string(f)), -1;
-    snprintf(path, sizeof(path), "%s/%s", a->dir, json_object_get_string(f));
+    path = out_join(a->dir, json_object_get_string(f));
+    r = _check_table_file(man, e, s, a, path, msg, len);
+    free(path);
+    return r;
+}
+
+/* the same, the table at path */
+static int
+_check_table_file(json_object *man, json_object *e, const scene_t *s, const check_args_t *a, const char *path,
+                  char *msg, size_t len)
+{
+    json_object *h, *qn;
+    csv_table_t tab;
+    check_job_t j;
+    char *data, hex[65];
+    size_t dl;
+    json_object_object_get_ex(e, "sha256", &h);
+    json_object_object_get_ex(e, "quantity", &qn);
     if ((data = out_read_file(path, &dl, msg, len)) == NULL)
         return -1;
     out_sha256_hex(hex, data, dl);
@@ -256,11 +464,13 @@ _check_table(json_object *e, const scene_t *s, const check_args_t *a, char *msg,
     j.physical = csv_column(&tab, "unit") >= 0;
     if (j.quantity < 0 || j.col_re < 0 || j.col_rr < 0 || j.col_im < 0 || j.col_ir < 0)
         return csv_free(&tab), snprintf(msg, len, "%s: not a capmob table", path), -1;
+    if (_check_structure(&j, man, e, path) != 0)
+        return csv_free(&tab), 1;
     j.every = a->every;
     pthread_mutex_init(&j.lock, NULL);
     cli_pool_run((tab.nrows + a->every - 1) / a->every, a->jobs, _check_item, &j, NULL);
     pthread_mutex_destroy(&j.lock);
-    printf("%s: SHA-256 ok, %zu of %zu rows recomputed, %zu disagree%s%s", path, j.checked, tab.nrows,
+    printf("%s: SHA-256 ok, rows, doubles and radii ok, %zu of %zu rows recomputed, %zu disagree%s%s", path, j.checked, tab.nrows,
            j.bad, j.bad ? ": first " : "", j.bad ? j.first_bad : "");
     if (j.skipped)
         printf(" (%zu rows skipped: the direct sum would need more than %.0e terms)",
@@ -292,7 +502,7 @@ cmd_check(int argc, char **argv)
     ntab = json_object_array_length(tl);
     for (t = 0; t < ntab; t++)
     {
-        if ((r = _check_table(json_object_array_get_idx(tl, t), &s, &a, msg, sizeof(msg))) < 0)
+        if ((r = _check_table(man, json_object_array_get_idx(tl, t), &s, &a, msg, sizeof(msg))) < 0)
             goto error;
         failures += r;
     }

@@ -22,6 +22,8 @@
 typedef struct
 {
     const char *out, *dir[MERGE_MAX];
+    out_dir_t od;               /* the merged run, staged until complete */
+    int force;
     int nd, n;                  /* directories given, shard count */
     json_object *man[MERGE_MAX];
     int order[MERGE_MAX];       /* order[k]: the directory of shard k + 1 */
@@ -37,8 +39,9 @@ _merge_args(merge_t *M, int argc, char **argv, char *msg, size_t len)
     {
         if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))
         {
-            printf("usage: capmob merge DIR... -o OUT\n"
-                   "  joins the shards of one scene (capmob run --shard K/N) into OUT: the bytes of an unsharded run\n");
+            printf("usage: capmob merge DIR... -o OUT [--force]\n"
+                   "  joins the shards of one scene (capmob run --shard K/N) into OUT: the bytes of an unsharded run;\n"
+                   "  OUT appears whole or not at all, and an OUT that is not empty is refused unless --force\n");
             return 1;
         }
         if (!strcmp(argv[i], "-o"))
@@ -47,6 +50,10 @@ _merge_args(merge_t *M, int argc, char **argv, char *msg, size_t len)
                 return snprintf(msg, len, "option '-o' needs a directory"), -1;
             M->out = argv[++i];
         }
+        else if (!strcmp(argv[i], "--force"))
+            M->force = 1;
+        else if (argv[i][0] == '-')
+            return snprintf(msg, len, "unknown option '%s'", argv[i]), -1;
         else if (M->nd >= MERGE_MAX)
             return snprintf(msg, len, "more than %d shard directories", MERGE_MAX), -1;
         else
@@ -61,16 +68,18 @@ _merge_args(merge_t *M, int argc, char **argv, char *msg, size_t len)
 static int
 _merge_read(merge_t *M, char *msg, size_t len)
 {
-    char path[1100];
     int i, k;
     for (k = 0; k < MERGE_MAX; k++)
         M->order[k] = -1;
     for (i = 0; i < M->nd; i++)
     {
         json_object *sh, *v;
-        snprintf(path, sizeof(path), "%s/manifest.json", M->dir[i]);
-        if ((M->man[i] = json_object_from_file(path)) == NULL)
-            return snprintf(msg, len, "%s: not a capmob manifest (missing or not JSON)", path), -1;
+        char *mpath = out_join(M->dir[i], "manifest.json");
+        const char *path = M->dir[i];         /* in the messages below */
+        M->man[i] = json_object_from_file(mpath);
+        if (M->man[i] == NULL)
+            return snprintf(msg, len, "%s: not a capmob manifest (missing or not JSON)", mpath), free(mpath), -1;
+        free(mpath);
         if (!json_object_object_get_ex(M->man[i], "shard", &sh) || sh == NULL
             || !json_object_object_get_ex(sh, "index", &v))
             return snprintf(msg, len, "%s: not a shard (no shard index)", path), -1;
@@ -125,28 +134,28 @@ _merge_agree(const merge_t *M, char *msg, size_t len)
 static char *
 _merge_read_shard(size_t *len, const merge_t *M, int d, json_object *e, char *msg, size_t mlen)
 {
-    char path[1100], hex[65], *data;
-    snprintf(path, sizeof(path), "%s/%s", M->dir[d], io_json_str(e, "file"));
+    char *path = out_join(M->dir[d], io_json_str(e, "file")), hex[65], *data;
     if ((data = out_read_file(path, len, msg, mlen)) == NULL)
-        return NULL;
+        return free(path), NULL;
     out_sha256_hex(hex, data, *len);
     if (strcmp(hex, io_json_str(e, "sha256")))
     {
         snprintf(msg, mlen, "%s: its SHA-256 does not match the manifest", path);
         free(data);
-        return NULL;
+        data = NULL;
     }
+    free(path);
     return data;
 }
 
 /* table t joined over the shards (shard 1's header, every shard's rows),
    written to OUT; its manifest entry in *entry */
 static int
-_merge_table(json_object **entry, const merge_t *M, size_t t, char *msg, size_t len)
+_merge_table(json_object **entry, merge_t *M, size_t t, char *msg, size_t len)
 {
     json_object *tl0, *e0, *v;
     const char *file;
-    char *buf = NULL, hex[65], path[1100];
+    char *buf = NULL, hex[65];
     size_t used = 0, rows = 0;
     slong mp = 0;
     int k;
@@ -187,8 +196,7 @@ _merge_table(json_object **entry, const merge_t *M, size_t t, char *msg, size_t 
     if ((int64_t) rows != json_object_get_int64(v))
         return free(buf), snprintf(msg, len, "%s: the shards hold %zu rows, the scene %lld", file, rows,
                                    (long long) json_object_get_int64(v)), -1;
-    snprintf(path, sizeof(path), "%s/%s", M->out, file);
-    if (out_write_atomic(path, buf, used, msg, len) != 0)
+    if (out_dir_write(&M->od, file, buf, used, msg, len) != 0)
         return free(buf), -1;
     out_sha256_hex(hex, buf, used);
     *entry = json_object_new_object();
@@ -205,10 +213,10 @@ _merge_table(json_object **entry, const merge_t *M, size_t t, char *msg, size_t 
 
 /* the merged manifest: shard 1's, unsharded, with the joined tables */
 static int
-_merge_manifest(const merge_t *M, json_object *ntl, slong maxp, char *msg, size_t len)
+_merge_manifest(merge_t *M, json_object *ntl, slong maxp, char *msg, size_t len)
 {
     json_object *merged = json_object_new_object(), *v;
-    char date[32], path[1100];
+    char date[32];
     double secs = 0;
     int k, r;
     for (k = 0; k < M->n; k++)
@@ -232,10 +240,9 @@ _merge_manifest(const merge_t *M, json_object *ntl, slong maxp, char *msg, size_
         else
             json_object_object_add(merged, key, json_object_get(val));
     }
-    snprintf(path, sizeof(path), "%s/manifest.json", M->out);
-    r = io_json_write(path, merged, msg, len);
+    r = io_json_write_dir(&M->od, "manifest.json", merged, msg, len);
     json_object_put(merged);
-    return r;
+    return r != 0 ? r : out_dir_commit(&M->od, msg, len);
 }
 
 int
@@ -256,7 +263,7 @@ cmd_merge(int argc, char **argv)
         goto error;
     }
     if (_merge_read(&M, msg, sizeof(msg)) != 0 || _merge_agree(&M, msg, sizeof(msg)) != 0
-        || out_mkdir(M.out, msg, sizeof(msg)) != 0)
+        || out_dir_begin(&M.od, M.out, M.force, msg, sizeof(msg)) != 0)
         goto error;
     ntl = json_object_new_array();
     json_object_object_get_ex(M.man[M.order[0]], "tables", &tl0);
@@ -278,6 +285,7 @@ error:
     fprintf(stderr, "capmob: error: %s\n", msg);
     ret = 2;
 done:
+    out_dir_abort(&M.od);                     /* all or nothing: a failed merge leaves no directory */
     if (ntl != NULL)
         json_object_put(ntl);
     for (i = 0; i < M.nd; i++)

@@ -32,7 +32,8 @@
 typedef struct
 {
     const char *scene_path, *dir;
-    int jobs, shard_k, shard_n, sharded, progress, timing;
+    int jobs, shard_k, shard_n, sharded, progress, timing, force;
+    size_t max_rows;
     capmob_engine_t engine;
 }
 run_args_t;
@@ -150,12 +151,14 @@ static void
 _run_usage(void)
 {
     printf("usage: capmob run SCENE -o DIR [--jobs N] [--shard K/N] [--progress|--no-progress]\n"
-           "                  [--engine arb|mpfr|double] [--timing]\n"
+           "                  [--engine arb|mpfr|double] [--timing] [--force] [--max-rows N]\n"
            "  writes DIR/QUANTITY.csv for each quantity of the scene and DIR/manifest.json\n"
            "  (docs/scenes.md, docs/table-format.md); all tables or none.  mpfr and double\n"
            "  write estimates (certified = 0), to be checked with capmob verify.  Two runs\n"
            "  of one scene with SOURCE_DATE_EPOCH set write the same bytes; --timing adds\n"
-           "  DIR/timing.json, the one file that differs.\n");
+           "  DIR/timing.json, the one file that differs.  DIR appears whole or not at\n"
+           "  all (one rename); an existing DIR that is not empty is refused, unless\n"
+           "  --force, which replaces it.\n");
 }
 
 /* an option that takes a value: -o, --jobs, --shard */
@@ -202,12 +205,22 @@ _run_args(run_args_t *a, int argc, char **argv, char *msg, size_t len)
             a->progress = o[2] == 'p';
         else if (!strcmp(o, "--timing"))
             a->timing = 1;
+        else if (!strcmp(o, "--force"))
+            a->force = 1;
         else if (!strcmp(o, "--engine") && i + 1 < argc)
         {
             int e = capmob_engine_from_name(argv[++i]);
             if (e < 0)
                 return snprintf(msg, len, "option '--engine': '%s' is not arb, mpfr or double", argv[i]), -1;
             a->engine = e;
+        }
+        else if (!strcmp(o, "--max-rows") && i + 1 < argc)
+        {
+            char *end;
+            unsigned long long v = strtoull(argv[++i], &end, 10);
+            if (*end != '\0' || argv[i][0] == '-' || v < 1 || v > 100000000ULL)
+                return snprintf(msg, len, "option '--max-rows': '%s' is not a whole number from 1 to 100000000", argv[i]), -1;
+            a->max_rows = (size_t) v;
         }
         else if (!strcmp(o, "-o") || !strcmp(o, "--jobs") || !strcmp(o, "--shard"))
         {
@@ -475,27 +488,28 @@ _run_manifest(const scene_t *s, const run_args_t *a)
     return m;
 }
 
-/* the tables, then the manifest, each atomically */
+/* the tables, then the manifest, in the staging directory; then all of it
+   at once (out_dir_commit) */
 static int
-_run_write(job_t *J, const scene_t *s, const run_args_t *a, double t0, char *msg, size_t len)
+_run_write(job_t *J, const scene_t *s, const run_args_t *a, out_dir_t *od, double t0, char *msg, size_t len)
 {
     json_object *m = _run_manifest(s, a), *tl = json_object_new_array();
-    char hex[65], path[1100];
+    char hex[65], file[64];
     slong maxp = 0;
     int q, r;
     for (q = 0; q < s->nquantities; q++)
     {
         json_object *t = json_object_new_object();
         const char *qn = capmob_quantity_name(J[q].quantity);
-        snprintf(path, sizeof(path), "%s/%s.csv", a->dir, qn);
-        if (out_write_atomic(path, J[q].table, J[q].tlen, msg, len) != 0)
+        snprintf(file, sizeof(file), "%s.csv", qn);
+        if (out_dir_write(od, file, J[q].table, J[q].tlen, msg, len) != 0)
         {
             json_object_put(t); json_object_put(tl); json_object_put(m);
             return -1;
         }
         out_sha256_hex(hex, J[q].table, J[q].tlen);
         json_object_object_add(t, "quantity", json_object_new_string(qn));
-        json_object_object_add(t, "file", json_object_new_string(strrchr(path, '/') + 1));
+        json_object_object_add(t, "file", json_object_new_string(file));
         json_object_object_add(t, "rows", json_object_new_int64((int64_t) (J[q].hi - J[q].lo)));
         json_object_object_add(t, "rows_in_scene", json_object_new_int64((int64_t) J[q].nrows));
         json_object_object_add(t, "sha256", json_object_new_string(hex));
@@ -512,16 +526,14 @@ _run_write(job_t *J, const scene_t *s, const run_args_t *a, double t0, char *msg
         json_object *tm = json_object_new_object();
         json_object_object_add(tm, "seconds", json_object_new_double(cli_now() - t0));
         json_object_object_add(tm, "jobs", json_object_new_int(a->jobs));
-        snprintf(path, sizeof(path), "%s/timing.json", a->dir);
-        r = io_json_write(path, tm, msg, len);
+        r = io_json_write_dir(od, "timing.json", tm, msg, len);
         json_object_put(tm);
         if (r != 0)
             return json_object_put(m), r;
     }
-    snprintf(path, sizeof(path), "%s/manifest.json", a->dir);
-    r = io_json_write(path, m, msg, len);
+    r = io_json_write_dir(od, "manifest.json", m, msg, len);
     json_object_put(m);
-    return r;
+    return r != 0 ? r : out_dir_commit(od, msg, len);
 }
 
 int
@@ -530,12 +542,14 @@ cmd_run(int argc, char **argv)
     run_args_t a;
     scene_t s;
     job_t J[CAPMOB_NUM_QUANTITIES];
+    out_dir_t od;
     char msg[600];
     int q, qr, qt, r, ret = 2;
     double t0;
 
     memset(&s, 0, sizeof(s));
     memset(J, 0, sizeof(J));
+    memset(&od, 0, sizeof(od));
     if ((r = _run_args(&a, argc, argv, msg, sizeof(msg))) != 0)
     {
         if (r > 0)
@@ -545,7 +559,9 @@ cmd_run(int argc, char **argv)
     if (scene_read(&s, a.scene_path, msg, sizeof(msg)) != 0)
         goto error;
     s.opts.engine = a.engine;
-    if (_run_plan(J, &s, &a, &qr, &qt, msg, sizeof(msg)) != 0 || out_mkdir(a.dir, msg, sizeof(msg)) != 0)
+    s.max_rows = a.max_rows;
+    /* the output directory is claimed before computing: a refusal costs nothing */
+    if (_run_plan(J, &s, &a, &qr, &qt, msg, sizeof(msg)) != 0 || out_dir_begin(&od, a.dir, a.force, msg, sizeof(msg)) != 0)
         goto error;
     t0 = cli_now();
     if (_run_compute(J, s.nquantities, qr, qt, &a, t0, msg, sizeof(msg)) != 0)
@@ -554,7 +570,7 @@ cmd_run(int argc, char **argv)
         ret = 1;
         goto done;
     }
-    if (_run_write(J, &s, &a, t0, msg, sizeof(msg)) != 0)
+    if (_run_write(J, &s, &a, &od, t0, msg, sizeof(msg)) != 0)
         goto error;
     ret = 0;
     goto done;
@@ -562,6 +578,7 @@ error:
     fprintf(stderr, "capmob: error: %s\n", msg);
     ret = 2;
 done:
+    out_dir_abort(&od);                       /* after a commit: only frees */
     for (q = 0; q < CAPMOB_NUM_QUANTITIES; q++)
         _job_clear(J + q);
     if (s.text != NULL)

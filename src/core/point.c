@@ -156,6 +156,61 @@ _cmp_pi(const fmpq_t v, int is_pi_multiple)
     return c;
 }
 
+/* is |re + i im| beyond 10^e (side > 0) or below 10^-e (side < 0), for a
+   nonzero value: |z|^2 against 10^(2e), exactly */
+static int
+_beyond(const fmpq_t re, const fmpq_t im, int e, int side)
+{
+    fmpq_t m, t;
+    fmpz_t p;
+    int r;
+    fmpq_init(m); fmpq_init(t); fmpz_init(p);
+    fmpq_mul(m, re, re);
+    fmpq_mul(t, im, im);
+    fmpq_add(m, m, t);
+    fmpz_ui_pow_ui(p, 10, 2 * e);
+    fmpq_one(t);
+    fmpq_mul_fmpz(t, t, p);
+    if (side < 0)
+        fmpq_inv(t, t);
+    r = fmpq_is_zero(m) ? 0 : side > 0 ? fmpq_cmp(m, t) > 0 : fmpq_cmp(m, t) < 0;
+    fmpq_clear(m); fmpq_clear(t); fmpz_clear(p);
+    return r;
+}
+
+/* The supported range (docs/definitions.md, "Range"): outside it the
+   methods' costs are not bounded (a direct sum whose tail bound needs n past
+   poles near |alpha|^(1/2), precisions that keep doubling), so the point is
+   refused at once, with the exact limit that is within reach */
+static int
+_point_range(const capmob_point_t p, char *msg, size_t msglen)
+{
+    fmpq_t lim;
+    int bad = 0;
+    fmpq_init(lim);
+    fmpq_set_si(lim, 1000000000000, 1);     /* h <= 1e12 */
+    if (fmpq_cmp(p->h, lim) > 0)
+        bad = snprintf(msg, msglen, "key 'h': h is beyond the supported range h <= 1e12 (docs/definitions.md, "
+                       "\"Range\")") > 0;
+    fmpq_set_si(lim, 1, 1);
+    fmpq_div_2exp(lim, lim, 332);             /* h >= 2^-332 ~ 1e-100 */
+    if (!bad && fmpq_cmp(p->h, lim) < 0)
+        bad = snprintf(msg, msglen, "key 'h': h is below the supported range h >= 1e-100 (docs/definitions.md, "
+                       "\"Range\"; planar-self is the planar limit)") > 0;
+    if (!bad && !p->alpha_inf && (_beyond(p->alpha_re, p->alpha_im, 30, 1) || _beyond(p->alpha_re, p->alpha_im, 30, -1)))
+        bad = snprintf(msg, msglen, "the shear parameter: |alpha| is outside the supported range [1e-30, 1e30] "
+                       "(key 'alpha', or 'beta' and 'C'; the limit %s differs from it by O(%s), below 1e-30)",
+                       _beyond(p->alpha_re, p->alpha_im, 30, 1) ? "alpha=inf (the hard sphere)" : "alpha=0 (no shear)",
+                       _beyond(p->alpha_re, p->alpha_im, 30, 1) ? "1/|alpha|" : "|alpha|") > 0;
+    if (!bad && !p->alphaB_inf && (_beyond(p->alphaB_re, p->alphaB_im, 30, 1) || _beyond(p->alphaB_re, p->alphaB_im, 30, -1)))
+        bad = snprintf(msg, msglen, "the bending parameter: |alphaB| is outside the supported range [1e-30, 1e30] "
+                       "(key 'alphaB', or 'EB' or 'betaB'; the limit %s differs from it by O(%s), below 1e-30)",
+                       _beyond(p->alphaB_re, p->alphaB_im, 30, 1) ? "alphaB=inf" : "alphaB=0 (no bending)",
+                       _beyond(p->alphaB_re, p->alphaB_im, 30, 1) ? "1/|alphaB|" : "|alphaB|") > 0;
+    fmpq_clear(lim);
+    return bad ? CAPMOB_ERR_INPUT : CAPMOB_OK;
+}
+
 int
 capmob_point_check(const capmob_point_t p, int quantity, char *msg, size_t msglen)
 {
@@ -175,7 +230,7 @@ capmob_point_check(const capmob_point_t p, int quantity, char *msg, size_t msgle
         return snprintf(msg, msglen, "missing key 'theta' (the polar angle, 0 <= theta <= pi)"), CAPMOB_ERR_INPUT;
     if (uses_theta && (fmpq_sgn(p->theta) < 0 || _cmp_pi(p->theta, p->theta_pi) > 0))
         return snprintf(msg, msglen, "key 'theta': the polar angle must lie in [0, pi]"), CAPMOB_ERR_INPUT;
-    return CAPMOB_OK;
+    return _point_range(p, msg, msglen);
 }
 
 void

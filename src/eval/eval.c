@@ -65,6 +65,27 @@ _at_pole(const capmob_point_t p)
    closed form that needs a large guard for clustered poles. */
 #define CAPMOB_FRACTION_CHEAP_DIRECT 100000
 
+/* |alpha| (finite, nonzero) beyond 1e16 or below 1e-16, exactly */
+static int
+_shear_extreme(const capmob_point_t p)
+{
+    fmpq_t m, t;
+    int r;
+    if (p->alpha_inf || (fmpq_is_zero(p->alpha_re) && fmpq_is_zero(p->alpha_im)))
+        return 0;
+    fmpq_init(m); fmpq_init(t);
+    fmpq_mul(m, p->alpha_re, p->alpha_re);
+    fmpq_mul(t, p->alpha_im, p->alpha_im);
+    fmpq_add(m, m, t);                         /* |alpha|^2 against 1e32 and 1e-32 */
+    fmpz_ui_pow_ui(fmpq_numref(t), 10, 32);
+    fmpz_one(fmpq_denref(t));
+    r = fmpq_cmp(m, t) > 0;
+    fmpq_inv(t, t);
+    r |= fmpq_cmp(m, t) < 0;
+    fmpq_clear(m); fmpq_clear(t);
+    return r;
+}
+
 /* Whether a self evaluation takes the closed form (docs/fraction-sum.md). */
 static int
 _use_fraction(const capmob_point_t p, const capmob_tol_t tol, int quantity)
@@ -76,6 +97,11 @@ _use_fraction(const capmob_point_t p, const capmob_tol_t tol, int quantity)
         return 1;
     if (tol->method == CAPMOB_METHOD_DIRECT)
         return 0;
+    /* |alpha| past 1e16 or below 1e-16: the direct sum's tail bound needs n
+       past the general term's poles (10 s and more at 1e20), the closed form
+       costs the same at every alpha */
+    if (_shear_extreme(p))
+        return 1;
     /* a U_r term (Lamb coefficients, one precision doubling) costs about five
        self terms: at the poles the closed form pays off five times sooner;
        elsewhere it integrates once per pole (20-300 ms), five times later */
@@ -132,7 +158,8 @@ _eval_fraction(acb_t res, capmob_info_t info, eval_state_t *E, const capmob_para
         ? 4 * E->prec + 128 : WORD_MAX;
     int status = _capmob_series_fraction_sum_capped(res, &info->terms, E->quantity, par, p, gmax, E->prec);
     mag_zero(info->tail);
-    if (status != CAPMOB_OK && tol->method == CAPMOB_METHOD_AUTO && direct < CAPMOB_FRACTION_FALLBACK)
+    if (status != CAPMOB_OK && tol->method == CAPMOB_METHOD_AUTO && direct < CAPMOB_FRACTION_FALLBACK
+        && !_shear_extreme(p))
     {
         E->fraction = 0;                      /* fall back to the direct sum */
         E->fell_back = 1;
@@ -167,7 +194,7 @@ static int
 _eval_next(eval_state_t *E, int *status, capmob_info_t info, const capmob_point_t p, const capmob_tol_t tol)
 {
     if (E->fraction && tol->method == CAPMOB_METHOD_AUTO && E->prec >= 4 * E->start_prec
-        && _direct_terms_guess(p, tol, E->j) <= CAPMOB_FRACTION_CHEAP_DIRECT)
+        && _direct_terms_guess(p, tol, E->j) <= CAPMOB_FRACTION_CHEAP_DIRECT && !_shear_extreme(p))
     {
         /* the closed form still short of the tolerance after two doublings
            while the direct sum is cheap (alphaB -> 0 at h = 1/5 once went on

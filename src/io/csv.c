@@ -5,41 +5,61 @@
 #include "io/alloc.h"
 #include "io/csv.h"
 
-/* split one record starting at *p; returns the fields (malloc'ed), sets *n,
-   advances *p past the record end; -1 on an unterminated quote */
+/* the extent of the field at s: the bytes up to its end (a comma, a line
+   end or the end of the text) and an upper bound of its unquoted length;
+   *err on an unterminated quote */
+static const char *
+_field_end(const char *s, size_t *size, int *err)
+{
+    const char *e = s;
+    if (*e == '"')
+    {
+        for (e++; *e != '\0'; e++)
+            if (*e == '"' && e[1] == '"')
+                e++;
+            else if (*e == '"')
+                break;
+        if (*e == '\0')
+            *err = 1;
+        else
+            e++;
+    }
+    e += strcspn(e, ",\r\n");
+    *size = (size_t) (e - s);
+    return e;
+}
+
+/* split one record starting at *p; returns the fields (malloc'ed, each its
+   own size: linear in the input), sets *n, advances *p past the record end;
+   *err on an unterminated quote */
 static char **
 _record(const char **p, size_t *n, int *err)
 {
-    size_t cap = 16, k = 0, blen;
+    size_t cap = 16, k = 0, blen, size;
     char **f = io_malloc(cap * sizeof(char *)), *buf;
-    const char *s = *p;
+    const char *s = *p, *end;
     *err = 0;
     for (;;)
     {
+        end = _field_end(s, &size, err);
+        buf = io_malloc(size + 1);
         blen = 0;
-        buf = io_malloc(strlen(s) + 1);
         if (*s == '"')
         {
-            s++;
-            for (;;)
+            for (s++; s < end && *s != '\0'; s++)
             {
-                if (*s == '\0')
-                {
-                    *err = 1;
-                    break;
-                }
                 if (*s == '"' && s[1] == '"')
-                    buf[blen++] = '"', s += 2;
+                    buf[blen++] = '"', s++;
                 else if (*s == '"')
                 {
                     s++;
                     break;
                 }
                 else
-                    buf[blen++] = *s++;
+                    buf[blen++] = *s;
             }
         }
-        while (*s != ',' && *s != '\n' && *s != '\r' && *s != '\0')
+        while (s < end)
             buf[blen++] = *s++;
         buf[blen] = '\0';
         if (k == cap)

@@ -32,17 +32,36 @@ io_json_str(json_object *o, const char *key)
     return json_object_object_get_ex(o, key, &v) ? json_object_get_string(v) : "";
 }
 
-int
-io_json_write(const char *path, json_object *o, char *msg, size_t len)
+char *
+io_json_text(json_object *o, size_t *len)
 {
     const char *js = json_object_to_json_string_ext(o, JSON_C_TO_STRING_PRETTY | JSON_C_TO_STRING_NOSLASHESCAPE);
     size_t l = strlen(js);
     char *withnl = io_malloc(l + 2);
-    int r;
     memcpy(withnl, js, l);
     withnl[l] = '\n';
-    r = out_write_atomic(path, withnl, l + 1, msg, len);
-    free(withnl);
+    withnl[l + 1] = '\0';
+    *len = l + 1;
+    return withnl;
+}
+
+int
+io_json_write(const char *path, json_object *o, char *msg, size_t len)
+{
+    size_t l;
+    char *t = io_json_text(o, &l);
+    int r = out_write_atomic(path, t, l, msg, len);
+    free(t);
+    return r;
+}
+
+int
+io_json_write_dir(out_dir_t *d, const char *name, json_object *o, char *msg, size_t len)
+{
+    size_t l;
+    char *t = io_json_text(o, &l);
+    int r = out_dir_write(d, name, t, l, msg, len);
+    free(t);
     return r;
 }
 

@@ -16,7 +16,12 @@ const char *io_json_str(json_object *o, const char *key);
    (known) quantity: no directory part, no "..", so that a manifest cannot
    make merge or check read or write outside its directory */
 int io_manifest_table_name_ok(const char *file, const char *quantity);
+/* o as pretty JSON plus a newline (malloc'ed; *len its length) */
+char *io_json_text(json_object *o, size_t *len);
 /* o as pretty JSON plus a newline, written atomically; 0 or -1 with a message */
 int io_json_write(const char *path, json_object *o, char *msg, size_t len);
+/* the same into a staged output directory */
+#include "io/output.h"
+int io_json_write_dir(out_dir_t *d, const char *name, json_object *o, char *msg, size_t len);
 
 #endif

@@ -7,8 +7,8 @@
 /* hex SHA-256 of a buffer (65 bytes with the NUL) */
 void out_sha256_hex(char hex[65], const void *data, size_t len);
 
-/* Write a file atomically: PATH.tmp, fsync, rename to PATH.  0, or -1 with a
-   message. */
+/* Write a file atomically: a fresh PATH.XXXXXX (mkostemp: O_EXCL, no link
+   followed), fsync, rename to PATH.  0, or -1 with a message. */
 int out_write_atomic(const char *path, const void *data, size_t len, char *msg, size_t msglen);
 
 /* Read a whole file (NUL-terminated; *len its size); NULL with a message. */
@@ -17,8 +17,34 @@ char *out_read_file(const char *path, size_t *len, char *msg, size_t msglen);
 /* "YYYY-MM-DDThh:mm:ssZ", from SOURCE_DATE_EPOCH when set (reproducible runs) */
 void out_date(char buf[32]);
 
+/* "DIR/NAME", malloc'ed (paths of any length) */
+char *out_join(const char *dir, const char *name);
+
 /* mkdir -p; 0 or -1 with a message */
 int out_mkdir(const char *dir, char *msg, size_t msglen);
+
+/* An output directory written all at once (run, merge; docs/security.md):
+   - out_dir_begin refuses a target that exists and is not empty, unless
+     force, and makes a staging directory beside it (mkdtemp, mode 0700);
+   - out_dir_write writes a file there (O_EXCL | O_NOFOLLOW, fsync);
+   - out_dir_commit makes it the target in one rename (renameat2:
+     RENAME_NOREPLACE, or RENAME_EXCHANGE with force, the old run then
+     removed), so that no reader and no crash sees a part of a run;
+   - out_dir_abort removes the staging directory (on any failure).
+   Paths of any length; 0 or -1 with a message. */
+#define OUT_DIR_MAX_FILES 16
+typedef struct
+{
+    char *target, *parent, *stage;
+    char *files[OUT_DIR_MAX_FILES];
+    int nfiles, force, committed;
+}
+out_dir_t;
+
+int out_dir_begin(out_dir_t *d, const char *target, int force, char *msg, size_t msglen);
+int out_dir_write(out_dir_t *d, const char *name, const void *data, size_t len, char *msg, size_t msglen);
+int out_dir_commit(out_dir_t *d, char *msg, size_t msglen);
+void out_dir_abort(out_dir_t *d);
 
 /* A pipe to gnuplot (an optional dependency), or NULL after saying on stderr
    that no PNG is written; close it with out_gnuplot_close, which reports a

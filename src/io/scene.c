@@ -380,6 +380,76 @@ _handler(void *user, const char *section, const char *name, const char *value)
     return _fail(c, "unknown section [%s] (scene, grid, grid NAME)", section, "");
 }
 
+/* the offset of the first byte that is not well-formed UTF-8 (RFC 3629:
+   no overlong forms, no surrogates, nothing past U+10FFFF), or size */
+static size_t
+_utf8_bad(const char *t, size_t size)
+{
+    const unsigned char *u = (const unsigned char *) t;
+    size_t i = 0;
+    while (i < size)
+    {
+        unsigned c = u[i];
+        size_t n = c < 0x80 ? 0 : (c & 0xe0) == 0xc0 ? 1 : (c & 0xf0) == 0xe0 ? 2 : (c & 0xf8) == 0xf0 ? 3 : 9;
+        unsigned long cp;
+        size_t k;
+        if (n == 9 || i + n >= size)
+            return i;
+        cp = n == 0 ? c : c & (0x3f >> n);
+        for (k = 1; k <= n; k++)
+        {
+            if ((u[i + k] & 0xc0) != 0x80)
+                return i;
+            cp = (cp << 6) | (u[i + k] & 0x3f);
+        }
+        if ((n == 1 && cp < 0x80) || (n == 2 && cp < 0x800) || (n == 3 && cp < 0x10000)
+            || (cp >= 0xd800 && cp <= 0xdfff) || cp > 0x10ffff)
+            return i;
+        i += n + 1;
+    }
+    return size;
+}
+
+static int
+_line_of(const char *t, size_t off)
+{
+    int line = 1;
+    size_t i;
+    for (i = 0; i < off; i++)
+        line += t[i] == '\n';
+    return line;
+}
+
+static int _uses(int quantity, const char *key);
+static int _grid_for(const scene_grid_t *g, int quantity);
+
+/* every grid key is used by some quantity of its grid: a value no quantity
+   reads (theta = 5 for self, b = 5 for pair) is never checked, so it is
+   refused rather than ignored */
+static int
+_unused_keys(const scene_t *s, char *msg, size_t len)
+{
+    int g, k, q;
+    for (g = 0; g < s->ngrids; g++)
+        for (k = 0; k < s->grid[g].nkeys; k++)
+        {
+            int used = 0;
+            char names[160] = "";
+            for (q = 0; q < s->nquantities; q++)
+                if (_grid_for(s->grid + g, s->quantity[q]))
+                {
+                    size_t l = strlen(names);
+                    used |= _uses(s->quantity[q], s->grid[g].key[k]);
+                    snprintf(names + l, sizeof(names) - l, "%s%s", l ? ", " : "", capmob_quantity_name(s->quantity[q]));
+                }
+            if (!used)
+                return snprintf(msg, len, "%s:%d: key '%s' is not used by the quantities of [%s] (%s): "
+                                "remove it, or give it a grid of its own with 'quantities'", s->path,
+                                s->grid[g].line[k], s->grid[g].key[k], s->grid[g].name, names), -1;
+        }
+    return 0;
+}
+
 int
 scene_read(scene_t *s, const char *path, char *msg, size_t len)
 {
@@ -440,6 +510,9 @@ scene_read_text(scene_t *s, const char *label, const char *text, size_t size, ch
         if (ch == 0 || (ch < 32 && ch != '\n' && ch != '\r' && ch != '\t') || ch == 127)
             return snprintf(msg, len, "%s: not a text file (byte %zu is 0x%02x)", path, i, ch), -1;
     }
+    if ((i = _utf8_bad(s->text, size)) < size)
+        return snprintf(msg, len, "%s:%d: not UTF-8 (byte %zu, 0x%02x): a scene is UTF-8 text, which the "
+                        "manifest keeps as JSON", path, _line_of(s->text, i), i, (unsigned char) s->text[i]), -1;
     memset(&c, 0, sizeof(c));
     c.s = s;
     c.text = s->text;
@@ -458,7 +531,7 @@ scene_read_text(scene_t *s, const char *label, const char *text, size_t size, ch
         return snprintf(msg, len, "%s: no [grid] section: nothing to compute", path), -1;
     if (s->tol_desc[0] == '\0')
         snprintf(s->tol_desc, sizeof(s->tol_desc), "digits = 30 (default)");
-    return 0;
+    return _unused_keys(s, msg, len);
 }
 
 void
@@ -597,6 +670,16 @@ scene_row_point(capmob_point_t p, const scene_row_t *r, int quantity, const scen
         goto bad;
     /* the model: with beta + EB, keep one membrane part only */
     text_point_apply_model(p, model);
+    if (model[0] != '\0' && !strcmp(text_point_model(p), "none"))
+    {
+        /* model = bending with only beta: a table of exact zeros, not a membrane */
+        for (i = 0; i < r->n && strcmp(r->key[i], "model"); i++)
+            ;
+        snprintf(msg, len, "%s:%d: key 'model': '%s' leaves no membrane here (the grid gives no %s)",
+                 s->path, i < r->n ? r->line[i] : s->quantities_line, model,
+                 !strcmp(model, "bending") ? "bending part: EB, betaB or alphaB" : "shear part: beta or alpha");
+        return -1;
+    }
     return 0;
 bad:
     /* name the line of the key the message is about */
@@ -680,8 +763,8 @@ _set_clear(row_set_t *S)
 }
 
 /* the point's identity: the exact forms of its table columns and its model */
-static char *
-_point_key(const capmob_point_t p, int quantity)
+char *
+scene_point_key(const capmob_point_t p, int quantity)
 {
     text_table_inputs_t in;
     size_t len = 16;
@@ -721,6 +804,32 @@ _scene_cols(char cols[][32], int *ncols, const scene_t *s, int quantity)
         }
 }
 
+/* the grid points of a quantity's table at most max_rows, counted before
+   any is made (a grid of 1e9 points had planned until memory ran out) */
+static int
+_rows_bounded(const scene_t *s, int quantity, char *msg, size_t len)
+{
+    size_t limit = s->max_rows ? s->max_rows : SCENE_DEFAULT_MAX_ROWS, total = 0;
+    int g, k;
+    for (g = 0; g < s->ngrids; g++)
+    {
+        const scene_grid_t *G = s->grid + g;
+        size_t n = 1;
+        int over = 0;
+        if (G->nkeys == 0 || !_grid_for(G, quantity))
+            continue;
+        for (k = 0; k < G->nkeys; k++)
+            over |= __builtin_mul_overflow(n, (size_t) G->nvals[k], &n);
+        over |= __builtin_add_overflow(total, n, &total);
+        if (over || total > limit)
+            return snprintf(msg, len, "%s: [%s] makes the '%s' table %s%zu rows, more than the limit %zu "
+                            "(about 3 KB of planning each): raise it with --max-rows, or split the scene",
+                            s->path, G->name, capmob_quantity_name(quantity), over ? "more than " : "",
+                            over ? (size_t) -1 : total, limit), -1;
+    }
+    return 0;
+}
+
 int
 scene_rows(scene_row_t **rows, size_t *nrows, char cols[][32], int *ncols,
            const scene_t *s, int quantity, char *msg, size_t len)
@@ -731,6 +840,8 @@ scene_rows(scene_row_t **rows, size_t *nrows, char cols[][32], int *ncols,
     row_set_t seen = { NULL, 0, 0 };
 
     _scene_cols(cols, ncols, s, quantity);
+    if (_rows_bounded(s, quantity, msg, len) != 0)
+        return free(out), -1;
     for (g = 0; g < s->ngrids; g++)
     {
         const scene_grid_t *G = s->grid + g;
@@ -755,7 +866,7 @@ scene_rows(scene_row_t **rows, size_t *nrows, char cols[][32], int *ncols,
             /* rows at the same point (keys the quantity does not use, a key
                the model drops, 0.1 and 1/10) are one row */
             if (!bad)
-                fresh = _set_add(&seen, _point_key(p, quantity));
+                fresh = _set_add(&seen, scene_point_key(p, quantity));
             capmob_point_clear(p);
             if (bad)
             {

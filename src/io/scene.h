@@ -27,9 +27,14 @@ typedef struct
 }
 scene_grid_t;
 
+/* the most rows a table may plan (capmob run --max-rows raises it): each
+   planned row holds its grid strings, about 3 KB */
+#define SCENE_DEFAULT_MAX_ROWS 200000
+
 typedef struct
 {
     char path[512];
+    size_t max_rows;            /* 0: SCENE_DEFAULT_MAX_ROWS */
     char *text;                 /* the file's bytes, for the manifest */
     int nquantities;
     int quantity[CAPMOB_NUM_QUANTITIES];
@@ -65,6 +70,10 @@ int scene_rows(scene_row_t **rows, size_t *nrows, char cols[][32], int *ncols,
 
 /* the table values of a row for the given columns (h resolved from h_over_b) */
 void scene_row_values(char vals[][128], const scene_row_t *r, char cols[][32], int ncols);
+
+/* a point's identity in a table: the exact forms of its input columns and
+   its model, malloc'ed (two rows at one point have one key) */
+char *scene_point_key(const capmob_point_t p, int quantity);
 
 /* a row's point (with the row's model) */
 int scene_row_point(capmob_point_t p, const scene_row_t *r, int quantity, const scene_t *s,

@@ -333,7 +333,7 @@ _series(mpc_t res, double *rad, long *terms, int quantity, const mp_par_t *P, lo
     mpc_t A, E, g, s, a, b, t;
     mpfr_t xn, Pm, Pn, dPm, dPn, u;
     long n, small = 0;
-    double last = 0, prev = 0, eps = ldexp(1.0, -(int) pr);
+    double last = 0, prev = 0, eps = ldexp(1.0, -(int) pr), absum = 0;
     mpc_init2(A, pr); mpc_init2(E, pr); mpc_init2(g, pr); mpc_init2(s, pr);
     mpc_init2(a, pr); mpc_init2(b, pr); mpc_init2(t, pr);
     mpfr_inits2(pr, xn, Pm, Pn, dPm, dPn, u, (mpfr_ptr) 0);
@@ -412,6 +412,7 @@ _series(mpc_t res, double *rad, long *terms, int quantity, const mp_par_t *P, lo
         }
         mpc_add(s, s, g, RND);
         ga = _abs_d(g);
+        absum += ga;
         prev = last;
         last = ga;
         /* stop when three terms running are below eps |s| (terms decay geometrically) */
@@ -429,6 +430,7 @@ _series(mpc_t res, double *rad, long *terms, int quantity, const mp_par_t *P, lo
         mpfr_div_ui(u, u, 4, RNDR);
         mpc_mul_fr(res, s, u, RND);
         last *= mpfr_get_d(u, RNDR);
+        absum *= mpfr_get_d(u, RNDR);
     }
     else
         mpc_neg(res, s, RND);
@@ -436,7 +438,13 @@ _series(mpc_t res, double *rad, long *terms, int quantity, const mp_par_t *P, lo
         double r = prev > 0 ? last / prev : 0.5;
         if (!(r < 1))
             r = 0.99;
-        *rad = last * r / (1 - r) + _abs_d(res) * ldexp(1.0, 10 - (int) pr);   /* an estimate */
+        /* an estimate: the geometric tail from the last terms, a few ulps of
+           the value, and the rounding of n terms whose moduli sum to absum
+           (the Legendre recurrences lose about n ulps by term n; U_theta
+           near a pole at h = 2e-3 was 270 times past the first two alone,
+           tests/t-double-honest.c) */
+        *rad = last * r / (1 - r) + _abs_d(res) * ldexp(1.0, 10 - (int) pr)
+            + absum * (double) n * ldexp(1.0, 4 - (int) pr);
     }
     *terms = n;
     mpc_clear(A); mpc_clear(E); mpc_clear(g); mpc_clear(s); mpc_clear(a); mpc_clear(b); mpc_clear(t);

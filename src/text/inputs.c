@@ -406,6 +406,10 @@ text_point_from_columns(capmob_point_t p, int quantity, int physical, char **exa
         if (_add(&kv, buf[n++], sizeof(buf[0]), c, v[k], NULL, msg, len) != 0)
             return -1;
     }
+    if (!physical && text_kv_get(&kv, "alpha") == NULL && text_kv_get(&kv, "beta") == NULL
+        && text_kv_get(&kv, "alphaB") == NULL && text_kv_get(&kv, "betaB") == NULL
+        && _add(&kv, buf[n++], sizeof(buf[0]), "alpha", "0", NULL, msg, len) != 0)
+        return -1;                            /* no membrane at all (alpha = 0: the drop limit) */
     if (text_point_from_kv(p, &kv, quantity, msg, len) != 0)
         return -1;
     text_point_apply_model(p, model);
