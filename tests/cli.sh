@@ -39,6 +39,18 @@ refuse "the limit alpha=inf (the hard sphere)" eval self $base alpha=0,-1e31
 refuse "|alphaB| is outside" eval self $base alphaB=0,1e-31
 refuse "'h': h is beyond the supported range h <= 1e12" eval ur h=1e300 beta=1 theta=1
 refuse "'h': h is below the supported range" eval self b=1e-300 h=2e-300 beta=1
+# one grammar (issue 18, part): --opt=value, unknown options in any position,
+# "did you mean" for keys and options, the fix named in the message
+"$capmob" eval self $base beta=1 --digits=12 >"$out" 2>"$err" && [ "$(tail -1 "$out" | cut -d, -f1 | cut -c1-13)" = "-7.0757990980" ] \
+    && ok || bad "--digits=12: $(cat "$out" "$err")"
+refuse "unknown option '--no-header'" eval self $base beta=1 --no-header
+refuse "did you mean '--rel-tol'" eval self $base beta=1 --reltol 1e-5
+refuse "did you mean 'beta'" eval self $base bta=1
+refuse "use --digits 13 or less with --engine double" eval self $base beta=1 --engine double --digits 20
+refuse "use --digits 13 or less with --engine double" sweep self $base --list beta=1,2 --engine double --digits 20
+"$capmob" sweep self $base --list beta=1,2 --engine double >"$out" 2>"$err" && [ "$(wc -l <"$out")" -eq 3 ] \
+    && ok || bad "sweep --engine double takes 13 digits by default: $(cat "$err")"
+"$capmob" eval self $base beta=1 --help >"$out" 2>&1 && grep -q "^usage: capmob eval" "$out" && ok || bad "--help after the keys"
 # |alpha| = 8e19 by the closed form (the direct sum had run for 6 minutes):
 # within 1e-15 of the hard sphere, as O(1/|alpha|) says
 v1=$(timeout 60 "$capmob" eval self $base beta=1e-20 --digits 20 | tail -1 | cut -d, -f1)

@@ -59,7 +59,14 @@ cmd_eval(int argc, char **argv)
         goto error;
     for (i = 3; i < argc; i++)
     {
-        int r = text_opts_parse_argv(&o, argc, argv, &i, msg, sizeof(msg));
+        int r;
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))
+        {
+            _eval_usage(stdout);
+            ret = 0;
+            goto done;
+        }
+        r = text_opts_parse_argv(&o, argc, argv, &i, msg, sizeof(msg));
         if (r < 0)
             goto error;
         if (r == 1 && text_kv_add(&kv, argv[i], msg, sizeof(msg)) != 0)
@@ -71,6 +78,12 @@ cmd_eval(int argc, char **argv)
     {
         capmob_tol_set_digits(o.tol, 13);     /* what the double engine aims at */
         o.digits = 13;
+    }
+    else if (o.engine == CAPMOB_ENGINE_DOUBLE && o.digits > 13)
+    {
+        snprintf(msg, sizeof(msg), "--engine double reaches about 13 digits, and %ld were asked: use --digits 13 "
+                 "or less with --engine double, or --engine arb (certified) or mpfr", (long) o.digits);
+        goto error;
     }
 
     if (text_eval_point(&row, quantity, p, &o) == CAPMOB_OK)

@@ -163,6 +163,8 @@ _sweep_args(sweep_t *S, int argc, char **argv, char *msg, size_t len)
             S->timing = 1;
             continue;
         }
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))
+            return _sweep_usage(stdout), 1;
         r = text_opts_parse_argv(&S->o, argc, argv, &i, msg, len);
         if (r < 0 || (r == 1 && text_kv_add(&S->kv, argv[i], msg, len) != 0))
             return -1;
@@ -182,6 +184,25 @@ _sweep_point(capmob_point_t p, const sweep_t *S, int k, char *msg, size_t len)
     char arg[128];
     snprintf(arg, sizeof(arg), "%s=%s", S->key, S->vals[k]);
     return text_kv_add(&kk, arg, msg, len) || text_point_from_kv(p, &kk, S->quantity, msg, len) ? -1 : 0;
+}
+
+/* the double engine's tolerance as in eval: 13 digits unless given, and
+   more refused with the option that fixes it */
+static int
+_sweep_default_engine(sweep_t *S, char *msg, size_t len)
+{
+    if (S->o.engine != CAPMOB_ENGINE_DOUBLE)
+        return 0;
+    if (!S->o.tol_given)
+    {
+        capmob_tol_set_digits(S->o.tol, 13);
+        S->o.digits = 13;
+        return 0;
+    }
+    if (S->o.digits > 13)
+        return snprintf(msg, len, "--engine double reaches about 13 digits, and %ld were asked: use --digits 13 "
+                        "or less with --engine double, or --engine arb (certified) or mpfr", (long) S->o.digits), -1;
+    return 0;
 }
 
 /* every point, checked before any is computed */
@@ -286,7 +307,12 @@ cmd_sweep(int argc, char **argv)
     }
     memset(&S, 0, sizeof(S));
     text_opts_init(&S.o);
-    if (_sweep_args(&S, argc, argv, msg, sizeof(msg)) != 0 || _sweep_check(&S, msg, sizeof(msg)) != 0)
+    if ((k = _sweep_args(&S, argc, argv, msg, sizeof(msg))) == 1)
+    {
+        ret = 0;                              /* --help */
+        goto cleanup;
+    }
+    if (k != 0 || _sweep_default_engine(&S, msg, sizeof(msg)) != 0 || _sweep_check(&S, msg, sizeof(msg)) != 0)
     {
         fprintf(stderr, "capmob: error: %s\n", msg);
         goto cleanup;

@@ -56,6 +56,46 @@ text_key_used(int quantity, const char *key)
     return 0;
 }
 
+/* the edit distance of a and b (insertions, deletions, substitutions and
+   swaps of neighbours), capped at 3: enough to suggest a near miss */
+static int
+_distance(const char *a, const char *b)
+{
+    size_t la = strlen(a), lb = strlen(b), i, j;
+    int d[34][34];
+    if (la > 32 || lb > 32)
+        return 3;
+    for (i = 0; i <= la; i++)
+        d[i][0] = (int) i;
+    for (j = 0; j <= lb; j++)
+        d[0][j] = (int) j;
+    for (i = 1; i <= la; i++)
+        for (j = 1; j <= lb; j++)
+        {
+            int c = a[i - 1] != b[j - 1], v = d[i - 1][j - 1] + c;
+            v = FLINT_MIN(v, d[i - 1][j] + 1);
+            v = FLINT_MIN(v, d[i][j - 1] + 1);
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+                v = FLINT_MIN(v, d[i - 2][j - 2] + 1);
+            d[i][j] = v;
+        }
+    return FLINT_MIN(d[la][lb], 3);
+}
+
+const char *
+text_suggest(const char *word, const char *const *candidates)
+{
+    const char *best = NULL;
+    int k, bd = 3;
+    for (k = 0; candidates[k] != NULL; k++)
+    {
+        int dk = _distance(word, candidates[k]);
+        if (dk < bd || (dk == bd && best == NULL && dk < 3))
+            bd = dk, best = candidates[k];
+    }
+    return bd <= 2 ? best : NULL;
+}
+
 int
 text_key_is_known(const char *key)
 {
@@ -92,9 +132,13 @@ text_kv_add(text_kv_t *kv, const char *arg, char *msg, size_t len)
     kv->key[kv->n][klen] = '\0';
     if (!text_key_is_known(kv->key[kv->n]))
     {
-        snprintf(msg, len, "unknown key '%s' (known: b, h, C, alpha, beta, alphaB, EB, betaB, theta, phase; "
+        const char *near = text_suggest(kv->key[kv->n], known_keys);
+        char hint[64] = "";
+        if (near != NULL)
+            snprintf(hint, sizeof(hint), "did you mean '%s'? ", near);
+        snprintf(msg, len, "unknown key '%s' (%sknown: b, h, C, alpha, beta, alphaB, EB, betaB, theta, phase; "
                  "physical: a, eta, kS, kB, omega, f)",
-                 kv->key[kv->n]);
+                 kv->key[kv->n], hint);
         return -1;
     }
     for (i = 0; i < kv->n; i++)
@@ -540,20 +584,42 @@ text_opts_set(text_opts_t *o, const char *a, const char *v, char *msg, size_t le
     return ret;
 }
 
+static const char *const value_options[] = {
+    "--digits", "--rel-tol", "--abs-tol", "--engine", "--method", "--max-terms", NULL
+};
+
 int
 text_opts_parse_argv(text_opts_t *o, int argc, char **argv, int *i, char *msg, size_t len)
 {
-    const char *a = argv[*i];
+    const char *a = argv[*i], *eq, *v;
+    char name[64];
+    int k, known = 0;
     if (strncmp(a, "--", 2) != 0)
         return 1;                             /* not an option */
-    if (*i + 1 >= argc)
+    /* --opt value and --opt=value (GNU) */
+    eq = strchr(a, '=');
+    snprintf(name, sizeof(name), "%.*s", (int) (eq ? (size_t) (eq - a) : strlen(a)), a);
+    for (k = 0; value_options[k] != NULL; k++)
+        known |= !strcmp(name, value_options[k]);
+    if (!known)
     {
-        snprintf(msg, len, "option '%s' needs a value", a);
+        const char *near = text_suggest(name, value_options);
+        if (near != NULL)
+            snprintf(msg, len, "unknown option '%s': did you mean '%s'?", name, near);
+        else
+            snprintf(msg, len, "unknown option '%s'", name);
         return -1;
     }
-    if (text_opts_set(o, a, argv[*i + 1], msg, len) != 0)
+    if (eq == NULL && *i + 1 >= argc)
+    {
+        snprintf(msg, len, "option '%s' needs a value", name);
         return -1;
-    *i += 1;
+    }
+    v = eq ? eq + 1 : argv[*i + 1];
+    if (text_opts_set(o, name, v, msg, len) != 0)
+        return -1;
+    if (eq == NULL)
+        *i += 1;
     return 0;
 }
 

@@ -38,6 +38,10 @@ int text_kv_is_physical(const text_kv_t *kv);
 int text_point_from_kv(capmob_point_t p, const text_kv_t *kv, int quantity,
                       char *msg, size_t len);
 
+/* the candidate within edit distance 2 of word (the nearest), or NULL:
+   "did you mean" for keys and options */
+const char *text_suggest(const char *word, const char *const *candidates);
+
 /* an angle: a number, or a rational multiple of pi (pi, -pi, pi/2, 3*pi/4,
    2/3*pi): q, and *is_pi when the value is q pi; 0 or -1 with a message */
 int text_parse_angle(fmpq_t q, int *is_pi, const char *v, char *msg, size_t len);

@@ -222,51 +222,33 @@ _tol_finer(capmob_tol_t t, const capmob_tol_t tol, int round)
     t->method = tol->method;
 }
 
-/* capmob_eval, then the finer passes while a double is undecided; a finer
-   pass that fails leaves the first value (its doubles stay undecided) */
+/* one evaluation: of the quantity into z, or (zt not NULL) of U_r and
+   U_theta from one sum into z and zt */
 static int
-_eval_arb(acb_t z, capmob_info_t info, int quantity, const capmob_point_t p, const text_opts_t *o)
+_eval_once(acb_t z, acb_t zt, capmob_info_t info, int quantity, const capmob_point_t p, const capmob_tol_t tol)
 {
-    int status = capmob_eval(z, info, quantity, p, o->tol), round;
-    for (round = 1; round <= SETTLE_ROUNDS && _settle_wanted(o, z, status); round++)
-    {
-        capmob_tol_t t;
-        capmob_info_t i2;
-        acb_t z2;
-        capmob_tol_init(t); capmob_info_init(i2); acb_init(z2);
-        _tol_finer(t, o->tol, round);
-        if (capmob_eval(z2, i2, quantity, p, t) == CAPMOB_OK)
-        {
-            acb_swap(z, z2);
-            info->terms = i2->terms;
-            info->prec = i2->prec;
-            info->method = i2->method;
-            mag_set(info->tail, i2->tail);
-        }
-        else
-            round = SETTLE_ROUNDS;
-        capmob_tol_clear(t); capmob_info_clear(i2); acb_clear(z2);
-    }
-    return status;
+    return zt != NULL ? capmob_eval_deformation(z, zt, info, p, tol) : capmob_eval(z, info, quantity, p, tol);
 }
 
-/* the same for U_r and U_theta from one sum */
+/* the evaluation, then the finer passes while a double is undecided; a
+   finer pass that fails leaves the first value (its doubles stay undecided) */
 static int
-_eval_deformation_arb(acb_t zr, acb_t zt, capmob_info_t info, const capmob_point_t p, const text_opts_t *o)
+_eval_settled(acb_t z, acb_t zt, capmob_info_t info, int quantity, const capmob_point_t p, const text_opts_t *o)
 {
-    int status = capmob_eval_deformation(zr, zt, info, p, o->tol), round;
-    for (round = 1; round <= SETTLE_ROUNDS && (_settle_wanted(o, zr, status) || _settle_wanted(o, zt, status));
-         round++)
+    int status = _eval_once(z, zt, info, quantity, p, o->tol), round;
+    for (round = 1; round <= SETTLE_ROUNDS
+         && (_settle_wanted(o, z, status) || (zt != NULL && _settle_wanted(o, zt, status))); round++)
     {
         capmob_tol_t t;
         capmob_info_t i2;
-        acb_t r2, t2;
-        capmob_tol_init(t); capmob_info_init(i2); acb_init(r2); acb_init(t2);
+        acb_t z2, t2;
+        capmob_tol_init(t); capmob_info_init(i2); acb_init(z2); acb_init(t2);
         _tol_finer(t, o->tol, round);
-        if (capmob_eval_deformation(r2, t2, i2, p, t) == CAPMOB_OK)
+        if (_eval_once(z2, zt != NULL ? t2 : NULL, i2, quantity, p, t) == CAPMOB_OK)
         {
-            acb_swap(zr, r2);
-            acb_swap(zt, t2);
+            acb_swap(z, z2);
+            if (zt != NULL)
+                acb_swap(zt, t2);
             info->terms = i2->terms;
             info->prec = i2->prec;
             info->method = i2->method;
@@ -274,7 +256,7 @@ _eval_deformation_arb(acb_t zr, acb_t zt, capmob_info_t info, const capmob_point
         }
         else
             round = SETTLE_ROUNDS;
-        capmob_tol_clear(t); capmob_info_clear(i2); acb_clear(r2); acb_clear(t2);
+        capmob_tol_clear(t); capmob_info_clear(i2); acb_clear(z2); acb_clear(t2);
     }
     return status;
 }
@@ -345,7 +327,7 @@ text_eval_point(text_row_t *row, int quantity, const capmob_point_t p, const tex
         }
     }
     else
-        status = _eval_arb(z, info, quantity, p, o);
+        status = _eval_settled(z, NULL, info, quantity, p, o);
     status = _row_from_value(row, quantity, p, o, z, info, status, _now() - t0);
     capmob_info_clear(info);
     acb_clear(z);
@@ -363,7 +345,7 @@ text_eval_deformation(text_row_t *row_r, text_row_t *row_t, const capmob_point_t
     acb_init(zr); acb_init(zt);
     capmob_info_init(info);
     t0 = _now();
-    status = _eval_deformation_arb(zr, zt, info, p, o);
+    status = _eval_settled(zr, zt, info, CAPMOB_UR, p, o);
     dt = _now() - t0;
     sr = _row_from_value(row_r, CAPMOB_UR, p, o, zr, info, status, dt);
     st = _row_from_value(row_t, CAPMOB_UTHETA, p, o, zt, info, status, dt);
