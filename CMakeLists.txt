@@ -145,7 +145,7 @@ set_target_properties(capmob_shared PROPERTIES OUTPUT_NAME capmob EXPORT_NAME ca
                       INSTALL_RPATH_USE_LINK_PATH TRUE)
 
 set(CAPMOB_IO  src/io/alloc.c src/io/ball.c src/io/manifest.c src/io/csv.c src/io/scene.c src/io/output.c)
-set(CAPMOB_CLI src/cli/main.c src/cli/eval.c src/cli/sweep.c src/cli/bench.c src/cli/terms.c
+set(CAPMOB_CLI src/cli/main.c src/cli/args.c src/cli/eval.c src/cli/sweep.c src/cli/bench.c src/cli/terms.c
                src/cli/peaks.c src/cli/verify.c src/cli/run.c src/cli/merge.c src/cli/pool.c src/cli/check.c src/cli/stability.c
                src/cli/planar_study.c src/cli/report.c)
 add_executable(capmob_cli ${CAPMOB_IO} ${CAPMOB_CLI})

@@ -39,6 +39,13 @@ for t in self pair ur utheta; do
     [ "$(sha256sum <"$d/j1/$t.csv" | cut -c1-64)" = "$(grep -A4 "\"file\":\"$t.csv\"" "$d/j1/manifest.json" | grep sha256 | sed 's/.*"sha256":"\([0-9a-f]*\)".*/\1/')" ] \
         && ok || bad "$t.csv: the manifest's SHA-256 is not the file's"
 done
+# the same options in every spelling (issue 18): --output=DIR, -j N, -q
+"$capmob" run "$d/s.ini" --output="$d/spell" -j 3 -q 2>"$d/err" && diff -r "$d/j1" "$d/spell" >/dev/null \
+    && ok || bad "run --output=DIR -j 3 -q: $(cat "$d/err")"
+"$capmob" check "$d/spell" -j 2 --every=5 >/dev/null 2>"$d/err" && ok || bad "check -j 2 --every=5: $(cat "$d/err")"
+"$capmob" run "$d/s.ini" -o "$d/x" --jbos 2 2>"$d/err" && bad "--jbos accepted" || ok
+"$capmob" evl self 2>"$d/err"; grep -q "did you mean 'eval'" "$d/err" && ok || bad "a mistyped command: $(cat "$d/err")"
+"$capmob" -V | grep -q "^capmob [0-9]" && ok || bad "-V"
 # reproducible (docs/table-format.md): with SOURCE_DATE_EPOCH two runs, in two
 # directories, with other threads, are byte-identical directories; --timing
 # adds timing.json and nothing else

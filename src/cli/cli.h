@@ -20,6 +20,13 @@ int cmd_check(int argc, char **argv);
 int cmd_stability(int argc, char **argv);
 int cmd_planar_study(int argc, char **argv);
 
+/* argv with --opt=value split in two and the short forms (-j, -q,
+   --quiet, --output, -V) rewritten to the long ones, for run, merge,
+   check and verify (eval and sweep take --opt=value themselves); free it
+   with cli_free_args */
+char **cli_normalize_args(int *argc, char **argv);
+void cli_free_args(int argc, char **argv);
+
 /* monotonic wall time in seconds */
 double cli_now(void);
 

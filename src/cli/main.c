@@ -30,8 +30,32 @@ _usage(FILE *f)
         "Conventions: docs/definitions.md; method and proofs: docs/.\n", CAPMOB_VERSION);
 }
 
+static const char *const commands[] = {
+    "eval", "sweep", "run", "merge", "check", "stability", "planar-study", "verify", "terms", "peaks",
+    "bench", "report", "version", NULL
+};
+
+static int
+_dispatch(int argc, char **argv);
+
 int
 main(int argc, char **argv)
+{
+    int ret, n = argc;
+    char **args;
+    if (argc >= 2 && (!strcmp(argv[1], "run") || !strcmp(argv[1], "merge") || !strcmp(argv[1], "check")
+                      || !strcmp(argv[1], "verify")))
+    {
+        args = cli_normalize_args(&n, argv);
+        ret = _dispatch(n, args);
+        cli_free_args(n, args);
+        return ret;
+    }
+    return _dispatch(argc, argv);
+}
+
+static int
+_dispatch(int argc, char **argv)
 {
     int ret;
     if (argc < 2)
@@ -44,7 +68,7 @@ main(int argc, char **argv)
         _usage(stdout);
         return 0;
     }
-    if (!strcmp(argv[1], "version") || !strcmp(argv[1], "--version"))
+    if (!strcmp(argv[1], "version") || !strcmp(argv[1], "--version") || !strcmp(argv[1], "-V"))
     {
         printf("capmob %s\n%s", CAPMOB_VERSION, capmob_library_versions());
         return 0;
@@ -75,7 +99,10 @@ main(int argc, char **argv)
         ret = cmd_report(argc, argv);
     else
     {
-        fprintf(stderr, "capmob: error: unknown command '%s' (eval, sweep, run, merge, check, stability, planar-study, verify, terms, peaks, bench, report, version; --help)\n", argv[1]);
+        const char *near = text_suggest(argv[1], commands);
+        fprintf(stderr, "capmob: error: unknown command '%s'%s%s%s (eval, sweep, run, merge, check, stability, "
+                "planar-study, verify, terms, peaks, bench, report, version; --help)\n", argv[1],
+                near ? ": did you mean '" : "", near ? near : "", near ? "'?" : "");
         ret = 2;
     }
     flint_cleanup();
