@@ -51,6 +51,19 @@ refuse "use --digits 13 or less with --engine double" sweep self $base --list be
 "$capmob" sweep self $base --list beta=1,2 --engine double >"$out" 2>"$err" && [ "$(wc -l <"$out")" -eq 3 ] \
     && ok || bad "sweep --engine double takes 13 digits by default: $(cat "$err")"
 "$capmob" eval self $base beta=1 --help >"$out" 2>&1 && grep -q "^usage: capmob eval" "$out" && ok || bad "--help after the keys"
+# sweep over a product of keys, on threads, and --keep-going (issue 18)
+"$capmob" sweep self b=1/10 --list h=0.2,0.3 --list beta=1,2,3 --digits 10 >"$out" 2>"$err" \
+    && [ "$(tail -n +2 "$out" | cut -d, -f2,4 | tr '\n' ' ')" = "2e-1,1e0 2e-1,2e0 2e-1,3e0 3e-1,1e0 3e-1,2e0 3e-1,3e0 " ] \
+    && ok || bad "sweep over h x beta: $(cat "$out" "$err")"
+"$capmob" sweep self b=1/10 --list h=0.2,0.3 --list beta=1,2,3 --digits 10 -j 2 >"$out.j2" 2>"$err" && cmp -s "$out" "$out.j2" \
+    && ok || bad "sweep -j 2 wrote other bytes: $(cat "$err")"
+"$capmob" sweep self b=1/10 h=1/5 --list beta=1,2 --digits 20 --max-terms 3 >"$out" 2>"$err"; rc=$?
+[ $rc -eq 1 ] && [ ! -s "$out" ] && grep -q "at beta=1:" "$err" && ok || bad "a failed point without --keep-going: rc=$rc $(cat "$out" "$err")"
+"$capmob" sweep self b=1/10 h=1/5 --list beta=1,2 --digits 20 --max-terms 3 --keep-going >"$out" 2>"$err"; rc=$?
+[ $rc -eq 1 ] && head -1 "$out" | grep -q ',status,reason$' && [ "$(grep -c ',failed,' "$out")" -eq 2 ] \
+    && ok || bad "--keep-going: rc=$rc $(cat "$out" "$err")"
+"$capmob" sweep self b=1/10 h=1/5 --list beta=1,2 --list beta=3 >"$out" 2>"$err" && bad "a key swept twice" \
+    || { grep -q "swept twice" "$err" && ok || bad "a key swept twice: $(cat "$err")"; }
 # |alpha| = 8e19 by the closed form (the direct sum had run for 6 minutes):
 # within 1e-15 of the hard sphere, as O(1/|alpha|) says
 v1=$(timeout 60 "$capmob" eval self $base beta=1e-20 --digits 20 | tail -1 | cut -d, -f1)

@@ -14,6 +14,7 @@
 #include <unistd.h>
 #include "io/alloc.h"
 #include "cli/cli.h"
+#include "cli/pool.h"
 
 #define MAX_POINTS 100000
 
@@ -111,17 +112,23 @@ out:
     return ret;
 }
 
+#define SWEEP_MAX_KEYS 8
+
 /* Everything one sweep reads and computes. */
 typedef struct
 {
     text_kv_t kv;                 /* the fixed keys */
     text_opts_t o;
     int quantity;
-    char key[32], **vals;       /* the swept key and its values */
-    int nvals;
+    int nkeys;                  /* the swept keys, the last varying fastest */
+    char key[SWEEP_MAX_KEYS][32];
+    char **keyvals[SWEEP_MAX_KEYS];
+    int nkeyvals[SWEEP_MAX_KEYS];
+    int nvals;                  /* the points: the product of the nkeyvals */
     text_row_t *rows;
     int nrows;                  /* rows computed (and to be cleared) */
     int timing;                 /* --timing: a seconds column */
+    int jobs, keep_going, progress;
 }
 sweep_t;
 
@@ -129,61 +136,118 @@ static void
 _sweep_usage(FILE *f)
 {
     fprintf(f,
-        "usage: capmob sweep QUANTITY key=value ... (--log KEY=A:B:N | --lin KEY=A:B:N | --list KEY=v1,v2,...)\n"
+        "usage: capmob sweep QUANTITY key=value ... (--log KEY=A:B:N | --lin KEY=A:B:N | --list KEY=v1,v2,...)...\n"
         "                    [--digits D] [--rel-tol X] [--abs-tol X] [--max-terms N]\n"
         "                    [--engine arb|mpfr|double] [--method auto|direct|fraction] [--timing]\n"
+        "                    [-j|--jobs N] [--keep-going] [-q|--quiet]\n"
         "  Prints a CSV table (docs/table-format.md): the quantity's input columns, the\n"
-        "  value, its radii and doubles; --timing adds the seconds of each row.\n"
-        "  Example (the default job): capmob sweep self b=1/10 h=1/5 C=1 --log beta=1e-3:1e3:13\n");
+        "  value, its radii and doubles; --timing adds the seconds of each row.  Several\n"
+        "  --log/--lin/--list make a product grid, the last varying fastest (at most %d\n"
+        "  points).  Without --keep-going a point that misses its tolerance stops the\n"
+        "  sweep with no table; with it every point is a row, two columns status, reason\n"
+        "  say which failed, and the exit status is 1 when one did.\n"
+        "  Example (the default job): capmob sweep self b=1/10 h=1/5 C=1 --log beta=1e-3:1e3:13\n",
+        MAX_POINTS);
 }
 
-/* the quantity, the fixed keys, the options and the swept key; 0 or -1 */
+/* sweep's own options: 1 taken (*i advanced past a value), 0 not one, -1 error */
+static int
+_sweep_option(sweep_t *S, int argc, char **argv, int *i, char *msg, size_t len)
+{
+    const char *a = argv[*i];
+    if (!strcmp(a, "--log") || !strcmp(a, "--lin") || !strcmp(a, "--list"))
+    {
+        int k = S->nkeys;
+        if (k == SWEEP_MAX_KEYS)
+            return snprintf(msg, len, "more than %d swept keys", SWEEP_MAX_KEYS), -1;
+        if (*i + 1 >= argc)
+            return snprintf(msg, len, "option '%s' needs KEY=...", a), -1;
+        if (_grid(&S->keyvals[k], &S->nkeyvals[k], a + 2, argv[*i + 1], S->key[k], sizeof(S->key[k]), msg, len))
+            return -1;
+        S->nkeys++;
+        *i += 1;
+        return 1;
+    }
+    if (!strcmp(a, "--jobs") || !strcmp(a, "-j"))
+    {
+        char *end;
+        long j = *i + 1 < argc ? strtol(argv[*i + 1], &end, 10) : 0;
+        if (*i + 1 >= argc || *end != '\0' || j < 1 || j > 256)
+            return snprintf(msg, len, "option '--jobs' needs a whole number from 1 to 256"), -1;
+        S->jobs = (int) j;
+        *i += 1;
+        return 1;
+    }
+    if (!strcmp(a, "--timing") || !strcmp(a, "--keep-going") || !strcmp(a, "--progress")
+        || !strcmp(a, "--no-progress") || !strcmp(a, "-q") || !strcmp(a, "--quiet"))
+    {
+        if (a[2] == 't')
+            S->timing = 1;
+        else if (a[2] == 'k')
+            S->keep_going = 1;
+        else
+            S->progress = !strcmp(a, "--progress");
+        return 1;
+    }
+    return 0;
+}
+
+/* the quantity, the fixed keys, the options and the swept keys; 0, 1 for
+   --help, or -1 */
 static int
 _sweep_args(sweep_t *S, int argc, char **argv, char *msg, size_t len)
 {
-    int i;
+    int i, k, j;
+    S->jobs = 1;
+    S->progress = isatty(2);
     if ((S->quantity = text_quantity(argv[2], msg, len)) < 0)
         return -1;
     for (i = 3; i < argc; i++)
     {
         int r;
-        if (!strcmp(argv[i], "--log") || !strcmp(argv[i], "--lin") || !strcmp(argv[i], "--list"))
-        {
-            if (S->vals != NULL)
-                return snprintf(msg, len, "only one swept key is supported (scenes will do grids)"), -1;
-            if (i + 1 >= argc)
-                return snprintf(msg, len, "option '%s' needs KEY=...", argv[i]), -1;
-            if (_grid(&S->vals, &S->nvals, argv[i] + 2, argv[i + 1], S->key, sizeof(S->key), msg, len))
-                return -1;
-            i++;
-            continue;
-        }
-        if (!strcmp(argv[i], "--timing"))
-        {
-            S->timing = 1;
-            continue;
-        }
         if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))
             return _sweep_usage(stdout), 1;
+        if ((r = _sweep_option(S, argc, argv, &i, msg, len)) < 0)
+            return -1;
+        if (r == 1)
+            continue;
         r = text_opts_parse_argv(&S->o, argc, argv, &i, msg, len);
         if (r < 0 || (r == 1 && text_kv_add(&S->kv, argv[i], msg, len) != 0))
             return -1;
     }
-    if (S->vals == NULL)
+    if (S->nkeys == 0)
         return snprintf(msg, len, "missing --log, --lin or --list: nothing to sweep"), -1;
-    if (text_kv_get(&S->kv, S->key) != NULL)
-        return snprintf(msg, len, "key '%s' is both fixed and swept", S->key), -1;
+    S->nvals = 1;
+    for (k = 0; k < S->nkeys; k++)
+    {
+        if (text_kv_get(&S->kv, S->key[k]) != NULL)
+            return snprintf(msg, len, "key '%s' is both fixed and swept", S->key[k]), -1;
+        for (j = 0; j < k; j++)
+            if (!strcmp(S->key[j], S->key[k]))
+                return snprintf(msg, len, "key '%s' is swept twice", S->key[k]), -1;
+        if ((long) S->nvals * S->nkeyvals[k] > MAX_POINTS)
+            return snprintf(msg, len, "the sweep has more than %d points: use a scene (capmob run) for larger grids",
+                            MAX_POINTS), -1;
+        S->nvals *= S->nkeyvals[k];
+    }
     return 0;
 }
 
-/* the point of sweep value k; 0 or -1 with a message */
+/* the point of sweep row k (the last key fastest); 0 or -1 with a message */
 static int
 _sweep_point(capmob_point_t p, const sweep_t *S, int k, char *msg, size_t len)
 {
     text_kv_t kk = S->kv;
-    char arg[128];
-    snprintf(arg, sizeof(arg), "%s=%s", S->key, S->vals[k]);
-    return text_kv_add(&kk, arg, msg, len) || text_point_from_kv(p, &kk, S->quantity, msg, len) ? -1 : 0;
+    char arg[SWEEP_MAX_KEYS][160];
+    int j, r = k;
+    for (j = S->nkeys - 1; j >= 0; j--)
+    {
+        snprintf(arg[j], sizeof(arg[j]), "%s=%s", S->key[j], S->keyvals[j][r % S->nkeyvals[j]]);
+        r /= S->nkeyvals[j];
+        if (text_kv_add(&kk, arg[j], msg, len) != 0)
+            return -1;
+    }
+    return text_point_from_kv(p, &kk, S->quantity, msg, len) ? -1 : 0;
 }
 
 /* the double engine's tolerance as in eval: 13 digits unless given, and
@@ -220,42 +284,61 @@ _sweep_check(const sweep_t *S, char *msg, size_t len)
     return bad ? -1 : 0;
 }
 
-/* every row, in order, with a bar on a terminal; all or none: 1 at the first
-   row that misses its tolerance */
+/* the pool's item k: row k, into its own slot */
+static void
+_sweep_item(void *ctx, size_t k)
+{
+    sweep_t *S = ctx;
+    capmob_point_t p;
+    char msg[256];
+    capmob_point_init(p);
+    _sweep_point(p, S, (int) k, msg, sizeof(msg));    /* checked before (_sweep_check) */
+    text_eval_point(S->rows + k, S->quantity, p, &S->o);
+    capmob_point_clear(p);
+}
+
+/* a row's inputs as key=value, for the messages */
+static void
+_sweep_inputs(char *buf, size_t len, const sweep_t *S, int k)
+{
+    int j, r = k;
+    size_t used = 0;
+    char part[SWEEP_MAX_KEYS][160];
+    for (j = S->nkeys - 1; j >= 0; j--)
+    {
+        snprintf(part[j], sizeof(part[j]), "%s=%s", S->key[j], S->keyvals[j][r % S->nkeyvals[j]]);
+        r /= S->nkeyvals[j];
+    }
+    buf[0] = '\0';
+    for (j = 0; j < S->nkeys && used < len; j++)
+        used += snprintf(buf + used, len - used, "%s%s", j ? " " : "", part[j]);
+}
+
+/* every row, on --jobs threads (each row its own slot: the bytes do not
+   depend on the threads), with a bar on a terminal; 1 when a row missed
+   its tolerance (said on stderr; the first one, or each with --keep-going) */
 static int
 _sweep_compute(sweep_t *S, char *msg, size_t len)
 {
-    int k, progress = isatty(2);
-    double started = (double) clock() / CLOCKS_PER_SEC;
+    cli_progress_t pr;
+    int k, failed = 0;
+    (void) msg; (void) len;
     S->rows = io_calloc(S->nvals, sizeof(text_row_t));
-    for (k = 0; k < S->nvals; k++)
-    {
-        capmob_point_t p;
-        capmob_point_init(p);
-        _sweep_point(p, S, k, msg, len);
-        text_eval_point(S->rows + k, S->quantity, p, &S->o);
-        S->nrows = k + 1;
-        capmob_point_clear(p);
-        if (progress && (double) clock() / CLOCKS_PER_SEC - started > 1.0)
-        {
-            char bar[41];
-            int w = 40 * (k + 1) / S->nvals, c;
-            for (c = 0; c < 40; c++)
-                bar[c] = c < w ? '#' : '.';
-            bar[40] = '\0';
-            fprintf(stderr, "\rcapmob sweep: [%s] %d/%d points", bar, k + 1, S->nvals);
-        }
+    pr.on = S->progress;
+    pr.label = "capmob sweep";
+    pr.unit = "points";
+    pr.t0 = cli_now();
+    cli_pool_run((size_t) S->nvals, S->jobs, _sweep_item, S, &pr);
+    S->nrows = S->nvals;
+    for (k = 0; k < S->nvals && (S->keep_going || !failed); k++)
         if (S->rows[k].status != CAPMOB_OK)
         {
-            if (progress)
-                fprintf(stderr, "\n");
-            fprintf(stderr, "capmob: tolerance not met at %s=%s: %s\n", S->key, S->vals[k], S->rows[k].reason);
-            return 1;
+            char in[600];
+            _sweep_inputs(in, sizeof(in), S, k);
+            fprintf(stderr, "capmob: tolerance not met at %s: %s\n", in, S->rows[k].reason);
+            failed++;
         }
-    }
-    if (progress && (double) clock() / CLOCKS_PER_SEC - started > 1.0)
-        fprintf(stderr, "\n");
-    return 0;
+    return failed ? 1 : 0;
 }
 
 /* the table of docs/table-format.md: the quantity's fixed input columns
@@ -279,13 +362,22 @@ _sweep_print(const sweep_t *S)
         capmob_point_clear(p);
     }
     line = text_table_header(S->quantity, physical, S->o.engine == CAPMOB_ENGINE_ARB, S->timing, need);
-    printf("%s\n", line);
+    printf("%s%s\n", line, S->keep_going ? ",status,reason" : "");
     flint_free(line);
     for (k = 0; k < S->nvals; k++)
     {
-        char *cells = text_table_exact_cells(in + k, need);
+        char *cells = text_table_exact_cells(in + k, need), reason[256], *c2;
         line = text_table_row(in + k, S->rows + k, S->timing);
-        printf("%s%s\n", line, cells);
+        /* --keep-going: whether the row met its tolerance, and why not (a
+           text cell: no commas, no quotes) */
+        snprintf(reason, sizeof(reason), "%s", S->rows[k].status == CAPMOB_OK ? "" : S->rows[k].reason);
+        for (c2 = reason; *c2; c2++)
+            if (*c2 == ',' || *c2 == '"' || *c2 == '\n')
+                *c2 = ';';
+        if (S->keep_going)
+            printf("%s%s,%s,%s\n", line, cells, S->rows[k].status == CAPMOB_OK ? "ok" : "failed", reason);
+        else
+            printf("%s%s\n", line, cells);
         flint_free(line);
         flint_free(cells);
         text_table_inputs_clear(in + k);
@@ -317,17 +409,19 @@ cmd_sweep(int argc, char **argv)
         fprintf(stderr, "capmob: error: %s\n", msg);
         goto cleanup;
     }
-    if ((ret = _sweep_compute(&S, msg, sizeof(msg))) == 0)
+    ret = _sweep_compute(&S, msg, sizeof(msg));
+    if (ret == 0 || S.keep_going)
         _sweep_print(&S);
 cleanup:
     for (k = 0; k < S.nrows; k++)
         text_row_clear(S.rows + k);
     free(S.rows);
-    if (S.vals != NULL)
+    for (k = 0; k < S.nkeys; k++)
     {
-        for (k = 0; k < S.nvals; k++)
-            free(S.vals[k]);
-        free(S.vals);
+        int v;
+        for (v = 0; v < S.nkeyvals[k]; v++)
+            free(S.keyvals[k][v]);
+        free(S.keyvals[k]);
     }
     text_opts_clear(&S.o);
     return ret;
