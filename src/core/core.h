@@ -15,4 +15,8 @@
 /* A lower bound of max(abs_tol, rel_tol |z|) for z in res. */
 void _capmob_tol_threshold(mag_t thr, const acb_t res, const capmob_tol_t tol, slong prec);
 
+/* log2 |q| for q != 0, as a double that neither underflows nor overflows
+   (fmpq_get_d is 0 below 1e-308: a tolerance of 1e-1000 then read as none) */
+double _capmob_fmpq_log2(const fmpq_t q);
+
 #endif

@@ -1,3 +1,4 @@
+#include <math.h>
 /* capmob_point_t: the exact inputs, and their conversion to balls. */
 #include <stdio.h>
 #include <string.h>
@@ -328,4 +329,12 @@ capmob_params_set_point(capmob_params_t par, const capmob_point_t p, slong prec)
     par->is_real = (p->alpha_inf || fmpq_is_zero(p->alpha_im))
         && (p->alphaB_inf || fmpq_is_zero(p->alphaB_im));
     fmpq_clear(x);
+}
+
+double
+_capmob_fmpq_log2(const fmpq_t q)
+{
+    slong en, ed;
+    double mn = fmpz_get_d_2exp(&en, fmpq_numref(q)), md = fmpz_get_d_2exp(&ed, fmpq_denref(q));
+    return log2(fabs(mn)) - log2(md) + (double) (en - ed);
 }

@@ -13,16 +13,25 @@
 #define DEFAULT_MAX_TERMS 50000000
 #define DEFAULT_MAX_PREC 65536
 
+/* the bits the tolerance asks for, from the fraction itself (a double is 0
+   below 1e-308: 1000 digits had started at 77 bits and doubled 6-8 times) */
 static slong
 _start_prec(const capmob_tol_t tol)
 {
-    double e = fmpq_get_d(tol->rel_tol);
     slong bits = 53;
     if (tol->start_prec > 0)
         return tol->start_prec;
-    if (e > 0 && e < 1)
-        bits = (slong) ceil(-log2(e));
+    if (fmpq_sgn(tol->rel_tol) > 0 && fmpq_cmp_ui(tol->rel_tol, 1) < 0)
+        bits = (slong) ceil(-_capmob_fmpq_log2(tol->rel_tol));
     return FLINT_MAX(64, bits + 24);
+}
+
+/* ln(1/rel_tol), at least ln(100) (a loose or absent relative tolerance) */
+static double
+_log_inv_eps(const capmob_tol_t tol)
+{
+    double l = fmpq_sgn(tol->rel_tol) > 0 ? -_capmob_fmpq_log2(tol->rel_tol) * 0.69314718055994531 : 0;
+    return l > 4.6051701859880914 ? l : 4.6051701859880914;
 }
 
 /* The direct sum's term count, roughly: terms decay like x^{jn}, j = 2 for
@@ -30,10 +39,8 @@ _start_prec(const capmob_tol_t tol)
 static double
 _direct_terms_guess(const capmob_point_t p, const capmob_tol_t tol, int j)
 {
-    double h = fmpq_get_d(p->h), eps = fmpq_get_d(tol->rel_tol);
-    if (!(eps > 0) || eps > 1e-2)
-        eps = 1e-2;
-    return log(1 / eps) / (j * log1p(h));
+    double h = fmpq_get_d(p->h);
+    return _log_inv_eps(tol) / (j * log1p(h));
 }
 
 /* max_terms beyond the proved integer range of the terms: refused */
@@ -86,6 +93,20 @@ _shear_extreme(const capmob_point_t p)
     return r;
 }
 
+/* The direct terms past which auto takes the closed form, at this
+   tolerance: CAPMOB_FRACTION_THRESHOLD up to about 30 digits, then growing
+   like (bits/100)^0.7, because the closed form's cost grows faster with the
+   precision than a term's.  Measured at b = 1/10, h = 2b (the direct sum
+   needs 1935 terms at 300 digits, 6362 at 1000): the direct sum took 20 ms
+   and 0.30 s, the closed form 146 ms and 1.8 s; at b = 1/100 and 300 digits
+   (17936 terms) the closed form wins, 68 ms against 219 ms. */
+static double
+_fraction_threshold(const capmob_tol_t tol)
+{
+    double bits = (double) _start_prec(tol);
+    return CAPMOB_FRACTION_THRESHOLD * (bits > 100 ? pow(bits / 100, 0.7) : 1.0);
+}
+
 /* Whether a self evaluation takes the closed form (docs/fraction-sum.md). */
 static int
 _use_fraction(const capmob_point_t p, const capmob_tol_t tol, int quantity)
@@ -106,9 +127,9 @@ _use_fraction(const capmob_point_t p, const capmob_tol_t tol, int quantity)
        self terms: at the poles the closed form pays off five times sooner;
        elsewhere it integrates once per pole (20-300 ms), five times later */
     if (quantity == CAPMOB_SELF)
-        return _direct_terms_guess(p, tol, j) > CAPMOB_FRACTION_THRESHOLD;
-    return _direct_terms_guess(p, tol, j) > (_at_pole(p) ? CAPMOB_FRACTION_THRESHOLD / 5
-                                             : 5 * CAPMOB_FRACTION_THRESHOLD);
+        return _direct_terms_guess(p, tol, j) > _fraction_threshold(tol);
+    return _direct_terms_guess(p, tol, j) > (_at_pole(p) ? _fraction_threshold(tol) / 5
+                                             : 5 * _fraction_threshold(tol));
 }
 
 static int

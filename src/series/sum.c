@@ -97,14 +97,16 @@ _deformation_term(acb_t g, int quantity, slong n, const capmob_params_t par,
 static slong
 _initial_terms(const capmob_point_t p, const capmob_tol_t tol, int j)
 {
-    double h = fmpq_get_d(p->h), eps = fmpq_get_d(tol->rel_tol), lz, n;
+    double h = fmpq_get_d(p->h), le, lz, n;
     int i;
-    if (!(eps > 0) || eps > 1e-2)
-        eps = 1e-2;
+    /* ln(1/eps), at least ln(100), from the fraction (no underflow past 1e-308) */
+    le = fmpq_sgn(tol->rel_tol) > 0 ? -_capmob_fmpq_log2(tol->rel_tol) * 0.69314718055994531 : 0;
+    if (!(le > 4.6051701859880914))
+        le = 4.6051701859880914;
     lz = j * log1p(h);                        /* ln(1/z) = j ln(1+h) */
-    n = log(1 / eps) / lz;
+    n = le / lz;
     for (i = 0; i < 4; i++)
-        n = (log(1 / eps) + 2 * log(n + 1)) / lz;
+        n = (le + 2 * log(n + 1)) / lz;
     if (!(n < 1e9))
         n = 1e9;
     return FLINT_MAX((slong) n, 4);
