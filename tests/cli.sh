@@ -36,7 +36,7 @@ refuse "'C'" eval self $base C=-1 beta=1                  # C < 0
 refuse "outside the supported range \[1e-30, 1e30\]" eval self $base beta=1e999999
 refuse "the limit alpha=0 (no shear)" eval self $base beta=1e100
 refuse "the limit alpha=inf (the hard sphere)" eval self $base alpha=0,-1e31
-refuse "|alphaB| is outside" eval self $base alphaB=0,1e-31
+refuse "|alphaB| is outside the supported range \[1e-45, 1e300\]" eval self $base alphaB=0,1e-60
 refuse "'h': h is beyond the supported range h <= 1e12" eval ur h=1e300 beta=1 theta=1
 refuse "'h': h is below the supported range" eval self b=1e-300 h=2e-300 beta=1
 # one grammar (issue 18, part): --opt=value, unknown options in any position,

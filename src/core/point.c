@@ -203,9 +203,9 @@ _point_range(const capmob_point_t p, char *msg, size_t msglen)
                        "(key 'alpha', or 'beta' and 'C'; the limit %s differs from it by O(%s), below 1e-30)",
                        _beyond(p->alpha_re, p->alpha_im, 30, 1) ? "alpha=inf (the hard sphere)" : "alpha=0 (no shear)",
                        _beyond(p->alpha_re, p->alpha_im, 30, 1) ? "1/|alpha|" : "|alpha|") > 0;
-    if (!bad && !p->alphaB_inf && (_beyond(p->alphaB_re, p->alphaB_im, 30, 1) || _beyond(p->alphaB_re, p->alphaB_im, 30, -1)))
-        bad = snprintf(msg, msglen, "the bending parameter: |alphaB| is outside the supported range [1e-30, 1e30] "
-                       "(key 'alphaB', or 'EB' or 'betaB'; the limit %s differs from it by O(%s), below 1e-30)",
+    if (!bad && !p->alphaB_inf && (_beyond(p->alphaB_re, p->alphaB_im, 300, 1) || _beyond(p->alphaB_re, p->alphaB_im, 45, -1)))
+        bad = snprintf(msg, msglen, "the bending parameter: |alphaB| is outside the supported range [1e-45, 1e300] "
+                       "(key 'alphaB', or 'EB' or 'betaB'; the limit %s differs from it by O(%s))",
                        _beyond(p->alphaB_re, p->alphaB_im, 30, 1) ? "alphaB=inf" : "alphaB=0 (no bending)",
                        _beyond(p->alphaB_re, p->alphaB_im, 30, 1) ? "1/|alphaB|" : "|alphaB|") > 0;
     fmpq_clear(lim);

@@ -26,6 +26,13 @@ _start_prec(const capmob_tol_t tol)
     return FLINT_MAX(64, bits + 24);
 }
 
+/* U_r and U_theta lose a few dozen bits more than self (the Lamb
+   coefficients, the Legendre sums): their first pass at the tolerance's
+   bits + 24 always failed and was redone at twice the precision (issue 17;
+   h = 1/5 at 100 digits needs 368 bits where 357 were tried, h = 1/50 384).
+   40 bits more make the first pass the last in these cases. */
+#define UR_GUARD 40
+
 /* ln(1/rel_tol), at least ln(100) (a loose or absent relative tolerance) */
 static double
 _log_inv_eps(const capmob_tol_t tol)
@@ -211,8 +218,35 @@ _eval_pass(acb_t res, capmob_info_t info, eval_state_t *E, const capmob_params_t
 /* After a pass that did not meet the tolerance: 1 to go on (E->prec and the
    method set for the next pass), 0 to stop with the reason in info and the
    final status in *status. */
+/* The next precision after a pass whose radius missed the threshold: the
+   bits it missed by, plus 32, when the pass gave a finite value (rounding
+   dominates: the radius shrinks like 2^-prec), between 1.25 and 2 times the
+   precision; else twice.  A doubling made ur at 100 digits cost 2-3 times
+   what 40 bits more did (issue 17). */
+static slong
+_next_prec(slong prec, const acb_t res, const capmob_tol_t tol, int status)
+{
+    mag_t thr, r;
+    double miss;
+    slong next = 2 * prec;
+    if (status != CAPMOB_OK || res == NULL || !acb_is_finite(res))
+        return next;
+    mag_init(thr); mag_init(r);
+    _capmob_tol_threshold(thr, res, tol, prec);
+    mag_max(r, arb_radref(acb_realref(res)), arb_radref(acb_imagref(res)));
+    if (!mag_is_zero(thr) && mag_is_finite(r) && !mag_is_zero(r))
+    {
+        miss = mag_get_d_log2_approx(r) - mag_get_d_log2_approx(thr);
+        if (miss > 0 && miss < prec)
+            next = FLINT_MAX(prec + prec / 4, prec + (slong) miss + 32);
+    }
+    mag_clear(thr); mag_clear(r);
+    return FLINT_MIN(next, 2 * prec);
+}
+
 static int
-_eval_next(eval_state_t *E, int *status, capmob_info_t info, const capmob_point_t p, const capmob_tol_t tol)
+_eval_next(eval_state_t *E, int *status, capmob_info_t info, const capmob_point_t p, const capmob_tol_t tol,
+           const acb_t res)
 {
     if (E->fraction && tol->method == CAPMOB_METHOD_AUTO && E->prec >= 4 * E->start_prec
         && _direct_terms_guess(p, tol, E->j) <= CAPMOB_FRACTION_CHEAP_DIRECT && !_shear_extreme(p))
@@ -262,7 +296,7 @@ _eval_next(eval_state_t *E, int *status, capmob_info_t info, const capmob_point_
         }
         return 0;
     }
-    E->prec *= 2;
+    E->prec = _next_prec(E->prec, res, tol, *status);
     return 1;
 }
 
@@ -285,7 +319,7 @@ capmob_eval(acb_t res, capmob_info_t info, int quantity, const capmob_point_t p,
     E.series = quantity == CAPMOB_SELF || quantity == CAPMOB_UR || quantity == CAPMOB_UTHETA;
     E.fraction = _use_fraction(p, tol, quantity);
     E.fell_back = 0;
-    E.prec = E.start_prec = _start_prec(tol);
+    E.prec = E.start_prec = _start_prec(tol) + (quantity == CAPMOB_UR || quantity == CAPMOB_UTHETA ? UR_GUARD : 0);
     E.max_terms = tol->max_terms > 0 ? tol->max_terms : DEFAULT_MAX_TERMS;
     E.max_prec = tol->max_prec > 0 ? tol->max_prec : DEFAULT_MAX_PREC;
 
@@ -305,7 +339,7 @@ capmob_eval(acb_t res, capmob_info_t info, int quantity, const capmob_point_t p,
         status = _eval_pass(res, info, &E, par, p, tol, &retry);
         if (retry)
             continue;
-        if ((status == CAPMOB_OK && capmob_tol_met(res, tol, E.prec)) || !_eval_next(&E, &status, info, p, tol))
+        if ((status == CAPMOB_OK && capmob_tol_met(res, tol, E.prec)) || !_eval_next(&E, &status, info, p, tol, res))
             break;
     }
     capmob_params_clear(par);
@@ -326,7 +360,7 @@ capmob_eval_deformation(acb_t ur, acb_t ut, capmob_info_t info, const capmob_poi
     capmob_params_t par;
     acb_struct res[2];
     mag_struct tails[2];
-    slong prec = _start_prec(tol);
+    slong prec = _start_prec(tol) + UR_GUARD;
     slong max_terms = tol->max_terms > 0 ? tol->max_terms : DEFAULT_MAX_TERMS;
     slong max_prec = tol->max_prec > 0 ? tol->max_prec : DEFAULT_MAX_PREC;
     int status;
@@ -382,7 +416,7 @@ capmob_eval_deformation(acb_t ur, acb_t ut, capmob_info_t info, const capmob_poi
                 status = CAPMOB_ERR_TOLERANCE;
             break;
         }
-        prec *= 2;
+        prec = FLINT_MAX(_next_prec(prec, res + 0, tol, status), _next_prec(prec, res + 1, tol, status));
     }
     acb_swap(ur, res + 0);
     acb_swap(ut, res + 1);
