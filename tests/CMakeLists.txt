@@ -46,6 +46,8 @@ add_test(NAME verify COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/verify.sh $<TARGET_FILE
 add_test(NAME run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run.sh $<TARGET_FILE:capmob_cli>)
 add_test(NAME output-dir COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/outdir.sh $<TARGET_FILE:capmob_cli>)
 add_test(NAME check-tamper COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check.sh $<TARGET_FILE:capmob_cli> ${CMAKE_SOURCE_DIR})
+# the attack scripts (issue 15): ctest -L hardening runs them with the rest
+set_tests_properties(output-dir check-tamper PROPERTIES LABELS hardening)
 add_executable(strtod-cells strtod-cells.c)
 add_test(NAME table-readers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/table-readers.sh $<TARGET_FILE:capmob_cli>
   $<TARGET_FILE:strtod-cells> ${CMAKE_SOURCE_DIR})

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The double engine against every golden table (reference_data/), stiff cases
 # and the planar-limit rows (b = 1e-6, 1e-8) included: worst error at most
-# 1e-13 relative to |z|, measured with capmob verify, and no value declined
-# (the tables are read, not values copied into this test).
+# 1e-13 relative to |z|, measured with capmob verify, no value declined, and
+# every estimate covering its value's actual error (--estimates); the tables
+# are read, not values copied into this test.
 # Usage: double.sh PATH/TO/capmob SOURCE_DIR
 set -u
 capmob=$1 src=$2
@@ -19,7 +20,8 @@ for dir in "$src"/reference_data/*/; do
         # every value within 1e-13; --declined-ok so that a value the engine
         # would refuse is reported as such (and checked to be honest), and
         # then the count of declined values must be 0 as well
-        if "$capmob" verify "$t" "$d/$name/$q" --rel-tol 1e-13 --declined-ok >"$d/out" 2>&1 \
+        # --estimates: every value's estimate covers its actual error (issue 14)
+        if "$capmob" verify "$t" "$d/$name/$q" --rel-tol 1e-13 --declined-ok --estimates >"$d/out" 2>&1 \
             && grep -q "^values: .*, declined 0$" "$d/out"; then
             pass=$((pass + 1)); echo "$name/$q: $(grep '^column' "$d/out" | sed 's/ at .*//' | tr '\n' ';') $(grep "^values" "$d/out")"
         else

@@ -97,6 +97,12 @@ expect 0 "$dir/ref.csv" "$dir/honest.csv" --declined-ok
 awk -F, 'BEGIN { OFS = "," } NR == 1 { print; next } NR == 2 { $6 = sprintf("%.17g", $6 * (1 + 1e-8)); $8 = "2e-12" } { print }' \
     "$dir/est.csv" >"$dir/liar.csv"
 expect 1 "$dir/ref.csv" "$dir/liar.csv" --declined-ok
+# --estimates: an estimate below its value's error fails, even within the tolerance
+awk -F, 'BEGIN { OFS = "," } NR == 1 { print; next } NR == 2 { $6 = sprintf("%.17g", $6 * (1 + 1e-14)) } { print }' \
+    "$dir/est.csv" >"$dir/small.csv"
+expect 0 "$dir/ref.csv" "$dir/small.csv"
+expect 1 "$dir/ref.csv" "$dir/small.csv" --estimates
+grep -q "is below the error" "$dir/out" && ok || bad "--estimates names the value: $(cat "$dir/out")"
 # bad usage and files
 expect 2 "$dir/ref.csv"
 expect 2 "$dir/ref.csv" "$dir/nonexistent.csv"

@@ -10,12 +10,23 @@ _row(const capmob_point_t p, const fmpq_t eps, const char *label)
 {
     slong est = capmob_terms_estimate(p, eps);
     slong bnd = capmob_terms_bound(p, eps, 128);
-    slong tru = capmob_terms_true(p, eps, 100000000);
-    char *e = fmpq_get_str(NULL, 10, eps), *b = fmpq_get_str(NULL, 10, p->b);
-    printf("%s,%s,%g,%s,%ld,%ld,%ld\n", label, b, fmpq_get_d(p->h), e, (long) est, (long) bnd, (long) tru);
+    slong tru = -1;
+    /* the partial sums one term at a time: refused at once past
+       CLI_DIRECT_TERMS_MAX (b = 1e-12 had summed 1e8 terms for minutes, then
+       found nothing) */
+    if ((double) FLINT_MAX(est, bnd) <= CLI_DIRECT_TERMS_MAX)
+        tru = capmob_terms_true(p, eps, (slong) (4 * CLI_DIRECT_TERMS_MAX));
+    else
+        fprintf(stderr, "capmob terms: N_true not computed (-1): the partial sums would need about %ld terms, "
+                "more than %.0e summed one at a time\n", (long) FLINT_MAX(est, bnd), CLI_DIRECT_TERMS_MAX);
+    int exact;
+    /* decimals, as the tables write them (docs/table-format.md) */
+    char *e = text_format_fmpq(eps, &exact), *b = text_format_fmpq(p->b, &exact), *h = text_format_fmpq(p->h, &exact);
+    printf("%s,%s,%s,%s,%ld,%ld,%ld\n", label, b, h, e, (long) est, (long) bnd, (long) tru);
     flint_free(e);
     flint_free(b);
-    return bnd >= 0 && tru >= 0;
+    flint_free(h);
+    return bnd >= 0 && (tru >= 0 || (double) FLINT_MAX(est, bnd) > CLI_DIRECT_TERMS_MAX);
 }
 
 int

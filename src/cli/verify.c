@@ -160,7 +160,7 @@ _usage(FILE *f)
     fprintf(f,
         "usage: capmob verify REFERENCE.csv CANDIDATE.csv [--rel-tol X] [--abs-tol X] [--max-ulps U]\n"
         "                     [--match-inputs exact|double] [--subset] [--declined-ok [--declined-max X]]\n"
-        "                     [--allow-uncertified] [--format text|json|junit] [-o FILE]\n"
+        "                     [--estimates] [--allow-uncertified] [--format text|json|junit] [-o FILE]\n"
         "  REFERENCE: a certified table (capmob run or sweep, docs/table-format.md)\n"
         "  CANDIDATE: any CSV with the reference's varying input columns and columns re, im\n"
         "  (decimal or %%a); rows are joined on the input columns both files have.\n"
@@ -172,6 +172,8 @@ _usage(FILE *f)
         "  --declined-ok: a value whose own estimate (the candidate's re_rad/im_rad or\n"
         "    re_err_est/im_err_est) is above the tolerance is declined, not failed, when the\n"
         "    estimate covers its actual error and is at most X |z| (--declined-max, default 1e-6).\n"
+        "  --estimates: the candidate's estimates (re_rad/im_rad or re_err_est/im_err_est) must\n"
+        "    cover its actual errors, every value's (an honest engine's check).\n"
         "  --allow-uncertified: accept a reference that is not certified (certified = 0).\n"
         "  --format: the report as text (default), JSON or JUnit XML; -o FILE writes it there.\n"
         "  Exit 2 for bad usage or a malformed file (named with its row and column).\n");
@@ -197,7 +199,7 @@ typedef struct
     const char *rpath, *cpath, *opath;
     fmpq_t rel_tol, abs_tol, declined_max;
     double max_ulps;            /* < 0: not limited */
-    int declined_ok, allow_uncertified, by_double, subset, format;
+    int declined_ok, allow_uncertified, by_double, subset, format, estimates;
     csv_table_t ref, cand;
     long icols_r[64], icols_c[64], vr[2], vrad[2], vc[2], vcr[2];
     int itext[64];              /* the join column is text (model) */
@@ -358,6 +360,8 @@ _verify_args(verify_t *V, int argc, char **argv, char *msg, size_t len)
             V->allow_uncertified = 1;
         else if (!strcmp(a, "--subset"))
             V->subset = 1;
+        else if (!strcmp(a, "--estimates"))
+            V->estimates = 1;
         else if (a[0] == '-' && a[1] != '\0')
             return snprintf(msg, len, "unknown option '%s' (see capmob verify --help)", a), -1;
         else if (V->rpath == NULL)
@@ -427,8 +431,8 @@ _verify_layout(verify_t *V, char *msg, size_t len)
         V->vr[j] = csv_column(&V->ref, vname[j]);
         V->vrad[j] = V->allow_uncertified ? _rad_column(&V->ref, j) : csv_column(&V->ref, j ? "im_rad" : "re_rad");
         V->vc[j] = csv_column(&V->cand, vname[j]);
-        if (V->declined_ok && (V->vcr[j] = _rad_column(&V->cand, j)) < 0)
-            return snprintf(msg, len, "%s: --declined-ok needs the candidate's column '%s' (or '%s')", V->cpath,
+        if ((V->declined_ok || V->estimates) && (V->vcr[j] = _rad_column(&V->cand, j)) < 0)
+            return snprintf(msg, len, "%s: --declined-ok and --estimates need the candidate's column '%s' (or '%s')", V->cpath,
                             j ? "im_rad" : "re_rad", j ? "im_err_est" : "re_err_est"), -1;
         if (V->vr[j] < 0 || V->vrad[j] < 0)
             return snprintf(msg, len, _rad_column(&V->ref, j) >= 0
@@ -629,6 +633,33 @@ _verify_declined(verify_t *V, size_t i, size_t r, int j, const mag_t thr, const 
     return declined;
 }
 
+/* --estimates: every value's own estimate covers its error (the lower
+   bound lo of |c - exact| is at most the candidate's radius); 1 when it
+   does not (a failure, counted with the refused declines) */
+static int
+_verify_estimate_low(verify_t *V, size_t i, size_t r, int j, const mag_t lo)
+{
+    arb_t cr;
+    mag_t m;
+    int low = 0;
+    arb_init(cr); mag_init(m);
+    if (io_parse_number(cr, NULL, V->cand.cell[i][V->vcr[j]], 1, V->prec))
+    {
+        arb_get_mag_lower(m, cr);
+        if (mag_cmp(lo, m) > 0)
+        {
+            char *in = _inputs_str(V, r);
+            low = 1;
+            V->dishonest++;
+            _event(V, "dishonest", r, 0, vname[j], "%s, %s: the estimate %s is below the error, at least %.3g",
+                   in, vname[j], V->cand.cell[i][V->vcr[j]], mag_get_d(lo));
+            free(in);
+        }
+    }
+    arb_clear(cr); mag_clear(m);
+    return low;
+}
+
 /* value j (re or im) of candidate row i against reference row r */
 static void
 _verify_value(verify_t *V, size_t i, size_t r, int j, const mag_t thr, const mag_t thu, const mag_t zl)
@@ -664,6 +695,8 @@ _verify_value(verify_t *V, size_t i, size_t r, int j, const mag_t thr, const mag
     ulp = d == 0 ? ldexp(1.0, -1074) : ldexp(1.0, ex - 53);
     rel = mag_is_zero(zl) ? (mag_is_zero(up) ? 0 : INFINITY) : mag_get_d(up) / _mag_d_lower(zl);
     ulps = mag_get_d(up) / ulp;
+    if (V->estimates && _verify_estimate_low(V, i, r, j, lo))
+        goto cleanup;
     if (V->declined_ok && _verify_declined(V, i, r, j, thr, lo, zl))
         goto cleanup;
     if (!(mag_cmp(up, thr) <= 0 && (V->max_ulps < 0 || ulps <= V->max_ulps)))
@@ -796,8 +829,8 @@ _report_text(verify_t *V, FILE *f, const char *rt, const char *at)
     fprintf(f, "values: compared %zu, passed %zu, beyond the tolerance %zu, undecided %zu, declined %zu%s\n",
             2 * V->compared, _values_passed(V), V->bad_values, V->undecided, V->declined,
             V->declined_ok ? "" : " (no --declined-ok)");
-    if (V->declined_ok)
-        fprintf(f, "declines refused: %zu (an estimate below the actual error or above --declined-max)\n",
+    if (V->declined_ok || V->estimates)
+        fprintf(f, "estimates refused: %zu (an estimate below the actual error, or a decline above --declined-max)\n",
                 V->dishonest);
     for (j = 0; j < 2; j++)
         if (V->worst[j].row != (size_t) -1)
