@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Regenerates docs/figures/*.png, the paper's Figs. 2-8, from the certified
-# golden tables in reference_data/ (and docs/peaks-table.csv for Fig. 3) with
-# gnuplot.  gnuplot is optional for capmob: install it with
+# golden tables in reference_data/ (table format 1, docs/table-format.md) and
+# docs/peaks-table.csv for Fig. 3, with gnuplot.  One colour per physical
+# parameter (b, E_B, model, C), Re dashed and Im solid in that colour, and
+# decimal labels.  gnuplot is optional for capmob: install it with
 #   apt-get install gnuplot-nox
 # Usage: tools/figures.sh [OUTDIR]      (default docs/figures)
 set -euo pipefail
@@ -19,22 +21,35 @@ set format x "10^{%L}"
 set grid lc rgb "#dddddd"
 set key outside right top
 '
-# gnuplot helpers: rows of a table whose string column c equals v
-sel='sel(c, v, y) = (strcol(c) eq v) ? y : NaN'
+# gnuplot helpers: rows of a table whose column c is the string v (the
+# tables write each input one way: 1e-1, 2e-1, ...), of finite alpha_re
+sel='sel(c, v, y) = (strcol(c) eq v && strcol("alpha_re") ne "inf" && strcol("alphaB_re") ne "inf") ? y : NaN
+selp(c, v, y) = (strcol(c) eq v) ? y : NaN'
+# get FILE COLUMN KEY=VALUE...: the column of the first row whose keys have those values
+get() {
+    local f=$1 col=$2; shift 2
+    awk -F, -v col="$col" -v conds="$*" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; n = split(conds, w, " "); next }
+        { ok = 1; for (k = 1; k <= n; k++) { split(w[k], kv, "="); if ($c[kv[1]] != kv[2]) ok = 0 }
+          if (ok) { print $c[col]; exit } }' "$f"
+}
+# decimal labels for the b values
+lab() { case $1 in 1e-1) echo 0.1 ;; 1e-2) echo 0.01 ;; 1e-3) echo 0.001 ;; *) echo "$1" ;; esac; }
 
+hs2() { get "$ref/fig2/self.csv" re b="$1" alpha_re=inf; }
 gnuplot <<GP
 $common
 $sel
 set output "$out/fig2.png"
-set title "Fig. 2: shear-only membrane, h = 2b, C = 1 (dashed: Re, solid: Im)"
+set title "Fig. 2: shear-only membrane, h = 2b, C = 1 (dashed: Re, solid: Im; dotted: hard sphere)"
 set xlabel "{/Symbol b}"; set ylabel "{/Symbol D}{/Symbol m}/{/Symbol m}_0"
 f = "$ref/fig2/self.csv"; p = "$ref/fig2/planar-self.csv"
-hs(v) = system(sprintf("awk -F, '\$1==\"%s\" && \$5==\"inf\" {print \$6}' %s", v, f)) + 0
-plot for [b in "1/10 1/100 1/1000"] f u "beta":(sel("b", b, column("re"))) w l dt 2 lw 2 t "Re, b = ".b, \
-     for [b in "1/10 1/100 1/1000"] f u "beta":(sel("b", b, column("im"))) w l lw 2 t "Im, b = ".b, \
-     p u "beta":(sel("b", "1/1000", column("re"))) w l lc rgb "gray" dt 2 lw 3 t "planar (Re)", \
-     p u "beta":(sel("b", "1/1000", column("im"))) w l lc rgb "gray" lw 3 t "planar (Im)", \
-     for [b in "1/10 1/100 1/1000"] hs(b) w l dt 3 lc rgb "black" notitle
+array B[3] = ["1e-1", "1e-2", "1e-3"]; array L[3] = ["0.1", "0.01", "0.001"]
+array H[3] = [$(hs2 1e-1), $(hs2 1e-2), $(hs2 1e-3)]
+plot for [i=1:3] f u "beta":(sel("b", B[i], column("re"))) w l dt 2 lw 2 lc i t "Re, b = ".L[i], \
+     for [i=1:3] f u "beta":(sel("b", B[i], column("im"))) w l lw 2 lc i t "Im, b = ".L[i], \
+     p u "beta":(selp("b", "1e-3", column("re"))) w l lc rgb "gray" dt 2 lw 3 t "planar, Re", \
+     p u "beta":(selp("b", "1e-3", column("im"))) w l lc rgb "gray" lw 3 t "planar, Im", \
+     for [i=1:3] H[i] w l dt 3 lw 2 lc i t "hard sphere, b = ".L[i]
 GP
 
 gnuplot <<GP
@@ -48,44 +63,48 @@ plot for [r in "2 4 8"] f u (strcol("h_over_b") eq r ? column("h") / (r + 0) : N
      2 * x**2 w l dt 2 lc rgb "black" t "{/Symbol b}_{peak} = 2h^2, rescaled: 2b^2"
 GP
 
+bi4() { get "$ref/fig4/self.csv" re b="$1" alphaB_re=inf; }
 gnuplot <<GP
 $common
 $sel
 set output "$out/fig4.png"
-set title "Fig. 4: bending-only membrane, h = 2b (dashed: Re, solid: Im)"
+set title "Fig. 4: bending-only membrane, h = 2b (dashed: Re, solid: Im; dotted: {/Symbol a}_B = {/Symbol \245})"
 set xlabel "{/Symbol b}_B"; set ylabel "{/Symbol D}{/Symbol m}/{/Symbol m}_0"
 f = "$ref/fig4/self.csv"; p = "$ref/fig4/planar-self.csv"
-bi(v) = system(sprintf("awk -F, '\$1==\"%s\" && \$4==\"inf\" {print \$5}' %s", v, f)) + 0
-plot for [b in "1/10 1/100 1/1000"] f u "betaB":(sel("b", b, column("re"))) w l dt 2 lw 2 t "Re, b = ".b, \
-     for [b in "1/10 1/100 1/1000"] f u "betaB":(sel("b", b, column("im"))) w l lw 2 t "Im, b = ".b, \
-     p u "betaB":(sel("b", "1/1000", column("re"))) w l lc rgb "gray" dt 2 lw 3 t "planar (Re)", \
-     p u "betaB":(sel("b", "1/1000", column("im"))) w l lc rgb "gray" lw 3 t "planar (Im)", \
-     for [b in "1/10 1/100 1/1000"] bi(b) w l dt 3 lc rgb "black" notitle
+array B[3] = ["1e-1", "1e-2", "1e-3"]; array L[3] = ["0.1", "0.01", "0.001"]
+array H[3] = [$(bi4 1e-1), $(bi4 1e-2), $(bi4 1e-3)]
+plot for [i=1:3] f u "betaB":(sel("b", B[i], column("re"))) w l dt 2 lw 2 lc i t "Re, b = ".L[i], \
+     for [i=1:3] f u "betaB":(sel("b", B[i], column("im"))) w l lw 2 lc i t "Im, b = ".L[i], \
+     p u "betaB":(selp("b", "1e-3", column("re"))) w l lc rgb "gray" dt 2 lw 3 t "planar, Re", \
+     p u "betaB":(selp("b", "1e-3", column("im"))) w l lc rgb "gray" lw 3 t "planar, Im", \
+     for [i=1:3] H[i] w l dt 3 lw 2 lc i t "{/Symbol a}_B = {/Symbol \245}, b = ".L[i]
 GP
 
 gnuplot <<GP
 $common
 $sel
 set output "$out/fig5a.png"
-set title "Fig. 5a: shear and bending, E_B = 1, h = 2b, C = 1"
+set title "Fig. 5a: shear and bending, E_B = 1, h = 2b, C = 1 (dashed: Re, solid: Im)"
 set xlabel "{/Symbol b}"; set ylabel "{/Symbol D}{/Symbol m}/{/Symbol m}_0"
 f = "$ref/fig5a/self.csv"; p = "$ref/fig5a/planar-self.csv"
-plot for [b in "1/10 1/100 1/1000"] f u "beta":(sel("b", b, column("re"))) w l dt 2 lw 2 t "Re, b = ".b, \
-     for [b in "1/10 1/100 1/1000"] f u "beta":(sel("b", b, column("im"))) w l lw 2 t "Im, b = ".b, \
-     p u "beta":(sel("b", "1/1000", column("re"))) w l lc rgb "gray" dt 2 lw 3 t "planar (Re)", \
-     p u "beta":(sel("b", "1/1000", column("im"))) w l lc rgb "gray" lw 3 t "planar (Im)", \
-     -0.41907914990958972 w l dt 3 lc rgb "black" t "hard sphere, b = 1/10"
+array B[3] = ["1e-1", "1e-2", "1e-3"]; array L[3] = ["0.1", "0.01", "0.001"]
+plot for [i=1:3] f u "beta":(sel("b", B[i], column("re"))) w l dt 2 lw 2 lc i t "Re, b = ".L[i], \
+     for [i=1:3] f u "beta":(sel("b", B[i], column("im"))) w l lw 2 lc i t "Im, b = ".L[i], \
+     p u "beta":(selp("b", "1e-3", column("re"))) w l lc rgb "gray" dt 2 lw 3 t "planar, Re", \
+     p u "beta":(selp("b", "1e-3", column("im"))) w l lc rgb "gray" lw 3 t "planar, Im", \
+     -0.41907914990958972 w l dt 3 lc rgb "black" t "hard sphere, b = 0.1"
 GP
 
 gnuplot <<GP
 $common
 $sel
 set output "$out/fig5b.png"
-set title "Fig. 5b: b = 1/10, h = 2b, C = 1, several E_B"
+set title "Fig. 5b: b = 0.1, h = 2b, C = 1, several E_B (dashed: Re, solid: Im)"
 set xlabel "{/Symbol b}"; set ylabel "{/Symbol D}{/Symbol m}/{/Symbol m}_0"
 f = "$ref/fig5b/self.csv"
-plot for [e in "0 1/100 1/10 1 10 100"] f u "beta":(sel("EB", e, column("re"))) w l dt 2 lw 2 t "Re, E_B = ".e, \
-     for [e in "0 1/100 1/10 1 10 100"] f u "beta":(sel("EB", e, column("im"))) w l lw 2 t "Im, E_B = ".e, \
+array E[6] = ["0", "1e-2", "1e-1", "1e0", "1e1", "1e2"]; array L[6] = ["0", "0.01", "0.1", "1", "10", "100"]
+plot for [i=1:6] f u "beta":(sel("EB", E[i], column("re"))) w l dt 2 lw 2 lc i t "Re, E_B = ".L[i], \
+     for [i=1:6] f u "beta":(sel("EB", E[i], column("im"))) w l lw 2 lc i t "Im, E_B = ".L[i], \
      -0.41907914990958972 w l dt 3 lc rgb "black" t "hard sphere", \
      -0.29735096843504298 w l dt 3 lc rgb "gray" t "{/Symbol a}_B = {/Symbol \245}, bending only"
 GP
@@ -94,11 +113,12 @@ gnuplot <<GP
 $common
 $sel
 set output "$out/fig6a.png"
-set title "Fig. 6a: b = 1/10, h = 2b, C = 1, E_B = 2/3 (BIM symbols not available)"
+set title "Fig. 6a: b = 0.1, h = 2b, C = 1, E_B = 2/3 (dashed: Re, solid: Im; BIM symbols not available)"
 set xlabel "{/Symbol b}"; set ylabel "{/Symbol D}{/Symbol m}/{/Symbol m}_0"
 f = "$ref/fig6a/self.csv"
-plot for [m in "shear bending both"] f u "beta":(sel("model", m, column("re"))) w l dt 2 lw 2 t "Re, ".m, \
-     for [m in "shear bending both"] f u "beta":(sel("model", m, column("im"))) w l lw 2 t "Im, ".m, \
+array M[3] = ["shear", "bending", "both"]
+plot for [i=1:3] f u "beta":(sel("model", M[i], column("re"))) w l dt 2 lw 2 lc i t "Re, ".M[i], \
+     for [i=1:3] f u "beta":(sel("model", M[i], column("im"))) w l lw 2 lc i t "Im, ".M[i], \
      -0.41907914990958972 w l dt 3 lc rgb "black" t "hard sphere", \
      -0.29735096843504298 w l dt 3 lc rgb "gray" t "bending limit (exact)"
 GP
@@ -107,49 +127,43 @@ gnuplot <<GP
 $common
 $sel
 set output "$out/fig6b.png"
-set title "Fig. 6b: both rigidities, b = 1/10, h = 2b, E_B = 2/3 (BIM symbols not available)"
+set title "Fig. 6b: both rigidities, b = 0.1, h = 2b, E_B = 2/3 (dashed: Re, solid: Im)"
 set xlabel "{/Symbol h}{/Symbol w}/{/Symbol k}_S = {/Symbol b}/(6Bh)"; set ylabel "{/Symbol D}{/Symbol m}/{/Symbol m}_0"
 f = "$ref/fig6b/self.csv"
 B(c) = 2.0 / (1 + c)
-plot for [c in "1 100"] f u (sel("C", c, column("beta") / (6 * B(c + 0) * 0.2))):"re" w l dt 2 lw 2 t "Re, C = ".c, \
-     for [c in "1 100"] f u (sel("C", c, column("beta") / (6 * B(c + 0) * 0.2))):"im" w l lw 2 t "Im, C = ".c
+array C[2] = ["1e0", "1e2"]; array CV[2] = [1, 100]
+plot for [i=1:2] f u (sel("C", C[i], column("beta") / (6 * B(CV[i]) * 0.2))):"re" w l dt 2 lw 2 lc i t sprintf("Re, C = %g", CV[i]), \
+     for [i=1:2] f u (sel("C", C[i], column("beta") / (6 * B(CV[i]) * 0.2))):"im" w l lw 2 lc i t sprintf("Im, C = %g", CV[i])
 GP
 
 gnuplot <<GP
 $common
-$sel
 set output "$out/fig7.png"
-set title "Fig. 7: pair mobility, h = 1/5, C = 1, E_B = 2/3 (BIM symbols not available)"
+set title "Fig. 7: pair mobility, h = 0.2, C = 1, E_B = 2/3 (dashed: Re, solid: Im; BIM symbols not available)"
 set xlabel "{/Symbol b}"; set ylabel "6{/Symbol p}{/Symbol h}a {/Symbol m}^{12}"
 f = "$ref/fig7/pair.csv"
+selm(m, y) = (strcol("model") eq m) ? y : NaN
 xi = 1 / 1.2
-plot for [m in "shear bending both"] f u "beta":(sel("model", m, column("re"))) w l dt 2 lw 2 t "Re, ".m, \
-     for [m in "shear bending both"] f u "beta":(sel("model", m, column("im"))) w l lw 2 t "Im, ".m, \
+array M[3] = ["shear", "bending", "both"]
+plot for [i=1:3] f u "beta":(selm(M[i], column("re"))) w l dt 2 lw 2 lc i t "Re, ".M[i], \
+     for [i=1:3] f u "beta":(selm(M[i], column("im"))) w l lw 2 lc i t "Im, ".M[i], \
      1.5 * xi - xi**3 / 2 w l dt 3 lc rgb "black" t "hard sphere", \
      1.5 * xi - 0.3 * xi**3 w l dt 1 lc rgb "gray" t "drop"
 GP
 
-# Fig. 8: theta is stored exactly (k/36*pi); a numeric copy for plotting
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-for q in ur utheta; do
-    awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; print "beta,theta,u_t"; next }
-             { t = $c["theta"]; v = 0
-               if (t != "0") { split(t, a, "*"); split(a[1], r, "/"); v = (r[2] ? r[1] / r[2] : r[1]) * 3.141592653589793 }
-               print $c["beta"] "," v "," $c["u_t"] }' "$ref/fig8/$q.csv" >"$tmp/$q.csv"
-done
 gnuplot <<GP
 $common
 $sel
 unset logscale x; set format x "%g"
 set output "$out/fig8.png"
-set multiplot layout 1,2 title "Fig. 8: displacement at {/Symbol w}_0 t = {/Symbol p}/2, h = 1/5, C = 1, E_B = 2/3 (BIM symbols not available)"
+set multiplot layout 1,2 title "Fig. 8: displacement at {/Symbol w}_0 t = {/Symbol p}/2, h = 0.2, C = 1, E_B = 2/3 (BIM symbols not available)"
 set xlabel "{/Symbol q}"; set key inside top right
 set xrange [0:pi]
+array BE[3] = ["1e0", "4e0", "1.6e1"]; array L[3] = ["1", "4", "16"]
 set ylabel "u_r {/Symbol k}_S/K"
-plot for [b in "1 4 16"] "$tmp/ur.csv" u (sel("beta", b, column("theta"))):"u_t" w l lw 2 t "{/Symbol b} = ".b
+plot for [i=1:3] "$ref/fig8/ur.csv" u (sel("beta", BE[i], column("theta"))):"u_t" w l lw 2 lc i t "{/Symbol b} = ".L[i]
 set ylabel "u_{/Symbol q} {/Symbol k}_S/K"
-plot for [b in "1 4 16"] "$tmp/utheta.csv" u (sel("beta", b, column("theta"))):"u_t" w l lw 2 t "{/Symbol b} = ".b
+plot for [i=1:3] "$ref/fig8/utheta.csv" u (sel("beta", BE[i], column("theta"))):"u_t" w l lw 2 lc i t "{/Symbol b} = ".L[i]
 unset multiplot
 GP
 echo "figures.sh: wrote $(ls "$out"/*.png | wc -l) figures to $out"
