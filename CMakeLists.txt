@@ -168,6 +168,22 @@ install(FILES include/capmob.h ${CMAKE_BINARY_DIR}/include/capmob_config.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY docs scenes reference_data DESTINATION ${CMAKE_INSTALL_DATADIR}/capmob)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/capmob)
+# bash completion, and a man page made from --help by help2man (a build
+# dependency of tools/install-deps.sh; without it, no man page and a note)
+install(FILES tools/completion/capmob.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+        RENAME capmob)
+find_program(HELP2MAN help2man)
+if(HELP2MAN)
+  add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/capmob.1
+    COMMAND ${HELP2MAN} --no-info --no-discard-stderr --version-string=${PROJECT_VERSION}
+            --name "certified hydrodynamic mobility near a spherical elastic capsule"
+            -o ${CMAKE_BINARY_DIR}/capmob.1 $<TARGET_FILE:capmob_cli>
+    DEPENDS capmob_cli VERBATIM)
+  add_custom_target(capmob_man ALL DEPENDS ${CMAKE_BINARY_DIR}/capmob.1)
+  install(FILES ${CMAKE_BINARY_DIR}/capmob.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+else()
+  message(STATUS "help2man not found: no man page (tools/install-deps.sh --build installs it)")
+endif()
 # the Python package, for PYTHONPATH=<prefix>/share/capmob/python (or pip install ./python)
 install(DIRECTORY python/capmob DESTINATION ${CMAKE_INSTALL_DATADIR}/capmob/python
         PATTERN __pycache__ EXCLUDE)

@@ -26,7 +26,7 @@ installed() {
     dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"
 }
 
-pkgs=(gcc make cmake libflint-dev libmpfr-dev libmpc-dev libgmp-dev libinih-dev libjson-c-dev nettle-dev)
+pkgs=(gcc make cmake libflint-dev libmpfr-dev libmpc-dev libgmp-dev libinih-dev libjson-c-dev nettle-dev help2man)
 if [ $mode = test ]; then
     pkgs+=(bc parallel python3-sympy python3-numpy gnuplot-nox pkgconf g++ valgrind clang)
 fi

@@ -12,7 +12,7 @@ _usage(FILE *f)
         "\n"
         "usage: capmob COMMAND ...\n"
         "  eval QUANTITY key=value ...   one certified point, as CSV (see 'capmob eval --help')\n"
-        "  sweep QUANTITY key=value ...  a certified table over one swept key ('capmob sweep --help')\n"
+        "  sweep QUANTITY key=value ...  a certified table over swept keys ('capmob sweep --help')\n"
         "  run SCENE -o DIR              certified tables and a manifest for a scene file\n"
         "  merge DIR... -o OUT           join the shards of a run (run --shard K/N)\n"
         "  check DIR [--every K]         check a run's tables: checksums, recomputed rows\n"
