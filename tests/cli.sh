@@ -64,6 +64,19 @@ refuse "use --digits 13 or less with --engine double" sweep self $base --list be
     && ok || bad "--keep-going: rc=$rc $(cat "$out" "$err")"
 "$capmob" sweep self b=1/10 h=1/5 --list beta=1,2 --list beta=3 >"$out" 2>"$err" && bad "a key swept twice" \
     || { grep -q "swept twice" "$err" && ok || bad "a key swept twice: $(cat "$err")"; }
+# plots in the format of their extension, checked by their magic bytes; an
+# unknown extension or an unwritable path exits non-zero (--png x.svg had
+# written PNG bytes, and a failed plot had exited 0) (issue 18)
+pd=$(mktemp -d)
+for ext in png svg pdf; do
+    "$capmob" planar-study --b-min 1e-4 --digits 10 --plot "$pd/p.$ext" >/dev/null 2>"$err" || bad "planar-study --plot p.$ext: $(cat "$err")"
+done
+[ "$(head -c 4 "$pd/p.png" | od -An -tx1 | tr -d ' \n')" = "89504e47" ] && grep -q "<svg" "$pd/p.svg" && [ "$(head -c 4 "$pd/p.pdf")" = "%PDF" ] \
+    && ok || bad "the plots' formats: $(file "$pd"/p.* 2>/dev/null)"
+refuse "the plot's format comes from its extension" planar-study --plot "$pd/p.jpg"
+"$capmob" planar-study --b-min 1e-4 --digits 10 --plot /nonexistent/dir/p.png >/dev/null 2>"$err" && bad "a plot into a missing directory exited 0" \
+    || { grep -q "could not write the plot" "$err" && ok || bad "an unwritable plot: $(cat "$err")"; }
+rm -rf "$pd"
 # |alpha| = 8e19 by the closed form (the direct sum had run for 6 minutes):
 # within 1e-15 of the hard sphere, as O(1/|alpha|) says
 v1=$(timeout 60 "$capmob" eval self $base beta=1e-20 --digits 20 | tail -1 | cut -d, -f1)

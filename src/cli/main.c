@@ -22,7 +22,7 @@ _usage(FILE *f)
         "  peaks key=value ... | --table certified maxima of Im dmu/mu0 over beta (Fig. 3)\n"
         "  verify REFERENCE CANDIDATE    check another implementation against a certified table\n"
         "  bench [--quick]               median compute time per point\n"
-        "  report [--png FILE]           error against run time: engines, methods, b = 1e-1..1e-6\n"
+        "  report [--plot FILE]          error against run time: engines, methods, b = 1e-1..1e-6\n"
         "  version                       versions of capmob and of the libraries it uses\n"
         "\n"
         "Quantities: self (dmu/mu0), pair (6 pi eta a mu12), ur, utheta (membrane velocity),\n"

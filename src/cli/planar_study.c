@@ -1,4 +1,4 @@
-/* capmob planar-study [--b-min B] [--digits D] [--png FILE]: convergence
+/* capmob planar-study [--b-min B] [--digits D] [--plot FILE]: convergence
    towards the planar membrane at h = 2b.  For b = 1e-1, 1e-2, ..., 1e-8: the
    terms the direct sum needs for an absolute error b 10^-D (the proved bound)
    beside the paper's estimate (appendix seriesEstimation); and, down to b-min,
@@ -42,22 +42,22 @@ _point(capmob_point_t p, const fmpq_t b, int model, const fmpq_t beta)
 static const char *betas[3] = { "1/10", "1", "10" };
 static const char *models[3] = { "shear", "bending", "both" };
 
-static void
+static int
 _plot(const char *png, const char *data)
 {
     FILE *g;
     int m, j;
-    if ((g = out_gnuplot_open()) == NULL)
-        return;
-    fprintf(g, "set terminal pngcairo size 1200,500 font 'sans,10'\n"
-               "set output '%s'\n"
-               "set multiplot layout 1,2\n"
+    char msg[600];
+    const char *t = out_plot_terminal(png);
+    if ((g = out_plot_open(png, t != NULL && !strcmp(t, "pdfcairo") ? "12in,5in" : "1200,500", msg, sizeof(msg))) == NULL)
+        return fprintf(stderr, "capmob: error: %s\n", msg), -1;
+    fprintf(g, "set multiplot layout 1,2\n"
                "set logscale xy; set format x '10^{%%L}'; set format y '10^{%%L}'\n"
                "set xrange [5e-9:0.2] reverse; set grid; set key top right\n"
                "set xlabel 'b (h = 2b)'; set ylabel 'terms'\n"
                "set title 'Terms the direct sum needs (absolute error b 10^{-D}); the closed form needs 1-2'\n"
                "plot '%s' index 0 using 1:2 with linespoints title 'proved tail bound', "
-               "'' index 0 using 1:3 with lines dt 2 title 'paper estimate'\n", png, data);
+               "'' index 0 using 1:3 with lines dt 2 title 'paper estimate'\n", data);
     fprintf(g, "set ylabel '|dmu_{sphere} - dmu_{planar}| h/b'; set key top right font ',8'\n"
                "set title 'Sphere against plane, certified (closed form)'\n plot ");
     for (m = 0; m < 3; m++)
@@ -66,7 +66,9 @@ _plot(const char *png, const char *data)
                        "lc %d dt %d title '%s, beta = %s'", (m || j) ? ", " : "", data, 3 * m + j,
                     m + 1, j + 1, models[m], betas[j]);
     fprintf(g, "\nunset multiplot\n");
-    out_gnuplot_close(g, png);
+    if (out_plot_close(g, png, msg, sizeof(msg)) != 0)
+        return fprintf(stderr, "capmob: error: %s\n", msg), -1;
+    return 0;
 }
 
 /* the plot's data, one block per series (model, beta) and a line per b */
@@ -82,12 +84,17 @@ _study_args(fmpq_t bmin, slong *digits, const char **png, int argc, char **argv)
     {
         if (!strcmp(argv[i], "--help"))
         {
-            printf("usage: capmob planar-study [--b-min B] [--digits D] [--png FILE]   (defaults 1e-8, 20)\n"
-                   "  CSV on stdout; --png also draws the study with gnuplot, if it is installed\n");
+            printf("usage: capmob planar-study [--b-min B] [--digits D] [--plot FILE.png|.svg|.pdf]   (defaults 1e-8, 20)\n"
+                   "  CSV on stdout; --plot also draws the study with gnuplot (exit 1 when it cannot)\n");
             return 1;
         }
-        if (!strcmp(argv[i], "--png") && i + 1 < argc)
+        if ((!strcmp(argv[i], "--png") || !strcmp(argv[i], "--plot")) && i + 1 < argc)
+        {
             *png = argv[++i];
+            if (out_plot_terminal(*png) == NULL)
+                return fprintf(stderr, "capmob: error: %s: the plot's format comes from its extension: .png, .svg "
+                               "or .pdf\n", *png), 2;
+        }
         else if (!strcmp(argv[i], "--b-min") && i + 1 < argc)
         {
             if (capmob_parse_rational(bmin, argv[++i], msg, sizeof(msg)) || fmpq_sgn(bmin) <= 0)
@@ -100,7 +107,7 @@ _study_args(fmpq_t bmin, slong *digits, const char **png, int argc, char **argv)
                 return fprintf(stderr, "capmob: error: option '--digits': a whole number from 2 to 60\n"), 2;
         }
         else
-            return fprintf(stderr, "capmob: error: unknown argument '%s' (--b-min B, --digits D, --png FILE)\n",
+            return fprintf(stderr, "capmob: error: unknown argument '%s' (--b-min B, --digits D, --plot FILE)\n",
                            argv[i]), 2;
     }
     return 0;
@@ -210,8 +217,10 @@ cmd_planar_study(int argc, char **argv)
             fputs("\n\n", tab);
         }
         fclose(tab);
-        _plot(png, tmpname);
+        r = _plot(png, tmpname);
         remove(tmpname);
+        if (r != 0)
+            return 1;
     }
     return 0;
 }

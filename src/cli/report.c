@@ -1,4 +1,4 @@
-/* capmob report [--quick] [--png FILE]: error against run time for self at
+/* capmob report [--quick] [--plot FILE]: error against run time for self at
    h = 2b, beta = 1 (shear), b = 1e-1, 1e-3, 1e-6, one core, in one run.
 
    - arb, direct and fraction (docs/fraction-sum.md), at tolerances 1e-10 ..
@@ -92,22 +92,24 @@ _time_arb(double *sec, acb_t z, capmob_info_t info, const capmob_point_t p, slon
     return status;
 }
 
-static void
-_plot(const char *png, const char *data)
+/* the plot (png, svg or pdf by its extension); 0, or -1 said on stderr */
+static int
+_plot(const char *path, const char *data)
 {
     FILE *g;
-    if ((g = out_gnuplot_open()) == NULL)
-        return;
-    fprintf(g, "set terminal pngcairo size 1000,650 font 'sans,10'\n"
-               "set output '%s'\n"
-               "set logscale xy; set format x '10^{%%L}'; set format y '10^{%%L}'\n"
+    char msg[600];
+    const char *t = out_plot_terminal(path);
+    if ((g = out_plot_open(path, t != NULL && !strcmp(t, "pdfcairo") ? "10in,6.5in" : "1000,650", msg, sizeof(msg))) == NULL)
+        return fprintf(stderr, "capmob: error: %s\n", msg), -1;
+    fprintf(g, "set logscale xy; set format x '10^{%%L}'; set format y '10^{%%L}'\n"
                "set grid; set key outside right font ',9'; set xrange [1e-110:1e-8]\n"
                "set xlabel 'achieved relative error (arb: certified radius; mpfr, double: against arb)'\n"
                "set ylabel 'seconds per evaluation (median, one core)'\n"
                "set title 'self at h = 2b, beta = 1: error against run time'\n"
-               "plot for [i=0:*] '%s' index i using 2:3 with linespoints title columnheader(1)\n",
-            png, data);
-    out_gnuplot_close(g, png);
+               "plot for [i=0:*] '%s' index i using 2:3 with linespoints title columnheader(1)\n", data);
+    if (out_plot_close(g, path, msg, sizeof(msg)) != 0)
+        return fprintf(stderr, "capmob: error: %s\n", msg), -1;
+    return 0;
 }
 
 static const slong bden[3] = { 10, 1000, 1000000 };
@@ -234,12 +236,12 @@ _report_args(int *quick, const char **png, int argc, char **argv)
     {
         if (!strcmp(argv[i], "--quick"))
             *quick = 1;
-        else if (!strcmp(argv[i], "--png") && i + 1 < argc)
+        else if ((!strcmp(argv[i], "--png") || !strcmp(argv[i], "--plot")) && i + 1 < argc)
             *png = argv[++i];
         else
         {
             FILE *f = strcmp(argv[i], "--help") ? stderr : stdout;
-            fprintf(f, "usage: capmob report [--quick] [--png FILE]\n"
+            fprintf(f, "usage: capmob report [--quick] [--plot FILE.png|.svg|.pdf]\n"
                        "  error against run time of self at h = 2b, beta = 1, b = 1e-1, 1e-3, 1e-6:\n"
                        "  arb (direct, fraction) at 10..100 digits, mpfr, double; CSV on stdout\n");
             return f == stdout ? 1 : 2;
@@ -260,6 +262,9 @@ cmd_report(int argc, char **argv)
     R.tab = NULL;
     if ((r = _report_args(&R.quick, &png, argc, argv)) != 0)
         return r == 1 ? 0 : 2;
+    if (png != NULL && out_plot_terminal(png) == NULL)
+        return fprintf(stderr, "capmob: error: %s: the plot's format comes from its extension: .png, .svg or .pdf\n",
+                       png), 2;
     if (png != NULL && (R.tab = out_temp_file(tmpname)) == NULL)
         return 1;
     capmob_point_init(R.p); capmob_info_init(R.info);
@@ -287,7 +292,8 @@ cmd_report(int argc, char **argv)
     if (R.tab != NULL)
     {
         fclose(R.tab);
-        _plot(png, tmpname);
+        if (_plot(png, tmpname) != 0)
+            status = 1;
         remove(tmpname);
     }
     capmob_point_clear(R.p); capmob_info_clear(R.info);

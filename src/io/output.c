@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
@@ -145,6 +146,47 @@ out_gnuplot_close(FILE *g, const char *png)
 {
     if (pclose(g) != 0)
         fprintf(stderr, "capmob: gnuplot failed: %s may be incomplete\n", png);
+}
+
+const char *
+out_plot_terminal(const char *path)
+{
+    const char *dot = strrchr(path, '.');
+    if (dot == NULL)
+        return NULL;
+    if (!strcasecmp(dot, ".png"))
+        return "pngcairo";
+    if (!strcasecmp(dot, ".svg"))
+        return "svg dynamic";
+    if (!strcasecmp(dot, ".pdf"))
+        return "pdfcairo";
+    return NULL;
+}
+
+FILE *
+out_plot_open(const char *path, const char *size, char *msg, size_t msglen)
+{
+    const char *term = out_plot_terminal(path);
+    FILE *g;
+    if (term == NULL)
+        return snprintf(msg, msglen, "%s: the plot's format comes from its extension: .png, .svg or .pdf", path), NULL;
+    if (system("command -v gnuplot >/dev/null 2>&1") != 0)
+        return snprintf(msg, msglen, "%s: gnuplot is not installed (apt-get install gnuplot-nox): no plot", path), NULL;
+    if ((g = popen("gnuplot", "w")) == NULL)
+        return snprintf(msg, msglen, "%s: cannot start gnuplot", path), NULL;
+    /* the fonts of the cairo terminals; svg takes its size in pixels too */
+    fprintf(g, "set terminal %s size %s font 'sans,10'\nset output '%s'\n", term, size, path);
+    return g;
+}
+
+int
+out_plot_close(FILE *g, const char *path, char *msg, size_t msglen)
+{
+    struct stat st;
+    fprintf(g, "set output\n");
+    if (pclose(g) != 0 || stat(path, &st) != 0 || st.st_size == 0)
+        return snprintf(msg, msglen, "%s: gnuplot could not write the plot", path), -1;
+    return 0;
 }
 
 FILE *

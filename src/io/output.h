@@ -55,5 +55,14 @@ FILE *out_gnuplot_open(void);
    writing; NULL after a message on stderr. */
 FILE *out_temp_file(char *name_template);
 void out_gnuplot_close(FILE *g, const char *png);
+/* gnuplot's terminal for a plot file by its extension (.png: pngcairo,
+   .svg: svg, .pdf: pdfcairo), or NULL */
+const char *out_plot_terminal(const char *path);
+/* gnuplot writing to path in the format of its extension, at size
+   ("1000,650" in pixels; pdf takes it in inches: give "10in,6.5in"), or
+   NULL with the reason (an unknown extension, no gnuplot) */
+FILE *out_plot_open(const char *path, const char *size, char *msg, size_t msglen);
+/* closes the plot: 0, or -1 when gnuplot failed or wrote nothing */
+int out_plot_close(FILE *g, const char *path, char *msg, size_t msglen);
 
 #endif
