@@ -39,8 +39,10 @@ _point(capmob_point_t p, const fmpq_t b, int model, const fmpq_t beta)
 
 /* The study as a PNG: term counts and the scaled sphere-plane differences
    against b, log-log.  gnuplot is optional: without it, say so and go on. */
-static const char *betas[3] = { "1/10", "1", "10" };
+static const char *betas[3] = { "0.1", "1", "10" };
 static const char *models[3] = { "shear", "bending", "both" };
+/* the frequency each model's beta is: bending only takes betaB */
+static const char *bnames[3] = { "{/Symbol b}", "{/Symbol b}_B", "{/Symbol b}" };
 
 static int
 _plot(const char *png, const char *data)
@@ -55,16 +57,20 @@ _plot(const char *png, const char *data)
                "set logscale xy; set format x '10^{%%L}'; set format y '10^{%%L}'\n"
                "set xrange [5e-9:0.2] reverse; set grid; set key top right\n"
                "set xlabel 'b (h = 2b)'; set ylabel 'terms'\n"
+               "set y2label 'proved bound / paper estimate'; set y2tics; set y2range [0.5:2]; unset logscale y2\n"
                "set title 'Terms the direct sum needs (absolute error b 10^{-D}); the closed form needs 1-2'\n"
-               "plot '%s' index 0 using 1:2 with linespoints title 'proved tail bound', "
-               "'' index 0 using 1:3 with lines dt 2 title 'paper estimate'\n", data);
-    fprintf(g, "set ylabel '|dmu_{sphere} - dmu_{planar}| h/b'; set key top right font ',8'\n"
+               "plot '%s' index 0 using 1:2 with linespoints lc 1 title 'proved tail bound', "
+               "'' index 0 using 1:3 with lines dt 2 lc 1 title 'paper estimate', "
+               "'' index 0 using 1:($2/$3) axes x1y2 with linespoints lc 2 pt 6 title 'their ratio (right axis)', "
+               "8 / x axes x1y1 with lines dt 3 lc rgb 'gray' title 'slope -1 (terms prop. to 1/b)'\n", data);
+    fprintf(g, "unset y2label; unset y2tics\n");
+    fprintf(g, "set ylabel '|dmu_{sphere} - dmu_{planar}| h/b'; set key top left font ',8'\n"
                "set title 'Sphere against plane, certified (closed form)'\n plot ");
     for (m = 0; m < 3; m++)
         for (j = 0; j < 3; j++)
             fprintf(g, "%s'%s' index %d using 1:4 with linespoints "
-                       "lc %d dt %d title '%s, beta = %s'", (m || j) ? ", " : "", data, 3 * m + j,
-                    m + 1, j + 1, models[m], betas[j]);
+                       "lc %d dt %d title '%s, %s = %s'", (m || j) ? ", " : "", data, 3 * m + j,
+                    m + 1, j + 1, models[m], bnames[m], betas[j]);
     fprintf(g, "\nunset multiplot\n");
     if (out_plot_close(g, png, msg, sizeof(msg)) != 0)
         return fprintf(stderr, "capmob: error: %s\n", msg), -1;
@@ -175,7 +181,8 @@ _study_b(study_rows_t rows, slong k, const fmpq_t bmin, slong digits, int plot)
     for (m = 0; m < 3; m++)
         for (j = 0; j < 3; j++)
         {
-            char *bs = fmpq_get_str(NULL, 10, bq);
+            int exact;
+            char *bs = text_format_fmpq(bq, &exact);
             printf("%s,%g,%ld,%ld,%s,%s,", bs, 2 * fmpq_get_d(bq), (long) nb, (long) ne, models[m], betas[j]);
             flint_free(bs);
             if (fmpq_cmp(bq, bmin) < 0)
