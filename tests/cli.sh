@@ -51,6 +51,12 @@ refuse "use --digits 13 or less with --engine double" sweep self $base --list be
 "$capmob" sweep self $base --list beta=1,2 --engine double >"$out" 2>"$err" && [ "$(wc -l <"$out")" -eq 3 ] \
     && ok || bad "sweep --engine double takes 13 digits by default: $(cat "$err")"
 "$capmob" eval self $base beta=1 --help >"$out" 2>&1 && grep -q "^usage: capmob eval" "$out" && ok || bad "--help after the keys"
+# a direct sum predictably past max_terms is refused at once, with the
+# estimate (b = 1e-8 had summed 5e7 terms for minutes); the failed rows of
+# --keep-going are nan +- inf, never an uncomputed 0 +- 0
+refuse "the direct sum needs about" eval self b=1e-8 h=2e-8 beta=1 --method direct
+"$capmob" sweep self b=1e-8 h=2e-8 --list beta=1,2 --method direct --keep-going --digits 20 >"$out" 2>"$err"
+[ "$(tail -n +2 "$out" | cut -d, -f11-14 | sort -u)" = "nan,inf,nan,inf" ] && ok || bad "failed rows: $(cat "$out")"
 # sweep over a product of keys, on threads, and --keep-going (issue 18)
 "$capmob" sweep self b=1/10 --list h=0.2,0.3 --list beta=1,2,3 --digits 10 >"$out" 2>"$err" \
     && [ "$(tail -n +2 "$out" | cut -d, -f2,4 | tr '\n' ' ')" = "2e-1,1e0 2e-1,2e0 2e-1,3e0 3e-1,1e0 3e-1,2e0 3e-1,3e0 " ] \

@@ -146,6 +146,24 @@ _no_membrane(const capmob_point_t p)
              || !fmpq_is_zero(p->alphaB_re) || !fmpq_is_zero(p->alphaB_im));
 }
 
+/* A direct sum whose term count is predictably past max_terms is refused
+   before it starts, with the estimate: twice the guess (the terms' n^k
+   growth only adds to it), so that a sum that might fit is still tried.
+   b = 1e-8 with --method direct had summed 5e7 terms for minutes, then
+   failed. */
+static int
+_direct_out_of_reach(capmob_info_t info, const capmob_point_t p, const capmob_tol_t tol, int j, slong max_terms)
+{
+    double guess = _direct_terms_guess(p, tol, j);
+    if (!(guess > 2.0 * (double) max_terms))
+        return 0;
+    snprintf(info->reason, sizeof(info->reason),
+             "the direct sum needs about %.2g terms at this tolerance (h = %g), more than max_terms %ld: "
+             "use --method fraction (or auto, the closed form), or raise --max-terms", guess,
+             fmpq_get_d(p->h), (long) max_terms);
+    return 1;
+}
+
 /* The state of one adaptive evaluation. */
 typedef struct
 {
@@ -322,6 +340,8 @@ capmob_eval(acb_t res, capmob_info_t info, int quantity, const capmob_point_t p,
     E.prec = E.start_prec = _start_prec(tol) + (quantity == CAPMOB_UR || quantity == CAPMOB_UTHETA ? UR_GUARD : 0);
     E.max_terms = tol->max_terms > 0 ? tol->max_terms : DEFAULT_MAX_TERMS;
     E.max_prec = tol->max_prec > 0 ? tol->max_prec : DEFAULT_MAX_PREC;
+    if (E.series && !E.fraction && _direct_out_of_reach(info, p, tol, E.j, E.max_terms))
+        return CAPMOB_ERR_TOLERANCE;
 
     capmob_params_init(par);
     for (;;)

@@ -273,6 +273,7 @@ text_eval_point(text_row_t *row, int quantity, const capmob_point_t p, const tex
     int status;
 
     acb_init(z);
+    acb_indeterminate(z);                     /* a point refused before any pass: nan +- inf, not 0 +- 0 */
     capmob_info_init(info);
     t0 = _now();
     if (o->engine == CAPMOB_ENGINE_MPFR)
@@ -343,6 +344,8 @@ text_eval_deformation(text_row_t *row_r, text_row_t *row_t, const capmob_point_t
     int status, sr, st;
 
     acb_init(zr); acb_init(zt);
+    acb_indeterminate(zr);                    /* as in text_eval_point */
+    acb_indeterminate(zt);
     capmob_info_init(info);
     t0 = _now();
     status = _eval_settled(zr, zt, info, CAPMOB_UR, p, o);
