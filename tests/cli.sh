@@ -57,6 +57,14 @@ refuse "use --digits 13 or less with --engine double" sweep self $base --list be
 refuse "the direct sum needs about" eval self b=1e-8 h=2e-8 beta=1 --method direct
 "$capmob" sweep self b=1e-8 h=2e-8 --list beta=1,2 --method direct --keep-going --digits 20 >"$out" 2>"$err"
 [ "$(tail -n +2 "$out" | cut -d, -f11-14 | sort -u)" = "nan,inf,nan,inf" ] && ok || bad "failed rows: $(cat "$out")"
+# terms takes --abs-tol like every command (--eps stays), in decimals
+"$capmob" terms b=0.1 h=0.2 beta=1 --abs-tol 1e-6 >"$out" 2>"$err" && [ "$(tail -1 "$out")" = "$("$capmob" terms b=1/10 h=1/5 beta=1 --eps 0.000001 | tail -1)" ] \
+    && tail -1 "$out" | grep -q '^point,1e-1,2e-1,1e-6,' && ok || bad "terms --abs-tol: $(cat "$out" "$err")"
+refuse "did you mean '--abs-tol'" terms b=0.1 h=0.2 beta=1 --abstol 1e-6
+# planar-study --h-over-b and --model (issue 18)
+"$capmob" planar-study --b-min 1e-3 --digits 10 --h-over-b 3 --model bending >"$out" 2>"$err" \
+    && [ "$(tail -n +2 "$out" | cut -d, -f5 | sort -u)" = "bending" ] && tail -n +2 "$out" | head -1 | grep -q '^1e-1,3e-1,' \
+    && ok || bad "planar-study --h-over-b 3 --model bending: $(head -3 "$out") $(cat "$err")"
 # sweep over a product of keys, on threads, and --keep-going (issue 18)
 "$capmob" sweep self b=1/10 --list h=0.2,0.3 --list beta=1,2,3 --digits 10 >"$out" 2>"$err" \
     && [ "$(tail -n +2 "$out" | cut -d, -f2,4 | tr '\n' ' ')" = "2e-1,1e0 2e-1,2e0 2e-1,3e0 3e-1,1e0 3e-1,2e0 3e-1,3e0 " ] \

@@ -15,6 +15,11 @@
 #include "cli/cli.h"
 #include "io/output.h"
 
+/* the study's geometry and models (--h-over-b, --model): h = hob b, and
+   which of shear, bending, both are drawn */
+static fmpq_t hob;
+static int model_on[3] = { 1, 1, 1 };
+
 static void
 _point(capmob_point_t p, const fmpq_t b, int model, const fmpq_t beta)
 {
@@ -24,7 +29,7 @@ _point(capmob_point_t p, const fmpq_t b, int model, const fmpq_t beta)
     capmob_point_clear(p);
     capmob_point_init(p);
     fmpq_set(p->b, b);
-    fmpq_mul_ui(p->h, b, 2);
+    fmpq_mul(p->h, b, hob);
     if (model == 0)
         capmob_point_set_beta(p, beta);
     else if (model == 1)
@@ -48,7 +53,7 @@ static int
 _plot(const char *png, const char *data)
 {
     FILE *g;
-    int m, j;
+    int m, j, first = 1, m0 = model_on[0] ? 0 : model_on[1] ? 3 : 6;   /* the term counts: any drawn block */
     char msg[600];
     const char *t = out_plot_terminal(png);
     if ((g = out_plot_open(png, t != NULL && !strcmp(t, "pdfcairo") ? "12in,5in" : "1200,500", msg, sizeof(msg))) == NULL)
@@ -56,21 +61,22 @@ _plot(const char *png, const char *data)
     fprintf(g, "set multiplot layout 1,2\n"
                "set logscale xy; set format x '10^{%%L}'; set format y '10^{%%L}'\n"
                "set xrange [5e-9:0.2] reverse; set grid; set key top right\n"
-               "set xlabel 'b (h = 2b)'; set ylabel 'terms'\n"
+               "set xlabel 'b (h = %gb)'; set ylabel 'terms'\n"
                "set y2label 'proved bound / paper estimate'; set y2tics; set y2range [0.5:2]; unset logscale y2\n"
                "set title 'Terms the direct sum needs (absolute error b 10^{-D}); the closed form needs 1-2'\n"
-               "plot '%s' index 0 using 1:2 with linespoints lc 1 title 'proved tail bound', "
-               "'' index 0 using 1:3 with lines dt 2 lc 1 title 'paper estimate', "
-               "'' index 0 using 1:($2/$3) axes x1y2 with linespoints lc 2 pt 6 title 'their ratio (right axis)', "
-               "8 / x axes x1y1 with lines dt 3 lc rgb 'gray' title 'slope -1 (terms prop. to 1/b)'\n", data);
+               "plot '%s' index %d using 1:2 with linespoints lc 1 title 'proved tail bound', "
+               "'' index %d using 1:3 with lines dt 2 lc 1 title 'paper estimate', "
+               "'' index %d using 1:($2/$3) axes x1y2 with linespoints lc 2 pt 6 title 'their ratio (right axis)', "
+               "8 / x axes x1y1 with lines dt 3 lc rgb 'gray' title 'slope -1 (terms prop. to 1/b)'\n",
+            fmpq_get_d(hob), data, m0, m0, m0);
     fprintf(g, "unset y2label; unset y2tics\n");
     fprintf(g, "set ylabel '|dmu_{sphere} - dmu_{planar}| h/b'; set key top left font ',8'\n"
                "set title 'Sphere against plane, certified (closed form)'\n plot ");
     for (m = 0; m < 3; m++)
-        for (j = 0; j < 3; j++)
+        for (j = 0; j < 3 && model_on[m]; j++)
             fprintf(g, "%s'%s' index %d using 1:4 with linespoints "
-                       "lc %d dt %d title '%s, %s = %s'", (m || j) ? ", " : "", data, 3 * m + j,
-                    m + 1, j + 1, models[m], bnames[m], betas[j]);
+                       "lc %d dt %d title '%s, %s = %s'", first ? "" : ", ", data, 3 * m + j,
+                    m + 1, j + 1, models[m], bnames[m], betas[j]), first = 0;
     fprintf(g, "\nunset multiplot\n");
     if (out_plot_close(g, png, msg, sizeof(msg)) != 0)
         return fprintf(stderr, "capmob: error: %s\n", msg), -1;
@@ -90,7 +96,8 @@ _study_args(fmpq_t bmin, slong *digits, const char **png, int argc, char **argv)
     {
         if (!strcmp(argv[i], "--help"))
         {
-            printf("usage: capmob planar-study [--b-min B] [--digits D] [--plot FILE.png|.svg|.pdf]   (defaults 1e-8, 20)\n"
+            printf("usage: capmob planar-study [--b-min B] [--digits D] [--h-over-b R] [--model shear|bending|both|all]\n"
+                   "                           [--plot FILE.png|.svg|.pdf]   (defaults 1e-8, 20, 2, all)\n"
                    "  CSV on stdout; --plot also draws the study with gnuplot (exit 1 when it cannot)\n");
             return 1;
         }
@@ -106,6 +113,20 @@ _study_args(fmpq_t bmin, slong *digits, const char **png, int argc, char **argv)
             if (capmob_parse_rational(bmin, argv[++i], msg, sizeof(msg)) || fmpq_sgn(bmin) <= 0)
                 return fprintf(stderr, "capmob: error: option '--b-min': needs a number > 0\n"), 2;
         }
+        else if (!strcmp(argv[i], "--h-over-b") && i + 1 < argc)
+        {
+            if (capmob_parse_rational(hob, argv[++i], msg, sizeof(msg)) || fmpq_cmp_ui(hob, 1) <= 0)
+                return fprintf(stderr, "capmob: error: option '--h-over-b': needs a number > 1 (h > b)\n"), 2;
+        }
+        else if (!strcmp(argv[i], "--model") && i + 1 < argc)
+        {
+            const char *v = argv[++i];
+            int k;
+            for (k = 0; k < 3; k++)
+                model_on[k] = !strcmp(v, models[k]) || !strcmp(v, "all");
+            if (!model_on[0] && !model_on[1] && !model_on[2])
+                return fprintf(stderr, "capmob: error: option '--model': '%s' is not shear, bending, both or all\n", v), 2;
+        }
         else if (!strcmp(argv[i], "--digits") && i + 1 < argc)
         {
             *digits = atol(argv[++i]);
@@ -113,7 +134,7 @@ _study_args(fmpq_t bmin, slong *digits, const char **png, int argc, char **argv)
                 return fprintf(stderr, "capmob: error: option '--digits': a whole number from 2 to 60\n"), 2;
         }
         else
-            return fprintf(stderr, "capmob: error: unknown argument '%s' (--b-min B, --digits D, --plot FILE)\n",
+            return fprintf(stderr, "capmob: error: unknown argument '%s' (--b-min B, --digits D, --h-over-b R, --model M, --plot FILE)\n",
                            argv[i]), 2;
     }
     return 0;
@@ -179,11 +200,12 @@ _study_b(study_rows_t rows, slong k, const fmpq_t bmin, slong digits, int plot)
     nb = capmob_terms_bound(p, eps, 128);
     ne = capmob_terms_estimate(p, eps);
     for (m = 0; m < 3; m++)
-        for (j = 0; j < 3; j++)
+        for (j = 0; j < 3 && model_on[m]; j++)
         {
             int exact;
-            char *bs = text_format_fmpq(bq, &exact);
-            printf("%s,%g,%ld,%ld,%s,%s,", bs, 2 * fmpq_get_d(bq), (long) nb, (long) ne, models[m], betas[j]);
+            char *bs = text_format_fmpq(bq, &exact), *hs = text_format_fmpq(p->h, &exact);
+            printf("%s,%s,%ld,%ld,%s,%s,", bs, hs, (long) nb, (long) ne, models[m], betas[j]);
+            flint_free(hs);
             flint_free(bs);
             if (fmpq_cmp(bq, bmin) < 0)
                 printf("not computed (b below --b-min),\n");
@@ -206,22 +228,25 @@ cmd_planar_study(int argc, char **argv)
     int m, r;
 
     fmpq_init(bmin);
+    fmpq_init(hob);
+    fmpq_set_si(hob, 2, 1);
     fmpq_set_si(bmin, 1, 100000000);
     if ((r = _study_args(bmin, &digits, &png, argc, argv)) != 0)
-        return fmpq_clear(bmin), r == 1 ? 0 : 2;
+        return fmpq_clear(bmin), fmpq_clear(hob), r == 1 ? 0 : 2;
     if (png != NULL && (tab = out_temp_file(tmpname)) == NULL)
-        return fmpq_clear(bmin), 1;
+        return fmpq_clear(bmin), fmpq_clear(hob), 1;
     printf("b,h,terms_bound,terms_estimate,model,beta,diff_scaled,diff_scaled_rad\n");
     for (k = 1; k <= 8; k++)
         _study_b(rows, k, bmin, digits, tab != NULL);
     fmpq_clear(bmin);
+    fmpq_clear(hob);
     if (tab != NULL)
     {
         for (m = 0; m < 9; m++)
         {
             for (k = 0; k < 8; k++)
                 fputs(rows[m][k], tab);
-            fputs("\n\n", tab);
+            fputs(rows[m][0][0] == '\0' ? "nan nan nan nan\n\n\n" : "\n\n", tab);   /* a model left out: a block all the same */
         }
         fclose(tab);
         r = _plot(png, tmpname);

@@ -49,7 +49,7 @@ cmd_terms(int argc, char **argv)
     {
         if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))
         {
-            printf("usage: capmob terms key=value ... [--eps X]   (keys as for 'eval self')\n"
+            printf("usage: capmob terms key=value ... [--abs-tol X]   (--eps X too; keys as for 'eval self')\n"
                    "       capmob terms --paper                  (the four cases of the paper's appendix)\n"
                    "  N_estimate: the paper's asymptotic estimate (appendix seriesEstimation)\n"
                    "  N_bound:    least N whose proved tail bound is <= eps\n"
@@ -59,15 +59,24 @@ cmd_terms(int argc, char **argv)
         }
         if (!strcmp(argv[i], "--paper"))
             paper = 1;
-        else if (!strcmp(argv[i], "--eps"))
+        else if (!strcmp(argv[i], "--eps") || !strcmp(argv[i], "--abs-tol"))
         {
+            /* the absolute error; --abs-tol, its name in every other command */
             if (i + 1 >= argc || capmob_parse_rational(eps, argv[i + 1], m, sizeof(m)) != 0
                 || fmpq_sgn(eps) <= 0)
             {
-                snprintf(msg, sizeof(msg), "option '--eps': needs a number > 0");
+                snprintf(msg, sizeof(msg), "option '%s': needs a number > 0", argv[i]);
                 goto error;
             }
             i++;
+        }
+        else if (argv[i][0] == '-' && argv[i][1] == '-')
+        {
+            const char *const opts[] = { "--abs-tol", "--eps", "--paper", "--help", NULL };
+            const char *near = text_suggest(argv[i], opts);
+            snprintf(msg, sizeof(msg), "unknown option '%s'%s%s%s", argv[i], near ? ": did you mean '" : "",
+                     near ? near : "", near ? "'?" : "");
+            goto error;
         }
         else if (text_kv_add(&kv, argv[i], msg, sizeof(msg)) != 0)
             goto error;
