@@ -6,12 +6,13 @@
 # recomputed by this build, overlaps the stored balls (capmob check); every
 # 13th row recomputed by the direct sum (the other method) overlaps them too;
 # and every 11th row recomputed by the MPFR engine lies within them.
+# Each scene is run again by this build and must give the same bytes.
 # Usage: reference.sh PATH/TO/capmob SOURCE_DIR
 set -u
 capmob=$1 src=$2
 pass=0 fail=0
 log=$(mktemp)
-trap 'rm -f "$log"' EXIT
+trap 'rm -rf "$log" "$log.run"' EXIT
 for dir in "$src"/reference_data/*/; do
     name=$(basename "$dir")
     scene="$src/scenes/$name.ini"
@@ -22,6 +23,21 @@ for dir in "$src"/reference_data/*/; do
     have=$(grep -A3 '"scene"' "$dir/manifest.json" | grep '"sha256"' | sed 's/.*"sha256":"\([0-9a-f]*\)".*/\1/')
     if [ "$want" = "$have" ]; then pass=$((pass + 1)); else
         fail=$((fail + 1)); echo "FAIL: reference_data/$name was made from another version of scenes/$name.ini: regenerate it"; fi
+    # this build writes the same bytes: a change of src/ that moves a result
+    # must regenerate the tables (tools/regenerate-reference.sh), and one
+    # that does not is proved not to here (manifests: all but date and
+    # git_revision)
+    rm -rf "$log.run"
+    if "$capmob" run "$scene" -o "$log.run" --jobs 2 --no-progress >/dev/null 2>&1; then
+        same=1
+        for t in "$dir"/*.csv; do cmp -s "$t" "$log.run/$(basename "$t")" || { same=0; echo "FAIL: reference_data/$name/$(basename "$t"): this build writes other bytes: regenerate"; }; done
+        diff <(grep -v '"date"\|"git_revision"' "$dir/manifest.json") <(grep -v '"date"\|"git_revision"' "$log.run/manifest.json") >/dev/null \
+            || { same=0; echo "FAIL: reference_data/$name/manifest.json: this build writes another manifest: regenerate"; }
+        if [ $same -eq 1 ]; then pass=$((pass + 1)); else fail=$((fail + 1)); fi
+    else
+        fail=$((fail + 1)); echo "FAIL: capmob run scenes/$name.ini"
+    fi
+    rm -rf "$log.run"
     if "$capmob" check "$dir" --every 7 --jobs 2 >"$log" 2>&1; then pass=$((pass + 1)); else
         fail=$((fail + 1)); echo "FAIL: capmob check $dir"; cat "$log"; fi
     # the other Arb method: rows made by the closed form (docs/fraction-sum.md)

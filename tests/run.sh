@@ -155,6 +155,9 @@ refuse_scene "bad.ini:4: key 'b' is not used by the quantities of \[grid\] (pair
 refuse_scene "bad.ini:7: key 'theta': the polar angle" "$hdr" "quantities = self, ur" "[grid]" "b = 1/10" "h = 1/5" "beta = 1" "theta = 5"
 refuse_scene "bad.ini:7: key 'model': 'bending' leaves no membrane" "$hdr" "quantities = self" "[grid]" "b = 1/10" "h = 1/5" "beta = 1" "model = bending"
 refuse_scene "bad.ini:3: not UTF-8" "$hdr" "quantities = self" "$(printf 'figure = \377\376')" "[grid]" "b = 1/10" "h = 1/5" "beta = 1"
+# ur and utheta summed together (one series for both) refuse a direct sum
+# predictably past max_terms at once, as eval does
+refuse_scene "the direct sum needs about" "$hdr" "quantities = ur, utheta" "method = direct" "[grid]" "h = 2e-8" "beta = 1" "theta = 1"
 # a grid past the row limit is refused at once, with the count (1e9 points
 # had planned until memory ran out, then crashed)
 refuse_scene "makes the 'self' table 1000000000 rows, more than the limit 200000" "$hdr" "quantities = self" "[grid]" "b = 1/10" "h = 1/5" "beta = log 1e-3 1e3 100000" "C = lin 0 10 10000"

@@ -15,6 +15,9 @@
 /* A lower bound of max(abs_tol, rel_tol |z|) for z in res. */
 void _capmob_tol_threshold(mag_t thr, const acb_t res, const capmob_tol_t tol, slong prec);
 
+/* a copy of s in flint_malloc'ed memory (flint_free it) */
+char *_capmob_strdup(const char *s);
+
 /* log2 |q| for q != 0, as a double that neither underflows nor overflows
    (fmpq_get_d is 0 below 1e-308: a tolerance of 1e-1000 then read as none) */
 double _capmob_fmpq_log2(const fmpq_t q);

@@ -30,8 +30,8 @@ _arf_get_decimal(const arf_t a, slong digits, mpfr_rnd_t rnd)
     return out;
 }
 
-static char *
-_strdup_flint(const char *s)
+char *
+_capmob_strdup(const char *s)
 {
     char *r = flint_malloc(strlen(s) + 1);
     strcpy(r, s);
@@ -49,18 +49,18 @@ capmob_format_ball(char **mid, char **rad, const arb_t x, slong digits)
 
     if (!arb_is_finite(x))
     {
-        *mid = _strdup_flint("nan");
-        *rad = _strdup_flint("inf");
+        *mid = _capmob_strdup("nan");
+        *rad = _capmob_strdup("inf");
         return;
     }
     if (arb_is_zero(x))
     {
-        *mid = _strdup_flint("0");
-        *rad = _strdup_flint("0");
+        *mid = _capmob_strdup("0");
+        *rad = _capmob_strdup("0");
         return;
     }
     if (arf_is_zero(arb_midref(x)))
-        *mid = _strdup_flint("0");
+        *mid = _capmob_strdup("0");
     else
         *mid = _arf_get_decimal(arb_midref(x), digits, MPFR_RNDN);
 
@@ -75,9 +75,9 @@ capmob_format_ball(char **mid, char **rad, const arb_t x, slong digits)
         arb_get_abs_ubound_arf(u, err, prec); /* >= |x_true - printed| */
     }
     if (!arf_is_finite(u))
-        *rad = _strdup_flint("inf");
+        *rad = _capmob_strdup("inf");
     else if (arf_is_zero(u))
-        *rad = _strdup_flint("0");
+        *rad = _capmob_strdup("0");
     else
         *rad = _arf_get_decimal(u, 3, MPFR_RNDU);
     fmpq_clear(q); arb_clear(p); arb_clear(err); arf_clear(u);

@@ -415,6 +415,8 @@ capmob_eval_deformation(acb_t ur, acb_t ut, capmob_info_t info, const capmob_poi
         capmob_info_clear(it);
         return status;
     }
+    if (_direct_out_of_reach(info, p, tol, 1, max_terms))
+        return CAPMOB_ERR_TOLERANCE;          /* as in capmob_eval */
     acb_init(res + 0); acb_init(res + 1); mag_init(tails + 0); mag_init(tails + 1);
     capmob_params_init(par);
     for (;;)

@@ -12,6 +12,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "core/core.h"
 #include "text/text.h"
 
 static const char *cols_self[] = { "b", "h", "C", "beta", "EB", "betaB", "alpha_re", "alpha_im",
@@ -278,13 +279,6 @@ _column_value(fmpq_t q, int *is_pi, const capmob_point_t p, const char *c)
     return 0;
 }
 
-static char *
-_dup(const char *s)
-{
-    char *r = flint_malloc(strlen(s) + 1);
-    strcpy(r, s);
-    return r;
-}
 
 void
 text_input_values(char **val, char **exact, int *is_decimal, const capmob_point_t p, int quantity)
@@ -299,8 +293,8 @@ text_input_values(char **val, char **exact, int *is_decimal, const capmob_point_
         is_decimal[k] = 1;
         if (kind == 2 || kind == 3)
         {
-            val[k] = _dup(kind == 2 ? "inf" : "nan");
-            exact[k] = _dup(kind == 2 ? "inf" : "nan");
+            val[k] = _capmob_strdup(kind == 2 ? "inf" : "nan");
+            exact[k] = _capmob_strdup(kind == 2 ? "inf" : "nan");
         }
         else if (is_pi && !fmpq_is_zero(q))
         {
@@ -311,7 +305,7 @@ text_input_values(char **val, char **exact, int *is_decimal, const capmob_point_
         {
             val[k] = text_format_fmpq(q, is_decimal + k);
             if (is_decimal[k])
-                exact[k] = _dup(val[k]);
+                exact[k] = _capmob_strdup(val[k]);
             else
                 exact[k] = fmpq_get_str(NULL, 10, q);
         }

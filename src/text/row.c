@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include "core/core.h"
 #include "text/text.h"
 
 #define BASE_HEADER "re,re_rad,im,im_rad,terms,seconds,prec,tail_bound,re_double,im_double,certified"
@@ -102,20 +103,13 @@ _append_ball(char **buf, const arb_t x, slong digits)
     *buf = nb;
 }
 
-static char *
-_strdup_f(const char *s)
-{
-    char *r = flint_malloc(strlen(s) + 1);
-    strcpy(r, s);
-    return r;
-}
 
 /* the extra columns of a quantity */
 static void
 _extra_columns(text_row_t *row, int quantity, const acb_t z, const capmob_point_t p,
                const text_opts_t *o, slong prec)
 {
-    row->extra = _strdup_f("");
+    row->extra = _capmob_strdup("");
     if (quantity == CAPMOB_PAIR)
     {
         /* the Debye time tau = 15 eta a/(2(1+2C) kappaS), in units of eta a/kappaS
@@ -179,7 +173,7 @@ _extra_columns(text_row_t *row, int quantity, const acb_t z, const capmob_point_
         else
         {
             flint_free(row->extra);
-            row->extra = _strdup_f(",nan,nan,nan,nan,nan,nan");
+            row->extra = _capmob_strdup(",nan,nan,nan,nan,nan,nan");
         }
         capmob_params_clear(par); acb_clear(u); arb_clear(r);
     }
