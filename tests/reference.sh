@@ -25,13 +25,19 @@ for dir in "$src"/reference_data/*/; do
         fail=$((fail + 1)); echo "FAIL: reference_data/$name was made from another version of scenes/$name.ini: regenerate it"; fi
     # this build writes the same bytes: a change of src/ that moves a result
     # must regenerate the tables (tools/regenerate-reference.sh), and one
-    # that does not is proved not to here (manifests: all but date and
-    # git_revision)
+    # that does not is proved not to here (manifests: all but the date, the
+    # git revision and the library versions: the tables are the same bytes
+    # on FLINT 2.9 and FLINT 3)
     rm -rf "$log.run"
     if "$capmob" run "$scene" -o "$log.run" --jobs 2 --no-progress >/dev/null 2>&1; then
         same=1
         for t in "$dir"/*.csv; do cmp -s "$t" "$log.run/$(basename "$t")" || { same=0; echo "FAIL: reference_data/$name/$(basename "$t"): this build writes other bytes: regenerate"; }; done
-        diff <(grep -v '"date"\|"git_revision"' "$dir/manifest.json") <(grep -v '"date"\|"git_revision"' "$log.run/manifest.json") >/dev/null \
+        python3 -c 'import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:])
+for m in (a, b):
+    for k in ("date", "git_revision", "libraries"):
+        m.pop(k, None)
+sys.exit(a != b)' "$dir/manifest.json" "$log.run/manifest.json" \
             || { same=0; echo "FAIL: reference_data/$name/manifest.json: this build writes another manifest: regenerate"; }
         if [ $same -eq 1 ]; then pass=$((pass + 1)); else fail=$((fail + 1)); fi
     else
