@@ -144,13 +144,25 @@ set_target_properties(capmob_shared PROPERTIES OUTPUT_NAME capmob EXPORT_NAME ca
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
                       INSTALL_RPATH_USE_LINK_PATH TRUE)
 
+# the figure style (tools/figure-style.gp), built into the tool as one C
+# string so capmob's plots and tools/figures.sh look alike
+file(READ ${CMAKE_SOURCE_DIR}/tools/figure-style.gp CAPMOB_STYLE)
+string(REPLACE "\\" "\\\\" CAPMOB_STYLE "${CAPMOB_STYLE}")
+string(REPLACE "\"" "\\\"" CAPMOB_STYLE "${CAPMOB_STYLE}")
+string(REPLACE "\n" "\\n\"\n\"" CAPMOB_STYLE "${CAPMOB_STYLE}")
+file(WRITE ${CMAKE_BINARY_DIR}/include/style.h.tmp
+     "/* made by CMakeLists.txt from tools/figure-style.gp: do not edit */\n"
+     "static const char capmob_figure_style[] =\n\"${CAPMOB_STYLE}\";\n")
+configure_file(${CMAKE_BINARY_DIR}/include/style.h.tmp ${CMAKE_BINARY_DIR}/include/style.h COPYONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS tools/figure-style.gp)
+
 set(CAPMOB_IO  src/io/alloc.c src/io/ball.c src/io/manifest.c src/io/csv.c src/io/scene.c src/io/output.c)
 set(CAPMOB_CLI src/cli/main.c src/cli/args.c src/cli/eval.c src/cli/sweep.c src/cli/bench.c src/cli/terms.c
                src/cli/peaks.c src/cli/verify.c src/cli/run.c src/cli/merge.c src/cli/pool.c src/cli/check.c src/cli/stability.c
                src/cli/planar_study.c src/cli/report.c)
 add_executable(capmob_cli ${CAPMOB_IO} ${CAPMOB_CLI})
 set_target_properties(capmob_cli PROPERTIES OUTPUT_NAME capmob INSTALL_RPATH_USE_LINK_PATH TRUE)
-target_include_directories(capmob_cli PRIVATE src ${INIH_INCLUDE_DIR} ${JSONC_INCLUDE_DIR} ${NETTLE_INCLUDE_DIR})
+target_include_directories(capmob_cli PRIVATE src ${CMAKE_BINARY_DIR}/include ${INIH_INCLUDE_DIR} ${JSONC_INCLUDE_DIR} ${NETTLE_INCLUDE_DIR})
 target_compile_definitions(capmob_cli PRIVATE CAPMOB_GIT_REVISION="${CAPMOB_GIT_REVISION}")
 target_link_libraries(capmob_cli capmob ${INIH_LIBRARY} ${JSONC_LIBRARY} ${NETTLE_LIBRARY} Threads::Threads)
 

@@ -52,7 +52,7 @@ add_executable(strtod-cells strtod-cells.c)
 add_test(NAME table-readers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/table-readers.sh $<TARGET_FILE:capmob_cli>
   $<TARGET_FILE:strtod-cells> ${CMAKE_SOURCE_DIR})
 add_test(NAME completion COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/completion.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-add_test(NAME figures COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/figures.sh ${CMAKE_SOURCE_DIR})
+add_test(NAME figures COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/figures.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 add_test(NAME reference-data COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reference.sh $<TARGET_FILE:capmob_cli> ${CMAKE_SOURCE_DIR})
 
 # Hardening (label "hardening"): the suite under ASan/UBSan, valgrind, fuzzing,

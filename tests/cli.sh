@@ -88,8 +88,8 @@ done
 [ "$(head -c 4 "$pd/p.png" | od -An -tx1 | tr -d ' \n')" = "89504e47" ] && grep -q "<svg" "$pd/p.svg" && [ "$(head -c 4 "$pd/p.pdf")" = "%PDF" ] \
     && ok || bad "the plots' formats: $(file "$pd"/p.* 2>/dev/null)"
 refuse "the plot's format comes from its extension" planar-study --plot "$pd/p.jpg"
-"$capmob" planar-study --b-min 1e-4 --digits 10 --plot /nonexistent/dir/p.png >/dev/null 2>"$err" && bad "a plot into a missing directory exited 0" \
-    || { grep -q "could not write the plot" "$err" && ok || bad "an unwritable plot: $(cat "$err")"; }
+"$capmob" planar-study --b-min 1e-4 --digits 10 --plot /nonexistent/dir/p.png >"$out" 2>"$err" && bad "a plot into a missing directory exited 0" \
+    || { grep -q "cannot write the plot here" "$err" && [ ! -s "$out" ] && ok || bad "an unwritable plot, refused before computing: $(cat "$err")"; }
 rm -rf "$pd"
 # |alpha| = 8e19 by the closed form (the direct sum had run for 6 minutes):
 # within 1e-15 of the hard sphere, as O(1/|alpha|) says
@@ -205,7 +205,7 @@ refuse "'beta'" sweep self $base --list beta=1,-1,2
 "$capmob" eval self b=1/1000000 h=2/1000000 beta=1 >"$out" 2>"$err" \
     && tail -1 "$out" | grep -q ",fraction$" && ok || bad "eval at b = 1e-6: $(cat "$err")"
 refuse "max-terms" eval self b=1/1000000 h=2/1000000 beta=1 --method direct --max-terms 100000
-"$capmob" report --quick >"$out" 2>"$err" && grep -q "^arb,fraction,1/1000000,30,.*,certified$" "$out" \
+"$capmob" report --quick >"$out" 2>"$err" && grep -q "^arb,fraction,1e-6,30,.*,certified$" "$out" \
     && ! grep -q "failed" "$out" && ok || bad "report --quick: $(cat "$err")"
 refuse "'--b-min'" planar-study --b-min -1
 

@@ -25,6 +25,8 @@ want double capmob sweep self --engine do
 want --keep-going capmob sweep self --keep
 want junit capmob verify a.csv b.csv --format ju
 want --force capmob run s.ini --fo
+want --betaB capmob planar-study --betaB
+want bending capmob planar-study --model be
 if [ -f "$build/capmob.1" ]; then
     grep -q '^\.TH CAPMOB' "$build/capmob.1" && grep -q 'verify' "$build/capmob.1" && ok || bad "the man page: $(head -5 "$build/capmob.1")"
 else

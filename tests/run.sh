@@ -129,6 +129,8 @@ refuse_scene "bad.ini:2: key 'quantities': unknown quantity 'selff'" "$hdr" "qua
 refuse_scene "missing key 'quantities'" "[grid]" "b = 1"
 refuse_scene "no \[grid\]" "$hdr" "quantities = self"
 refuse_scene "bad.ini:2: unknown section \[grids\]" "[grids]" "b = 1"
+refuse_scene "bad.ini:1: section header without its closing ']'" "[scene" "quantities = self" "[grid]" "b = 1/10"
+refuse_scene "bad.ini:3: section header without its closing ']'" "$hdr" "quantities = self" "  [grid b = 1/10"
 refuse_scene "bad.ini:5: key 'b' is given twice" "$hdr" "quantities = self" "[grid]" "b = 1/10" "b = 1/20"
 refuse_scene "bad.ini:6: key 'quantities' is given twice" "$hdr" "quantities = self" "[grid]" "quantities = self" "b = 1/10" "quantities = pair"
 refuse_scene "bad.ini:3: key 'digits'" "$hdr" "quantities = self" "digits = many"

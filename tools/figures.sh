@@ -13,14 +13,27 @@ ref=$top/reference_data
 command -v gnuplot >/dev/null || { echo "figures.sh: gnuplot is not installed (apt-get install gnuplot-nox)" >&2; exit 2; }
 mkdir -p "$out"
 
-common='
-set datafile separator ","
-set terminal pngcairo size 900,560 font ",11"
+common="
+load '$top/tools/figure-style.gp'
+set datafile separator ','
 set logscale x
-set format x "10^{%L}"
-set grid lc rgb "#dddddd"
-set key outside right top
-'
+set format x '10^{%L}'
+set key below nobox noopaque spacing 1 height 0.5
+"
+# fig NAME: draws the gnuplot text on stdin as NAME.png and NAME.svg, in the
+# figure style (tools/figure-style.md)
+fig() {
+    local name=$1 body
+    body=$(cat)
+    gnuplot <<<"set terminal pngcairo size 900,620 font 'sans,11'
+set output '$out/$name.png'
+$common
+$body"
+    gnuplot <<<"set terminal svg size 900,620 dynamic font 'sans,11'
+set output '$out/$name.svg'
+$common
+$body"
+}
 # gnuplot helpers: rows of a table whose column c is the string v (the
 # tables write each input one way: 1e-1, 2e-1, ...), of finite alpha_re
 sel='sel(c, v, y) = (strcol(c) eq v && strcol("alpha_re") ne "inf" && strcol("alphaB_re") ne "inf") ? y : NaN
@@ -36,10 +49,8 @@ get() {
 lab() { case $1 in 1e-1) echo 0.1 ;; 1e-2) echo 0.01 ;; 1e-3) echo 0.001 ;; *) echo "$1" ;; esac; }
 
 hs2() { get "$ref/fig2/self.csv" re b="$1" alpha_re=inf; }
-gnuplot <<GP
-$common
+fig fig2 <<GP
 $sel
-set output "$out/fig2.png"
 set title "Fig. 2: shear-only membrane, h = 2b, C = 1 (dashed: Re, solid: Im; dotted: hard sphere)"
 set xlabel "{/Symbol b}"; set ylabel "{/Symbol D}{/Symbol m}/{/Symbol m}_0"
 f = "$ref/fig2/self.csv"; p = "$ref/fig2/planar-self.csv"
@@ -52,22 +63,18 @@ plot for [i=1:3] f u "beta":(sel("b", B[i], column("re"))) w l dt 2 lw 2 lc i t 
      for [i=1:3] H[i] w l dt 3 lw 2 lc i t "hard sphere, b = ".L[i]
 GP
 
-gnuplot <<GP
-$common
-set output "$out/fig3.png"
-set logscale y; set format y "10^{%L}"
+fig fig3 <<GP
+set logscale y; set format y "10^{%L}"; set key inside top left vertical box opaque
 set title "Fig. 3: peak frequency of Im {/Symbol D}{/Symbol m}/{/Symbol m}_0 (shear, C = 1), rescaled by (b/h)^2"
 set xlabel "b"; set ylabel "{/Symbol b}_{peak} (b/h)^2"
 f = "$top/docs/peaks-table.csv"
 plot for [r in "2 4 8"] f u (strcol("h_over_b") eq r ? column("h") / (r + 0) : NaN):(column("beta") / (r * r)) w lp pt 7 lw 2 t "h = ".r."b", \
-     2 * x**2 w l dt 2 lc rgb "black" t "{/Symbol b}_{peak} = 2h^2, rescaled: 2b^2"
+     2 * x**2 w l dt 3 lc rgb "black" t "{/Symbol b}_{peak} = 2h^2, rescaled: 2b^2"
 GP
 
 bi4() { get "$ref/fig4/self.csv" re b="$1" alphaB_re=inf; }
-gnuplot <<GP
-$common
+fig fig4 <<GP
 $sel
-set output "$out/fig4.png"
 set title "Fig. 4: bending-only membrane, h = 2b (dashed: Re, solid: Im; dotted: {/Symbol a}_B = {/Symbol \245})"
 set xlabel "{/Symbol b}_B"; set ylabel "{/Symbol D}{/Symbol m}/{/Symbol m}_0"
 f = "$ref/fig4/self.csv"; p = "$ref/fig4/planar-self.csv"
@@ -80,10 +87,8 @@ plot for [i=1:3] f u "betaB":(sel("b", B[i], column("re"))) w l dt 2 lw 2 lc i t
      for [i=1:3] H[i] w l dt 3 lw 2 lc i t "{/Symbol a}_B = {/Symbol \245}, b = ".L[i]
 GP
 
-gnuplot <<GP
-$common
+fig fig5a <<GP
 $sel
-set output "$out/fig5a.png"
 set title "Fig. 5a: shear and bending, E_B = 1, h = 2b, C = 1 (dashed: Re, solid: Im)"
 set xlabel "{/Symbol b}"; set ylabel "{/Symbol D}{/Symbol m}/{/Symbol m}_0"
 f = "$ref/fig5a/self.csv"; p = "$ref/fig5a/planar-self.csv"
@@ -95,10 +100,8 @@ plot for [i=1:3] f u "beta":(sel("b", B[i], column("re"))) w l dt 2 lw 2 lc i t 
      -0.41907914990958972 w l dt 3 lc rgb "black" t "hard sphere, b = 0.1"
 GP
 
-gnuplot <<GP
-$common
+fig fig5b <<GP
 $sel
-set output "$out/fig5b.png"
 set title "Fig. 5b: b = 0.1, h = 2b, C = 1, several E_B (dashed: Re, solid: Im)"
 set xlabel "{/Symbol b}"; set ylabel "{/Symbol D}{/Symbol m}/{/Symbol m}_0"
 f = "$ref/fig5b/self.csv"
@@ -109,10 +112,8 @@ plot for [i=1:6] f u "beta":(sel("EB", E[i], column("re"))) w l dt 2 lw 2 lc i t
      -0.29735096843504298 w l dt 3 lc rgb "gray" t "{/Symbol a}_B = {/Symbol \245}, bending only"
 GP
 
-gnuplot <<GP
-$common
+fig fig6a <<GP
 $sel
-set output "$out/fig6a.png"
 set title "Fig. 6a: b = 0.1, h = 2b, C = 1, E_B = 2/3 (dashed: Re, solid: Im; BIM symbols not available)"
 set xlabel "{/Symbol b}"; set ylabel "{/Symbol D}{/Symbol m}/{/Symbol m}_0"
 f = "$ref/fig6a/self.csv"
@@ -123,10 +124,8 @@ plot for [i=1:3] f u "beta":(sel("model", M[i], column("re"))) w l dt 2 lw 2 lc 
      -0.29735096843504298 w l dt 3 lc rgb "gray" t "bending limit (exact)"
 GP
 
-gnuplot <<GP
-$common
+fig fig6b <<GP
 $sel
-set output "$out/fig6b.png"
 set title "Fig. 6b: both rigidities, b = 0.1, h = 2b, E_B = 2/3 (dashed: Re, solid: Im)"
 set xlabel "{/Symbol h}{/Symbol w}/{/Symbol k}_S = {/Symbol b}/(6Bh)"; set ylabel "{/Symbol D}{/Symbol m}/{/Symbol m}_0"
 f = "$ref/fig6b/self.csv"
@@ -136,9 +135,7 @@ plot for [i=1:2] f u (sel("C", C[i], column("beta") / (6 * B(CV[i]) * 0.2))):"re
      for [i=1:2] f u (sel("C", C[i], column("beta") / (6 * B(CV[i]) * 0.2))):"im" w l lw 2 lc i t sprintf("Im, C = %g", CV[i])
 GP
 
-gnuplot <<GP
-$common
-set output "$out/fig7.png"
+fig fig7 <<GP
 set title "Fig. 7: pair mobility, h = 0.2, C = 1, E_B = 2/3 (dashed: Re, solid: Im; BIM symbols not available)"
 set xlabel "{/Symbol b}"; set ylabel "6{/Symbol p}{/Symbol h}a {/Symbol m}^{12}"
 f = "$ref/fig7/pair.csv"
@@ -148,22 +145,20 @@ array M[3] = ["shear", "bending", "both"]
 plot for [i=1:3] f u "beta":(selm(M[i], column("re"))) w l dt 2 lw 2 lc i t "Re, ".M[i], \
      for [i=1:3] f u "beta":(selm(M[i], column("im"))) w l lw 2 lc i t "Im, ".M[i], \
      1.5 * xi - xi**3 / 2 w l dt 3 lc rgb "black" t "hard sphere", \
-     1.5 * xi - 0.3 * xi**3 w l dt 1 lc rgb "gray" t "drop"
+     1.5 * xi - 0.3 * xi**3 w l dt 3 lc rgb "gray" t "drop"
 GP
 
-gnuplot <<GP
-$common
+fig fig8 <<GP
 $sel
 unset logscale x; set format x "%g"
-set output "$out/fig8.png"
 set multiplot layout 1,2 title "Fig. 8: displacement at {/Symbol w}_0 t = {/Symbol p}/2, h = 0.2, C = 1, E_B = 2/3 (BIM symbols not available)"
-set xlabel "{/Symbol q}"; set key inside top right
+set xlabel "{/Symbol q}"; set key inside top right vertical box opaque
 set xrange [0:pi]
 array BE[3] = ["1e0", "4e0", "1.6e1"]; array L[3] = ["1", "4", "16"]
 set ylabel "u_r {/Symbol k}_S/K"
 plot for [i=1:3] "$ref/fig8/ur.csv" u (sel("beta", BE[i], column("theta"))):"u_t" w l lw 2 lc i t "{/Symbol b} = ".L[i]
-set ylabel "u_{/Symbol q} {/Symbol k}_S/K"
+set ylabel "u_{/Symbol q} {/Symbol k}_S/K"; set key inside bottom right
 plot for [i=1:3] "$ref/fig8/utheta.csv" u (sel("beta", BE[i], column("theta"))):"u_t" w l lw 2 lc i t "{/Symbol b} = ".L[i]
 unset multiplot
 GP
-echo "figures.sh: wrote $(ls "$out"/*.png | wc -l) figures to $out"
+echo "figures.sh: wrote the 9 figures to $out, as PNG and SVG"

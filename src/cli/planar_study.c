@@ -4,9 +4,10 @@
    beside the paper's estimate (appendix seriesEstimation); and, down to b-min,
    certified, the scaled difference |dmu_sphere - dmu_planar| h/b for shear
    (beta), bending (betaB) and both (beta with EB = 1), at beta (or betaB) =
-   1/10, 1, 10 (the closed form of docs/fraction-sum.md makes every b cost the
-   same).  CSV on stdout; with --png, also a log-log plot drawn by gnuplot when
-   it is installed (docs/planar-limit.md). */
+   1/10, 1, 10 or the lists of --beta and --betaB (the closed form of
+   docs/fraction-sum.md makes every b cost the same).  CSV on stdout; with
+   --plot, also a log-log plot drawn by gnuplot in tools/figure-style.gp's
+   style (docs/planar-limit.md). */
 
 #include <math.h>
 #include <stdio.h>
@@ -44,7 +45,13 @@ _point(capmob_point_t p, const fmpq_t b, int model, const fmpq_t beta)
 
 /* The study as a PNG: term counts and the scaled sphere-plane differences
    against b, log-log.  gnuplot is optional: without it, say so and go on. */
-static const char *betas[3] = { "0.1", "1", "10" };
+#define STUDY_MAX_BETAS 6
+/* the frequencies of each model (--beta for shear and both, --betaB for
+   bending): decimals as typed, at most STUDY_MAX_BETAS */
+static const char *beta_list[2][STUDY_MAX_BETAS] = { { "0.1", "1", "10" }, { "0.1", "1", "10" } };
+static int nbetas[2] = { 3, 3 };
+#define BETAS(m) beta_list[(m) == 1]
+#define NBETAS(m) nbetas[(m) == 1]
 static const char *models[3] = { "shear", "bending", "both" };
 /* the frequency each model's beta is: bending only takes betaB */
 static const char *bnames[3] = { "{/Symbol b}", "{/Symbol b}_B", "{/Symbol b}" };
@@ -53,30 +60,30 @@ static int
 _plot(const char *png, const char *data)
 {
     FILE *g;
-    int m, j, first = 1, m0 = model_on[0] ? 0 : model_on[1] ? 3 : 6;   /* the term counts: any drawn block */
+    int m, j, first = 1, m0 = STUDY_MAX_BETAS * (model_on[0] ? 0 : model_on[1] ? 1 : 2);   /* the term counts: any drawn block */
     char msg[600];
     const char *t = out_plot_terminal(png);
     if ((g = out_plot_open(png, t != NULL && !strcmp(t, "pdfcairo") ? "12in,5in" : "1200,500", msg, sizeof(msg))) == NULL)
         return fprintf(stderr, "capmob: error: %s\n", msg), -1;
     fprintf(g, "set multiplot layout 1,2\n"
                "set logscale xy; set format x '10^{%%L}'; set format y '10^{%%L}'\n"
-               "set xrange [5e-9:0.2] reverse; set grid; set key top right\n"
+               "set xrange [5e-9:0.2] reverse; set key top right\n"
                "set xlabel 'b (h = %gb)'; set ylabel 'terms'\n"
                "set y2label 'proved bound / paper estimate'; set y2tics; set y2range [0.5:2]; unset logscale y2\n"
                "set title 'Terms the direct sum needs (absolute error b 10^{-D}); the closed form needs 1-2'\n"
-               "plot '%s' index %d using 1:2 with linespoints lc 1 title 'proved tail bound', "
-               "'' index %d using 1:3 with lines dt 2 lc 1 title 'paper estimate', "
-               "'' index %d using 1:($2/$3) axes x1y2 with linespoints lc 2 pt 6 title 'their ratio (right axis)', "
-               "8 / x axes x1y1 with lines dt 3 lc rgb 'gray' title 'slope -1 (terms prop. to 1/b)'\n",
+               "plot '%s' index %d using 1:2 with linespoints lt 1 title 'proved tail bound', "
+               "'' index %d using 1:3 with lines lt 1 dt 2 title 'paper estimate', "
+               "'' index %d using 1:($2/$3) axes x1y2 with linespoints lt 2 title 'their ratio (right axis)', "
+               "8 / x axes x1y1 with lines dt 3 lc rgb 'black' lw 1 title 'slope -1: terms ∝ 1/b'\n",
             fmpq_get_d(hob), data, m0, m0, m0);
     fprintf(g, "unset y2label; unset y2tics\n");
-    fprintf(g, "set ylabel '|dmu_{sphere} - dmu_{planar}| h/b'; set key top left font ',8'\n"
+    fprintf(g, "set ylabel '|{/Symbol D}{/Symbol m}_{sphere} - {/Symbol D}{/Symbol m}_{planar}| h/b'; set key inside bottom right maxrows 9 font ',9'\n"
                "set title 'Sphere against plane, certified (closed form)'\n plot ");
     for (m = 0; m < 3; m++)
-        for (j = 0; j < 3 && model_on[m]; j++)
+        for (j = 0; j < NBETAS(m) && model_on[m]; j++)   /* colour: the model; dash and points: beta */
             fprintf(g, "%s'%s' index %d using 1:4 with linespoints "
-                       "lc %d dt %d title '%s, %s = %s'", first ? "" : ", ", data, 3 * m + j,
-                    m + 1, j + 1, models[m], bnames[m], betas[j]), first = 0;
+                       "lt %d dt %d pt %d title '%s, %s = %s'", first ? "" : ", ", data, STUDY_MAX_BETAS * m + j,
+                    m + 1, j + 1, 4 + 2 * j, models[m], bnames[m], BETAS(m)[j]), first = 0;
     fprintf(g, "\nunset multiplot\n");
     if (out_plot_close(g, png, msg, sizeof(msg)) != 0)
         return fprintf(stderr, "capmob: error: %s\n", msg), -1;
@@ -84,29 +91,62 @@ _plot(const char *png, const char *data)
 }
 
 /* the plot's data, one block per series (model, beta) and a line per b */
-typedef char study_rows_t[9][8][96];
+typedef char study_rows_t[3 * STUDY_MAX_BETAS][8][96];
+
+/* --beta or --betaB: a comma-separated list of positive decimals, kept as
+   typed (they are the study's labels); 0, or -1 said */
+static int
+_beta_list(const char *name, int bending, char *list)
+{
+    char msg[200], *tok, *save = NULL;
+    int n = 0;
+    fmpq_t q;
+    fmpq_init(q);
+    for (tok = strtok_r(list, ",", &save); tok != NULL; tok = strtok_r(NULL, ",", &save))
+    {
+        if (n == STUDY_MAX_BETAS)
+            return fmpq_clear(q), fprintf(stderr, "capmob: error: option '--%s': at most %d values\n", name,
+                                          STUDY_MAX_BETAS), -1;
+        if (capmob_parse_rational(q, tok, msg, sizeof(msg)) != 0 || fmpq_sgn(q) <= 0)
+            return fmpq_clear(q), fprintf(stderr, "capmob: error: option '--%s': '%s' is not a number > 0 "
+                                          "(give a list: 0.1,1,10)\n", name, tok), -1;
+        beta_list[bending][n++] = tok;
+    }
+    fmpq_clear(q);
+    if (n == 0)
+        return fprintf(stderr, "capmob: error: option '--%s': an empty list\n", name), -1;
+    nbetas[bending] = n;
+    return 0;
+}
 
 /* 0: parsed; 1: --help printed; 2: error said */
 static int
 _study_args(fmpq_t bmin, slong *digits, const char **png, int argc, char **argv)
 {
-    char msg[200];
+    char msg[1200];
     int i;
     for (i = 2; i < argc; i++)
     {
         if (!strcmp(argv[i], "--help"))
         {
             printf("usage: capmob planar-study [--b-min B] [--digits D] [--h-over-b R] [--model shear|bending|both|all]\n"
-                   "                           [--plot FILE.png|.svg|.pdf]   (defaults 1e-8, 20, 2, all)\n"
+                   "                           [--beta LIST] [--betaB LIST] [--plot FILE.png|.svg|.pdf]\n"
+                   "  defaults: --b-min 1e-8 --digits 20 --h-over-b 2 --model all --beta 0.1,1,10 --betaB 0.1,1,10\n"
+                   "  (--beta: shear and both, E_B = 1; --betaB: bending only; at most 6 values each)\n"
                    "  CSV on stdout; --plot also draws the study with gnuplot (exit 1 when it cannot)\n");
             return 1;
         }
         if ((!strcmp(argv[i], "--png") || !strcmp(argv[i], "--plot")) && i + 1 < argc)
         {
             *png = argv[++i];
-            if (out_plot_terminal(*png) == NULL)
-                return fprintf(stderr, "capmob: error: %s: the plot's format comes from its extension: .png, .svg "
-                               "or .pdf\n", *png), 2;
+            if (out_plot_check(*png, msg, sizeof(msg)) != 0)
+                return fprintf(stderr, "capmob: error: option '--plot': %s\n", msg), 2;
+        }
+        else if ((!strcmp(argv[i], "--beta") || !strcmp(argv[i], "--betaB")) && i + 1 < argc)
+        {
+            if (_beta_list(argv[i] + 2, argv[i][6] == 'B', argv[i + 1]) != 0)
+                return 2;
+            i++;
         }
         else if (!strcmp(argv[i], "--b-min") && i + 1 < argc)
         {
@@ -134,13 +174,14 @@ _study_args(fmpq_t bmin, slong *digits, const char **png, int argc, char **argv)
                 return fprintf(stderr, "capmob: error: option '--digits': a whole number from 2 to 60\n"), 2;
         }
         else
-            return fprintf(stderr, "capmob: error: unknown argument '%s' (--b-min B, --digits D, --h-over-b R, --model M, --plot FILE)\n",
+            return fprintf(stderr, "capmob: error: unknown argument '%s' (--b-min B, --digits D, --h-over-b R, --model M, --beta LIST, "
+                           "--betaB LIST, --plot FILE)\n",
                            argv[i]), 2;
     }
     return 0;
 }
 
-/* one row: |self - planar| h/b at b for model m and betas[j] (a certified
+/* one row: |self - planar| h/b at b for model m and BETAS(m)[j] (a certified
    ball), after the term counts nb, ne of that b */
 static void
 _study_row(study_rows_t rows, const fmpq_t bq, slong k, int m, int j, slong nb, slong ne,
@@ -154,7 +195,7 @@ _study_row(study_rows_t rows, const fmpq_t bq, slong k, int m, int j, slong nb, 
     char msg[200], *mid, *rad;
     capmob_point_init(p); capmob_info_init(info);
     acb_init(zs); acb_init(zp); arb_init(a); fmpq_init(beta);
-    capmob_parse_rational(beta, betas[j], msg, sizeof(msg));
+    capmob_parse_rational(beta, BETAS(m)[j], msg, sizeof(msg));
     _point(p, bq, m, beta);
     if (capmob_eval(zs, info, CAPMOB_SELF, p, tol) != CAPMOB_OK
         || capmob_eval(zp, info, CAPMOB_PLANAR_SELF, p, tol) != CAPMOB_OK)
@@ -168,7 +209,7 @@ _study_row(study_rows_t rows, const fmpq_t bq, slong k, int m, int j, slong nb, 
         capmob_format_ball(&mid, &rad, a, 6);
         printf("%s,%s\n", mid, rad);
         if (plot)
-            snprintf(rows[3 * m + j][k - 1], sizeof(rows[0][0]), "%g %ld %ld %s\n",
+            snprintf(rows[STUDY_MAX_BETAS * m + j][k - 1], sizeof(rows[0][0]), "%g %ld %ld %s\n",
                      fmpq_get_d(bq), (long) nb, (long) ne, mid);
         flint_free(mid); flint_free(rad);
     }
@@ -200,11 +241,11 @@ _study_b(study_rows_t rows, slong k, const fmpq_t bmin, slong digits, int plot)
     nb = capmob_terms_bound(p, eps, 128);
     ne = capmob_terms_estimate(p, eps);
     for (m = 0; m < 3; m++)
-        for (j = 0; j < 3 && model_on[m]; j++)
+        for (j = 0; j < NBETAS(m) && model_on[m]; j++)
         {
             int exact;
             char *bs = text_format_fmpq(bq, &exact), *hs = text_format_fmpq(p->h, &exact);
-            printf("%s,%s,%ld,%ld,%s,%s,", bs, hs, (long) nb, (long) ne, models[m], betas[j]);
+            printf("%s,%s,%ld,%ld,%s,%s,", bs, hs, (long) nb, (long) ne, models[m], BETAS(m)[j]);
             flint_free(hs);
             flint_free(bs);
             if (fmpq_cmp(bq, bmin) < 0)
@@ -242,10 +283,10 @@ cmd_planar_study(int argc, char **argv)
     fmpq_clear(hob);
     if (tab != NULL)
     {
-        for (m = 0; m < 9; m++)
+        for (m = 0; m < 3 * STUDY_MAX_BETAS; m++)
         {
             for (k = 0; k < 8; k++)
-                fputs(rows[m][k], tab);
+                fputs(rows[m][k], tab);   /* a block per (model, beta), STUDY_MAX_BETAS a model */
             fputs(rows[m][0][0] == '\0' ? "nan nan nan nan\n\n\n" : "\n\n", tab);   /* a model left out: a block all the same */
         }
         fclose(tab);

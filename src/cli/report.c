@@ -9,8 +9,8 @@
    Times are medians of repeated evaluations (at least 3, or 0.3 s), compute
    only.  The direct sums are left out where they would need more than
    CAPMOB_REPORT_MAX_TERMS terms (b = 1e-6: 3e7), with the count said.
-   CSV on stdout; --png draws it log-log with gnuplot when installed
-   (docs/report.md). */
+   CSV on stdout; --plot draws it log-log with gnuplot in the figure style
+   (docs/report.md, tools/figure-style.md). */
 
 #include <math.h>
 #include <stdio.h>
@@ -92,27 +92,8 @@ _time_arb(double *sec, acb_t z, capmob_info_t info, const capmob_point_t p, slon
     return status;
 }
 
-/* the plot (png, svg or pdf by its extension); 0, or -1 said on stderr */
-static int
-_plot(const char *path, const char *data)
-{
-    FILE *g;
-    char msg[600];
-    const char *t = out_plot_terminal(path);
-    if ((g = out_plot_open(path, t != NULL && !strcmp(t, "pdfcairo") ? "10in,6.5in" : "1000,650", msg, sizeof(msg))) == NULL)
-        return fprintf(stderr, "capmob: error: %s\n", msg), -1;
-    fprintf(g, "set logscale xy; set format x '10^{%%L}'; set format y '10^{%%L}'\n"
-               "set grid; set key outside right font ',9'; set xrange [1e-110:1e-8]\n"
-               "set xlabel 'achieved relative error (arb: certified radius; mpfr, double: against arb)'\n"
-               "set ylabel 'seconds per evaluation (median, one core)'\n"
-               "set title 'self at h = 2b, beta = 1: error against run time'\n"
-               "plot for [i=0:*] '%s' index i using 2:3 with linespoints title columnheader(1)\n", data);
-    if (out_plot_close(g, path, msg, sizeof(msg)) != 0)
-        return fprintf(stderr, "capmob: error: %s\n", msg), -1;
-    return 0;
-}
-
 static const slong bden[3] = { 10, 1000, 1000000 };
+static const char *bname[3] = { "1e-1", "1e-3", "1e-6" };   /* b as the tables write it */
 static const slong digits[6] = { 10, 20, 30, 50, 70, 100 };
 static const char *mname[3] = { "auto", "direct", "fraction" };
 
@@ -126,9 +107,55 @@ typedef struct
     FILE *tab;
     int quick;
     slong b;
+    const char *bs;             /* b in decimal */
+    int bi;                     /* its index in bden */
     double est;
+    int nblocks;                /* the plot's blocks: engine (colour) and b (points) of each */
+    int blk_engine[16], blk_b[16];
 }
 report_t;
+
+/* the plot's colour of each engine and method (tools/figure-style.md) */
+enum { PLOT_ARB_DIRECT = 1, PLOT_ARB_FRACTION, PLOT_MPFR, PLOT_DOUBLE };
+
+/* a new block of the plot's data, titled and remembered for its style */
+static void
+_block(report_t *R, int engine, const char *name)
+{
+    fprintf(R->tab, "\"%s, b = %s\"\n", name, R->bs);
+    if (R->nblocks < 16)
+    {
+        R->blk_engine[R->nblocks] = engine;
+        R->blk_b[R->nblocks++] = R->bi;
+    }
+}
+
+/* the plot (png, svg or pdf by its extension): colour by engine and method,
+   point type by b (tools/figure-style.md); 0, or -1 said on stderr */
+static int
+_plot(const char *path, const char *data, const report_t *R)
+{
+    static const int bpt[3] = { 7, 5, 9 };   /* filled circle, square, diamond */
+    FILE *g;
+    char msg[1200];
+    int i;
+    const char *t = out_plot_terminal(path);
+    if ((g = out_plot_open(path, t != NULL && !strcmp(t, "pdfcairo") ? "10in,6.5in" : "1000,650", msg, sizeof(msg))) == NULL)
+        return fprintf(stderr, "capmob: error: %s\n", msg), -1;
+    fprintf(g, "set logscale xy; set format x '10^{%%L}'; set format y '10^{%%L}'\n"
+               "set key inside bottom left font ',9'; set xrange [1e-110:1e-8]\n"
+               "set xlabel 'achieved relative error (arb: certified radius; mpfr, double: against arb)'\n"
+               "set ylabel 'seconds per evaluation (median, one core)'\n"
+               "set title 'self at h = 2b, {/Symbol b} = 1: error against run time (colour: engine; points: b)'\n"
+               "plot ");
+    for (i = 0; i < R->nblocks; i++)
+        fprintf(g, "%s'%s' index %d using 2:3 with linespoints lt %d pt %d ps 1.2 title columnheader(1)",
+                i ? ", " : "", data, i, R->blk_engine[i], bpt[R->blk_b[i]]);
+    fprintf(g, "\n");
+    if (out_plot_close(g, path, msg, sizeof(msg)) != 0)
+        return fprintf(stderr, "capmob: error: %s\n", msg), -1;
+    return 0;
+}
 
 /* arb with one method at each number of digits */
 static void
@@ -140,7 +167,7 @@ _report_arb(report_t *R, int m)
         double sec, err;
         if (m == CAPMOB_METHOD_DIRECT && R->est * digits[k] / 30 > REPORT_MAX_TERMS)
         {
-            printf("arb,direct,1/%ld,%ld,,,%.0f,,not run: about %.2g terms\n", (long) R->b,
+            printf("arb,direct,%s,%ld,,,%.0f,,not run: about %.2g terms\n", R->bs,
                    (long) digits[k], R->est * digits[k] / 30, R->est * digits[k] / 30);
             continue;
         }
@@ -148,14 +175,15 @@ _report_arb(report_t *R, int m)
             continue;
         if (_time_arb(&sec, R->z, R->info, R->p, digits[k], m, R->quick) != CAPMOB_OK)
         {
-            printf("arb,%s,1/%ld,%ld,,,,,failed: %s\n", mname[m], (long) R->b, (long) digits[k], R->info->reason);
+            printf("arb,%s,%s,%ld,,,,,failed: %s\n", mname[m], R->bs, (long) digits[k], R->info->reason);
             continue;
         }
         err = _rel_error(R->z, NULL);
-        printf("arb,%s,1/%ld,%ld,%.3e,%.2e,%ld,%ld,certified\n", mname[m], (long) R->b,
+        printf("arb,%s,%s,%ld,%.3e,%.2e,%ld,%ld,certified\n", mname[m], R->bs,
                (long) digits[k], sec, err, (long) R->info->terms, (long) R->info->prec);
         if (R->tab != NULL && rows++ == 0)    /* gnuplot stops at an empty block */
-            fprintf(R->tab, "\"arb %s, b = 1/%ld\"\n", mname[m], (long) R->b);
+            _block(R, m == CAPMOB_METHOD_DIRECT ? PLOT_ARB_DIRECT : PLOT_ARB_FRACTION,
+                   m == CAPMOB_METHOD_DIRECT ? "arb direct" : "arb fraction");
         if (R->tab != NULL)
             fprintf(R->tab, "%ld %.3e %.3e\n", (long) digits[k], err, sec);
         fflush(stdout);
@@ -171,11 +199,11 @@ _report_mpfr(report_t *R)
     int k;
     if (R->est > REPORT_MAX_TERMS)
     {
-        printf("mpfr,direct,1/%ld,,,,%.0f,,not run: about %.2g terms\n", (long) R->b, R->est, R->est);
+        printf("mpfr,direct,%s,,,,%.0f,,not run: about %.2g terms\n", R->bs, R->est, R->est);
         return;
     }
     if (R->tab != NULL)
-        fprintf(R->tab, "\"mpfr, b = 1/%ld\"\n", (long) R->b);
+        _block(R, PLOT_MPFR, "mpfr direct");
     for (k = 0; k < 6; k++)
     {
         double t[16], rad, err, t0;
@@ -192,7 +220,7 @@ _report_mpfr(report_t *R)
         }
         qsort(t, reps, sizeof(double), _cmpd);
         err = _rel_error(R->z, R->ref);
-        printf("mpfr,direct,1/%ld,%ld,%.3e,%.2e,%ld,%ld,error against arb\n", (long) R->b,
+        printf("mpfr,direct,%s,%ld,%.3e,%.2e,%ld,%ld,error against arb\n", R->bs,
                (long) digits[k], t[reps / 2], err, terms, bits);
         if (R->tab != NULL)
             fprintf(R->tab, "%ld %.3e %.3e\n", (long) digits[k], err > 0 ? err : 1e-300, t[reps / 2]);
@@ -220,11 +248,14 @@ _report_double(report_t *R)
     arf_set_d(arb_midref(acb_realref(R->z)), v.re);
     arf_set_d(arb_midref(acb_imagref(R->z)), v.im);
     err = _rel_error(R->z, R->ref);
-    printf("double,auto,1/%ld,16,%.3e,%.2e,%ld,53,error against arb%s\n", (long) R->b, sec, err, v.terms,
+    printf("double,auto,%s,16,%.3e,%.2e,%ld,53,error against arb%s\n", R->bs, sec, err, v.terms,
            v.status == CAPMOB_OK && v.err <= 1e-13 * hypot(v.re, v.im) ? ""
            : " (its own estimate is above 1e-13: eval --engine double refuses)");
     if (R->tab != NULL)
-        fprintf(R->tab, "\"double, b = 1/%ld\"\n16 %.3e %.3e\n\n\n", (long) R->b, err > 0 ? err : 1e-17, sec);
+    {
+        _block(R, PLOT_DOUBLE, "double");
+        fprintf(R->tab, "16 %.3e %.3e\n\n\n", err > 0 ? err : 1e-17, sec);
+    }
 }
 
 /* 0: parsed; 1: --help printed; 2: bad usage printed */
@@ -254,17 +285,17 @@ int
 cmd_report(int argc, char **argv)
 {
     const char *png = NULL;
-    char tmpname[] = "/tmp/capmob-report-XXXXXX";
+    char tmpname[] = "/tmp/capmob-report-XXXXXX", msg[1200];
     report_t R;
     int i, r, status = 0;
 
     R.quick = 0;
     R.tab = NULL;
+    R.nblocks = 0;
     if ((r = _report_args(&R.quick, &png, argc, argv)) != 0)
         return r == 1 ? 0 : 2;
-    if (png != NULL && out_plot_terminal(png) == NULL)
-        return fprintf(stderr, "capmob: error: %s: the plot's format comes from its extension: .png, .svg or .pdf\n",
-                       png), 2;
+    if (png != NULL && out_plot_check(png, msg, sizeof(msg)) != 0)
+        return fprintf(stderr, "capmob: error: option '--plot': %s\n", msg), 2;
     if (png != NULL && (R.tab = out_temp_file(tmpname)) == NULL)
         return 1;
     capmob_point_init(R.p); capmob_info_init(R.info);
@@ -274,13 +305,15 @@ cmd_report(int argc, char **argv)
     {
         capmob_tol_t tol;
         R.b = bden[i];
+        R.bs = bname[i];
+        R.bi = i;
         R.est = log(10.0) * 30 / (2 * log1p(2.0 / bden[i]));
         _point(R.p, bden[i]);
         capmob_tol_init(tol);
         capmob_tol_set_digits(tol, 120);
         if (capmob_eval(R.ref, R.info, CAPMOB_SELF, R.p, tol) != CAPMOB_OK)
         {
-            fprintf(stderr, "capmob: report: no reference at b = 1/%ld: %s\n", (long) bden[i], R.info->reason);
+            fprintf(stderr, "capmob: report: no reference at b = %s: %s\n", bname[i], R.info->reason);
             status = 1;
         }
         capmob_tol_clear(tol);
@@ -292,7 +325,7 @@ cmd_report(int argc, char **argv)
     if (R.tab != NULL)
     {
         fclose(R.tab);
-        if (_plot(png, tmpname) != 0)
+        if (_plot(png, tmpname, &R) != 0)
             status = 1;
         remove(tmpname);
     }

@@ -17,6 +17,7 @@
 #include <nettle/sha2.h>
 #include "io/alloc.h"
 #include "io/output.h"
+#include "style.h"            /* tools/figure-style.gp, made by CMake */
 
 void
 out_sha256_hex(char hex[65], const void *data, size_t len)
@@ -126,28 +127,6 @@ out_mkdir(const char *dir, char *msg, size_t msglen)
     return 0;
 }
 
-FILE *
-out_gnuplot_open(void)
-{
-    FILE *g;
-    if (system("command -v gnuplot >/dev/null 2>&1") != 0)
-    {
-        fprintf(stderr, "capmob: gnuplot is not installed: no PNG written (the table is complete)\n");
-        return NULL;
-    }
-    g = popen("gnuplot", "w");
-    if (g == NULL)
-        fprintf(stderr, "capmob: cannot start gnuplot: no PNG written (the table is complete)\n");
-    return g;
-}
-
-void
-out_gnuplot_close(FILE *g, const char *png)
-{
-    if (pclose(g) != 0)
-        fprintf(stderr, "capmob: gnuplot failed: %s may be incomplete\n", png);
-}
-
 const char *
 out_plot_terminal(const char *path)
 {
@@ -163,19 +142,43 @@ out_plot_terminal(const char *path)
     return NULL;
 }
 
+int
+out_plot_check(const char *path, char *msg, size_t msglen)
+{
+    int fd;
+    struct stat st;
+    if (out_plot_terminal(path) == NULL)
+        return snprintf(msg, msglen, "%s: the plot's format comes from its extension: .png, .svg or .pdf", path), -1;
+    if (strpbrk(path, "'\n\\") != NULL)   /* gnuplot reads the name between single quotes */
+        return snprintf(msg, msglen, "%s: a plot's file name may not hold a quote, a backslash or a newline", path), -1;
+    if (system("command -v gnuplot >/dev/null 2>&1") != 0)
+        return snprintf(msg, msglen, "%s: gnuplot is not installed (apt-get install gnuplot-nox): no plot", path), -1;
+    /* create it (and remove it again) or open the one there, without truncating */
+    if ((fd = open(path, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW, 0644)) >= 0)
+        return close(fd), unlink(path), 0;
+    if (errno == EEXIST && (fd = open(path, O_WRONLY | O_NOFOLLOW)) >= 0)
+    {
+        int reg = fstat(fd, &st) == 0 && S_ISREG(st.st_mode);
+        close(fd);
+        if (reg)
+            return 0;
+        errno = EINVAL;
+    }
+    return snprintf(msg, msglen, "%s: cannot write the plot here (%s)", path,
+                    errno == EINVAL ? "not a regular file" : strerror(errno)), -1;
+}
+
 FILE *
 out_plot_open(const char *path, const char *size, char *msg, size_t msglen)
 {
     const char *term = out_plot_terminal(path);
     FILE *g;
-    if (term == NULL)
-        return snprintf(msg, msglen, "%s: the plot's format comes from its extension: .png, .svg or .pdf", path), NULL;
-    if (system("command -v gnuplot >/dev/null 2>&1") != 0)
-        return snprintf(msg, msglen, "%s: gnuplot is not installed (apt-get install gnuplot-nox): no plot", path), NULL;
+    if (out_plot_check(path, msg, msglen) != 0)
+        return NULL;
     if ((g = popen("gnuplot", "w")) == NULL)
         return snprintf(msg, msglen, "%s: cannot start gnuplot", path), NULL;
     /* the fonts of the cairo terminals; svg takes its size in pixels too */
-    fprintf(g, "set terminal %s size %s font 'sans,10'\nset output '%s'\n", term, size, path);
+    fprintf(g, "set terminal %s size %s font 'sans,10'\nset output '%s'\n%s", term, size, path, capmob_figure_style);
     return g;
 }
 

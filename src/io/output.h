@@ -46,21 +46,21 @@ int out_dir_write(out_dir_t *d, const char *name, const void *data, size_t len, 
 int out_dir_commit(out_dir_t *d, char *msg, size_t msglen);
 void out_dir_abort(out_dir_t *d);
 
-/* A pipe to gnuplot (an optional dependency), or NULL after saying on stderr
-   that no PNG is written; close it with out_gnuplot_close, which reports a
-   failed plot of png. */
 #include <stdio.h>
-FILE *out_gnuplot_open(void);
 /* A temporary file from a mkstemp template (rewritten in place), open for
    writing; NULL after a message on stderr. */
 FILE *out_temp_file(char *name_template);
-void out_gnuplot_close(FILE *g, const char *png);
 /* gnuplot's terminal for a plot file by its extension (.png: pngcairo,
    .svg: svg, .pdf: pdfcairo), or NULL */
 const char *out_plot_terminal(const char *path);
+/* can a plot be written to path: a known extension, gnuplot installed, a
+   name gnuplot can take, and the file creatable (or there and writable)?
+   0, or -1 with the reason.  Run before computing, so a bad path costs nothing. */
+int out_plot_check(const char *path, char *msg, size_t msglen);
 /* gnuplot writing to path in the format of its extension, at size
    ("1000,650" in pixels; pdf takes it in inches: give "10in,6.5in"), or
-   NULL with the reason (an unknown extension, no gnuplot) */
+   NULL with the reason (out_plot_check's); the figure style
+   (tools/figure-style.gp) is set */
 FILE *out_plot_open(const char *path, const char *size, char *msg, size_t msglen);
 /* closes the plot: 0, or -1 when gnuplot failed or wrote nothing */
 int out_plot_close(FILE *g, const char *path, char *msg, size_t msglen);

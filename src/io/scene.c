@@ -420,6 +420,32 @@ _line_of(const char *t, size_t off)
     return line;
 }
 
+/* the first line that opens a section header and never closes it, or 0:
+   inih would skip it silently and blame the next key on an empty section */
+static int
+_unclosed_section(const char *t)
+{
+    int line = 1;
+    while (*t != '\0')
+    {
+        const char *p = t;
+        while (*p == ' ' || *p == '\t')
+            p++;
+        if (*p == '[')
+        {
+            while (*p != '\0' && *p != '\n' && *p != ']')
+                p++;
+            if (*p != ']')
+                return line;
+        }
+        while (*t != '\0' && *t != '\n')
+            t++;
+        if (*t == '\n')
+            t++, line++;
+    }
+    return 0;
+}
+
 static int _uses(int quantity, const char *key);
 static int _grid_for(const scene_grid_t *g, int quantity);
 
@@ -513,6 +539,8 @@ scene_read_text(scene_t *s, const char *label, const char *text, size_t size, ch
     if ((i = _utf8_bad(s->text, size)) < size)
         return snprintf(msg, len, "%s:%d: not UTF-8 (byte %zu, 0x%02x): a scene is UTF-8 text, which the "
                         "manifest keeps as JSON", path, _line_of(s->text, i), i, (unsigned char) s->text[i]), -1;
+    if ((r = _unclosed_section(s->text)) > 0)
+        return snprintf(msg, len, "%s:%d: section header without its closing ']'", path, r), -1;
     memset(&c, 0, sizeof(c));
     c.s = s;
     c.text = s->text;

@@ -18,6 +18,8 @@ _capmob()
         --method) COMPREPLY=($(compgen -W "auto direct fraction" -- "$cur")); return ;;
         --format) COMPREPLY=($(compgen -W "text json junit" -- "$cur")); return ;;
         --match-inputs) COMPREPLY=($(compgen -W "exact double" -- "$cur")); return ;;
+        --model) COMPREPLY=($(compgen -W "shear bending both all" -- "$cur")); return ;;
+        --plot) COMPREPLY=($(compgen -f -- "$cur")); return ;;
         -o|--output) COMPREPLY=($(compgen -d -- "$cur")); return ;;
     esac
     case $cmd in
@@ -36,6 +38,8 @@ _capmob()
         check) COMPREPLY=($(compgen -W "--every --jobs --engine --method --help" -- "$cur")); COMPREPLY+=($(compgen -d -- "$cur")) ;;
         verify) COMPREPLY=($(compgen -W "--rel-tol --abs-tol --max-ulps --match-inputs --subset --declined-ok --declined-max --estimates --allow-uncertified --format -o --output --help" -- "$cur"))
                 [ "${cur#-}" = "$cur" ] && COMPREPLY+=($(compgen -f -X '!*.csv' -- "$cur")) ;;
+        planar-study) COMPREPLY=($(compgen -W "--b-min --digits --h-over-b --model --beta --betaB --plot --help" -- "$cur")) ;;
+        report) COMPREPLY=($(compgen -W "--quick --plot --help" -- "$cur")) ;;
         *) COMPREPLY=($(compgen -W "--help" -- "$cur")) ;;
     esac
 }
