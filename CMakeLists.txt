@@ -146,14 +146,9 @@ set_target_properties(capmob_shared PROPERTIES OUTPUT_NAME capmob EXPORT_NAME ca
 
 # the figure style (tools/figure-style.gp), built into the tool as one C
 # string so capmob's plots and tools/figures.sh look alike
-file(READ ${CMAKE_SOURCE_DIR}/tools/figure-style.gp CAPMOB_STYLE)
-string(REPLACE "\\" "\\\\" CAPMOB_STYLE "${CAPMOB_STYLE}")
-string(REPLACE "\"" "\\\"" CAPMOB_STYLE "${CAPMOB_STYLE}")
-string(REPLACE "\n" "\\n\"\n\"" CAPMOB_STYLE "${CAPMOB_STYLE}")
-file(WRITE ${CMAKE_BINARY_DIR}/include/style.h.tmp
-     "/* made by CMakeLists.txt from tools/figure-style.gp: do not edit */\n"
-     "static const char capmob_figure_style[] =\n\"${CAPMOB_STYLE}\";\n")
-configure_file(${CMAKE_BINARY_DIR}/include/style.h.tmp ${CMAKE_BINARY_DIR}/include/style.h COPYONLY)
+set(IN ${CMAKE_SOURCE_DIR}/tools/figure-style.gp)
+set(OUT ${CMAKE_BINARY_DIR}/include/style.h)
+include(cmake/embed-style.cmake)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS tools/figure-style.gp)
 
 set(CAPMOB_IO  src/io/alloc.c src/io/ball.c src/io/manifest.c src/io/csv.c src/io/scene.c src/io/output.c)

@@ -20,13 +20,15 @@ flint3=0
 sed -e "s/@PROJECT_VERSION_MAJOR@/${ver%%.*}/" -e "s/@PROJECT_VERSION_MINOR@/$(echo "$ver" | cut -d. -f2)/" \
     -e "s/@PROJECT_VERSION_PATCH@/${ver##*.}/" -e "s/@PROJECT_VERSION@/$ver/" -e "s/@CAPMOB_FLINT3@/$flint3/" \
     "$src/include/capmob_config.h.in" >"$w/capmob_config.h"
+# style.h (the figure style), as CMake writes it
+cmake -DIN="$src/tools/figure-style.gp" -DOUT="$w/style.h" -P "$src/cmake/embed-style.cmake"
 inc="-I$src/include -I$w -I$src/src -I/usr/include/flint"
 # quadmath.h (the double engine) lives in GCC's own include directory: after clang's
 gccinc=$(gcc -print-file-name=include 2>/dev/null || true)
 [ -n "$gccinc" ] && inc="$inc -idirafter $gccinc"
 gcclib=$(dirname "$(gcc -print-file-name=libquadmath.so 2>/dev/null)" 2>/dev/null || true)
 # the library and the io module (the targets call the scene and argument parsers)
-libsrc=$(ls "$src"/src/{core,modes,series,planar,eval,mpfr,double,text,io}/*.c)
+libsrc=$(ls "$src"/src/{core,modes,series,planar,time,eval,mpfr,double,text,io}/*.c)
 libs="-lflint-arb -lflint -lmpc -lmpfr -lgmp -linih -ljson-c -lnettle -lpthread -lquadmath -lm"
 [ -e /usr/include/flint/arb.h ] && libs="-lflint -lmpc -lmpfr -lgmp -linih -ljson-c -lnettle -lpthread -lquadmath -lm"
 pass=0 fail=0
