@@ -100,6 +100,7 @@ set(CAPMOB_MODES  src/modes/mode_solve.c src/modes/lamb.c src/modes/pair.c src/m
 set(CAPMOB_SERIES src/series/tables.c src/series/table_poly.c src/series/self_term.c src/series/term.c
                   src/series/tail.c src/series/sum.c src/series/fraction.c)
 set(CAPMOB_PLANAR src/planar/planar.c)
+set(CAPMOB_TIME   src/time/poly.c src/time/mode.c src/time/tail.c src/time/eval.c)
 set(CAPMOB_EVAL   src/eval/eval.c src/eval/peaks.c src/eval/term_count.c)
 set(CAPMOB_MPFR   src/mpfr/engine.c)
 set(CAPMOB_DOUBLE src/double/engine.c src/double/em.c src/double/planar_tail.c
@@ -111,7 +112,7 @@ configure_file(include/capmob_config.h.in ${CMAKE_BINARY_DIR}/include/capmob_con
 # The library's objects once (position independent), as a static library
 # (the tool and the tests, which also call internal functions) and a shared
 # one (installed as libcapmob.so beside libcapmob.a).
-add_library(capmob_objects OBJECT ${CAPMOB_CORE} ${CAPMOB_MODES} ${CAPMOB_SERIES} ${CAPMOB_PLANAR}
+add_library(capmob_objects OBJECT ${CAPMOB_CORE} ${CAPMOB_MODES} ${CAPMOB_SERIES} ${CAPMOB_PLANAR} ${CAPMOB_TIME}
             ${CAPMOB_EVAL} ${CAPMOB_MPFR} ${CAPMOB_DOUBLE} ${CAPMOB_TEXT})
 set_target_properties(capmob_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # the closed-form tail's complex products and transforms see finite values only

@@ -322,6 +322,57 @@ int capmob_eval_deformation(acb_t ur, acb_t ut, capmob_info_t info, const capmob
 /* True when the radii of res meet the tolerance (as in capmob eval). */
 int capmob_tol_met(const acb_t res, const capmob_tol_t tol, slong prec);
 
+/* ---------------------------------------------------------- time domain --
+   The response in time (docs/time-domain.md).  Time is reduced, tau = t/T,
+   T = 6 B eta h~/kappaS for a membrane with shear (beta = omega T) and
+   T = 32 eta h~^3/kappaB for bending only (betaB^3 = omega T); s is the
+   Laplace variable dual to tau, alpha = 4Bh/s and alphaB = 6 B E_B h^3/s
+   (shear and bending) or 32 h^3/s (bending only). */
+enum {
+    CAPMOB_TIME_KERNEL = 0,     /* the memory kernel: the inverse Laplace transform of dmu(s)/mu0 */
+    CAPMOB_TIME_STEP,           /* dmu_step(tau): V = mu0 F (1 + dmu_step) for a force switched on at 0 */
+    CAPMOB_TIME_MSD,            /* MSD/(2 D0 t) = 1 + (1/tau) int_0^tau dmu_step */
+    CAPMOB_TIME_MSD_EXPONENT,   /* d log MSD / d log tau */
+    CAPMOB_TIME_NUM
+};
+/* "self-kernel", "self-step", "self-msd", "self-msd-exponent"; -1 when unknown */
+int capmob_time_quantity_from_name(const char *name);
+const char *capmob_time_quantity_name(int what);
+
+enum { CAPMOB_MODEL_SHEAR = 0, CAPMOB_MODEL_BENDING, CAPMOB_MODEL_BOTH };
+
+typedef struct
+{
+    fmpq_t b, h, C, EB, tau;    /* EB: for CAPMOB_MODEL_BOTH */
+    int model, tau_inf;         /* tau_inf: the limit tau -> infinity */
+}
+capmob_time_point_struct;
+typedef capmob_time_point_struct capmob_time_point_t[1];
+
+void capmob_time_point_init(capmob_time_point_t p);   /* b = 1/10, h = 1/5, C = 1, shear, tau = 1 */
+void capmob_time_point_clear(capmob_time_point_t p);
+/* CAPMOB_OK, or CAPMOB_ERR_INPUT with the key at fault in msg */
+int capmob_time_point_check(const capmob_time_point_t p, char *msg, size_t msglen);
+
+/* Adaptive, certified: res meets max(abs_tol, rel_tol |res|), or an error
+   status with info->reason (res then a valid, wider enclosure). */
+int capmob_time_eval(arb_t res, capmob_info_t info, int what, const capmob_time_point_t p,
+                     const capmob_tol_t tol);
+
+/* The same quantities for the planar membrane at the same distance (the limit
+   b -> 0 at fixed h/b), in closed form; shear only (CAPMOB_ERR_INPUT for a
+   membrane that bends). */
+int capmob_time_planar(arb_t res, capmob_info_t info, int what, const capmob_time_point_t p,
+                       const capmob_tol_t tol);
+
+/* The spectrum of mode n >= 1 of dmu(s)/mu0: its poles s_k (the relaxation
+   rates are -s_k) and the residues of dmu(s)/mu0 there, so that the kernel is
+   sum over n and k of residue e^{s_k tau}.  *npoles is 0, 1 or 2.  Returns
+   CAPMOB_OK when every pole is proved to have a negative real part, and
+   *real = 1 when they are proved real. */
+int capmob_time_spectrum(acb_ptr poles, acb_ptr residues, slong *npoles, int *real, slong n,
+                         const capmob_time_point_t p, slong prec);
+
 /* ----------------------------------------------------------------- input --
    Exact decimal ("0.1", "-1.5e-3") or rational ("2/3") to fmpq.  Returns 0 on
    success, or -1 with a message.  NaN and infinities are refused here. */

@@ -15,6 +15,7 @@ capmob_test(t-tail-table)
 capmob_test(t-term-range)
 capmob_test(t-table-exact)
 capmob_test(t-text)
+capmob_test(t-time)
 # The same test with the term code compiled to trap on any signed overflow
 # (-fsanitize=signed-integer-overflow, trap on error: no runtime library, so
 # this runs in the Release suite too): a wrapped product of n is a crash here,

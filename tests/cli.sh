@@ -223,5 +223,36 @@ refuse "method direct" eval self b=1e-7 h=3e-6 alpha=-1/100003 --rel-tol 1e-2
     && [ "$(tail -1 "$out" | cut -d, -f1 | tr -d -- '-.' | sed 's/e.*//' | wc -c)" -ge 400 ] && ok \
     || bad "--rel-tol 1e-400: $(cat "$err")"
 
+# the time domain (docs/time-domain.md): the step response ends at the zero
+# frequency, which eval computes by the other route (alpha = inf, alphaB =
+# inf): the same correctly rounded doubles; exact ends; bad keys named
+dcol() { tail -1 "$out" | cut -d, -f9; }
+"$capmob" eval self-step $base tau=inf >"$out" 2>"$err" && s1=$(dcol) \
+    && "$capmob" eval self $base alpha=inf >"$out" 2>"$err" && [ "$(dcol)" = "$s1" ] && ok \
+    || bad "self-step at tau=inf is not the hard sphere: $s1 against $(dcol) $(cat "$err")"
+"$capmob" eval self-step $base model=bending tau=inf --digits 25 >"$out" 2>"$err" && s1=$(dcol) \
+    && "$capmob" eval self $base alphaB=inf --digits 25 >"$out" 2>"$err" && [ "$(dcol)" = "$s1" ] && ok \
+    || bad "bending self-step at tau=inf is not the bending limit: $s1 against $(dcol) $(cat "$err")"
+"$capmob" eval self-msd $base EB=2/3 tau=0 >"$out" 2>"$err" && [ "$(tail -1 "$out" | cut -d, -f2-4,9)" = "0,0,0,1" ] \
+    && head -1 "$out" | grep -q ",certified,method$" && ok || bad "self-msd at tau=0: $(cat "$out" "$err")"
+"$capmob" eval self-kernel $base tau=inf >"$out" 2>"$err" && [ "$(tail -1 "$out" | cut -d, -f2,9)" = "0,0" ] && ok \
+    || bad "self-kernel at tau=inf: $(cat "$out" "$err")"
+refuse "'tau': the time must be >= 0" eval self-step $base tau=-1
+refuse "self-step needs keys b, h and tau" eval self-step $base
+refuse "key 'beta' is not used by self-msd" eval self-msd $base tau=1 beta=1
+refuse "did you mean 'tau'" eval self-step $base tua=1
+refuse "model=both needs EB" eval self-step $base tau=1 model=both
+refuse "key 'model': 'elastic' is not shear, bending or both" eval self-step $base tau=1 model=elastic
+refuse "the time domain has the arb engine only" eval self-step $base tau=1 --engine mpfr
+refuse "more than 1000 modes (max_terms)" eval self-step b=1e-4 h=2e-4 tau=1 --max-terms 1000
+# the planar membrane's step ends at -(3/16) b/h; the spectrum's rates are
+# positive and its poles proved real (the last column)
+"$capmob" eval planar-step $base tau=inf --digits 20 >"$out" 2>"$err" && [ "$(tail -1 "$out" | cut -d, -f9)" = "-0.09375" ] && ok \
+    || bad "planar-step at tau=inf: $(cat "$out" "$err")"
+refuse "available for shear only" eval planar-step $base tau=1 model=bending
+"$capmob" eval self-spectrum $base EB=2/3 --modes 5 >"$out" 2>"$err" && [ "$(wc -l <"$out")" -eq 10 ] \
+    && awk -F, 'NR > 1 && ($3 <= 0 || $11 != 1) { exit 1 }' "$out" && ok || bad "self-spectrum: $(cat "$out" "$err")"
+refuse "key 'tau' is not used by self-spectrum" eval self-spectrum $base tau=1
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

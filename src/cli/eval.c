@@ -29,12 +29,150 @@ _eval_usage(FILE *f)
         "  keys      b, h (0 < b < h), C (default 1), theta and phase (radians, or pi/2, 3*pi/4 ...),\n"
         "            beta (shear, reduced frequency) or alpha (re,im or inf),\n"
         "            EB (with beta: bending too), betaB or alphaB (re,im or inf)\n"
+        "  In time (docs/time-domain.md; tau = t/T, the arb engine):\n"
+        "            self-kernel  the memory kernel, inverse Laplace transform of dmu(s)/mu0\n"
+        "            self-step    dmu_step(tau): V = mu0 F (1 + dmu_step) for a force switched on at tau = 0\n"
+        "            self-msd     MSD/(2 D0 t) of a Brownian particle (1 at tau = 0)\n"
+        "            self-msd-exponent  d log MSD / d log tau\n"
+        "            self-spectrum  per mode 1..K (--modes K, default 10): relaxation rates and residues\n"
+        "            planar-kernel, planar-step, planar-msd, planar-msd-exponent: the planar membrane's\n"
+        "                         (shear only; closed forms)\n"
+        "            keys b, h, C (default 1), EB (shear and bending) or model=bending, tau (>= 0 or inf)\n"
         "  Numbers are exact decimals (0.1 = 1/10) or rationals (2/3).\n"
         "  --method  how self, ur, utheta are summed: direct (the series, proved tail bound), fraction\n"
         "            (a few terms, the rest in closed form; cost independent of 1/(1-xi)),\n"
         "            auto (default: fraction past %d direct terms for self; ur, utheta: docs/fraction-sum.md)\n"
         "  Prints one CSV header row and one row; exit 0 only when the tolerance is met.\n",
         CAPMOB_FRACTION_THRESHOLD);
+}
+
+/* ",mid,rad" of a ball to f */
+static void
+_put_ball(FILE *f, const arb_t x, slong digits)
+{
+    char *m, *r;
+    capmob_format_ball(&m, &r, x, digits);
+    fprintf(f, ",%s,%s", m, r);
+    flint_free(m);
+    flint_free(r);
+}
+
+/* the relaxation spectrum: modes 1..K, one row per pole (docs/time-domain.md) */
+static int
+_spectrum(const capmob_time_point_t p, slong modes, const text_opts_t *o)
+{
+    acb_struct pole[2], res[2];
+    arb_t rate;
+    slong n, np, prec = (slong) (o->digits * 3.33) + 64;
+    int k, real, st, ret = 0;
+    acb_init(pole); acb_init(pole + 1); acb_init(res); acb_init(res + 1); arb_init(rate);
+    printf("n,k,rate,rate_rad,rate_im,rate_im_rad,residue,residue_rad,residue_im,residue_im_rad,real\n");
+    for (n = 1; n <= modes && ret == 0; n++)
+    {
+        st = capmob_time_spectrum(pole, res, &np, &real, n, p, prec);
+        if (st != CAPMOB_OK)
+        {
+            fprintf(stderr, "capmob: mode %ld has a pole with a real part >= 0: no decaying response\n", (long) n);
+            ret = 1;
+        }
+        for (k = 0; k < np; k++)
+        {
+            printf("%ld,%d", (long) n, k + 1);
+            arb_neg(rate, acb_realref(pole + k));          /* rate = -pole */
+            _put_ball(stdout, rate, o->digits + 3);
+            arb_neg(rate, acb_imagref(pole + k));
+            _put_ball(stdout, rate, o->digits + 3);
+            _put_ball(stdout, acb_realref(res + k), o->digits + 3);
+            _put_ball(stdout, acb_imagref(res + k), o->digits + 3);
+            printf(",%d\n", real);
+        }
+    }
+    acb_clear(pole); acb_clear(pole + 1); acb_clear(res); acb_clear(res + 1); arb_clear(rate);
+    return ret;
+}
+
+/* a time-domain quantity: the same options, keys and row (docs/time-domain.md) */
+static int
+_eval_time(int what, int argc, char **argv)
+{
+    text_kv_t kv;
+    text_opts_t o;
+    capmob_time_point_t p;
+    text_row_t row;
+    char msg[320];
+    int i, ret = 2;
+    long modes = 10;
+    memset(&kv, 0, sizeof(kv));
+    text_opts_init(&o);
+    capmob_time_point_init(p);
+    for (i = 3; i < argc; i++)
+    {
+        int r;
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))
+        {
+            _eval_usage(stdout);
+            ret = 0;
+            goto done;
+        }
+        if (what < 0 && !strcmp(argv[i], "--modes") && i + 1 < argc)
+        {
+            char *end;
+            modes = strtol(argv[++i], &end, 10);
+            if (*end != '\0' || modes < 1 || modes > 100000)
+            {
+                snprintf(msg, sizeof(msg), "option '--modes': a whole number from 1 to 100000");
+                goto error;
+            }
+            continue;
+        }
+        r = text_opts_parse_argv(&o, argc, argv, &i, msg, sizeof(msg));
+        if (r < 0 || (r == 1 && text_kv_add(&kv, argv[i], msg, sizeof(msg)) != 0))
+            goto error;
+    }
+    if (what < 0)
+    {
+        /* the spectrum has no tau: a stand-in value passes the point check */
+        char tau[] = "tau=1";
+        if (text_kv_get(&kv, "tau") != NULL)
+        {
+            snprintf(msg, sizeof(msg), "key 'tau' is not used by self-spectrum (its keys: b, h, C, EB, model)");
+            goto error;
+        }
+        if (text_kv_add(&kv, tau, msg, sizeof(msg)) != 0)
+            goto error;
+    }
+    if (text_time_point_from_kv(p, &kv, argv[2], msg, sizeof(msg)) != 0)
+        goto error;
+    if (o.engine != CAPMOB_ENGINE_ARB)
+    {
+        snprintf(msg, sizeof(msg), "option '--engine': the time domain has the arb engine only");
+        goto error;
+    }
+    if (what < 0)
+    {
+        ret = _spectrum(p, modes, &o);
+        goto done;
+    }
+    if (text_eval_time(&row, what, p, &o) == CAPMOB_OK)
+    {
+        printf("%s\n", text_row_header(TEXT_TIME_BASE + what, 0));
+        text_row_print(stdout, &row);
+        ret = 0;
+    }
+    else
+    {
+        fprintf(stderr, "capmob: tolerance not met: %s (best radius %s; %ld modes, %ld bits)\n",
+                row.reason, row.re_rad, (long) row.terms, (long) row.prec);
+        ret = 1;
+    }
+    text_row_clear(&row);
+    goto done;
+error:
+    fprintf(stderr, "capmob: error: %s\n", msg);
+done:
+    capmob_time_point_clear(p);
+    text_opts_clear(&o);
+    return ret;
 }
 
 int
@@ -51,6 +189,18 @@ cmd_eval(int argc, char **argv)
     {
         _eval_usage(argc < 3 ? stderr : stdout);
         return argc < 3 ? 2 : 0;
+    }
+    if (capmob_time_quantity_from_name(argv[2]) >= 0)
+        return _eval_time(capmob_time_quantity_from_name(argv[2]), argc, argv);
+    if (!strcmp(argv[2], "self-spectrum"))
+        return _eval_time(-1, argc, argv);
+    if (!strncmp(argv[2], "planar-", 7) && strcmp(argv[2], "planar-self") != 0)
+    {
+        /* planar-kernel, planar-step, planar-msd, planar-msd-exponent */
+        char name[64];
+        snprintf(name, sizeof(name), "self-%s", argv[2] + 7);
+        if (capmob_time_quantity_from_name(name) >= 0)
+            return _eval_time(TEXT_TIME_PLANAR + capmob_time_quantity_from_name(name), argc, argv);
     }
     memset(&kv, 0, sizeof(kv));
     text_opts_init(&o);

@@ -14,7 +14,7 @@
 
 static const char *known_keys[] = {
     "b", "h", "C", "alpha", "beta", "alphaB", "EB", "betaB", "theta", "phase",
-    "a", "eta", "kS", "kB", "omega", "f", NULL
+    "a", "eta", "kS", "kB", "omega", "f", "tau", "model", NULL
 };
 
 static const char *physical_keys[] = { "a", "eta", "kS", "kB", "omega", "f", NULL };
@@ -137,7 +137,7 @@ text_kv_add(text_kv_t *kv, const char *arg, char *msg, size_t len)
         if (near != NULL)
             snprintf(hint, sizeof(hint), "did you mean '%s'? ", near);
         snprintf(msg, len, "unknown key '%s' (%sknown: b, h, C, alpha, beta, alphaB, EB, betaB, theta, phase; "
-                 "physical: a, eta, kS, kB, omega, f)",
+                 "physical: a, eta, kS, kB, omega, f; time domain: tau, model)",
                  kv->key[kv->n], hint);
         return -1;
     }
@@ -638,11 +638,61 @@ text_opts_clear(text_opts_t *o)
     capmob_tol_clear(o->tol);
 }
 
+/* the time domain's keys (docs/time-domain.md) */
+static const char *time_keys[] = { "b", "h", "C", "EB", "model", "tau", NULL };
+
+int
+text_time_point_from_kv(capmob_time_point_t p, const text_kv_t *kv, const char *name, char *msg, size_t len)
+{
+    const char *model = text_kv_get(kv, "model"), *tau = text_kv_get(kv, "tau");
+    int i, k;
+    for (i = 0; i < kv->n; i++)
+    {
+        for (k = 0; time_keys[k] != NULL && strcmp(time_keys[k], kv->key[i]); k++)
+            ;
+        if (time_keys[k] == NULL)
+            return snprintf(msg, len, "key '%s' is not used by %s (its keys: b, h, C, EB, model, tau; "
+                            "docs/time-domain.md)", kv->key[i], name), -1;
+    }
+    if (text_kv_get(kv, "b") == NULL || text_kv_get(kv, "h") == NULL || tau == NULL)
+        return snprintf(msg, len, "%s needs keys b, h and tau (and C, EB or model=bending for the membrane)",
+                        name), -1;
+    if (_positive(p->b, kv, "b", 1, "the particle radius", msg, len)
+        || _positive(p->h, kv, "h", 1, "the distance", msg, len))
+        return -1;
+    if (text_kv_get(kv, "C") != NULL && _positive(p->C, kv, "C", 0, "the Skalak ratio", msg, len))
+        return -1;
+    p->model = text_kv_get(kv, "EB") != NULL ? CAPMOB_MODEL_BOTH : CAPMOB_MODEL_SHEAR;
+    if (model != NULL)
+    {
+        if (!strcmp(model, "shear"))
+            k = CAPMOB_MODEL_SHEAR;
+        else if (!strcmp(model, "bending"))
+            k = CAPMOB_MODEL_BENDING;
+        else if (!strcmp(model, "both"))
+            k = CAPMOB_MODEL_BOTH;
+        else
+            return snprintf(msg, len, "key 'model': '%s' is not shear, bending or both", model), -1;
+        if ((k == CAPMOB_MODEL_BOTH) != (text_kv_get(kv, "EB") != NULL))
+            return snprintf(msg, len, "key 'EB': %s", k == CAPMOB_MODEL_BOTH ? "model=both needs EB"
+                            : "EB is the bending modulus of model=both (leave out model, or EB)"), -1;
+        p->model = k;
+    }
+    if (p->model == CAPMOB_MODEL_BOTH && _positive(p->EB, kv, "EB", 1, "the reduced bending modulus", msg, len))
+        return -1;
+    if (!strcasecmp(tau, "inf") || !strcasecmp(tau, "infinity"))
+        p->tau_inf = 1;
+    else if (_positive(p->tau, kv, "tau", 0, "the time", msg, len))
+        return -1;
+    return capmob_time_point_check(p, msg, len) == CAPMOB_OK ? 0 : -1;
+}
+
 int
 text_quantity(const char *q, char *msg, size_t len)
 {
     int quantity = capmob_quantity_from_name(q);
     if (quantity < 0)
-        snprintf(msg, len, "unknown quantity '%s' (self, pair, ur, utheta, planar-self)", q);
+        snprintf(msg, len, "unknown quantity '%s' (self, pair, ur, utheta, planar-self; in time: "
+                 "self-kernel, self-step, self-msd, self-msd-exponent)", q);
     return quantity;
 }

@@ -46,6 +46,10 @@ const char *text_suggest(const char *word, const char *const *candidates);
    2/3*pi): q, and *is_pi when the value is q pi; 0 or -1 with a message */
 int text_parse_angle(fmpq_t q, int *is_pi, const char *v, char *msg, size_t len);
 
+/* a time-domain point from keys b, h, C, EB, model, tau (name: the quantity,
+   for messages): 0, or -1 with a message naming the key */
+int text_time_point_from_kv(capmob_time_point_t p, const text_kv_t *kv, const char *name, char *msg, size_t len);
+
 /* the quantity named q, or -1 with a message */
 int text_quantity(const char *q, char *msg, size_t len);
 

@@ -14,6 +14,8 @@
 #include "core/core.h"
 #include "text/text.h"
 
+/* the length of a row's reason (text_row_t.reason) */
+#define ROW_REASON_LEN 256
 #define BASE_HEADER "re,re_rad,im,im_rad,terms,seconds,prec,tail_bound,re_double,im_double,certified"
 
 const char *
@@ -29,6 +31,10 @@ text_row_extra_header(int quantity, int physical)
             return physical ? ",u_re,u_re_rad,u_im,u_im_rad,u_t,u_t_rad,method,unit"
                             : ",u_re,u_re_rad,u_im,u_im_rad,u_t,u_t_rad,method";
         default:
+            if (quantity >= TEXT_TIME_BASE + TEXT_TIME_PLANAR)
+                return "";                           /* closed forms */
+            if (quantity >= TEXT_TIME_BASE)
+                return ",method";
             return physical ? ",unit" : "";
     }
 }
@@ -257,6 +263,8 @@ _eval_settled(acb_t z, acb_t zt, capmob_info_t info, int quantity, const capmob_
 
 static int _row_from_value(text_row_t *row, int quantity, const capmob_point_t p, const text_opts_t *o,
                            acb_t z, capmob_info_t info, int status, double seconds);
+static int _row_fill(text_row_t *row, const acb_t z, const capmob_info_t info, int status, const text_opts_t *o,
+                     char *reason);
 
 int
 text_eval_point(text_row_t *row, int quantity, const capmob_point_t p, const text_opts_t *o)
@@ -376,6 +384,16 @@ _row_from_value(text_row_t *row, int quantity, const capmob_point_t p, const tex
         acb_mul(z, z, s, info->prec + 64);
         acb_clear(s);
     }
+    row->unit = p->phys ? capmob_physical_unit(quantity) : NULL;
+    return _row_fill(row, z, info, status, o, reason);
+}
+
+/* the generic part of a row: the tail, the balls, the doubles, and the
+   contract on the printed radii (reason: the failure's, updated) */
+static int
+_row_fill(text_row_t *row, const acb_t z, const capmob_info_t info, int status, const text_opts_t *o,
+          char *reason)
+{
     row->terms = info->terms;
     row->prec = info->prec;
     {
@@ -421,7 +439,7 @@ _row_from_value(text_row_t *row, int quantity, const capmob_point_t p, const tex
         {
             /* an estimating engine declines; Arb's radii are proved, only too wide */
             status = o->engine == CAPMOB_ENGINE_ARB ? CAPMOB_ERR_TOLERANCE : CAPMOB_DECLINED;
-            snprintf(reason, sizeof(reason), "%s", o->engine == CAPMOB_ENGINE_DOUBLE
+            snprintf(reason, ROW_REASON_LEN, "%s", o->engine == CAPMOB_ENGINE_DOUBLE
                      ? "the double engine's error estimate exceeds the tolerance (it reaches 1e-13 for self and "
                        "ur at the poles at any h, for ur and utheta elsewhere too, except with almost no "
                        "bending (EB ~ 1e-6) near the plane; docs/double-engine.md): use --engine arb"
@@ -430,9 +448,73 @@ _row_from_value(text_row_t *row, int quantity, const capmob_point_t p, const tex
         }
         mag_clear(thr); mag_clear(a); arb_clear(t);
     }
-    row->unit = p->phys ? capmob_physical_unit(quantity) : NULL;
     row->status = status;
     snprintf(row->reason, sizeof(row->reason), "%s", reason);
+    return status;
+}
+
+/* one time-domain evaluation, settled as _eval_settled settles the doubles */
+static int
+_time_once(arb_t r, capmob_info_t info, int what, const capmob_time_point_t p, const capmob_tol_t tol)
+{
+    return what >= TEXT_TIME_PLANAR ? capmob_time_planar(r, info, what - TEXT_TIME_PLANAR, p, tol)
+                                    : capmob_time_eval(r, info, what, p, tol);
+}
+
+static int
+_time_settled(arb_t r, capmob_info_t info, int what, const capmob_time_point_t p, const text_opts_t *o)
+{
+    int status = _time_once(r, info, what, p, o->tol), round;
+    for (round = 1; round <= SETTLE_ROUNDS && status == CAPMOB_OK && o->digits >= 16 && !_decided(r); round++)
+    {
+        capmob_tol_t t;
+        capmob_info_t i2;
+        arb_t r2;
+        capmob_tol_init(t); capmob_info_init(i2); arb_init(r2);
+        _tol_finer(t, o->tol, round);
+        if (_time_once(r2, i2, what, p, t) == CAPMOB_OK)
+        {
+            arb_swap(r, r2);
+            info->terms = i2->terms;
+            info->prec = i2->prec;
+            mag_set(info->tail, i2->tail);
+        }
+        else
+            round = SETTLE_ROUNDS;
+        capmob_tol_clear(t); capmob_info_clear(i2); arb_clear(r2);
+    }
+    return status;
+}
+
+int
+text_eval_time(text_row_t *row, int what, const capmob_time_point_t p, const text_opts_t *o)
+{
+    acb_t z;
+    capmob_info_t info;
+    char reason[256];
+    double t0 = _now();
+    int status;
+    acb_init(z);
+    capmob_info_init(info);
+    memset(row, 0, sizeof(*row));
+    if (o->engine != CAPMOB_ENGINE_ARB)
+    {
+        snprintf(info->reason, sizeof(info->reason), "the time domain has the arb engine only: "
+                 "leave out --engine");
+        acb_indeterminate(z);
+        status = CAPMOB_ERR_INPUT;
+    }
+    else
+        status = _time_settled(acb_realref(z), info, what, p, o);
+    row->seconds = _now() - t0;
+    row->quantity = TEXT_TIME_BASE + what;
+    row->certified = 1;
+    row->method = what >= TEXT_TIME_PLANAR ? "closed-form" : "direct";
+    row->extra = _capmob_strdup("");
+    snprintf(reason, sizeof(reason), "%s", info->reason);
+    status = _row_fill(row, z, info, status, o, reason);
+    capmob_info_clear(info);
+    acb_clear(z);
     return status;
 }
 

@@ -32,6 +32,12 @@ text_row_t;
 
 int text_eval_point(text_row_t *row, int quantity, const capmob_point_t p,
                    const text_opts_t *o);
+/* a time-domain quantity (CAPMOB_TIME_*, docs/time-domain.md); its row's
+   quantity is TEXT_TIME_BASE + what, and its im part is 0 */
+#define TEXT_TIME_BASE 100
+/* what = TEXT_TIME_PLANAR + CAPMOB_TIME_*: the planar membrane's (capmob_time_planar) */
+#define TEXT_TIME_PLANAR 10
+int text_eval_time(text_row_t *row, int what, const capmob_time_point_t p, const text_opts_t *o);
 /* U_r and U_theta at one point from one sum: two rows */
 int text_eval_deformation(text_row_t *row_r, text_row_t *row_t, const capmob_point_t p, const text_opts_t *o);
 void text_row_clear(text_row_t *row);

@@ -1,0 +1,457 @@
+/* The time domain, adaptive and certified (capmob.h, docs/time-domain.md):
+   the sum over modes of the exact inverse transforms of mode.c, truncated at
+   N with the proved tail of tail.c, the precision and N raised until the
+   tolerance is met. */
+
+#include <math.h>
+#include <string.h>
+#include "time/time.h"
+
+/* a direct sum of more modes than this is refused unless max_terms says
+   otherwise (about 30 us a mode: a minute) */
+#define TIME_DEFAULT_MAX_TERMS 2000000
+#define TIME_DEFAULT_MAX_PREC 65536
+
+static const char *names[CAPMOB_TIME_NUM] = { "self-kernel", "self-step", "self-msd", "self-msd-exponent" };
+
+int
+capmob_time_quantity_from_name(const char *name)
+{
+    int k;
+    for (k = 0; k < CAPMOB_TIME_NUM; k++)
+        if (!strcmp(name, names[k]))
+            return k;
+    return -1;
+}
+
+const char *
+capmob_time_quantity_name(int what)
+{
+    return what >= 0 && what < CAPMOB_TIME_NUM ? names[what] : "unknown";
+}
+
+void
+capmob_time_point_init(capmob_time_point_t p)
+{
+    fmpq_init(p->b); fmpq_init(p->h); fmpq_init(p->C); fmpq_init(p->EB); fmpq_init(p->tau);
+    fmpq_set_si(p->b, 1, 10);
+    fmpq_set_si(p->h, 1, 5);
+    fmpq_one(p->C);
+    fmpq_one(p->tau);
+    p->model = CAPMOB_MODEL_SHEAR;
+    p->tau_inf = 0;
+}
+
+void
+capmob_time_point_clear(capmob_time_point_t p)
+{
+    fmpq_clear(p->b); fmpq_clear(p->h); fmpq_clear(p->C); fmpq_clear(p->EB); fmpq_clear(p->tau);
+}
+
+int
+capmob_time_point_check(const capmob_time_point_t p, char *msg, size_t msglen)
+{
+    int bad = 0;
+    if (fmpq_sgn(p->h) <= 0 || fmpq_get_d(p->h) > 1e12 || fmpq_get_d(p->h) < 1e-100)
+        bad = snprintf(msg, msglen, "key 'h': the distance must lie in [1e-100, 1e12]");
+    else if (fmpq_sgn(p->b) <= 0 || fmpq_cmp(p->b, p->h) >= 0)
+        bad = snprintf(msg, msglen, "key 'b': the particle radius must satisfy 0 < b < h");
+    else if (fmpq_sgn(p->C) < 0)
+        bad = snprintf(msg, msglen, "key 'C': the Skalak ratio must be >= 0");
+    else if (p->model == CAPMOB_MODEL_BOTH && fmpq_sgn(p->EB) <= 0)
+        bad = snprintf(msg, msglen, "key 'EB': must be > 0 (EB = 0 is the shear-only membrane)");
+    else if (p->model < CAPMOB_MODEL_SHEAR || p->model > CAPMOB_MODEL_BOTH)
+        bad = snprintf(msg, msglen, "key 'model': shear, bending or both");
+    else if (!p->tau_inf && fmpq_sgn(p->tau) < 0)
+        bad = snprintf(msg, msglen, "key 'tau': the time must be >= 0 (or inf)");
+    else if (!p->tau_inf && fmpq_sgn(p->tau) > 0 && fabs(_capmob_fmpq_log2(p->tau)) > 1000)
+        bad = snprintf(msg, msglen, "key 'tau': must be 0, inf, or between 2^-1000 and 2^1000");
+    return bad ? CAPMOB_ERR_INPUT : CAPMOB_OK;
+}
+
+/* alpha = a0/s, alphaB = c0/s for the point's model (capmob.h) */
+static void
+_modes_from_point(time_modes_t M, const capmob_time_point_t p)
+{
+    fmpq_t a0, c0, B, h3;
+    fmpq_init(a0); fmpq_init(c0); fmpq_init(B); fmpq_init(h3);
+    fmpq_add_si(B, p->C, 1);
+    fmpq_inv(B, B);
+    fmpq_mul_2exp(B, B, 1);                          /* B = 2/(1+C) */
+    fmpq_mul(h3, p->h, p->h);
+    fmpq_mul(h3, h3, p->h);
+    if (p->model != CAPMOB_MODEL_BENDING)
+    {
+        fmpq_mul(a0, B, p->h);
+        fmpq_mul_2exp(a0, a0, 2);                    /* 4 B h */
+    }
+    if (p->model == CAPMOB_MODEL_BOTH)
+    {
+        fmpq_mul(c0, B, p->EB);
+        fmpq_mul(c0, c0, h3);
+        fmpq_mul_si(c0, c0, 6);                      /* 6 B E_B h^3 */
+    }
+    else if (p->model == CAPMOB_MODEL_BENDING)
+        fmpq_mul_si(c0, h3, 32);                     /* 32 h^3 */
+    time_modes_set(M, p->C, a0, c0, p->h);
+    fmpq_clear(a0); fmpq_clear(c0); fmpq_clear(B); fmpq_clear(h3);
+}
+
+/* the partial sums (3b/4) sum_{n<=N} y^n f_n(tau) of the step response and
+   of its integral, or of the kernel */
+static void
+_sums(arb_t step, arb_t integral, arb_t kernel, const time_modes_t M, const capmob_time_point_t p,
+      int what, slong N, slong prec)
+{
+    time_mode_t m;
+    arb_t tau, yn, y, t;
+    slong n;
+    time_mode_init(m);
+    arb_init(tau); arb_init(yn); arb_init(y); arb_init(t);
+    arb_set_fmpq(tau, p->tau, prec);
+    arb_set_fmpq(y, M->y, prec);
+    arb_one(yn);
+    arb_zero(step); arb_zero(integral); arb_zero(kernel);
+    for (n = 1; n <= N; n++)
+    {
+        arb_mul(yn, yn, y, prec);
+        time_mode_set(m, M, n);
+        if (what == CAPMOB_TIME_KERNEL)
+        {
+            time_mode_response(t, m, TIME_KERNEL, tau, p->tau_inf, prec);
+            arb_addmul(kernel, t, yn, prec);
+            continue;
+        }
+        time_mode_response(t, m, TIME_STEP, tau, p->tau_inf, prec);
+        arb_addmul(step, t, yn, prec);
+        if (what != CAPMOB_TIME_STEP && !p->tau_inf)
+        {
+            time_mode_response(t, m, TIME_INTEGRAL, tau, 0, prec);
+            arb_addmul(integral, t, yn, prec);
+        }
+    }
+    arb_set_fmpq(t, p->b, prec);
+    arb_mul_si(t, t, 3, prec);
+    arb_mul_2exp_si(t, t, -2);                       /* 3b/4 */
+    arb_mul(step, step, t, prec);
+    arb_mul(integral, integral, t, prec);
+    arb_mul(kernel, kernel, t, prec);
+    time_mode_clear(m);
+    arb_clear(tau); arb_clear(yn); arb_clear(y); arb_clear(t);
+}
+
+/* the value at N terms and precision prec, the tail included; *tail its part */
+static void
+_value(arb_t res, mag_t tail, const time_modes_t M, const capmob_time_point_t p, int what, slong N, slong prec)
+{
+    arb_t step, integral, kernel, t;
+    mag_t tb;
+    arb_init(step); arb_init(integral); arb_init(kernel); arb_init(t);
+    mag_init(tb);
+    time_tail_bound(tb, M, what == CAPMOB_TIME_KERNEL ? TIME_KERNEL : TIME_STEP, N, prec);
+    arb_set_fmpq(t, p->b, prec);
+    arb_mul_si(t, t, 3, prec);
+    arb_mul_2exp_si(t, t, -2);
+    arb_get_mag(tail, t);
+    mag_mul(tail, tail, tb);                         /* (3b/4) sum_{n>N} ... */
+    if ((what == CAPMOB_TIME_MSD || what == CAPMOB_TIME_MSD_EXPONENT)
+        && !p->tau_inf && fmpq_is_zero(p->tau))
+    {
+        arb_one(res);                                /* MSD = 2 D0 t at t = 0; exponent 1 */
+        mag_zero(tail);
+        goto cleanup;
+    }
+    if ((what == CAPMOB_TIME_STEP && !p->tau_inf && fmpq_is_zero(p->tau))
+        || (what == CAPMOB_TIME_KERNEL && p->tau_inf))
+    {
+        /* every mode is 0 there; at tau = inf because the poles are stable,
+           which the tail bound proves for n > N (and _unstable_mode for n <= N) */
+        if (mag_is_inf(tail))
+            arb_indeterminate(res);
+        else
+            arb_zero(res), mag_zero(tail);
+        goto cleanup;
+    }
+    if (what == CAPMOB_TIME_MSD_EXPONENT && p->tau_inf)
+    {
+        /* MSD ~ (1 + dmu(0)) 2 D0 t, the poles being stable (as above) */
+        if (mag_is_inf(tail))
+            arb_indeterminate(res);
+        else
+            arb_one(res), mag_zero(tail);
+        goto cleanup;
+    }
+    _sums(step, integral, kernel, M, p, what, N, prec);
+    if (what == CAPMOB_TIME_KERNEL)
+        arb_swap(res, kernel);
+    else
+    {
+        /* every part of step and of integral/tau has the tail of the step */
+        arb_add_error_mag(step, tail);
+        if (what == CAPMOB_TIME_STEP)
+            arb_swap(res, step);
+        else
+        {
+            if (p->tau_inf)
+                arb_set(integral, step);             /* (1/tau) int_0^tau step -> step(inf) */
+            else
+            {
+                arb_set_fmpq(t, p->tau, prec);
+                arb_div(integral, integral, t, prec);
+                arb_add_error_mag(integral, tail);
+            }
+            arb_add_ui(integral, integral, 1, prec);
+            if (what == CAPMOB_TIME_MSD)
+                arb_swap(res, integral);
+            else
+            {
+                arb_add_ui(step, step, 1, prec);
+                arb_div(res, step, integral, prec);
+            }
+        }
+    }
+    if (what == CAPMOB_TIME_KERNEL)
+        arb_add_error_mag(res, tail);
+cleanup:
+    arb_clear(step); arb_clear(integral); arb_clear(kernel); arb_clear(t);
+    mag_clear(tb);
+}
+
+/* every mode n <= N has its poles in the left half-plane (decided exactly;
+   the tail bound proves it for n > N); 0, or the first mode that does not */
+static slong
+_unstable_mode(const time_modes_t M, slong N)
+{
+    time_mode_t m;
+    slong n, bad = 0;
+    int stable;
+    time_mode_init(m);
+    for (n = 1; n <= N && bad == 0; n++)
+    {
+        time_mode_set(m, M, n);
+        time_mode_kind(m, &stable);
+        if (!stable)
+            bad = n;
+    }
+    time_mode_clear(m);
+    return bad;
+}
+
+/* the first N: where y^N reaches the tolerance, plus room for the
+   polynomial factors */
+static slong
+_first_N(const time_modes_t M, const capmob_tol_t tol)
+{
+    double bits = fmpq_sgn(tol->rel_tol) > 0 ? -_capmob_fmpq_log2(tol->rel_tol) : 0;
+    double ly = -_capmob_fmpq_log2(M->y), n;
+    if (fmpq_sgn(tol->abs_tol) > 0)
+        bits = FLINT_MAX(bits, -_capmob_fmpq_log2(tol->abs_tol));
+    n = (FLINT_MAX(bits, 10) + 8) / ly + 16;
+    return n > 4e18 ? WORD_MAX / 2 : (slong) n;
+}
+
+int
+capmob_time_eval(arb_t res, capmob_info_t info, int what, const capmob_time_point_t p, const capmob_tol_t tol)
+{
+    time_modes_t M;
+    mag_t tail, thr;
+    acb_t z;
+    slong N, prec, max_terms, max_prec;
+    int status = CAPMOB_ERR_TOLERANCE;
+    arb_indeterminate(res);
+    info->terms = 0;
+    info->prec = 0;
+    info->method = CAPMOB_METHOD_DIRECT;
+    if (what < 0 || what >= CAPMOB_TIME_NUM)
+        return snprintf(info->reason, sizeof(info->reason), "unknown time-domain quantity"), CAPMOB_ERR_INPUT;
+    if (capmob_time_point_check(p, info->reason, sizeof(info->reason)) != CAPMOB_OK)
+        return CAPMOB_ERR_INPUT;
+    max_terms = tol->max_terms > 0 ? tol->max_terms : TIME_DEFAULT_MAX_TERMS;
+    max_prec = tol->max_prec > 0 ? tol->max_prec : TIME_DEFAULT_MAX_PREC;
+    time_modes_init(M);
+    mag_init(tail); mag_init(thr); acb_init(z);
+    _modes_from_point(M, p);
+    N = _first_N(M, tol);
+    prec = (slong) (fmpq_sgn(tol->rel_tol) > 0 ? -_capmob_fmpq_log2(tol->rel_tol) : 64) + 32
+           + (slong) log2((double) FLINT_MIN(N, max_terms) + 1);
+    prec = FLINT_MAX(prec, 64);
+    for (;;)
+    {
+        if (N > max_terms)
+        {
+            snprintf(info->reason, sizeof(info->reason),
+                     "the time-domain sum needs more than %ld modes (max_terms) at this tolerance (h = %g): "
+                     "raise --max-terms, or ask for fewer digits (near the plane the closed form is not "
+                     "yet available in the time domain)", (long) max_terms, fmpq_get_d(p->h));
+            break;
+        }
+        _value(res, tail, M, p, what, N, prec);
+        info->terms = N;
+        info->prec = prec;
+        mag_set(info->tail, tail);
+        acb_set_arb(z, res);
+        if (capmob_tol_met(z, tol, prec))
+        {
+            slong bad = _unstable_mode(M, N);
+            if (bad == 0)
+                status = CAPMOB_OK;
+            else
+                snprintf(info->reason, sizeof(info->reason), "mode %ld has a pole with a real part >= 0: "
+                         "no decaying response (docs/time-domain.md)", (long) bad), status = CAPMOB_ERR_SINGULAR;
+            break;
+        }
+        _capmob_tol_threshold(thr, z, tol, prec);
+        if (mag_is_inf(tail) || mag_cmp(tail, thr) > 0)
+            N = N + N / 2 + 16;                      /* the tail is what is too wide */
+        else if (2 * prec <= max_prec)
+            prec *= 2;
+        else
+        {
+            snprintf(info->reason, sizeof(info->reason),
+                     "the tolerance is not met at %ld bits (max_prec) with %ld modes", (long) prec, (long) N);
+            break;
+        }
+    }
+    time_modes_clear(M);
+    mag_clear(tail); mag_clear(thr); acb_clear(z);
+    return status;
+}
+
+/* The planar membrane with shear (docs/time-domain.md, "The planar limit"):
+   e^{s} E_4(s) is the Laplace transform of (1+u)^{-4}, so with
+   c = -(9/16)(b/h) the kernel is c (1+tau)^{-4}, the step
+   (c/3)(1 - (1+tau)^{-3}), and (1/tau) int_0^tau step =
+   (c/3)(1 - (1 - (1+tau)^{-2})/(2 tau)). */
+static void
+_planar_value(arb_t res, int what, const capmob_time_point_t p, slong prec)
+{
+    arb_t c, u, t, step, avg;
+    arb_init(c); arb_init(u); arb_init(t); arb_init(step); arb_init(avg);
+    arb_set_fmpq(c, p->b, prec);
+    arb_set_fmpq(t, p->h, prec);
+    arb_div(c, c, t, prec);
+    arb_mul_si(c, c, -9, prec);
+    arb_mul_2exp_si(c, c, -4);
+    if (p->tau_inf)
+    {
+        arb_zero(u);                                 /* 1/(1+tau) */
+        arb_div_ui(step, c, 3, prec);
+        arb_set(avg, step);
+    }
+    else
+    {
+        arb_set_fmpq(u, p->tau, prec);
+        arb_add_ui(u, u, 1, prec);
+        arb_inv(u, u, prec);
+        arb_pow_ui(t, u, 3, prec);
+        arb_sub_ui(step, t, 1, prec);
+        arb_neg(step, step);
+        arb_mul(step, step, c, prec);
+        arb_div_ui(step, step, 3, prec);
+        if (fmpq_is_zero(p->tau))
+            arb_zero(avg);
+        else
+        {
+            /* (1 - (1+tau)^{-2})/(2 tau) = (2 + tau)/(2 (1+tau)^2) */
+            arb_set_fmpq(t, p->tau, prec);
+            arb_add_ui(t, t, 2, prec);
+            arb_mul(t, t, u, prec);
+            arb_mul(t, t, u, prec);
+            arb_mul_2exp_si(t, t, -1);
+            arb_sub_ui(avg, t, 1, prec);
+            arb_neg(avg, avg);
+            arb_mul(avg, avg, c, prec);
+            arb_div_ui(avg, avg, 3, prec);
+        }
+    }
+    if (what == CAPMOB_TIME_KERNEL)
+    {
+        arb_pow_ui(t, u, 4, prec);
+        arb_mul(res, t, c, prec);
+    }
+    else if (what == CAPMOB_TIME_STEP)
+        arb_set(res, step);
+    else
+    {
+        arb_add_ui(avg, avg, 1, prec);
+        if (what == CAPMOB_TIME_MSD)
+            arb_set(res, avg);
+        else if (p->tau_inf || fmpq_is_zero(p->tau))
+            arb_one(res);
+        else
+        {
+            arb_add_ui(step, step, 1, prec);
+            arb_div(res, step, avg, prec);
+        }
+    }
+    arb_clear(c); arb_clear(u); arb_clear(t); arb_clear(step); arb_clear(avg);
+}
+
+int
+capmob_time_planar(arb_t res, capmob_info_t info, int what, const capmob_time_point_t p, const capmob_tol_t tol)
+{
+    acb_t z;
+    slong prec;
+    int status = CAPMOB_ERR_TOLERANCE;
+    arb_indeterminate(res);
+    info->terms = 0;
+    info->method = CAPMOB_METHOD_FRACTION;
+    if (what < 0 || what >= CAPMOB_TIME_NUM)
+        return snprintf(info->reason, sizeof(info->reason), "unknown time-domain quantity"), CAPMOB_ERR_INPUT;
+    if (capmob_time_point_check(p, info->reason, sizeof(info->reason)) != CAPMOB_OK)
+        return CAPMOB_ERR_INPUT;
+    if (p->model != CAPMOB_MODEL_SHEAR)
+        return snprintf(info->reason, sizeof(info->reason), "key 'model': the planar membrane's time response is "
+                        "available for shear only (bending's transform has a branch point: not yet)"),
+               CAPMOB_ERR_INPUT;
+    acb_init(z);
+    for (prec = 64; prec <= 65536; prec *= 2)
+    {
+        _planar_value(res, what, p, prec + 32);
+        info->prec = prec + 32;
+        acb_set_arb(z, res);
+        if (capmob_tol_met(z, tol, prec))
+        {
+            status = CAPMOB_OK;
+            break;
+        }
+    }
+    if (status != CAPMOB_OK)
+        snprintf(info->reason, sizeof(info->reason), "the tolerance is not met at 65536 bits");
+    mag_zero(info->tail);
+    acb_clear(z);
+    return status;
+}
+
+int
+capmob_time_spectrum(acb_ptr poles, acb_ptr residues, slong *npoles, int *real, slong n,
+                     const capmob_time_point_t p, slong prec)
+{
+    time_modes_t M;
+    time_mode_t m;
+    arb_t f, y;
+    int kind, stable, k;
+    *npoles = 0;
+    *real = 0;
+    if (n < 1 || n > CAPMOB_MAX_TERMS_LIMIT)
+        return CAPMOB_ERR_INPUT;
+    if (capmob_time_point_check(p, NULL, 0) != CAPMOB_OK)
+        return CAPMOB_ERR_INPUT;
+    time_modes_init(M); time_mode_init(m); arb_init(f); arb_init(y);
+    _modes_from_point(M, p);
+    time_mode_set(m, M, n);
+    kind = time_mode_kind(m, &stable);
+    *npoles = time_mode_poles(poles, residues, m, prec);
+    *real = kind != TIME_POLES_COMPLEX;
+    /* the residues of dmu(s)/mu0: times (3b/4) x^{2n} */
+    arb_set_fmpq(y, M->y, prec);
+    arb_pow_ui(y, y, n, prec);
+    arb_set_fmpq(f, p->b, prec);
+    arb_mul_si(f, f, 3, prec);
+    arb_mul_2exp_si(f, f, -2);
+    arb_mul(f, f, y, prec);
+    for (k = 0; k < *npoles; k++)
+        acb_mul_arb(residues + k, residues + k, f, prec);
+    time_modes_clear(M); time_mode_clear(m); arb_clear(f); arb_clear(y);
+    return stable ? CAPMOB_OK : CAPMOB_ERR_SINGULAR;
+}

@@ -1,0 +1,104 @@
+/* time: the time-domain response of the self-mobility (docs/time-domain.md).
+
+   With s the Laplace variable dual to the reduced time tau, alpha = a0/s and
+   alphaB = c0/s, so mode n of the self-mobility series is a rational function
+   of s with exact rational coefficients:
+
+       g_n(s) = x^{2n} P(n, s) / Q(n, s),   P = p1 s + p0,   Q = q2 s^2 + q1 s + q0,
+
+   polynomials in n whose coefficients are rationals in C, a0, c0 and y = x^2
+   (time_modes_t, built over Q[n] from the rows of docs/definitions.md).  The
+   poles of a mode are then exact algebraic numbers, their kind (real or
+   complex, negative or not) is decided by the signs of exact rationals, and the
+   inverse transforms need no root isolation.
+
+   May call core only. */
+#ifndef CAPMOB_TIME_H
+#define CAPMOB_TIME_H
+
+#include "flint/fmpq_poly.h"
+#include "core/core.h"
+
+/* ball times, over and plus an exact rational (Arb 2.23 has the fmpz forms) */
+static inline void
+time_arb_mul_fmpq(arb_t z, const arb_t x, const fmpq_t q, slong prec)
+{
+    arb_mul_fmpz(z, x, fmpq_numref(q), prec);
+    arb_div_fmpz(z, z, fmpq_denref(q), prec);
+}
+
+static inline void
+time_arb_div_fmpq(arb_t z, const arb_t x, const fmpq_t q, slong prec)
+{
+    arb_mul_fmpz(z, x, fmpq_denref(q), prec);
+    arb_div_fmpz(z, z, fmpq_numref(q), prec);
+}
+
+static inline void
+time_acb_mul_fmpq(acb_t z, const acb_t x, const fmpq_t q, slong prec)
+{
+    acb_mul_fmpz(z, x, fmpq_numref(q), prec);
+    acb_div_fmpz(z, z, fmpq_denref(q), prec);
+}
+
+static inline void
+time_acb_div_fmpq(acb_t z, const acb_t x, const fmpq_t q, slong prec)
+{
+    acb_mul_fmpz(z, x, fmpq_denref(q), prec);
+    acb_div_fmpz(z, z, fmpq_numref(q), prec);
+}
+
+/* The mode polynomials of one membrane: q[j] is the coefficient of s^j of
+   Q(n, s), p[j] that of P(n, s), each a polynomial in n. */
+typedef struct
+{
+    fmpq_poly_t q[3], p[2];
+    fmpq_t y;                   /* x^2, x = 1/(1+h) */
+}
+time_modes_struct;
+typedef time_modes_struct time_modes_t[1];
+
+void time_modes_init(time_modes_t M);
+void time_modes_clear(time_modes_t M);
+/* the polynomials for Skalak ratio C, alpha = a0/s, alphaB = c0/s, x = 1/(1+h) */
+void time_modes_set(time_modes_t M, const fmpq_t C, const fmpq_t a0, const fmpq_t c0, const fmpq_t h);
+
+/* One mode's rational function with exact coefficients, reduced by a common
+   factor s when there is one (a bending-only membrane, and n = 1):
+   deg = 2: Q = q2 s^2 + q1 s + q0, P = p1 s + p0;  deg = 1: Q = q1 s + q0, P = p0;
+   deg = 0: g_n = 0.  x^{2n} is not included. */
+typedef struct
+{
+    int deg;
+    fmpq_t q2, q1, q0, p1, p0;
+    fmpq_t disc;                /* q1^2 - 4 q2 q0 (deg 2) */
+}
+time_mode_struct;
+typedef time_mode_struct time_mode_t[1];
+
+void time_mode_init(time_mode_t m);
+void time_mode_clear(time_mode_t m);
+void time_mode_set(time_mode_t m, const time_modes_t M, slong n);
+
+/* the kinds of a mode's poles, decided exactly */
+enum { TIME_POLES_NONE = 0, TIME_POLES_ONE, TIME_POLES_TWO_REAL, TIME_POLES_DOUBLE, TIME_POLES_COMPLEX };
+/* its kind, and whether every pole has a negative real part (1) or not (0) */
+int time_mode_kind(const time_mode_t m, int *stable);
+
+/* What is computed at tau (docs/time-domain.md): the memory kernel, the step
+   response, and the integral of the step response from 0 to tau. */
+enum { TIME_KERNEL = 0, TIME_STEP, TIME_INTEGRAL };
+/* one mode's function at tau >= 0 (without x^{2n}); tau_inf for the limit */
+void time_mode_response(arb_t res, const time_mode_t m, int what, const arb_t tau, int tau_inf, slong prec);
+
+/* poles and residues of one mode: rate[k] = -pole, residue[k] (of P/Q at the
+   pole, without x^{2n}); npoles 0, 1 or 2; complex poles give complex balls */
+int time_mode_poles(acb_struct *pole, acb_struct *residue, const time_mode_t m, slong prec);
+
+/* A bound, for all n > N and all tau >= 0, of |mode function| summed over
+   n > N with the x^{2n} factor: kernel (what = TIME_KERNEL) or step (what =
+   TIME_STEP; the integral's is tau times it).  +inf when no bound is proved
+   at this N (the polynomials' leading terms do not dominate yet). */
+void time_tail_bound(mag_t bound, const time_modes_t M, int what, slong N, slong prec);
+
+#endif

@@ -1,0 +1,544 @@
+/* The time domain (docs/time-domain.md) against what does not share its code:
+   1. mode by mode, the spectrum (poles, residues of dmu(s)/mu0) summed back
+      at s = i beta equals the frequency-domain mode of capmob_mode_solve at
+      that beta (its term (3b/4) g_n), for shear, bending and both;
+   2. final values: dmu_step(inf) is the zero-frequency limit computed by
+      capmob_eval (alpha = inf for shear and both, alphaB = inf for bending);
+      initial values: dmu_step(0) = 0, the kernel's integral is the step;
+   3. a numerical inverse Laplace transform (fixed Talbot, Abate-Valko, in
+      this file, at 200 bits) of capmob_eval's self(s)/s on the contour gives
+      dmu_step at a few tau;
+   4. MSD/(2 D0 t) -> 1 + kernel(0) tau/2 as tau -> 0 and -> its tau = inf
+      value as tau -> inf; the exponent is 1 at both ends and below 1 between;
+   5. every certified ball at 30 digits contains the 60-digit one. */
+
+#include <string.h>
+#include "testlib.h"
+#include "time/time.h"
+#if CAPMOB_FLINT3
+#include "flint/acb_hypgeom.h"
+#else
+#include "acb_hypgeom.h"
+#endif
+
+/* "re + im i" of a complex ball, for failure messages */
+static char *
+_acb_str(const acb_t z)
+{
+    static char buf[200];
+    char *a = arb_get_str(acb_realref(z), 20, 0), *b = arb_get_str(acb_imagref(z), 20, 0);
+    snprintf(buf, sizeof(buf), "%s + %s i", a, b);
+    flint_free(a); flint_free(b);
+    return buf;
+}
+
+static void
+_tp(capmob_time_point_t p, int model, slong bden, const char *tau)
+{
+    fmpq_set_si(p->b, 1, bden);
+    fmpq_set_si(p->h, 2, bden);
+    fmpq_one(p->C);
+    fmpq_set_si(p->EB, 2, 3);
+    p->model = model;
+    p->tau_inf = !strcmp(tau, "inf");
+    if (!p->tau_inf)
+        capmob_parse_rational(p->tau, tau, NULL, 0);
+}
+
+/* the frequency-domain point at reduced frequency beta of the same membrane */
+static void
+_fp(capmob_point_t q, const capmob_time_point_t p, const fmpq_t beta)
+{
+    fmpq_set(q->b, p->b);
+    fmpq_set(q->h, p->h);
+    fmpq_set(q->C, p->C);
+    if (p->model == CAPMOB_MODEL_SHEAR)
+        capmob_point_set_beta(q, beta);
+    else if (p->model == CAPMOB_MODEL_BOTH)
+    {
+        capmob_point_set_beta(q, beta);
+        capmob_point_set_beta_EB(q, beta, p->EB);
+    }
+}
+
+static const char *mname[3] = { "shear", "bending", "both" };
+
+/* 1. the spectrum of each mode against capmob_mode_solve at s = i beta; for
+   bending only, betaB^3 = beta: alphaB = -32 i h^3/beta set directly */
+static void
+check_modes(int model)
+{
+    capmob_time_point_t p;
+    capmob_point_t q;
+    capmob_params_t par;
+    acb_struct pole[2], res[2];
+    acb_t A, E, g, s, t, w;
+    arb_t xn;
+    fmpq_t beta;
+    slong n, np, prec = 192;
+    int real, k, j;
+    const slong betas[3][2] = { { 1, 10 }, { 1, 1 }, { 7, 1 } };
+    capmob_time_point_init(p); capmob_point_init(q); capmob_params_init(par);
+    acb_init(pole); acb_init(pole + 1); acb_init(res); acb_init(res + 1);
+    acb_init(A); acb_init(E); acb_init(g); acb_init(s); acb_init(t); acb_init(w); arb_init(xn); fmpq_init(beta);
+    _tp(p, model, 10, "1");
+    for (j = 0; j < 3; j++)
+    {
+        fmpq_set_si(beta, betas[j][0], betas[j][1]);
+        _fp(q, p, beta);
+        if (model == CAPMOB_MODEL_BENDING)
+        {
+            fmpq_set(q->h, p->h);
+            fmpq_mul(q->alphaB_im, p->h, p->h);
+            fmpq_mul(q->alphaB_im, q->alphaB_im, p->h);
+            fmpq_mul_si(q->alphaB_im, q->alphaB_im, -32);
+            fmpq_div(q->alphaB_im, q->alphaB_im, beta);
+        }
+        capmob_params_set_point(par, q, prec);
+        acb_zero(s);
+        arb_set_fmpq(acb_imagref(s), beta, prec);            /* s = i beta */
+        arb_one(xn);
+        for (n = 1; n <= 40; n++)
+        {
+            arb_mul(xn, xn, par->x, prec);
+            /* (3b/4) g_n = (3b/4) nu [A x^n/(2n-1) - E x^{n+2}] */
+            capmob_mode_solve(A, E, n, par, xn, prec);
+            acb_mul_arb(A, A, xn, prec);
+            acb_div_si(A, A, 2 * n - 1, prec);
+            acb_mul_arb(E, E, xn, prec);
+            acb_mul_arb(E, E, par->y, prec);
+            acb_sub(g, A, E, prec);
+            acb_mul_si(g, g, n * (n + 1), prec);
+            acb_mul_arb(g, g, par->b, prec);
+            acb_mul_si(g, g, 3, prec);
+            acb_mul_2exp_si(g, g, -2);
+            /* sum_k residue_k / (s - pole_k) */
+            CHECK(capmob_time_spectrum(pole, res, &np, &real, n, p, prec) == CAPMOB_OK && real,
+                  "%s n=%ld: poles not proved real and negative", mname[model], (long) n);
+            acb_zero(w);
+            for (k = 0; k < np; k++)
+            {
+                acb_sub(t, s, pole + k, prec);
+                acb_div(t, res + k, t, prec);
+                acb_add(w, w, t, prec);
+                CHECK(arb_is_negative(acb_realref(pole + k)), "%s n=%ld: pole %d not negative", mname[model], (long) n, k);
+            }
+            CHECK(acb_overlaps(w, g) && acb_rel_accuracy_bits(w) > 100,
+                  "%s n=%ld beta=%ld/%ld: spectrum %s vs mode %s", mname[model], (long) n,
+                  (long) betas[j][0], (long) betas[j][1], _acb_str(w), "(see next)"); if (!acb_overlaps(w, g)) printf("  mode: %s\n", _acb_str(g));
+            /* shear-only and both have two poles from n = 2 on, bending one; n = 1 one pole (none for bending) */
+            CHECK(np == (n == 1 ? (model == CAPMOB_MODEL_BENDING ? 0 : 1) : (model == CAPMOB_MODEL_BENDING ? 1 : 2)),
+                  "%s n=%ld: %ld poles", mname[model], (long) n, (long) np);
+        }
+    }
+    capmob_time_point_clear(p); capmob_point_clear(q); capmob_params_clear(par);
+    acb_clear(pole); acb_clear(pole + 1); acb_clear(res); acb_clear(res + 1);
+    acb_clear(A); acb_clear(E); acb_clear(g); acb_clear(s); acb_clear(t); acb_clear(w); arb_clear(xn); fmpq_clear(beta);
+}
+
+static int
+_time(arb_t r, int what, const capmob_time_point_t p, slong digits)
+{
+    capmob_tol_t tol;
+    capmob_info_t info;
+    int st;
+    capmob_tol_init(tol); capmob_info_init(info);
+    capmob_tol_set_digits(tol, digits);
+    st = capmob_time_eval(r, info, what, p, tol);
+    if (st != CAPMOB_OK)
+        printf("  (%s: %s)\n", capmob_time_quantity_name(what), info->reason);
+    capmob_tol_clear(tol); capmob_info_clear(info);
+    return st;
+}
+
+/* 2. initial and final values */
+static void
+check_limits(int model)
+{
+    capmob_time_point_t p;
+    capmob_point_t q;
+    capmob_tol_t tol;
+    capmob_info_t info;
+    arb_t r;
+    acb_t z;
+    capmob_time_point_init(p); capmob_point_init(q); capmob_tol_init(tol); capmob_info_init(info);
+    arb_init(r); acb_init(z);
+    _tp(p, model, 10, "inf");
+    CHECK(_time(r, CAPMOB_TIME_STEP, p, 30) == CAPMOB_OK, "%s step(inf)", mname[model]);
+    fmpq_set(q->b, p->b); fmpq_set(q->h, p->h); fmpq_set(q->C, p->C);
+    if (model == CAPMOB_MODEL_BENDING)
+        q->alphaB_inf = 1;
+    else
+        q->alpha_inf = 1;
+    CHECK(capmob_eval(z, info, CAPMOB_SELF, q, tol) == CAPMOB_OK, "%s zero frequency: %s", mname[model], info->reason);
+    CHECK(arb_overlaps(r, acb_realref(z)) && arb_rel_accuracy_bits(r) > 90,
+          "%s: step(inf) %s, zero frequency %s", mname[model], arb_get_str(r, 25, 0), _acb_str(z));
+    _tp(p, model, 10, "0");
+    CHECK(_time(r, CAPMOB_TIME_STEP, p, 30) == CAPMOB_OK && arb_is_zero(r), "%s step(0) = %s", mname[model], arb_get_str(r, 10, 0));
+    _tp(p, model, 10, "inf");
+    CHECK(_time(r, CAPMOB_TIME_KERNEL, p, 30) == CAPMOB_OK && arb_is_zero(r), "%s kernel(inf) = %s", mname[model], arb_get_str(r, 10, 0));
+    capmob_time_point_clear(p); capmob_point_clear(q); capmob_tol_clear(tol); capmob_info_clear(info);
+    arb_clear(r); acb_clear(z);
+}
+
+/* 3. fixed Talbot: f(t) ~ (r/M)[F(r) e^{rt}/2 + sum_{k=1}^{M-1} Re(e^{t s_k} F(s_k) (1 + i sig_k))],
+   r = 2M/(5t), s_k = r th (cot th + i), sig = th + (th cot th - 1) cot th, th = k pi/M.
+   F(s) = dmu(s)/s with dmu from capmob_eval at alpha = a0/s~, s~ the node
+   rounded to a dyadic rational (exact input). */
+/* q *= 2^e for either sign of e */
+static void
+_scale2(fmpq_t q, slong e)
+{
+    if (e >= 0)
+        fmpq_mul_2exp(q, q, e);
+    else
+        fmpq_div_2exp(q, q, -e);
+}
+
+static void
+_self_at(acb_t F, const capmob_time_point_t p, const acb_t s, slong prec)
+{
+    capmob_point_t q;
+    capmob_tol_t tol;
+    capmob_info_t info;
+    fmpq_t sr, si, d, a0, c0, B, t;
+    fmpz_t m, e;
+    capmob_point_init(q); capmob_tol_init(tol); capmob_info_init(info);
+    fmpq_init(sr); fmpq_init(si); fmpq_init(d); fmpq_init(a0); fmpq_init(c0); fmpq_init(B); fmpq_init(t);
+    fmpz_init(m); fmpz_init(e);
+    capmob_tol_set_digits(tol, 40);
+    /* s~ = the midpoints of s, exactly */
+    arf_get_fmpz_2exp(m, e, arb_midref(acb_realref(s)));
+    fmpq_set_fmpz_frac(sr, m, (fmpz[]){ 1 });
+    _scale2(sr, fmpz_get_si(e));
+    arf_get_fmpz_2exp(m, e, arb_midref(acb_imagref(s)));
+    fmpq_set_fmpz_frac(si, m, (fmpz[]){ 1 });
+    _scale2(si, fmpz_get_si(e));
+    /* 1/s~ = (sr - i si)/(sr^2 + si^2) */
+    fmpq_mul(d, sr, sr); fmpq_mul(t, si, si); fmpq_add(d, d, t);
+    fmpq_add_si(B, p->C, 1); fmpq_inv(B, B); fmpq_mul_2exp(B, B, 1);
+    fmpq_zero(a0); fmpq_zero(c0);
+    if (p->model != CAPMOB_MODEL_BENDING)
+        fmpq_mul(a0, B, p->h), fmpq_mul_2exp(a0, a0, 2);
+    fmpq_mul(t, p->h, p->h); fmpq_mul(t, t, p->h);
+    if (p->model == CAPMOB_MODEL_BOTH)
+        fmpq_mul(c0, B, p->EB), fmpq_mul(c0, c0, t), fmpq_mul_si(c0, c0, 6);
+    if (p->model == CAPMOB_MODEL_BENDING)
+        fmpq_mul_si(c0, t, 32);
+    fmpq_set(q->b, p->b); fmpq_set(q->h, p->h); fmpq_set(q->C, p->C);
+    fmpq_mul(q->alpha_re, a0, sr); fmpq_div(q->alpha_re, q->alpha_re, d);
+    fmpq_mul(q->alpha_im, a0, si); fmpq_div(q->alpha_im, q->alpha_im, d); fmpq_neg(q->alpha_im, q->alpha_im);
+    fmpq_mul(q->alphaB_re, c0, sr); fmpq_div(q->alphaB_re, q->alphaB_re, d);
+    fmpq_mul(q->alphaB_im, c0, si); fmpq_div(q->alphaB_im, q->alphaB_im, d); fmpq_neg(q->alphaB_im, q->alphaB_im);
+    if (capmob_eval(F, info, CAPMOB_SELF, q, tol) != CAPMOB_OK)
+        printf("  (self at a Talbot node: %s)\n", info->reason);
+    acb_div(F, F, s, prec);                     /* F = dmu/s; s~ vs s: 2^-prec, far below the quadrature's error */
+    capmob_point_clear(q); capmob_tol_clear(tol); capmob_info_clear(info);
+    fmpq_clear(sr); fmpq_clear(si); fmpq_clear(d); fmpq_clear(a0); fmpq_clear(c0); fmpq_clear(B); fmpq_clear(t);
+    fmpz_clear(m); fmpz_clear(e);
+}
+
+static void
+_talbot(arb_t f, const capmob_time_point_t p, const arb_t tau, slong M, slong prec)
+{
+    arb_t r, th, ct, sig, pi;
+    acb_t s, F, e, w;
+    slong k;
+    arb_init(r); arb_init(th); arb_init(ct); arb_init(sig); arb_init(pi);
+    acb_init(s); acb_init(F); acb_init(e); acb_init(w);
+    arb_set_si(r, 2 * M);
+    arb_div_si(r, r, 5, prec);
+    arb_div(r, r, tau, prec);
+    arb_const_pi(pi, prec);
+    acb_set_arb(s, r);
+    _self_at(F, p, s, prec);
+    arb_mul(acb_realref(e), r, tau, prec);
+    arb_exp(acb_realref(e), acb_realref(e), prec);
+    arb_mul(f, acb_realref(F), acb_realref(e), prec);
+    arb_mul_2exp_si(f, f, -1);
+    for (k = 1; k < M; k++)
+    {
+        arb_mul_si(th, pi, k, prec);
+        arb_div_si(th, th, M, prec);
+        arb_cot(ct, th, prec);
+        arb_mul(acb_realref(s), th, ct, prec);
+        arb_set(acb_imagref(s), th);
+        acb_mul_arb(s, s, r, prec);                   /* s = r th (cot th + i) */
+        arb_mul(sig, th, ct, prec);
+        arb_sub_ui(sig, sig, 1, prec);
+        arb_mul(sig, sig, ct, prec);
+        arb_add(sig, sig, th, prec);                  /* sigma(th) */
+        _self_at(F, p, s, prec);
+        acb_mul_arb(e, s, tau, prec);
+        acb_exp(e, e, prec);
+        acb_mul(e, e, F, prec);
+        acb_one(w);
+        arb_set(acb_imagref(w), sig);
+        acb_mul(e, e, w, prec);
+        arb_add(f, f, acb_realref(e), prec);
+    }
+    arb_mul(f, f, r, prec);
+    arb_div_si(f, f, M, prec);
+    arb_clear(r); arb_clear(th); arb_clear(ct); arb_clear(sig); arb_clear(pi);
+    acb_clear(s); acb_clear(F); acb_clear(e); acb_clear(w);
+}
+
+static void
+check_talbot(int model, const char *taus)
+{
+    capmob_time_point_t p;
+    arb_t r, f, tau, d;
+    capmob_time_point_init(p);
+    arb_init(r); arb_init(f); arb_init(tau); arb_init(d);
+    _tp(p, model, 10, taus);
+    arb_set_fmpq(tau, p->tau, 200);
+    _talbot(f, p, tau, 36, 200);
+    CHECK(_time(r, CAPMOB_TIME_STEP, p, 30) == CAPMOB_OK, "%s step(%s)", mname[model], taus);
+    arb_sub(d, r, f, 200);
+    /* Talbot with 36 nodes: about 10^{-0.6*36}, far below 1e-15 */
+    CHECK(arf_cmpabs_2exp_si(arb_midref(d), -50) < 0,
+          "%s tau=%s: step %s, Talbot %s", mname[model], taus, arb_get_str(r, 25, 0), arb_get_str(f, 25, 0));
+    capmob_time_point_clear(p);
+    arb_clear(r); arb_clear(f); arb_clear(tau); arb_clear(d);
+}
+
+/* 4. the MSD's ends and 5. two tolerances */
+static void
+check_msd(int model)
+{
+    capmob_time_point_t p;
+    arb_t k0, m, minf, ex, t, r30, r60;
+    int what;
+    const char *taus[4] = { "1/100", "1", "10", "inf" };
+    capmob_time_point_init(p);
+    arb_init(k0); arb_init(m); arb_init(minf); arb_init(ex); arb_init(t); arb_init(r30); arb_init(r60);
+    _tp(p, model, 10, "0");
+    CHECK(_time(k0, CAPMOB_TIME_KERNEL, p, 30) == CAPMOB_OK, "kernel(0)");
+    CHECK(_time(m, CAPMOB_TIME_MSD, p, 30) == CAPMOB_OK && arb_is_one(m), "%s msd(0) = 1", mname[model]);
+    _tp(p, model, 10, "1/1000000000");
+    _time(m, CAPMOB_TIME_MSD, p, 30);
+    /* MSD/(2 D0 t) - 1 = kernel(0) tau/2 + O(tau^2) */
+    arb_set_fmpq(t, p->tau, 128);
+    arb_mul(t, t, k0, 128);
+    arb_mul_2exp_si(t, t, -1);
+    arb_add_ui(t, t, 1, 128);
+    arb_sub(t, t, m, 128);
+    CHECK(arf_cmpabs_2exp_si(arb_midref(t), -50) < 0, "%s msd(1e-9) = %s", mname[model], arb_get_str(m, 25, 0));
+    _tp(p, model, 10, "inf");
+    _time(minf, CAPMOB_TIME_MSD, p, 30);
+    _tp(p, model, 10, "10000000000");
+    _time(m, CAPMOB_TIME_MSD, p, 30);
+    arb_sub(t, m, minf, 128);
+    CHECK(arf_cmpabs_2exp_si(arb_midref(t), -20) < 0 && arb_lt(minf, m),
+          "%s msd(1e10) = %s, msd(inf) = %s", mname[model], arb_get_str(m, 20, 0), arb_get_str(minf, 20, 0));
+    _tp(p, model, 10, "1");
+    _time(ex, CAPMOB_TIME_MSD_EXPONENT, p, 30);
+    arb_one(t);
+    CHECK(arb_lt(ex, t) && arb_is_positive(ex), "%s exponent(1) = %s: subdiffusive", mname[model], arb_get_str(ex, 20, 0));
+    for (what = 0; what < CAPMOB_TIME_NUM; what++)
+    {
+        int j;
+        for (j = 0; j < 4; j++)
+        {
+            _tp(p, model, 10, taus[j]);
+            CHECK(_time(r30, what, p, 30) == CAPMOB_OK && _time(r60, what, p, 60) == CAPMOB_OK
+                  && arb_contains(r30, r60) && arb_rel_accuracy_bits(r60) >= 190,
+                  "%s %s tau=%s: 30 digits %s, 60 digits %s", mname[model], capmob_time_quantity_name(what), taus[j],
+                  arb_get_str(r30, 35, 0), arb_get_str(r60, 65, 0));
+        }
+    }
+    capmob_time_point_clear(p);
+    arb_clear(k0); arb_clear(m); arb_clear(minf); arb_clear(ex); arb_clear(t); arb_clear(r30); arb_clear(r60);
+}
+
+/* 6. the tail bound of time_tail_bound covers the true remainder: the
+   60-digit value minus this file's own partial sum of N modes (computed
+   from time_mode_response), for small N where the remainder is large */
+static void
+check_tail(int model)
+{
+    capmob_time_point_t p;
+    time_modes_t M;
+    time_mode_t m;
+    arb_t full, part, t, yn, y, tau, f;
+    mag_t tb, err, err2;
+    fmpq_t a0, c0, B, h3;
+    const char *taus[3] = { "0", "1/2", "5" };
+    const slong Ns[4] = { 3, 8, 20, 40 };
+    int j, i, w;
+    slong n, prec = 256;
+    capmob_time_point_init(p); time_modes_init(M); time_mode_init(m);
+    arb_init(full); arb_init(part); arb_init(t); arb_init(yn); arb_init(y); arb_init(tau); arb_init(f);
+    mag_init(tb); mag_init(err); mag_init(err2);
+    fmpq_init(a0); fmpq_init(c0); fmpq_init(B); fmpq_init(h3);
+    for (j = 0; j < 3; j++)
+        for (w = 0; w < 2; w++)      /* kernel, step */
+        {
+            int what = w == 0 ? CAPMOB_TIME_KERNEL : CAPMOB_TIME_STEP;
+            _tp(p, model, 10, taus[j]);
+            if (what == CAPMOB_TIME_STEP && j == 0)
+                continue;
+            /* the membrane as capmob.h defines it: alpha = a0/s, alphaB = c0/s */
+            fmpq_set_si(B, 1, 1);
+            fmpq_zero(a0); fmpq_zero(c0);
+            fmpq_mul(h3, p->h, p->h); fmpq_mul(h3, h3, p->h);
+            if (model != CAPMOB_MODEL_BENDING)
+                fmpq_mul_2exp(a0, p->h, 2);          /* 4 B h, B = 1 at C = 1 */
+            if (model == CAPMOB_MODEL_BOTH)
+                fmpq_mul(c0, h3, p->EB), fmpq_mul_si(c0, c0, 6);
+            if (model == CAPMOB_MODEL_BENDING)
+                fmpq_mul_si(c0, h3, 32);
+            time_modes_set(M, p->C, a0, c0, p->h);
+            CHECK(_time(full, what, p, 60) == CAPMOB_OK, "full value");
+            arb_set_fmpq(tau, p->tau, prec);
+            arb_set_fmpq(y, M->y, prec);
+            arb_set_fmpq(f, p->b, prec);
+            arb_mul_si(f, f, 3, prec);
+            arb_mul_2exp_si(f, f, -2);
+            for (i = 0; i < 4; i++)
+            {
+                arb_zero(part);
+                arb_one(yn);
+                for (n = 1; n <= Ns[i]; n++)
+                {
+                    arb_mul(yn, yn, y, prec);
+                    time_mode_set(m, M, n);
+                    time_mode_response(t, m, w == 0 ? TIME_KERNEL : TIME_STEP, tau, 0, prec);
+                    arb_addmul(part, t, yn, prec);
+                }
+                arb_mul(part, part, f, prec);
+                arb_sub(t, full, part, prec);
+                arb_get_mag(err, t);
+                time_tail_bound(tb, M, w == 0 ? TIME_KERNEL : TIME_STEP, Ns[i], prec);
+                arb_get_mag(err2, f);                 /* times 3b/4 */
+                mag_mul(tb, tb, err2);
+                arb_get_mag(err, t);
+                CHECK(mag_cmp(err, tb) <= 0, "%s %s tau=%s N=%ld: remainder %g above the bound %g", mname[model],
+                      w == 0 ? "kernel" : "step", taus[j], (long) Ns[i], mag_get_d(err), mag_get_d(tb));
+            }
+        }
+    capmob_time_point_clear(p); time_modes_clear(M); time_mode_clear(m);
+    arb_clear(full); arb_clear(part); arb_clear(t); arb_clear(yn); arb_clear(y); arb_clear(tau); arb_clear(f);
+    mag_clear(tb); mag_clear(err); mag_clear(err2);
+    fmpq_clear(a0); fmpq_clear(c0); fmpq_clear(B); fmpq_clear(h3);
+}
+
+/* 7. the planar membrane: Talbot on -(9/16)(b/h) e^s E_4(s)/s, the Laplace
+   transform of its step by the frequency-domain formula (Arb's E_4 here,
+   not the closed forms of capmob_time_planar); and the sphere's step
+   approaching it as b -> 0 at h = 2b, the gap shrinking like b (from
+   b = 1e-3 on; at b = 1e-2 it has the other sign) */
+static void
+_planar_F(acb_t F, const acb_t s, slong prec)
+{
+    acb_t four, e;
+    acb_init(four); acb_init(e);
+    acb_set_si(four, 4);
+    acb_hypgeom_expint(F, four, s, prec);
+    acb_exp(e, s, prec);
+    acb_mul(F, F, e, prec);
+    acb_mul_si(F, F, -9, prec);
+    acb_div_si(F, F, 32, prec);                 /* b/h = 1/2 */
+    acb_div(F, F, s, prec);
+    acb_clear(four); acb_clear(e);
+}
+
+static void
+check_planar(void)
+{
+    capmob_time_point_t p;
+    capmob_tol_t tol;
+    capmob_info_t info;
+    arb_t r, f, tau, th, ct, sig, pi, rr, prev, gap;
+    acb_t s, F, e, w;
+    slong k, M = 36, prec = 200, bden;
+    int j;
+    const char *taus[3] = { "1/2", "3", "40" };
+    capmob_time_point_init(p); capmob_tol_init(tol); capmob_info_init(info);
+    arb_init(r); arb_init(f); arb_init(tau); arb_init(th); arb_init(ct); arb_init(sig); arb_init(pi);
+    arb_init(rr); arb_init(prev); arb_init(gap);
+    acb_init(s); acb_init(F); acb_init(e); acb_init(w);
+    arb_const_pi(pi, prec);
+    for (j = 0; j < 3; j++)
+    {
+        _tp(p, CAPMOB_MODEL_SHEAR, 10, taus[j]);
+        arb_set_fmpq(tau, p->tau, prec);
+        arb_set_si(rr, 2 * M);
+        arb_div_si(rr, rr, 5, prec);
+        arb_div(rr, rr, tau, prec);
+        acb_set_arb(s, rr);
+        _planar_F(F, s, prec);
+        arb_mul(acb_realref(e), rr, tau, prec);
+        arb_exp(acb_realref(e), acb_realref(e), prec);
+        arb_mul(f, acb_realref(F), acb_realref(e), prec);
+        arb_mul_2exp_si(f, f, -1);
+        for (k = 1; k < M; k++)
+        {
+            arb_mul_si(th, pi, k, prec);
+            arb_div_si(th, th, M, prec);
+            arb_cot(ct, th, prec);
+            arb_mul(acb_realref(s), th, ct, prec);
+            arb_set(acb_imagref(s), th);
+            acb_mul_arb(s, s, rr, prec);
+            arb_mul(sig, th, ct, prec);
+            arb_sub_ui(sig, sig, 1, prec);
+            arb_mul(sig, sig, ct, prec);
+            arb_add(sig, sig, th, prec);
+            _planar_F(F, s, prec);
+            acb_mul_arb(e, s, tau, prec);
+            acb_exp(e, e, prec);
+            acb_mul(e, e, F, prec);
+            acb_one(w);
+            arb_set(acb_imagref(w), sig);
+            acb_mul(e, e, w, prec);
+            arb_add(f, f, acb_realref(e), prec);
+        }
+        arb_mul(f, f, rr, prec);
+        arb_div_si(f, f, M, prec);
+        CHECK(capmob_time_planar(r, info, CAPMOB_TIME_STEP, p, tol) == CAPMOB_OK, "planar step: %s", info->reason);
+        arb_sub(th, r, f, prec);
+        CHECK(arf_cmpabs_2exp_si(arb_midref(th), -50) < 0, "planar step at tau=%s: %s, Talbot %s", taus[j],
+              arb_get_str(r, 25, 0), arb_get_str(f, 25, 0));
+    }
+    /* the sphere's step approaches the plane's: the gap at tau = 1 falls by
+       about 10 with each factor 10 in b */
+    arb_zero(prev);
+    for (bden = 1000; bden <= 10000; bden *= 10)
+    {
+        _tp(p, CAPMOB_MODEL_SHEAR, bden, "1");
+        CHECK(_time(r, CAPMOB_TIME_STEP, p, 20) == CAPMOB_OK, "sphere step at b = 1/%ld", (long) bden);
+        capmob_time_planar(f, info, CAPMOB_TIME_STEP, p, tol);
+        arb_sub(gap, r, f, prec);
+        arb_abs(gap, gap);
+        if (bden > 1000)
+        {
+            arb_div(th, prev, gap, prec);
+            arb_set_si(ct, 5);
+            arb_set_si(sig, 20);
+            CHECK(arb_gt(th, ct) && arb_lt(th, sig), "b = 1/%ld: the gap to the plane fell by %s, not about 10",
+                  (long) bden, arb_get_str(th, 10, 0));
+        }
+        arb_set(prev, gap);
+    }
+    capmob_time_point_clear(p); capmob_tol_clear(tol); capmob_info_clear(info);
+    arb_clear(r); arb_clear(f); arb_clear(tau); arb_clear(th); arb_clear(ct); arb_clear(sig); arb_clear(pi);
+    arb_clear(rr); arb_clear(prev); arb_clear(gap);
+    acb_clear(s); acb_clear(F); acb_clear(e); acb_clear(w);
+}
+
+int
+main(void)
+{
+    int model;
+    for (model = 0; model < 3; model++)
+    {
+        check_modes(model);
+        check_limits(model);
+        check_talbot(model, "1/2");
+        check_talbot(model, "3");
+        check_msd(model);
+        check_tail(model);
+    }
+    check_planar();
+    return test_finish();
+}
