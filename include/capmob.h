@@ -45,8 +45,16 @@ enum {
     CAPMOB_UR,                  /* U_r(theta), membrane radial velocity per force */
     CAPMOB_UTHETA,              /* U_theta(theta), meridional */
     CAPMOB_PLANAR_SELF,         /* dmu/mu0 near a planar membrane (reference) */
+    /* in time (docs/time-domain.md; keys b, h, C, EB or model, tau; real) */
+    CAPMOB_SELF_KERNEL,         /* the memory kernel */
+    CAPMOB_SELF_STEP,           /* the step response dmu_step(tau) */
+    CAPMOB_SELF_MSD,            /* MSD/(2 D0 t) */
+    CAPMOB_SELF_MSD_EXPONENT,   /* d log MSD / d log tau */
     CAPMOB_NUM_QUANTITIES
 };
+/* is the quantity one of the time domain's; its CAPMOB_TIME_* index */
+#define CAPMOB_IS_TIME(q) ((q) >= CAPMOB_SELF_KERNEL && (q) < CAPMOB_NUM_QUANTITIES)
+#define CAPMOB_TIME_OF(q) ((q) - CAPMOB_SELF_KERNEL)
 
 /* "self", "pair", ... -> CAPMOB_SELF, ...; -1 when unknown */
 int capmob_quantity_from_name(const char *name);
@@ -65,6 +73,9 @@ capmob_engine_t;
 /* "arb", "mpfr", "double" -> CAPMOB_ENGINE_...; -1 when unknown */
 int capmob_engine_from_name(const char *name);
 const char *capmob_engine_name(int engine);
+
+/* the membrane of a time-domain point */
+enum { CAPMOB_MODEL_SHEAR = 0, CAPMOB_MODEL_BENDING, CAPMOB_MODEL_BOTH };
 
 /* ---------------------------------------------------------------- point --
    The exact inputs of one evaluation: rationals, and complex rationals for
@@ -87,6 +98,11 @@ typedef struct
     /* polar angle and phase: the value, times pi when *_pi is set */
     fmpq_t theta, phase;
     int has_theta, theta_pi, has_phase, phase_pi;
+    /* the time domain: the reduced time (or its limit) and the membrane, one
+       of CAPMOB_MODEL_* (-1 for the frequency quantities, whose membrane is
+       alpha and alphaB) */
+    fmpq_t tau;
+    int has_tau, tau_inf, model;
 }
 capmob_point_struct;
 typedef capmob_point_struct capmob_point_t[1];
@@ -335,11 +351,10 @@ enum {
     CAPMOB_TIME_MSD_EXPONENT,   /* d log MSD / d log tau */
     CAPMOB_TIME_NUM
 };
-/* "self-kernel", "self-step", "self-msd", "self-msd-exponent"; -1 when unknown */
+/* "self-kernel", "self-step", "self-msd", "self-msd-exponent"; -1 when unknown
+   (capmob_eval takes them too, as CAPMOB_SELF_KERNEL, ...) */
 int capmob_time_quantity_from_name(const char *name);
 const char *capmob_time_quantity_name(int what);
-
-enum { CAPMOB_MODEL_SHEAR = 0, CAPMOB_MODEL_BENDING, CAPMOB_MODEL_BOTH };
 
 typedef struct
 {
@@ -353,6 +368,8 @@ void capmob_time_point_init(capmob_time_point_t p);   /* b = 1/10, h = 1/5, C = 
 void capmob_time_point_clear(capmob_time_point_t p);
 /* CAPMOB_OK, or CAPMOB_ERR_INPUT with the key at fault in msg */
 int capmob_time_point_check(const capmob_time_point_t p, char *msg, size_t msglen);
+/* the time point of a point of a time-domain quantity (b, h, C, EB, tau, model) */
+void capmob_time_point_set_point(capmob_time_point_t res, const capmob_point_t p);
 
 /* Adaptive, certified: res meets max(abs_tol, rel_tol |res|), or an error
    status with info->reason (res then a valid, wider enclosure). */

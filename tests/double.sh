@@ -12,6 +12,8 @@ d=$(mktemp -d)
 trap 'rm -rf "$d"' EXIT
 for dir in "$src"/reference_data/*/; do
     name=$(basename "$dir")
+    # the time domain has the arb engine only (docs/time-domain.md)
+    grep -Eq '^quantities *=.*self-(kernel|step|msd)' "$src/scenes/$name.ini" && continue
     if ! "$capmob" run "$src/scenes/$name.ini" -o "$d/$name" --engine double --no-progress --jobs 2 2>"$d/err"; then
         fail=$((fail + 1)); echo "FAIL: run $name --engine double: $(cat "$d/err")"; continue
     fi

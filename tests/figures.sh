@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Every figure capmob draws, in the format asked, in the figure style:
-# - tools/figures.sh: the paper's nine figures from the golden tables, each as
+# - tools/figures.sh: the paper's nine figures and the time domain's from the golden tables, each as
 #   PNG and SVG (checked by their magic bytes), each with its curves (gnuplot
 #   warns of a column or a selection that matches nothing, which fails here:
 #   the script once read the tables of format 0 and drew empty axes);
@@ -30,7 +30,7 @@ blue='rgb(  0, 114, 178)'
 
 "$src/tools/figures.sh" "$d" >"$d/log" 2>&1 || { echo "FAIL: figures.sh: $(cat "$d/log")"; exit 1; }
 grep -qi "warning\|error\|no valid points\|all points" "$d/log" && bad "gnuplot said: $(cat "$d/log")" || ok
-for f in fig2 fig3 fig4 fig5a fig5b fig6a fig6b fig7 fig8; do
+for f in fig2 fig3 fig4 fig5a fig5b fig6a fig6b fig7 fig8 time; do
     [ "$(magic "$d/$f.png")" = png ] && [ "$(wc -c <"$d/$f.png")" -gt 20000 ] && ok \
         || bad "$f.png is not a drawn PNG ($(wc -c <"$d/$f.png" 2>/dev/null) bytes)"
     [ "$(magic "$d/$f.svg")" = svg ] && grep -q "$blue" "$d/$f.svg" && ok \

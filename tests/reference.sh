@@ -50,8 +50,11 @@ sys.exit(a != b)' "$dir/manifest.json" "$log.run/manifest.json" \
     # recomputed by the direct sum with its tail bound, every 13th row
     if "$capmob" check "$dir" --every 13 --jobs 2 --method direct >"$log" 2>&1; then pass=$((pass + 1)); else
         fail=$((fail + 1)); echo "FAIL: capmob check $dir --method direct"; cat "$log"; fi
-    # the second opinion: the MPFR engine (no Arb) on every 11th row
-    if "$capmob" check "$dir" --every 11 --jobs 2 --engine mpfr >"$log" 2>&1; then pass=$((pass + 1)); else
+    # the second opinion: the MPFR engine (no Arb) on every 11th row; the
+    # time domain has none (its second opinions are tests/t-time.c's: the
+    # frequency-domain modes, Talbot inversions, two tolerances)
+    if grep -Eq '^quantities *=.*self-(kernel|step|msd)' "$scene"; then :
+    elif "$capmob" check "$dir" --every 11 --jobs 2 --engine mpfr >"$log" 2>&1; then pass=$((pass + 1)); else
         fail=$((fail + 1)); echo "FAIL: capmob check $dir --engine mpfr"; cat "$log"; fi
 done
 echo "$pass passed, $fail failed"

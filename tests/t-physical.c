@@ -68,7 +68,7 @@ main(void)
         capmob_point_set_beta(D, beta);
         capmob_point_set_beta_EB(D, beta, EB);
 
-        for (q = 0; q < CAPMOB_NUM_QUANTITIES; q++)
+        for (q = 0; q < CAPMOB_NUM_QUANTITIES && !CAPMOB_IS_TIME(q); q++)   /* no physical time inputs yet */
         {
             fmpq_set_si(P->theta, 1, 3); P->theta_pi = 1; P->has_theta = 1;
             fmpq_set(D->theta, P->theta); D->theta_pi = 1; D->has_theta = 1;

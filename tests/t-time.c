@@ -38,7 +38,10 @@ _tp(capmob_time_point_t p, int model, slong bden, const char *tau)
     fmpq_set_si(p->b, 1, bden);
     fmpq_set_si(p->h, 2, bden);
     fmpq_one(p->C);
-    fmpq_set_si(p->EB, 2, 3);
+    if (model == CAPMOB_MODEL_BOTH)
+        fmpq_set_si(p->EB, 2, 3);
+    else
+        fmpq_zero(p->EB);                       /* bending alone on its own time scale */
     p->model = model;
     p->tau_inf = !strcmp(tau, "inf");
     if (!p->tau_inf)

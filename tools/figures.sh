@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates docs/figures/*.png, the paper's Figs. 2-8, from the certified
+# Regenerates docs/figures/*.png, the paper's Figs. 2-8 and the time domain, from the certified
 # golden tables in reference_data/ (table format 1, docs/table-format.md) and
 # docs/peaks-table.csv for Fig. 3, with gnuplot.  One colour per physical
 # parameter (b, E_B, model, C), Re dashed and Im solid in that colour, and
@@ -161,4 +161,18 @@ set ylabel "u_{/Symbol q} {/Symbol k}_S/K"; set key inside bottom right
 plot for [i=1:3] "$ref/fig8/utheta.csv" u (sel("beta", BE[i], column("theta"))):"u_t" w l lw 2 lc i t "{/Symbol b} = ".L[i]
 unset multiplot
 GP
-echo "figures.sh: wrote the 9 figures to $out, as PNG and SVG"
+fig time <<GP
+selm(m, y) = (strcol("model") eq m) ? y : NaN
+set multiplot layout 1,2 title "In time: b = 0.1, h = 2b, C = 1, E_B = 2/3 ({/Symbol t} = t/T, T = 6B{/Symbol h}h/{/Symbol k}_S)"
+set xlabel "{/Symbol t}"; set key inside bottom left vertical box opaque
+array M[3] = ["shear", "bending", "both"]
+set ylabel "MSD / (2 D_0 t)"; set yrange [0.42:1.01]
+plot for [i=1:3] "$ref/time/self-msd.csv" u "tau":(selm(M[i], column("re"))) w l lw 2 lc i t M[i], \
+     1 - 0.41907914990958972 w l dt 3 lc rgb "black" t "1 + {/Symbol D}{/Symbol m}(0), shear and both", \
+     1 - 0.29735096843504298 w l dt 3 lc rgb "gray" t "1 + {/Symbol D}{/Symbol m}(0), bending"
+set ylabel "d log MSD / d log {/Symbol t}"; set key inside bottom left; set yrange [0.86:1.005]
+plot for [i=1:3] "$ref/time/self-msd-exponent.csv" u "tau":(selm(M[i], column("re"))) w l lw 2 lc i t M[i], \
+     1 w l dt 3 lc rgb "black" t "free diffusion"
+unset multiplot
+GP
+echo "figures.sh: wrote the 10 figures to $out, as PNG and SVG"

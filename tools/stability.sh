@@ -93,6 +93,40 @@ cat <<'MD'
 - Cramer's rule in the per-mode system loses about 3.5 log2(n) bits at mode n
   (docs/self-mobility.md); it shows in the direct sum near the planar limit
   (b = 1/1000 at 30 digits runs at 248 bits after one doubling).
+
+## The time domain (scenes/stiff-time.ini)
+
+`capmob stability scenes/stiff-time.ini`: the memory kernel, step response,
+MSD and its exponent (docs/time-domain.md). The tolerance is rel_tol = 1e-20
+with abs_tol = 1e-40, because the kernel decays like e^{-rate tau} and is
+below 1e-10000 at tau = 1e9. The double and MPFR engines have no time domain.
+
+MD
+"$capmob" stability "$top/scenes/stiff-time.ini" >"$rows"
+cat "$rows"
+cat <<'MD'
+
+MD
+awk -F'|' 'NR > 2 {
+    q = $2; gsub(/ /, "", q); n[q]++; b = $6 + 0; t = $9 + 0; m = $5 + 0
+    if (b > B[q]) B[q] = b; if (t > T[q]) T[q] = t; if (m > N[q]) N[q] = m }
+    END { for (q in n) printf("- %s: %d cases, at most %d bits, %d modes, %.0f ms\n", q, n[q], B[q], N[q], 1000 * T[q]) }' "$rows" | sort
+cat <<'MD'
+
+- Every case is certified, from tau = 1e-9 to 1e9 and at the exact ends.
+  Small tau costs no digits: the closed forms of docs/time-domain.md use
+  expm1 and the symmetric functions of the poles, not residues that cancel.
+- A tiny bending modulus with shear (E_B = 1e-6) takes 12,000 modes at
+  b = 1/10, where 160-250 would do. The tail bound waits until the
+  polynomials' leading terms, which carry E_B, dominate: n beyond about
+  (a0/c0)^{1/2}. This is the time domain's form of the crossover that
+  docs/tail-bound.md treats piecewise in frequency. It is left as it is: it
+  costs 0.3-0.9 s.
+- b = 1/1000 at h = 2b takes 24,000 modes, about 0.5 s. That is the direct
+  sum's 1/b growth, and the near-plane closed form is not yet in the time
+  domain.
+- The kernel at tau = 1e9 is an exact 0 to within the absolute tolerance.
+  Its "accuracy" and "lost" columns say nothing there.
 MD
 } >"$top/docs/stability.md"
 echo "stability.sh: wrote $top/docs/stability.md"

@@ -102,6 +102,7 @@ _eval_time(int what, int argc, char **argv)
     char msg[320];
     int i, ret = 2;
     long modes = 10;
+    char tau[] = "tau=1";       /* the spectrum's stand-in tau: kv points into it */
     memset(&kv, 0, sizeof(kv));
     text_opts_init(&o);
     capmob_time_point_init(p);
@@ -132,7 +133,6 @@ _eval_time(int what, int argc, char **argv)
     if (what < 0)
     {
         /* the spectrum has no tau: a stand-in value passes the point check */
-        char tau[] = "tau=1";
         if (text_kv_get(&kv, "tau") != NULL)
         {
             snprintf(msg, sizeof(msg), "key 'tau' is not used by self-spectrum (its keys: b, h, C, EB, model)");
@@ -190,8 +190,6 @@ cmd_eval(int argc, char **argv)
         _eval_usage(argc < 3 ? stderr : stdout);
         return argc < 3 ? 2 : 0;
     }
-    if (capmob_time_quantity_from_name(argv[2]) >= 0)
-        return _eval_time(capmob_time_quantity_from_name(argv[2]), argc, argv);
     if (!strcmp(argv[2], "self-spectrum"))
         return _eval_time(-1, argc, argv);
     if (!strncmp(argv[2], "planar-", 7) && strcmp(argv[2], "planar-self") != 0)
@@ -224,6 +222,11 @@ cmd_eval(int argc, char **argv)
     }
     if (text_point_from_kv(p, &kv, quantity, msg, sizeof(msg)) != 0)
         goto error;
+    if (CAPMOB_IS_TIME(quantity) && o.engine != CAPMOB_ENGINE_ARB)
+    {
+        snprintf(msg, sizeof(msg), "option '--engine': the time domain has the arb engine only");
+        goto error;
+    }
     if (o.engine == CAPMOB_ENGINE_DOUBLE && !o.tol_given)
     {
         capmob_tol_set_digits(o.tol, 13);     /* what the double engine aims at */

@@ -69,6 +69,9 @@ cmd_stability(int argc, char **argv)
             /* the MPFR engine sums directly; the double engine has closed
                forms near the planar limit for self, ur and utheta */
             out_of_reach = cli_direct_terms(p, s.quantity[q], s.opts.digits) > CLI_DIRECT_TERMS_MAX;
+            if (CAPMOB_IS_TIME(s.quantity[q]))
+                snprintf(engines, sizeof(engines), "no time domain | no time domain |");
+            else
             {
                 /* the other engines' errors against the certified value, relative to |z| */
                 capmob_d_result_t dv;
@@ -99,7 +102,9 @@ cmd_stability(int argc, char **argv)
                 }
                 acb_clear(mv); acb_clear(ref); fmpq_clear(fq);
             }
-            if (out_of_reach)
+            if (CAPMOB_IS_TIME(s.quantity[q]))
+                ;                                    /* the arb engine only (docs/time-domain.md) */
+            else if (out_of_reach)
                 snprintf(engines, sizeof(engines), "%.1e | not run: %.1e terms |", dbl_err,
                          cli_direct_terms(p, s.quantity[q], s.opts.digits));
             else

@@ -67,7 +67,13 @@ capmob_format_ball(char **mid, char **rad, const arb_t x, slong digits)
     fmpq_init(q); arb_init(p); arb_init(err); arf_init(u);
     prec = FLINT_MAX(arf_bits(arb_midref(x)), 4 * digits) + 64;
     if (capmob_parse_rational(q, *mid, msg, sizeof(msg)) != 0)
-        arf_pos_inf(u);                       /* exponent beyond the parser: no claim */
+    {
+        /* a midpoint whose decimal exponent is beyond the parser (a kernel
+           at tau = 1e9 is 1e-10^9): printed as 0, its radius |x| bounded */
+        flint_free(*mid);
+        *mid = _capmob_strdup("0");
+        arb_get_abs_ubound_arf(u, x, prec);
+    }
     else
     {
         arb_set_fmpq(p, q, prec);
@@ -91,8 +97,11 @@ capmob_ball_get_double(double *d, const arb_t x)
     if (!arb_is_finite(x))
         return 0;
     arf_init(lo); arf_init(hi);
-    arb_get_lbound_arf(lo, x, ARF_PREC_EXACT);
-    arb_get_ubound_arf(hi, x, ARF_PREC_EXACT);
+    /* the ends rounded outwards to 256 bits: wider, so still sound; exact
+       ends of a ball whose radius and midpoint lie 10^20 binades apart (a
+       kernel at tau = 1e9) had needed terabytes */
+    arb_get_lbound_arf(lo, x, 256);
+    arb_get_ubound_arf(hi, x, 256);
     a = arf_get_d(lo, ARF_RND_NEAR);
     b = arf_get_d(hi, ARF_RND_NEAR);
     arf_clear(lo); arf_clear(hi);

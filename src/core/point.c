@@ -18,6 +18,9 @@ capmob_point_init(capmob_point_t p)
     p->alpha_inf = p->alphaB_inf = 0;
     p->has_beta = p->has_EB = p->has_betaB = 0;
     p->has_theta = p->theta_pi = p->has_phase = p->phase_pi = 0;
+    fmpq_init(p->tau);
+    p->has_tau = p->tau_inf = 0;
+    p->model = -1;
 }
 
 void
@@ -29,6 +32,7 @@ capmob_point_clear(capmob_point_t p)
     fmpq_clear(p->beta); fmpq_clear(p->EB); fmpq_clear(p->betaB);
     fmpq_clear(p->theta); fmpq_clear(p->phase);
     fmpq_clear(p->a); fmpq_clear(p->eta); fmpq_clear(p->kS); fmpq_clear(p->kB); fmpq_clear(p->freq);
+    fmpq_clear(p->tau);
 }
 
 void
@@ -47,6 +51,8 @@ capmob_point_set(capmob_point_t res, const capmob_point_t p)
     res->phys = p->phys; res->freq_is_f = p->freq_is_f; res->over_pi = p->over_pi;
     fmpq_set(res->a, p->a); fmpq_set(res->eta, p->eta); fmpq_set(res->kS, p->kS);
     fmpq_set(res->kB, p->kB); fmpq_set(res->freq, p->freq);
+    fmpq_set(res->tau, p->tau);
+    res->has_tau = p->has_tau; res->tau_inf = p->tau_inf; res->model = p->model;
 }
 
 /* B = 2/(1+C), so alpha = -4iBh/beta = -8ih/((1+C) beta): purely imaginary. */
@@ -104,7 +110,8 @@ capmob_point_set_betaB(capmob_point_t p, const fmpq_t betaB)
 }
 
 static const char *quantity_names[CAPMOB_NUM_QUANTITIES] = {
-    "self", "pair", "ur", "utheta", "planar-self"
+    "self", "pair", "ur", "utheta", "planar-self",
+    "self-kernel", "self-step", "self-msd", "self-msd-exponent"
 };
 
 int
@@ -212,11 +219,83 @@ _point_range(const capmob_point_t p, char *msg, size_t msglen)
     return bad ? CAPMOB_ERR_INPUT : CAPMOB_OK;
 }
 
+void
+capmob_time_point_init(capmob_time_point_t p)
+{
+    fmpq_init(p->b); fmpq_init(p->h); fmpq_init(p->C); fmpq_init(p->EB); fmpq_init(p->tau);
+    fmpq_set_si(p->b, 1, 10);
+    fmpq_set_si(p->h, 1, 5);
+    fmpq_one(p->C);
+    fmpq_one(p->tau);
+    p->model = CAPMOB_MODEL_SHEAR;
+    p->tau_inf = 0;
+}
+
+void
+capmob_time_point_clear(capmob_time_point_t p)
+{
+    fmpq_clear(p->b); fmpq_clear(p->h); fmpq_clear(p->C); fmpq_clear(p->EB); fmpq_clear(p->tau);
+}
+
+/* the checks of a time-domain point (docs/time-domain.md); msg may be NULL
+   when msglen is 0 */
+int
+capmob_time_point_check(const capmob_time_point_t p, char *msg, size_t msglen)
+{
+    int bad = 0;
+    if (fmpq_sgn(p->h) <= 0 || fmpq_get_d(p->h) > 1e12 || fmpq_get_d(p->h) < 1e-100)
+        bad = snprintf(msg, msglen, "key 'h': the distance must lie in [1e-100, 1e12]");
+    else if (fmpq_sgn(p->b) <= 0 || fmpq_cmp(p->b, p->h) >= 0)
+        bad = snprintf(msg, msglen, "key 'b': the particle radius must satisfy 0 < b < h");
+    else if (fmpq_sgn(p->C) < 0)
+        bad = snprintf(msg, msglen, "key 'C': the Skalak ratio must be >= 0");
+    else if (p->model == CAPMOB_MODEL_BOTH && fmpq_sgn(p->EB) <= 0)
+        bad = snprintf(msg, msglen, "key 'EB': must be > 0 (EB = 0 is the shear-only membrane)");
+    else if (fmpq_sgn(p->EB) < 0 || (p->model == CAPMOB_MODEL_SHEAR && !fmpq_is_zero(p->EB)))
+        bad = snprintf(msg, msglen, "key 'EB': >= 0, and 0 for the shear-only membrane");
+    else if (p->model < CAPMOB_MODEL_SHEAR || p->model > CAPMOB_MODEL_BOTH)
+        bad = snprintf(msg, msglen, "key 'model': shear, bending or both");
+    else if (!p->tau_inf && fmpq_sgn(p->tau) < 0)
+        bad = snprintf(msg, msglen, "key 'tau': the time must be >= 0 (or inf)");
+    else if (!p->tau_inf && fmpq_sgn(p->tau) > 0 && fabs(_capmob_fmpq_log2(p->tau)) > 1000)
+        bad = snprintf(msg, msglen, "key 'tau': must be 0, inf, or between 2^-1000 and 2^1000");
+    return bad ? CAPMOB_ERR_INPUT : CAPMOB_OK;
+}
+
+void
+capmob_time_point_set_point(capmob_time_point_t res, const capmob_point_t p)
+{
+    fmpq_set(res->b, p->b);
+    fmpq_set(res->h, p->h);
+    fmpq_set(res->C, p->C);
+    fmpq_set(res->EB, p->EB);
+    fmpq_set(res->tau, p->tau);
+    res->tau_inf = p->tau_inf;
+    res->model = p->model;
+}
+
+/* a time-domain quantity's point: its own keys and checks */
+static int
+_time_check(const capmob_point_t p, char *msg, size_t msglen)
+{
+    capmob_time_point_t t;
+    int r;
+    if (!p->has_tau)
+        return snprintf(msg, msglen, "missing key 'tau' (the reduced time, >= 0 or inf)"), CAPMOB_ERR_INPUT;
+    capmob_time_point_init(t);
+    capmob_time_point_set_point(t, p);
+    r = capmob_time_point_check(t, msg, msglen);
+    capmob_time_point_clear(t);
+    return r;
+}
+
 int
 capmob_point_check(const capmob_point_t p, int quantity, char *msg, size_t msglen)
 {
     int uses_b = (quantity == CAPMOB_SELF || quantity == CAPMOB_PLANAR_SELF);
     int uses_theta = (quantity == CAPMOB_UR || quantity == CAPMOB_UTHETA);
+    if (CAPMOB_IS_TIME(quantity))
+        return _time_check(p, msg, msglen);
     if (uses_b && fmpq_sgn(p->b) <= 0)
         return snprintf(msg, msglen, "key 'b': the particle radius must be > 0"), CAPMOB_ERR_INPUT;
     if (fmpq_sgn(p->h) <= 0)

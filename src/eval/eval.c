@@ -173,6 +173,20 @@ typedef struct
 }
 eval_state_t;
 
+/* a time-domain quantity (docs/time-domain.md): real, its own sum */
+static int
+_eval_time(acb_t res, capmob_info_t info, int quantity, const capmob_point_t p, const capmob_tol_t tol)
+{
+    capmob_time_point_t t;
+    int status;
+    capmob_time_point_init(t);
+    capmob_time_point_set_point(t, p);
+    acb_zero(res);
+    status = capmob_time_eval(acb_realref(res), info, CAPMOB_TIME_OF(quantity), t, tol);
+    capmob_time_point_clear(t);
+    return status;
+}
+
 /* the inputs refused before anything is computed */
 static int
 _eval_check(capmob_info_t info, int quantity, const capmob_point_t p, const capmob_tol_t tol)
@@ -332,6 +346,8 @@ capmob_eval(acb_t res, capmob_info_t info, int quantity, const capmob_point_t p,
     info->reason[0] = '\0';
     if ((status = _eval_check(info, quantity, p, tol)) != CAPMOB_OK)
         return status;
+    if (CAPMOB_IS_TIME(quantity))
+        return _eval_time(res, info, quantity, p, tol);
     E.quantity = quantity;
     E.j = quantity == CAPMOB_SELF ? 2 : 1;
     E.series = quantity == CAPMOB_SELF || quantity == CAPMOB_UR || quantity == CAPMOB_UTHETA;

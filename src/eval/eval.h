@@ -3,7 +3,8 @@
    certified peaks of Im dmu/mu0 over beta (peaks.c) and the term counts
    (term_count.c).
 
-   May call series, modes, planar and core. */
+   May call series, modes, planar, time (through capmob.h: the time-domain
+   quantities of capmob_eval) and core. */
 #ifndef CAPMOB_EVAL_H
 #define CAPMOB_EVAL_H
 

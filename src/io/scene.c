@@ -24,7 +24,7 @@
 
 static const char *grid_keys[] = {
     "b", "h", "h_over_b", "C", "alpha", "beta", "alphaB", "EB", "betaB", "theta", "phase",
-    "a", "eta", "kS", "kB", "omega", "f", "model", "quantities", NULL
+    "a", "eta", "kS", "kB", "omega", "f", "model", "quantities", "tau", NULL
 };
 
 typedef struct
@@ -698,6 +698,14 @@ scene_row_point(capmob_point_t p, const scene_row_t *r, int quantity, const scen
         goto bad;
     /* the model: with beta + EB, keep one membrane part only */
     text_point_apply_model(p, model);
+    if (p->model >= 0 && model[0] != '\0' && strcmp(text_point_model(p), model) != 0)
+    {
+        for (i = 0; i < r->n && strcmp(r->key[i], "model"); i++)
+            ;
+        snprintf(msg, len, "%s:%d: key 'model': '%s' needs EB in the grid (the bending modulus)",
+                 s->path, i < r->n ? r->line[i] : s->quantities_line, model);
+        return -1;
+    }
     if (model[0] != '\0' && !strcmp(text_point_model(p), "none"))
     {
         /* model = bending with only beta: a table of exact zeros, not a membrane */

@@ -36,6 +36,9 @@ text_key_used(int quantity, const char *key)
     int membrane = !strcmp(key, "alpha") || !strcmp(key, "beta") || !strcmp(key, "alphaB")
         || !strcmp(key, "EB") || !strcmp(key, "betaB");
     int i;
+    if (CAPMOB_IS_TIME(quantity))
+        return !strcmp(key, "b") || !strcmp(key, "h") || !strcmp(key, "C") || !strcmp(key, "EB")
+            || !strcmp(key, "model") || !strcmp(key, "tau");
     for (i = 0; physical_keys[i] != NULL; i++)
         if (!strcmp(key, physical_keys[i]))
             return 1;                         /* the physical membrane and scales */
@@ -354,6 +357,30 @@ out:
     return ret;
 }
 
+/* a time-domain quantity's point (text_time_point_from_kv) into p */
+static int
+_time_point_from_kv(capmob_point_t p, const text_kv_t *kv, const char *name, char *msg, size_t len)
+{
+    capmob_time_point_t t;
+    int r;
+    capmob_time_point_init(t);
+    r = text_time_point_from_kv(t, kv, name, msg, len);
+    if (r == 0)
+    {
+        fmpq_set(p->b, t->b);
+        fmpq_set(p->h, t->h);
+        fmpq_set(p->C, t->C);
+        fmpq_set(p->EB, t->EB);
+        fmpq_set(p->tau, t->tau);
+        p->has_EB = !fmpq_is_zero(t->EB);
+        p->has_tau = 1;
+        p->tau_inf = t->tau_inf;
+        p->model = t->model;
+    }
+    capmob_time_point_clear(t);
+    return r;
+}
+
 int
 text_point_from_kv(capmob_point_t p, const text_kv_t *kv, int quantity, char *msg, size_t len)
 {
@@ -364,6 +391,8 @@ text_point_from_kv(capmob_point_t p, const text_kv_t *kv, int quantity, char *ms
     int has_alphaB = text_kv_get(kv, "alphaB") != NULL, has_EB = text_kv_get(kv, "EB") != NULL;
     int has_betaB = text_kv_get(kv, "betaB") != NULL;
 
+    if (CAPMOB_IS_TIME(quantity))
+        return _time_point_from_kv(p, kv, qname, msg, len);
     fmpq_init(beta); fmpq_init(EB); fmpq_init(betaB);
 
     for (i = 0; i < kv->n; i++)
@@ -673,12 +702,14 @@ text_time_point_from_kv(capmob_time_point_t p, const text_kv_t *kv, const char *
             k = CAPMOB_MODEL_BOTH;
         else
             return snprintf(msg, len, "key 'model': '%s' is not shear, bending or both", model), -1;
-        if ((k == CAPMOB_MODEL_BOTH) != (text_kv_get(kv, "EB") != NULL))
-            return snprintf(msg, len, "key 'EB': %s", k == CAPMOB_MODEL_BOTH ? "model=both needs EB"
-                            : "EB is the bending modulus of model=both (leave out model, or EB)"), -1;
+        if (k == CAPMOB_MODEL_BOTH && text_kv_get(kv, "EB") == NULL)
+            return snprintf(msg, len, "key 'EB': model=both needs EB"), -1;
+        if (k == CAPMOB_MODEL_SHEAR && text_kv_get(kv, "EB") != NULL)
+            return snprintf(msg, len, "key 'EB': model=shear has no bending (leave out EB, or model)"), -1;
         p->model = k;
     }
-    if (p->model == CAPMOB_MODEL_BOTH && _positive(p->EB, kv, "EB", 1, "the reduced bending modulus", msg, len))
+    /* EB with model=bending: that bending alone, on the shear time scale */
+    if (text_kv_get(kv, "EB") != NULL && _positive(p->EB, kv, "EB", 1, "the reduced bending modulus", msg, len))
         return -1;
     if (!strcasecmp(tau, "inf") || !strcasecmp(tau, "infinity"))
         p->tau_inf = 1;
@@ -693,6 +724,6 @@ text_quantity(const char *q, char *msg, size_t len)
     int quantity = capmob_quantity_from_name(q);
     if (quantity < 0)
         snprintf(msg, len, "unknown quantity '%s' (self, pair, ur, utheta, planar-self; in time: "
-                 "self-kernel, self-step, self-msd, self-msd-exponent)", q);
+                 "self-kernel, self-step, self-msd, self-msd-exponent, self-spectrum, planar-step, ...)", q);
     return quantity;
 }

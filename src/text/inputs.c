@@ -22,6 +22,7 @@ static const char *cols_pair[] = { "h", "C", "beta", "EB", "betaB", "alpha_re", 
                                    "alphaB_re", "alphaB_im", NULL };
 static const char *cols_u[] = { "h", "C", "beta", "EB", "betaB", "alpha_re", "alpha_im",
                                 "alphaB_re", "alphaB_im", "theta", "phase", NULL };
+static const char *cols_time[] = { "b", "h", "C", "EB", "tau", NULL };
 static const char *cols_phys_b[] = { "a", "b", "h", "C", "eta", "kS", "kB", "omega", "f", NULL };
 static const char *cols_phys[] = { "a", "h", "C", "eta", "kS", "kB", "omega", "f", NULL };
 static const char *cols_phys_u[] = { "a", "h", "C", "eta", "kS", "kB", "omega", "f", "theta", "phase", NULL };
@@ -29,6 +30,8 @@ static const char *cols_phys_u[] = { "a", "h", "C", "eta", "kS", "kB", "omega", 
 const char **
 text_input_columns(int quantity, int physical)
 {
+    if (CAPMOB_IS_TIME(quantity))
+        return cols_time;                   /* the model is the model column */
     switch (quantity)
     {
         case CAPMOB_SELF:
@@ -258,6 +261,12 @@ _column_value(fmpq_t q, int *is_pi, const capmob_point_t p, const char *c)
         *is_pi = c[0] == 't' ? p->theta_pi : p->phase_pi;
         return 1;
     }
+    else if (!strcmp(c, "tau"))
+    {
+        if (p->tau_inf)
+            return 2;
+        fmpq_set(q, p->tau);
+    }
     else if (!strcmp(c, "a"))
         fmpq_set(q, p->a);
     else if (!strcmp(c, "eta"))
@@ -316,14 +325,27 @@ text_input_values(char **val, char **exact, int *is_decimal, const capmob_point_
 const char *
 text_point_model(const capmob_point_t p)
 {
+    static const char *models[3] = { "shear", "bending", "both" };
     int shear = p->alpha_inf || !fmpq_is_zero(p->alpha_re) || !fmpq_is_zero(p->alpha_im);
     int bending = p->alphaB_inf || !fmpq_is_zero(p->alphaB_re) || !fmpq_is_zero(p->alphaB_im);
+    if (p->model >= 0)
+        return models[p->model];            /* a time-domain point */
     return shear && bending ? "both" : shear ? "shear" : bending ? "bending" : "none";
 }
 
 void
 text_point_apply_model(capmob_point_t p, const char *model)
 {
+    if (p->model >= 0)
+    {
+        /* a time-domain point: shear drops EB; bending keeps it when given
+           (the shear time scale) and has its own time scale without it */
+        if (!strcmp(model, "bending"))
+            p->model = CAPMOB_MODEL_BENDING;          /* with EB: on the shear time scale */
+        else if (!strcmp(model, "shear"))
+            p->model = CAPMOB_MODEL_SHEAR, p->has_EB = 0, fmpq_zero(p->EB);
+        return;
+    }
     if (!strcmp(model, "bending"))
     {
         fmpq_zero(p->alpha_re); fmpq_zero(p->alpha_im);
@@ -375,6 +397,17 @@ text_point_from_columns(capmob_point_t p, int quantity, int physical, char **exa
     memset(&kv, 0, sizeof(kv));
     for (nk = 0; cols[nk] != NULL; nk++)
         v[nk] = exact[nk];
+    if (CAPMOB_IS_TIME(quantity))
+    {
+        /* b, h, C, tau as they stand; EB when not 0; bending from the model */
+        for (k = 0; k < nk; k++)
+            if (strcmp(cols[k], "EB") || !_is_zero(v[k]))
+                if (_add(&kv, buf[n++], sizeof(buf[0]), cols[k], v[k], NULL, msg, len) != 0)
+                    return -1;
+        if (!strcmp(model, "bending") && _add(&kv, buf[n++], sizeof(buf[0]), "model", "bending", NULL, msg, len) != 0)
+            return -1;
+        return text_point_from_kv(p, &kv, quantity, msg, len);
+    }
     for (k = 0; k < nk; k++)
     {
         const char *c = cols[k];

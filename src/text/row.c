@@ -31,6 +31,8 @@ text_row_extra_header(int quantity, int physical)
             return physical ? ",u_re,u_re_rad,u_im,u_im_rad,u_t,u_t_rad,method,unit"
                             : ",u_re,u_re_rad,u_im,u_im_rad,u_t,u_t_rad,method";
         default:
+            if (CAPMOB_IS_TIME(quantity))
+                return ",method";
             if (quantity >= TEXT_TIME_BASE + TEXT_TIME_PLANAR)
                 return "";                           /* closed forms */
             if (quantity >= TEXT_TIME_BASE)
@@ -278,7 +280,12 @@ text_eval_point(text_row_t *row, int quantity, const capmob_point_t p, const tex
     acb_indeterminate(z);                     /* a point refused before any pass: nan +- inf, not 0 +- 0 */
     capmob_info_init(info);
     t0 = _now();
-    if (o->engine == CAPMOB_ENGINE_MPFR)
+    if (CAPMOB_IS_TIME(quantity) && o->engine != CAPMOB_ENGINE_ARB)
+    {
+        snprintf(info->reason, sizeof(info->reason), "the time domain has the arb engine only (leave out --engine)");
+        status = CAPMOB_ERR_INPUT;
+    }
+    else if (o->engine == CAPMOB_ENGINE_MPFR)
     {
         /* MPFR: an estimate, not an enclosure (certified = 0) */
         double rad;

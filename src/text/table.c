@@ -181,6 +181,7 @@ static const column_info_t column_info[] = {
     { "alphaB_im", "imaginary part of alphaB", "1", "number" },
     { "theta", "polar angle of the membrane point", "rad", "number" },
     { "phase", "phase omega t of the time-domain displacement; nan: not given", "rad", "number" },
+    { "tau", "reduced time t/T (docs/time-domain.md); inf: the limit", "1", "number" },
     { "a", "capsule radius", "m", "number" },
     { "eta", "fluid viscosity", "Pa s", "number" },
     { "kS", "shear modulus kappaS; 0: no shear", "N/m", "number" },

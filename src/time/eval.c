@@ -30,45 +30,6 @@ capmob_time_quantity_name(int what)
     return what >= 0 && what < CAPMOB_TIME_NUM ? names[what] : "unknown";
 }
 
-void
-capmob_time_point_init(capmob_time_point_t p)
-{
-    fmpq_init(p->b); fmpq_init(p->h); fmpq_init(p->C); fmpq_init(p->EB); fmpq_init(p->tau);
-    fmpq_set_si(p->b, 1, 10);
-    fmpq_set_si(p->h, 1, 5);
-    fmpq_one(p->C);
-    fmpq_one(p->tau);
-    p->model = CAPMOB_MODEL_SHEAR;
-    p->tau_inf = 0;
-}
-
-void
-capmob_time_point_clear(capmob_time_point_t p)
-{
-    fmpq_clear(p->b); fmpq_clear(p->h); fmpq_clear(p->C); fmpq_clear(p->EB); fmpq_clear(p->tau);
-}
-
-int
-capmob_time_point_check(const capmob_time_point_t p, char *msg, size_t msglen)
-{
-    int bad = 0;
-    if (fmpq_sgn(p->h) <= 0 || fmpq_get_d(p->h) > 1e12 || fmpq_get_d(p->h) < 1e-100)
-        bad = snprintf(msg, msglen, "key 'h': the distance must lie in [1e-100, 1e12]");
-    else if (fmpq_sgn(p->b) <= 0 || fmpq_cmp(p->b, p->h) >= 0)
-        bad = snprintf(msg, msglen, "key 'b': the particle radius must satisfy 0 < b < h");
-    else if (fmpq_sgn(p->C) < 0)
-        bad = snprintf(msg, msglen, "key 'C': the Skalak ratio must be >= 0");
-    else if (p->model == CAPMOB_MODEL_BOTH && fmpq_sgn(p->EB) <= 0)
-        bad = snprintf(msg, msglen, "key 'EB': must be > 0 (EB = 0 is the shear-only membrane)");
-    else if (p->model < CAPMOB_MODEL_SHEAR || p->model > CAPMOB_MODEL_BOTH)
-        bad = snprintf(msg, msglen, "key 'model': shear, bending or both");
-    else if (!p->tau_inf && fmpq_sgn(p->tau) < 0)
-        bad = snprintf(msg, msglen, "key 'tau': the time must be >= 0 (or inf)");
-    else if (!p->tau_inf && fmpq_sgn(p->tau) > 0 && fabs(_capmob_fmpq_log2(p->tau)) > 1000)
-        bad = snprintf(msg, msglen, "key 'tau': must be 0, inf, or between 2^-1000 and 2^1000");
-    return bad ? CAPMOB_ERR_INPUT : CAPMOB_OK;
-}
-
 /* alpha = a0/s, alphaB = c0/s for the point's model (capmob.h) */
 static void
 _modes_from_point(time_modes_t M, const capmob_time_point_t p)
@@ -91,8 +52,14 @@ _modes_from_point(time_modes_t M, const capmob_time_point_t p)
         fmpq_mul(c0, c0, h3);
         fmpq_mul_si(c0, c0, 6);                      /* 6 B E_B h^3 */
     }
+    else if (p->model == CAPMOB_MODEL_BENDING && fmpq_sgn(p->EB) > 0)
+    {
+        fmpq_mul(c0, B, p->EB);                      /* the bending of EB alone, on */
+        fmpq_mul(c0, c0, h3);                        /* the shear time scale */
+        fmpq_mul_si(c0, c0, 6);
+    }
     else if (p->model == CAPMOB_MODEL_BENDING)
-        fmpq_mul_si(c0, h3, 32);                     /* 32 h^3 */
+        fmpq_mul_si(c0, h3, 32);                     /* 32 h^3, bending's own time scale */
     time_modes_set(M, p->C, a0, c0, p->h);
     fmpq_clear(a0); fmpq_clear(c0); fmpq_clear(B); fmpq_clear(h3);
 }
