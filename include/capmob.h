@@ -103,6 +103,9 @@ typedef struct
        alpha and alphaB) */
     fmpq_t tau;
     int has_tau, tau_inf, model;
+    /* physical time inputs: t in s, and the temperature T_K in K (self-msd) */
+    fmpq_t t, T_K;
+    int has_T_K;
 }
 capmob_point_struct;
 typedef capmob_point_struct capmob_point_t[1];
@@ -126,9 +129,24 @@ void capmob_point_set_physical(capmob_point_t p, const fmpq_t a, const fmpq_t b,
                                const fmpq_t eta, const fmpq_t kS, const fmpq_t kB,
                                const fmpq_t freq, int freq_is_f);
 
+/* Physical inputs of a time-domain quantity: a, b, h in m, eta in Pa s,
+   kappaS in N/m and kappaB in J (either may be 0, not both), t in s, and T_K
+   in K (self-msd; NULL otherwise).  Sets b = b/a, h = h/a, C, the model
+   (shear, bending or both with E_B = kappaB/(kappaS h~^2)) and tau = t/T with
+   T = 6 B eta h~/kappaS, or 32 eta h~^3/kappaB without shear
+   (docs/physical-units.md). */
+void capmob_point_set_physical_time(capmob_point_t p, const fmpq_t a, const fmpq_t b, const fmpq_t h,
+                                    const fmpq_t C, const fmpq_t eta, const fmpq_t kS, const fmpq_t kB,
+                                    const fmpq_t t, const fmpq_t T_K);
+/* the time scale T of such a point, in s (exact) */
+void capmob_physical_time_scale(fmpq_t T, const capmob_point_t p);
+
 /* The factor from the scaled value of a quantity to physical units, and the
    unit: self, planar-self: mu0 = 1/(6 pi eta b) (s/kg); pair: 1/(6 pi eta a)
-   (s/kg); ur, utheta: psi = U/(8 pi eta a i omega) (m/N). */
+   (s/kg); ur, utheta: psi = U/(8 pi eta a i omega) (m/N); in time
+   (docs/physical-units.md): self-step mu0 (s/kg), self-kernel mu0/T (1/kg),
+   self-msd 2 kB T_K mu0 t (m^2, kB the Boltzmann constant, exact in SI),
+   self-msd-exponent 1. */
 void capmob_physical_scale(acb_t s, int quantity, const capmob_point_t p, slong prec);
 const char *capmob_physical_unit(int quantity);
 /* omega in rad/s as a ball (2 pi f when given in Hz) */

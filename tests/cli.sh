@@ -253,6 +253,16 @@ refuse "available for shear only" eval planar-step $base tau=1 model=bending
 "$capmob" eval self-spectrum $base EB=2/3 --modes 5 >"$out" 2>"$err" && [ "$(wc -l <"$out")" -eq 10 ] \
     && awk -F, 'NR > 1 && ($3 <= 0 || $11 != 1) { exit 1 }' "$out" && ok || bad "self-spectrum: $(cat "$out" "$err")"
 refuse "key 'tau' is not used by self-spectrum" eval self-spectrum $base tau=1
+# physical inputs in time: SI units in the unit column; T_K for the MSD only
+phys_t="a=5e-6 b=5e-7 h=1e-6 eta=1e-3 kS=5e-6 kB=2e-19 t=1e-3"
+"$capmob" eval self-msd $phys_t T_K=300 >"$out" 2>"$err" && [ "$(tail -1 "$out" | awk -F, '{ print $NF }')" = "m^2" ] && ok \
+    || bad "physical self-msd: $(cat "$out" "$err")"
+"$capmob" eval self-kernel $phys_t >"$out" 2>"$err" && [ "$(tail -1 "$out" | awk -F, '{ print $NF }')" = "1/kg" ] && ok \
+    || bad "physical self-kernel: $(cat "$out" "$err")"
+refuse "missing key 'T_K'" eval self-msd $phys_t
+refuse "key 'T_K' is not used by self-step" eval self-step $phys_t T_K=300
+refuse "key 'tau' is a reduced input" eval self-step $phys_t tau=1
+refuse "missing key 't'" eval self-step a=5e-6 b=5e-7 h=1e-6 eta=1e-3 kS=5e-6
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

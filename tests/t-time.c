@@ -529,6 +529,96 @@ check_planar(void)
     acb_clear(s); acb_clear(F); acb_clear(e); acb_clear(w);
 }
 
+/* 8. physical inputs (docs/physical-units.md): a point in SI units against
+   the reduced point this file computes itself, times mu0 = 1/(6 pi eta b~)
+   (and 1/T, 2 kB T_K t), for shear, bending and both */
+static void
+check_physical(void)
+{
+    capmob_point_t P;
+    capmob_time_point_t R;
+    capmob_tol_t tol;
+    capmob_info_t info;
+    acb_t zp, s;
+    arb_t zr, f, w;
+    fmpq_t a, b, h, C, eta, kS, kB, t, TK, T, u;
+    int m, q;
+    slong prec = 192;
+    capmob_point_init(P); capmob_time_point_init(R); capmob_tol_init(tol); capmob_info_init(info);
+    acb_init(zp); acb_init(s); arb_init(zr); arb_init(f); arb_init(w);
+    fmpq_init(a); fmpq_init(b); fmpq_init(h); fmpq_init(C); fmpq_init(eta); fmpq_init(kS); fmpq_init(kB);
+    fmpq_init(t); fmpq_init(TK); fmpq_init(T); fmpq_init(u);
+    capmob_parse_rational(a, "5e-6", NULL, 0);
+    capmob_parse_rational(b, "4e-7", NULL, 0);
+    capmob_parse_rational(h, "1.3e-6", NULL, 0);
+    capmob_parse_rational(C, "3/2", NULL, 0);
+    capmob_parse_rational(eta, "1.2e-3", NULL, 0);
+    capmob_parse_rational(t, "7e-4", NULL, 0);
+    capmob_parse_rational(TK, "310", NULL, 0);
+    capmob_tol_set_digits(tol, 25);
+    for (m = 0; m < 3; m++)
+    {
+        capmob_parse_rational(kS, m == CAPMOB_MODEL_BENDING ? "0" : "4e-6", NULL, 0);
+        capmob_parse_rational(kB, m == CAPMOB_MODEL_SHEAR ? "0" : "3e-19", NULL, 0);
+        /* the reduced point: b/a, h/a, E_B = kB/(kS h~^2), tau = t/T */
+        fmpq_div(R->b, b, a);
+        fmpq_div(R->h, h, a);
+        fmpq_set(R->C, C);
+        R->model = m;
+        R->tau_inf = 0;
+        fmpq_zero(R->EB);
+        if (m == CAPMOB_MODEL_BOTH)
+            fmpq_mul(u, h, h), fmpq_mul(u, u, kS), fmpq_div(R->EB, kB, u);
+        if (m == CAPMOB_MODEL_BENDING)
+            fmpq_mul(T, h, h), fmpq_mul(T, T, h), fmpq_mul(T, T, eta), fmpq_mul_ui(T, T, 32), fmpq_div(T, T, kB);
+        else
+            fmpq_add_si(u, C, 1), fmpq_mul(T, eta, h), fmpq_mul_ui(T, T, 12), fmpq_div(T, T, u), fmpq_div(T, T, kS);
+        fmpq_div(R->tau, t, T);
+        for (q = CAPMOB_SELF_KERNEL; q < CAPMOB_NUM_QUANTITIES; q++)
+        {
+            capmob_point_clear(P);
+            capmob_point_init(P);
+            capmob_point_set_physical_time(P, a, b, h, C, eta, kS, kB, t, q == CAPMOB_SELF_MSD ? TK : NULL);
+            CHECK(capmob_eval(zp, info, q, P, tol) == CAPMOB_OK, "physical %s: %s", capmob_quantity_name(q), info->reason);
+            CHECK(capmob_time_eval(zr, info, CAPMOB_TIME_OF(q), R, tol) == CAPMOB_OK, "reduced %s", capmob_quantity_name(q));
+            /* the physical factor, from this file's own formulas */
+            arb_const_pi(f, prec);
+            arb_mul_ui(f, f, 6, prec);
+            arb_set_fmpq(w, eta, prec); arb_mul(f, f, w, prec);
+            arb_set_fmpq(w, b, prec); arb_mul(f, f, w, prec);
+            arb_inv(f, f, prec);                                  /* mu0 */
+            if (q == CAPMOB_SELF_KERNEL)
+                arb_set_fmpq(w, T, prec), arb_div(f, f, w, prec);
+            if (q == CAPMOB_SELF_MSD)
+            {
+                fmpq_set_si(u, 1380649, 1);
+                arb_set_fmpq(w, u, prec);
+                arb_mul_2exp_si(w, w, 1);
+                arb_mul(f, f, w, prec);
+                arb_set_str(w, "1e-29", prec);                    /* kB = 1380649e-29 J/K */
+                arb_mul(f, f, w, prec);
+                arb_set_fmpq(w, TK, prec); arb_mul(f, f, w, prec);
+                arb_set_fmpq(w, t, prec); arb_mul(f, f, w, prec);
+            }
+            if (q == CAPMOB_SELF_MSD_EXPONENT)
+                arb_one(f);
+            CHECK(arb_overlaps(zr, acb_realref(zp)) && arb_rel_accuracy_bits(zr) > 70,
+                  "%s model %d: from SI %s, reduced here %s", capmob_quantity_name(q), m,
+                  arb_get_str(acb_realref(zp), 25, 0), arb_get_str(zr, 25, 0));
+            capmob_physical_scale(s, q, P, prec);
+            CHECK(arb_overlaps(acb_realref(s), f) && arb_is_zero(acb_imagref(s))
+                  && arb_rel_accuracy_bits(acb_realref(s)) > 150 && !strcmp(capmob_physical_unit(q),
+                  q == CAPMOB_SELF_KERNEL ? "1/kg" : q == CAPMOB_SELF_STEP ? "s/kg" : q == CAPMOB_SELF_MSD ? "m^2" : "1"),
+                  "%s: physical factor %s against %s", capmob_quantity_name(q), arb_get_str(acb_realref(s), 20, 0),
+                  arb_get_str(f, 20, 0));
+        }
+    }
+    capmob_point_clear(P); capmob_time_point_clear(R); capmob_tol_clear(tol); capmob_info_clear(info);
+    acb_clear(zp); acb_clear(s); arb_clear(zr); arb_clear(f); arb_clear(w);
+    fmpq_clear(a); fmpq_clear(b); fmpq_clear(h); fmpq_clear(C); fmpq_clear(eta); fmpq_clear(kS); fmpq_clear(kB);
+    fmpq_clear(t); fmpq_clear(TK); fmpq_clear(T); fmpq_clear(u);
+}
+
 int
 main(void)
 {
@@ -543,5 +633,6 @@ main(void)
         check_tail(model);
     }
     check_planar();
+    check_physical();
     return test_finish();
 }

@@ -63,9 +63,122 @@ capmob_physical_omega(arb_t w, const capmob_point_t p, slong prec)
 }
 
 void
+capmob_physical_time_scale(fmpq_t T, const capmob_point_t p)
+{
+    fmpq_t u;
+    fmpq_init(u);
+    fmpq_mul(T, p->eta, p->h);
+    fmpq_mul(T, T, p->a);                            /* eta h~ */
+    if (fmpq_sgn(p->kS) > 0)
+    {
+        fmpq_add_si(u, p->C, 1);
+        fmpq_div(T, T, u);
+        fmpq_mul_ui(T, T, 12);                       /* 6 B eta h~, B = 2/(1+C) */
+        fmpq_div(T, T, p->kS);
+    }
+    else
+    {
+        fmpq_mul(u, p->h, p->a);
+        fmpq_mul(u, u, u);
+        fmpq_mul(T, T, u);
+        fmpq_mul_ui(T, T, 32);                       /* 32 eta h~^3 */
+        fmpq_div(T, T, p->kB);
+    }
+    fmpq_clear(u);
+}
+
+void
+capmob_point_set_physical_time(capmob_point_t p, const fmpq_t a, const fmpq_t b, const fmpq_t h,
+                               const fmpq_t C, const fmpq_t eta, const fmpq_t kS, const fmpq_t kB,
+                               const fmpq_t t, const fmpq_t T_K)
+{
+    fmpq_t T, u;
+    fmpq_init(T); fmpq_init(u);
+    p->phys = 1;
+    fmpq_set(p->a, a); fmpq_set(p->eta, eta); fmpq_set(p->kS, kS); fmpq_set(p->kB, kB);
+    fmpq_set(p->C, C);
+    fmpq_div(p->b, b, a);
+    fmpq_div(p->h, h, a);
+    fmpq_set(p->t, t);
+    p->has_T_K = T_K != NULL;
+    if (T_K != NULL)
+        fmpq_set(p->T_K, T_K);
+    fmpq_zero(p->EB);
+    p->has_EB = 0;
+    if (fmpq_sgn(kS) > 0 && fmpq_sgn(kB) > 0)
+    {
+        /* E_B = kappaB/(kappaS h~^2) */
+        fmpq_mul(u, h, h);
+        fmpq_mul(u, u, kS);
+        fmpq_div(p->EB, kB, u);
+        p->has_EB = 1;
+        p->model = CAPMOB_MODEL_BOTH;
+    }
+    else
+        p->model = fmpq_sgn(kS) > 0 ? CAPMOB_MODEL_SHEAR : CAPMOB_MODEL_BENDING;
+    p->has_tau = 1;
+    p->tau_inf = 0;
+    if (fmpq_sgn(kS) > 0 || fmpq_sgn(kB) > 0)
+    {
+        capmob_physical_time_scale(T, p);
+        fmpq_div(p->tau, t, T);
+    }
+    fmpq_clear(T); fmpq_clear(u);
+}
+
+/* the physical factor of a time-domain quantity */
+static void
+_time_scale(acb_t s, int quantity, const capmob_point_t p, slong prec)
+{
+    arb_t m, w;
+    fmpq_t T;
+    arb_init(m); arb_init(w); fmpq_init(T);
+    acb_zero(s);
+    arb_const_pi(m, prec);
+    arb_mul_ui(m, m, 6, prec);
+    arb_set_fmpq(w, p->eta, prec);
+    arb_mul(m, m, w, prec);
+    arb_set_fmpq(w, p->b, prec);
+    arb_mul(m, m, w, prec);
+    arb_set_fmpq(w, p->a, prec);
+    arb_mul(m, m, w, prec);
+    arb_inv(m, m, prec);                             /* mu0 = 1/(6 pi eta b~) */
+    if (quantity == CAPMOB_SELF_KERNEL)
+    {
+        capmob_physical_time_scale(T, p);
+        arb_set_fmpq(w, T, prec);
+        arb_div(m, m, w, prec);                      /* per second */
+    }
+    else if (quantity == CAPMOB_SELF_MSD)
+    {
+        /* 2 kB T_K mu0 t, kB = 1.380649e-23 J/K exactly (SI 2019) */
+        fmpq_set_si(T, 1380649, 1000000);
+        arb_set_fmpq(w, T, prec);
+        arb_mul_2exp_si(w, w, 1);
+        arb_mul(m, m, w, prec);
+        arb_set_ui(w, 10);
+        arb_pow_ui(w, w, 23, prec);
+        arb_div(m, m, w, prec);
+        arb_set_fmpq(w, p->T_K, prec);
+        arb_mul(m, m, w, prec);
+        arb_set_fmpq(w, p->t, prec);
+        arb_mul(m, m, w, prec);
+    }
+    else if (quantity == CAPMOB_SELF_MSD_EXPONENT)
+        arb_one(m);
+    arb_swap(acb_realref(s), m);
+    arb_clear(m); arb_clear(w); fmpq_clear(T);
+}
+
+void
 capmob_physical_scale(acb_t s, int quantity, const capmob_point_t p, slong prec)
 {
     arb_t pi, t, w;
+    if (CAPMOB_IS_TIME(quantity))
+    {
+        _time_scale(s, quantity, p, prec);
+        return;
+    }
     arb_init(pi); arb_init(t); arb_init(w);
     arb_const_pi(pi, prec);
     arb_set_fmpq(t, p->eta, prec);
@@ -98,5 +211,12 @@ capmob_physical_scale(acb_t s, int quantity, const capmob_point_t p, slong prec)
 const char *
 capmob_physical_unit(int quantity)
 {
-    return (quantity == CAPMOB_UR || quantity == CAPMOB_UTHETA) ? "m/N" : "s/kg";
+    switch (quantity)
+    {
+        case CAPMOB_UR: case CAPMOB_UTHETA: return "m/N";
+        case CAPMOB_SELF_KERNEL: return "1/kg";
+        case CAPMOB_SELF_MSD: return "m^2";
+        case CAPMOB_SELF_MSD_EXPONENT: return "1";
+        default: return "s/kg";
+    }
 }

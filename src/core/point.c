@@ -21,6 +21,8 @@ capmob_point_init(capmob_point_t p)
     fmpq_init(p->tau);
     p->has_tau = p->tau_inf = 0;
     p->model = -1;
+    fmpq_init(p->t); fmpq_init(p->T_K);
+    p->has_T_K = 0;
 }
 
 void
@@ -33,6 +35,7 @@ capmob_point_clear(capmob_point_t p)
     fmpq_clear(p->theta); fmpq_clear(p->phase);
     fmpq_clear(p->a); fmpq_clear(p->eta); fmpq_clear(p->kS); fmpq_clear(p->kB); fmpq_clear(p->freq);
     fmpq_clear(p->tau);
+    fmpq_clear(p->t); fmpq_clear(p->T_K);
 }
 
 void
@@ -53,6 +56,8 @@ capmob_point_set(capmob_point_t res, const capmob_point_t p)
     fmpq_set(res->kB, p->kB); fmpq_set(res->freq, p->freq);
     fmpq_set(res->tau, p->tau);
     res->has_tau = p->has_tau; res->tau_inf = p->tau_inf; res->model = p->model;
+    fmpq_set(res->t, p->t); fmpq_set(res->T_K, p->T_K);
+    res->has_T_K = p->has_T_K;
 }
 
 /* B = 2/(1+C), so alpha = -4iBh/beta = -8ih/((1+C) beta): purely imaginary. */

@@ -24,7 +24,7 @@
 
 static const char *grid_keys[] = {
     "b", "h", "h_over_b", "C", "alpha", "beta", "alphaB", "EB", "betaB", "theta", "phase",
-    "a", "eta", "kS", "kB", "omega", "f", "model", "quantities", "tau", NULL
+    "a", "eta", "kS", "kB", "omega", "f", "model", "quantities", "tau", "t", "T_K", NULL
 };
 
 typedef struct
@@ -342,7 +342,7 @@ _handler(void *user, const char *section, const char *name, const char *value)
             ;
         if (grid_keys[i] == NULL)
             return _fail(c, "unknown key '%s' (b, h, h_over_b, C, alpha, beta, alphaB, EB, betaB, theta, phase, "
-                         "a, eta, kS, kB, omega, f, model, quantities)", name, "");
+                         "a, eta, kS, kB, omega, f, model, quantities; in time tau, and physical t, T_K)", name, "");
         for (k = 0; k < g->nkeys; k++)
             if (!strcmp(g->key[k], name))
                 return _fail(c, "key '%s' is given twice in [%s]", name, section);

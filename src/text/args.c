@@ -14,10 +14,10 @@
 
 static const char *known_keys[] = {
     "b", "h", "C", "alpha", "beta", "alphaB", "EB", "betaB", "theta", "phase",
-    "a", "eta", "kS", "kB", "omega", "f", "tau", "model", NULL
+    "a", "eta", "kS", "kB", "omega", "f", "tau", "model", "t", "T_K", NULL
 };
 
-static const char *physical_keys[] = { "a", "eta", "kS", "kB", "omega", "f", NULL };
+static const char *physical_keys[] = { "a", "eta", "kS", "kB", "omega", "f", "t", "T_K", NULL };
 
 int
 text_kv_is_physical(const text_kv_t *kv)
@@ -38,7 +38,9 @@ text_key_used(int quantity, const char *key)
     int i;
     if (CAPMOB_IS_TIME(quantity))
         return !strcmp(key, "b") || !strcmp(key, "h") || !strcmp(key, "C") || !strcmp(key, "EB")
-            || !strcmp(key, "model") || !strcmp(key, "tau");
+            || !strcmp(key, "model") || !strcmp(key, "tau")
+            || !strcmp(key, "a") || !strcmp(key, "eta") || !strcmp(key, "kS") || !strcmp(key, "kB")
+            || !strcmp(key, "t") || (!strcmp(key, "T_K") && quantity == CAPMOB_SELF_MSD);
     for (i = 0; physical_keys[i] != NULL; i++)
         if (!strcmp(key, physical_keys[i]))
             return 1;                         /* the physical membrane and scales */
@@ -140,7 +142,7 @@ text_kv_add(text_kv_t *kv, const char *arg, char *msg, size_t len)
         if (near != NULL)
             snprintf(hint, sizeof(hint), "did you mean '%s'? ", near);
         snprintf(msg, len, "unknown key '%s' (%sknown: b, h, C, alpha, beta, alphaB, EB, betaB, theta, phase; "
-                 "physical: a, eta, kS, kB, omega, f; time domain: tau, model)",
+                 "physical: a, eta, kS, kB, omega, f; time domain: tau, model; physical t, T_K)",
                  kv->key[kv->n], hint);
         return -1;
     }
@@ -357,12 +359,72 @@ out:
     return ret;
 }
 
+/* physical inputs of a time-domain quantity: a, b, h in m, eta in Pa s, kS
+   in N/m and/or kB in J, t in s, T_K in K for self-msd (docs/physical-units.md) */
+static int
+_time_physical(capmob_point_t p, const text_kv_t *kv, int quantity, char *msg, size_t len)
+{
+    static const char *need[] = { "a", "b", "h", "eta", "t", NULL };
+    fmpq_t a, b, h, C, eta, kS, kB, t, T;
+    int i, ret = -1;
+    fmpq_init(a); fmpq_init(b); fmpq_init(h); fmpq_init(C); fmpq_init(eta);
+    fmpq_init(kS); fmpq_init(kB); fmpq_init(t); fmpq_init(T);
+    fmpq_one(C);
+    for (i = 0; i < kv->n; i++)
+        if (!strcmp(kv->key[i], "tau") || !strcmp(kv->key[i], "EB") || !strcmp(kv->key[i], "model"))
+        {
+            snprintf(msg, len, "key '%s' is a reduced input; with physical keys (a, eta, kS, kB, t) the "
+                     "membrane is kS and kB, and the time t", kv->key[i]);
+            goto out;
+        }
+    for (i = 0; need[i] != NULL; i++)
+        if (text_kv_get(kv, need[i]) == NULL)
+        {
+            snprintf(msg, len, "missing key '%s': physical inputs in time need a, b, h (m), eta (Pa s), t (s), "
+                     "kS (N/m) and/or kB (J)%s", need[i], quantity == CAPMOB_SELF_MSD ? ", T_K (K)" : "");
+            goto out;
+        }
+    if (quantity == CAPMOB_SELF_MSD && text_kv_get(kv, "T_K") == NULL)
+    {
+        snprintf(msg, len, "missing key 'T_K': the MSD in m^2 needs the temperature in K");
+        goto out;
+    }
+    if (_positive(a, kv, "a", 1, "the capsule radius", msg, len)
+        || _positive(b, kv, "b", 1, "the particle radius", msg, len)
+        || _positive(h, kv, "h", 1, "the distance to the membrane", msg, len)
+        || _positive(eta, kv, "eta", 1, "the viscosity", msg, len)
+        || _positive(t, kv, "t", 0, "the time", msg, len)
+        || (text_kv_get(kv, "kS") && _positive(kS, kv, "kS", 0, "the shear modulus", msg, len))
+        || (text_kv_get(kv, "kB") && _positive(kB, kv, "kB", 0, "the bending modulus", msg, len))
+        || (text_kv_get(kv, "C") && _positive(C, kv, "C", 0, "the Skalak ratio", msg, len))
+        || (text_kv_get(kv, "T_K") && _positive(T, kv, "T_K", 1, "the temperature", msg, len)))
+        goto out;
+    if (fmpq_is_zero(kS) && fmpq_is_zero(kB))
+    {
+        snprintf(msg, len, "missing key: the membrane needs 'kS' (N/m) and/or 'kB' (J) > 0");
+        goto out;
+    }
+    capmob_point_set_physical_time(p, a, b, h, C, eta, kS, kB, t, text_kv_get(kv, "T_K") ? T : NULL);
+    ret = capmob_point_check(p, quantity, msg, len) == CAPMOB_OK ? 0 : -1;
+out:
+    fmpq_clear(a); fmpq_clear(b); fmpq_clear(h); fmpq_clear(C); fmpq_clear(eta);
+    fmpq_clear(kS); fmpq_clear(kB); fmpq_clear(t); fmpq_clear(T);
+    return ret;
+}
+
 /* a time-domain quantity's point (text_time_point_from_kv) into p */
 static int
-_time_point_from_kv(capmob_point_t p, const text_kv_t *kv, const char *name, char *msg, size_t len)
+_time_point_from_kv(capmob_point_t p, const text_kv_t *kv, int quantity, const char *name, char *msg, size_t len)
 {
     capmob_time_point_t t;
-    int r;
+    int r, i;
+    for (i = 0; i < kv->n; i++)
+        if (!text_key_used(quantity, kv->key[i]))
+            return snprintf(msg, len, "key '%s' is not used by %s (its keys: b, h, C, EB, model, tau; physical: "
+                            "a, b, h, C, eta, kS, kB, t%s; docs/time-domain.md)", kv->key[i], name,
+                            quantity == CAPMOB_SELF_MSD ? ", T_K" : ""), -1;
+    if (text_kv_is_physical(kv))
+        return _time_physical(p, kv, quantity, msg, len);
     capmob_time_point_init(t);
     r = text_time_point_from_kv(t, kv, name, msg, len);
     if (r == 0)
@@ -392,7 +454,7 @@ text_point_from_kv(capmob_point_t p, const text_kv_t *kv, int quantity, char *ms
     int has_betaB = text_kv_get(kv, "betaB") != NULL;
 
     if (CAPMOB_IS_TIME(quantity))
-        return _time_point_from_kv(p, kv, qname, msg, len);
+        return _time_point_from_kv(p, kv, quantity, qname, msg, len);
     fmpq_init(beta); fmpq_init(EB); fmpq_init(betaB);
 
     for (i = 0; i < kv->n; i++)

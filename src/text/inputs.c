@@ -23,6 +23,8 @@ static const char *cols_pair[] = { "h", "C", "beta", "EB", "betaB", "alpha_re", 
 static const char *cols_u[] = { "h", "C", "beta", "EB", "betaB", "alpha_re", "alpha_im",
                                 "alphaB_re", "alphaB_im", "theta", "phase", NULL };
 static const char *cols_time[] = { "b", "h", "C", "EB", "tau", NULL };
+static const char *cols_phys_time[] = { "a", "b", "h", "C", "eta", "kS", "kB", "t", NULL };
+static const char *cols_phys_msd[] = { "a", "b", "h", "C", "eta", "kS", "kB", "t", "T_K", NULL };
 static const char *cols_phys_b[] = { "a", "b", "h", "C", "eta", "kS", "kB", "omega", "f", NULL };
 static const char *cols_phys[] = { "a", "h", "C", "eta", "kS", "kB", "omega", "f", NULL };
 static const char *cols_phys_u[] = { "a", "h", "C", "eta", "kS", "kB", "omega", "f", "theta", "phase", NULL };
@@ -30,8 +32,8 @@ static const char *cols_phys_u[] = { "a", "h", "C", "eta", "kS", "kB", "omega", 
 const char **
 text_input_columns(int quantity, int physical)
 {
-    if (CAPMOB_IS_TIME(quantity))
-        return cols_time;                   /* the model is the model column */
+    if (CAPMOB_IS_TIME(quantity))           /* the model is the model column */
+        return !physical ? cols_time : quantity == CAPMOB_SELF_MSD ? cols_phys_msd : cols_phys_time;
     switch (quantity)
     {
         case CAPMOB_SELF:
@@ -261,6 +263,10 @@ _column_value(fmpq_t q, int *is_pi, const capmob_point_t p, const char *c)
         *is_pi = c[0] == 't' ? p->theta_pi : p->phase_pi;
         return 1;
     }
+    else if (!strcmp(c, "t"))
+        fmpq_set(q, p->t);
+    else if (!strcmp(c, "T_K"))
+        fmpq_set(q, p->T_K);
     else if (!strcmp(c, "tau"))
     {
         if (p->tau_inf)
@@ -397,6 +403,14 @@ text_point_from_columns(capmob_point_t p, int quantity, int physical, char **exa
     memset(&kv, 0, sizeof(kv));
     for (nk = 0; cols[nk] != NULL; nk++)
         v[nk] = exact[nk];
+    if (CAPMOB_IS_TIME(quantity) && physical)
+    {
+        /* every column as it stands; a zero kS or kB is no such part */
+        for (k = 0; k < nk; k++)
+            if (_add(&kv, buf[n++], sizeof(buf[0]), cols[k], v[k], NULL, msg, len) != 0)
+                return -1;
+        return text_point_from_kv(p, &kv, quantity, msg, len);
+    }
     if (CAPMOB_IS_TIME(quantity))
     {
         /* b, h, C, tau as they stand; EB when not 0; bending from the model */

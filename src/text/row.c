@@ -32,7 +32,7 @@ text_row_extra_header(int quantity, int physical)
                             : ",u_re,u_re_rad,u_im,u_im_rad,u_t,u_t_rad,method";
         default:
             if (CAPMOB_IS_TIME(quantity))
-                return ",method";
+                return physical ? ",method,unit" : ",method";
             if (quantity >= TEXT_TIME_BASE + TEXT_TIME_PLANAR)
                 return "";                           /* closed forms */
             if (quantity >= TEXT_TIME_BASE)
