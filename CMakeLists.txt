@@ -155,7 +155,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS tools/figure-styl
 set(CAPMOB_IO  src/io/alloc.c src/io/ball.c src/io/manifest.c src/io/csv.c src/io/scene.c src/io/output.c)
 set(CAPMOB_CLI src/cli/main.c src/cli/args.c src/cli/eval.c src/cli/sweep.c src/cli/bench.c src/cli/terms.c
                src/cli/peaks.c src/cli/verify.c src/cli/run.c src/cli/merge.c src/cli/pool.c src/cli/check.c src/cli/stability.c
-               src/cli/planar_study.c src/cli/report.c)
+               src/cli/planar_study.c src/cli/planar_time.c src/cli/report.c)
 add_executable(capmob_cli ${CAPMOB_IO} ${CAPMOB_CLI})
 set_target_properties(capmob_cli PROPERTIES OUTPUT_NAME capmob INSTALL_RPATH_USE_LINK_PATH TRUE)
 target_include_directories(capmob_cli PRIVATE src ${CMAKE_BINARY_DIR}/include ${INIH_INCLUDE_DIR} ${JSONC_INCLUDE_DIR} ${NETTLE_INCLUDE_DIR})

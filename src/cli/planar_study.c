@@ -20,6 +20,8 @@
    which of shear, bending, both are drawn */
 static fmpq_t hob;
 static int model_on[3] = { 1, 1, 1 };
+static char *time_list = NULL;          /* --time: the time domain's study instead */
+static int bmin_given = 0;
 
 static void
 _point(capmob_point_t p, const fmpq_t b, int model, const fmpq_t beta)
@@ -133,6 +135,8 @@ _study_args(fmpq_t bmin, slong *digits, const char **png, int argc, char **argv)
                    "                           [--beta LIST] [--betaB LIST] [--plot FILE.png|.svg|.pdf]\n"
                    "  defaults: --b-min 1e-8 --digits 20 --h-over-b 2 --model all --beta 0.1,1,10 --betaB 0.1,1,10\n"
                    "  (--beta: shear and both, E_B = 1; --betaB: bending only; at most 6 values each)\n"
+                   "  --time LIST: in time instead: the shear membrane's step response at each tau of LIST\n"
+                   "  (0.1,1,10) against the plane's, b down to --b-min (default 1e-4; docs/planar-limit.md)\n"
                    "  CSV on stdout; --plot also draws the study with gnuplot (exit 1 when it cannot)\n");
             return 1;
         }
@@ -142,6 +146,8 @@ _study_args(fmpq_t bmin, slong *digits, const char **png, int argc, char **argv)
             if (out_plot_check(*png, msg, sizeof(msg)) != 0)
                 return fprintf(stderr, "capmob: error: option '--plot': %s\n", msg), 2;
         }
+        else if (!strcmp(argv[i], "--time") && i + 1 < argc)
+            time_list = argv[++i];
         else if ((!strcmp(argv[i], "--beta") || !strcmp(argv[i], "--betaB")) && i + 1 < argc)
         {
             if (_beta_list(argv[i] + 2, argv[i][6] == 'B', argv[i + 1]) != 0)
@@ -152,6 +158,7 @@ _study_args(fmpq_t bmin, slong *digits, const char **png, int argc, char **argv)
         {
             if (capmob_parse_rational(bmin, argv[++i], msg, sizeof(msg)) || fmpq_sgn(bmin) <= 0)
                 return fprintf(stderr, "capmob: error: option '--b-min': needs a number > 0\n"), 2;
+            bmin_given = 1;
         }
         else if (!strcmp(argv[i], "--h-over-b") && i + 1 < argc)
         {
@@ -175,7 +182,7 @@ _study_args(fmpq_t bmin, slong *digits, const char **png, int argc, char **argv)
         }
         else
             return fprintf(stderr, "capmob: error: unknown argument '%s' (--b-min B, --digits D, --h-over-b R, --model M, --beta LIST, "
-                           "--betaB LIST, --plot FILE)\n",
+                           "--betaB LIST, --time LIST, --plot FILE)\n",
                            argv[i]), 2;
     }
     return 0;
@@ -274,6 +281,16 @@ cmd_planar_study(int argc, char **argv)
     fmpq_set_si(bmin, 1, 100000000);
     if ((r = _study_args(bmin, &digits, &png, argc, argv)) != 0)
         return fmpq_clear(bmin), fmpq_clear(hob), r == 1 ? 0 : 2;
+    if (time_list != NULL)
+    {
+        /* the time domain: the direct sum's 1/b modes make 1e-4 the default end */
+        if (!bmin_given)
+            fmpq_set_si(bmin, 1, 10000);
+        r = cli_planar_time(time_list, bmin, hob, digits, png);
+        fmpq_clear(bmin);
+        fmpq_clear(hob);
+        return r;
+    }
     if (png != NULL && (tab = out_temp_file(tmpname)) == NULL)
         return fmpq_clear(bmin), fmpq_clear(hob), 1;
     printf("b,h,terms_bound,terms_estimate,model,beta,diff_scaled,diff_scaled_rad\n");
