@@ -26,7 +26,8 @@ _usage(FILE *f)
         "  version                       versions of capmob and of the libraries it uses\n"
         "\n"
         "Quantities: self (dmu/mu0), pair (6 pi eta a mu12), ur, utheta (membrane velocity),\n"
-        "            planar-self (the planar-membrane reference).\n"
+        "            planar-self (the planar-membrane reference); in time (docs/time-domain.md):\n"
+        "            self-kernel, self-step, self-msd, self-msd-exponent, self-spectrum, planar-step, ...\n"
         "Conventions: docs/definitions.md; method and proofs: docs/.\n", CAPMOB_VERSION);
 }
 

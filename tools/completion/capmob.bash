@@ -6,8 +6,8 @@ _capmob()
     prev=${COMP_WORDS[COMP_CWORD-1]}
     cmd=${COMP_WORDS[1]}
     local commands="eval sweep run merge check stability planar-study verify terms peaks bench report version"
-    local quantities="self pair ur utheta planar-self"
-    local keys="b= h= C= alpha= beta= alphaB= EB= betaB= theta= phase= a= eta= kS= kB= omega= f="
+    local quantities="self pair ur utheta planar-self self-kernel self-step self-msd self-msd-exponent self-spectrum planar-kernel planar-step planar-msd planar-msd-exponent"
+    local keys="b= h= C= alpha= beta= alphaB= EB= betaB= theta= phase= a= eta= kS= kB= omega= f= tau= model= t= T_K="
     local tol="--digits --rel-tol --abs-tol --engine --method --max-terms --help"
     if [ "$COMP_CWORD" -eq 1 ]; then
         COMPREPLY=($(compgen -W "$commands --help --version -V" -- "$cur"))
@@ -38,7 +38,7 @@ _capmob()
         check) COMPREPLY=($(compgen -W "--every --jobs --engine --method --help" -- "$cur")); COMPREPLY+=($(compgen -d -- "$cur")) ;;
         verify) COMPREPLY=($(compgen -W "--rel-tol --abs-tol --max-ulps --match-inputs --subset --declined-ok --declined-max --estimates --allow-uncertified --format -o --output --help" -- "$cur"))
                 [ "${cur#-}" = "$cur" ] && COMPREPLY+=($(compgen -f -X '!*.csv' -- "$cur")) ;;
-        planar-study) COMPREPLY=($(compgen -W "--b-min --digits --h-over-b --model --beta --betaB --plot --help" -- "$cur")) ;;
+        planar-study) COMPREPLY=($(compgen -W "--b-min --digits --h-over-b --model --beta --betaB --time --plot --help" -- "$cur")) ;;
         report) COMPREPLY=($(compgen -W "--quick --plot --help" -- "$cur")) ;;
         *) COMPREPLY=($(compgen -W "--help" -- "$cur")) ;;
     esac
