@@ -7,6 +7,7 @@
    difference against b with a slope-1 line. */
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include "cli/cli.h"
 #include "io/output.h"

@@ -4,6 +4,7 @@
    tolerance is met. */
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 #include "time/time.h"
 
