@@ -619,6 +619,63 @@ check_physical(void)
     fmpq_clear(t); fmpq_clear(TK); fmpq_clear(T); fmpq_clear(u);
 }
 
+/* 9. the pieces of the tail bound (docs/time-domain.md, "Pieces"): a tiny
+   E_B, where the leading terms dominate only past n ~ 4000, the bound at
+   N = 30 and 100 is finite and covers the true remainder */
+static void
+check_tail_pieces(void)
+{
+    capmob_time_point_t p;
+    time_modes_t M;
+    time_mode_t m;
+    arb_t full, part, t, yn, y, tau, f;
+    mag_t tb, err, fm;
+    fmpq_t a0, c0;
+    const slong Ns[2] = { 30, 100 };
+    int i, w;
+    slong n, prec = 256;
+    capmob_time_point_init(p); time_modes_init(M); time_mode_init(m);
+    arb_init(full); arb_init(part); arb_init(t); arb_init(yn); arb_init(y); arb_init(tau); arb_init(f);
+    mag_init(tb); mag_init(err); mag_init(fm); fmpq_init(a0); fmpq_init(c0);
+    _tp(p, CAPMOB_MODEL_BOTH, 10, "1");
+    fmpq_set_si(p->EB, 1, 1000000);
+    fmpq_mul_2exp(a0, p->h, 2);                      /* 4 B h, B = 1 */
+    fmpq_mul(c0, p->h, p->h); fmpq_mul(c0, c0, p->h); fmpq_mul(c0, c0, p->EB); fmpq_mul_si(c0, c0, 6);
+    time_modes_set(M, p->C, a0, c0, p->h);
+    arb_set_fmpq(tau, p->tau, prec);
+    arb_set_fmpq(y, M->y, prec);
+    arb_set_fmpq(f, p->b, prec);
+    arb_mul_si(f, f, 3, prec);
+    arb_mul_2exp_si(f, f, -2);
+    arb_get_mag(fm, f);
+    for (w = 0; w < 2; w++)
+    {
+        CHECK(_time(full, w == 0 ? CAPMOB_TIME_KERNEL : CAPMOB_TIME_STEP, p, 60) == CAPMOB_OK, "full value");
+        for (i = 0; i < 2; i++)
+        {
+            arb_zero(part);
+            arb_one(yn);
+            for (n = 1; n <= Ns[i]; n++)
+            {
+                arb_mul(yn, yn, y, prec);
+                time_mode_set(m, M, n);
+                time_mode_response(t, m, w == 0 ? TIME_KERNEL : TIME_STEP, tau, 0, prec);
+                arb_addmul(part, t, yn, prec);
+            }
+            arb_mul(part, part, f, prec);
+            arb_sub(t, full, part, prec);
+            arb_get_mag(err, t);
+            time_tail_bound(tb, M, w == 0 ? TIME_KERNEL : TIME_STEP, Ns[i], prec);
+            mag_mul(tb, tb, fm);
+            CHECK(mag_is_finite(tb) && mag_cmp(err, tb) <= 0, "E_B = 1e-6 %s N=%ld: remainder %g, bound %g",
+                  w == 0 ? "kernel" : "step", (long) Ns[i], mag_get_d(err), mag_get_d(tb));
+        }
+    }
+    capmob_time_point_clear(p); time_modes_clear(M); time_mode_clear(m);
+    arb_clear(full); arb_clear(part); arb_clear(t); arb_clear(yn); arb_clear(y); arb_clear(tau); arb_clear(f);
+    mag_clear(tb); mag_clear(err); mag_clear(fm); fmpq_clear(a0); fmpq_clear(c0);
+}
+
 int
 main(void)
 {
@@ -634,5 +691,6 @@ main(void)
     }
     check_planar();
     check_physical();
+    check_tail_pieces();
     return test_finish();
 }

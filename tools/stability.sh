@@ -116,12 +116,11 @@ cat <<'MD'
 - Every case is certified, from tau = 1e-9 to 1e9 and at the exact ends.
   Small tau costs no digits: the closed forms of docs/time-domain.md use
   expm1 and the symmetric functions of the poles, not residues that cancel.
-- A tiny bending modulus with shear (E_B = 1e-6) takes 12,000 modes at
-  b = 1/10, where 160-250 would do. The tail bound waits until the
-  polynomials' leading terms, which carry E_B, dominate: n beyond about
-  (a0/c0)^{1/2}. This is the time domain's form of the crossover that
-  docs/tail-bound.md treats piecewise in frequency. It is left as it is: it
-  costs 0.3-0.9 s.
+- A tiny bending modulus with shear (E_B = 1e-6) would make the tail bound
+  wait until the polynomials' leading terms, which carry E_B, dominate: n
+  beyond about (a0/c0)^{1/2}, some 4000. It took 12,000 modes before the
+  pieces of docs/time-domain.md. Now the modes up to there are bounded by
+  interval enclosures of the polynomials, and 157 modes are summed.
 - b = 1/1000 at h = 2b takes 24,000 modes, about 0.5 s. That is the direct
   sum's 1/b growth, and the near-plane closed form is not yet in the time
   domain.

@@ -12,6 +12,11 @@
      sum_{n>N} K n^e y^n <= K (N+1)^e y^{N+1} / (1 - y (1 + 1/(N+1))^{max(e,0)}). */
 
 #include "time/time.h"
+#if CAPMOB_FLINT3
+#include "flint/arb_poly.h"
+#else
+#include "arb_poly.h"
+#endif
 
 /* upper and lower bounds of |f(n)| / n^deg for all n >= N+1; lo <= 0 when
    the leading term does not dominate (or f = 0) */
@@ -185,6 +190,199 @@ _tail_one(arb_t acc, const time_modes_t M, int what, slong N, slong prec)
     arb_clear(up); arb_clear(lo); arb_clear(uq); arb_clear(lq);
 }
 
+/* the bound for all n > N from the leading terms (or +inf) */
+static void
+_tail_lead(arb_t acc, const time_modes_t M, int what, slong N, slong prec)
+{
+    arb_zero(acc);
+    if (fmpq_poly_is_zero(M->q[0]) && fmpq_poly_is_zero(M->p[0]))
+        _tail_one(acc, M, what, N, prec);
+    else
+        _tail_two(acc, M, what, N, prec);
+}
+
+/* ---- pieces: modes A..B bounded by enclosing the polynomials over [A, B]
+   (docs/time-domain.md, "Pieces"), for the range where the leading terms do
+   not dominate yet (a tiny E_B: n below about (a0/c0)^{1/2}) */
+
+typedef struct
+{
+    arb_poly_t f[6];            /* q0, q1, q2, p0, p1, D */
+    int one;                    /* one pole: Q = q2 s + q1, P = p1 */
+    slong pieces;               /* pieces used, against PIECES_MAX */
+}
+pieces_t;
+
+#define PIECES_MAX 4000
+
+/* f over [c - r, c + r]: the mean-value form f(c) + f'([c-r, c+r]) [-r, r],
+   intersected with Horner's enclosure (both contain the range) */
+static void
+_range(arb_t res, const arb_poly_t f, const arb_t c, const arb_t ball, slong prec)
+{
+    arb_t fc, d, h;
+    arb_init(fc); arb_init(d); arb_init(h);
+    arb_poly_evaluate(fc, f, c, prec);
+    arb_poly_evaluate2(h, d, f, ball, prec);
+    arb_zero(res);
+    mag_set(arb_radref(res), arb_radref(ball));
+    arb_mul(d, d, res, prec);                        /* f'(ball) [-r, r] */
+    arb_add(res, fc, d, prec);
+    if (!arb_intersection(res, res, h, prec))
+        arb_set(res, h);                             /* not met: both contain the range */
+    arb_clear(fc); arb_clear(d); arb_clear(h);
+}
+
+/* the bound F of the theorem over the integers of [A, B] (or +inf when a
+   hypothesis is not proved there) */
+static void
+_piece_F(arb_t F, pieces_t *P, int what, slong A, slong B, slong prec)
+{
+    arb_t c, ball, v[6], t;
+    int k, s2;
+    arb_init(c); arb_init(ball); arb_init(t);
+    for (k = 0; k < 6; k++)
+        arb_init(v[k]);
+    arb_set_si(c, A);
+    arb_add_si(c, c, B, prec);
+    arb_mul_2exp_si(c, c, -1);                       /* (A+B)/2, exact */
+    arb_set(ball, c);
+    arb_set_si(t, B - A);
+    arb_mul_2exp_si(t, t, -1);
+    arb_add_error(ball, t);
+    for (k = 0; k < 6; k++)
+        _range(v[k], P->f[k], c, ball, prec);
+    arb_pos_inf(F);
+    s2 = arb_is_positive(v[2]) ? 1 : arb_is_negative(v[2]) ? -1 : 0;
+    if (P->one)
+    {
+        /* one pole -q1/q2 < 0: q1, q2 of one sign; |p1/q1| or |p1/q2| */
+        if (s2 != 0 && (s2 > 0 ? arb_is_positive(v[1]) : arb_is_negative(v[1])))
+        {
+            arb_abs(t, v[4]);
+            arb_div(F, t, v[what == TIME_STEP ? 1 : 2], prec);
+            arb_abs(F, F);
+        }
+    }
+    else if (s2 != 0 && arb_is_positive(v[5]) && (s2 > 0 ? arb_is_positive(v[1]) && arb_is_positive(v[0])
+                                                      : arb_is_negative(v[1]) && arb_is_negative(v[0])))
+    {
+        for (k = 0; k < 5; k++)
+            arb_abs(v[k], v[k]);
+        arb_sqrt(v[5], v[5], prec);
+        if (what == TIME_STEP)
+        {
+            arb_mul(t, v[3], v[1], prec);            /* |p0||q1|/|q0| */
+            arb_div(t, t, v[0], prec);
+        }
+        else
+        {
+            arb_mul(t, v[4], v[1], prec);            /* |p1||q1|/|q2| */
+            arb_div(t, t, v[2], prec);
+        }
+        arb_add(F, t, v[what == TIME_STEP ? 4 : 3], prec);
+        arb_mul_2exp_si(F, F, 1);
+        arb_div(F, F, v[5], prec);
+    }
+    /* an upper bound only */
+    if (arb_is_finite(F))
+    {
+        arb_get_abs_ubound_arf(arb_midref(t), F, prec);
+        arb_set_arf(F, arb_midref(t));
+    }
+    arb_clear(c); arb_clear(ball); arb_clear(t);
+    for (k = 0; k < 6; k++)
+        arb_clear(v[k]);
+}
+
+/* acc += sum_{n=A}^{B} F y^n, the interval split while F is not proved */
+static void
+_pieces(arb_t acc, pieces_t *P, int what, const fmpq_t y, slong A, slong B, slong prec)
+{
+    arb_t F, g, yy;
+    if (!arb_is_finite(acc))
+        return;
+    if (++P->pieces > PIECES_MAX)
+    {
+        arb_pos_inf(acc);
+        return;
+    }
+    arb_init(F); arb_init(g); arb_init(yy);
+    _piece_F(F, P, what, A, B, prec);
+    if (!arb_is_finite(F) && B > A)
+    {
+        slong m = A + (B - A) / 2;
+        _pieces(acc, P, what, y, A, m, prec);
+        _pieces(acc, P, what, y, m + 1, B, prec);
+    }
+    else if (!arb_is_finite(F))
+        arb_pos_inf(acc);
+    else
+    {
+        /* sum_{n=A}^{B} y^n <= y^A / (1 - y) */
+        arb_set_fmpq(yy, y, prec);
+        arb_pow_ui(g, yy, A, prec);
+        arb_sub_ui(yy, yy, 1, prec);
+        arb_neg(yy, yy);
+        arb_div(g, g, yy, prec);
+        arb_mul(g, g, F, prec);
+        arb_add(acc, acc, g, prec);
+    }
+    arb_clear(F); arb_clear(g); arb_clear(yy);
+}
+
+/* the modes N+1..N2 by pieces and the rest by the leading terms, with N2 the
+   first N 2^k + ... at which those dominate */
+static void
+_tail_pieces(arb_t acc, const time_modes_t M, int what, slong N, slong prec)
+{
+    pieces_t P;
+    fmpq_poly_t D, t;
+    slong N2 = N;
+    int k;
+    arb_t lead;
+    arb_init(lead);
+    for (k = 0; k < 40; k++)
+    {
+        N2 = 2 * N2 + 1;
+        if (N2 > CAPMOB_MAX_TERMS_LIMIT)
+            break;
+        _tail_lead(lead, M, what, N2, prec);
+        if (arb_is_finite(lead))
+            break;
+    }
+    /* where the leading terms dominate soon, summing on to there is cheaper
+       than the pieces: the caller raises N instead */
+    if (!arb_is_finite(lead) || N2 <= 8 * N + 64)
+    {
+        arb_pos_inf(acc);
+        arb_clear(lead);
+        return;
+    }
+    fmpq_poly_init(D); fmpq_poly_init(t);
+    P.one = fmpq_poly_is_zero(M->q[0]) && fmpq_poly_is_zero(M->p[0]);
+    P.pieces = 0;
+    fmpq_poly_mul(D, M->q[1], M->q[1]);
+    fmpq_poly_mul(t, M->q[2], M->q[0]);
+    fmpq_poly_scalar_mul_si(t, t, 4);
+    fmpq_poly_sub(D, D, t);
+    for (k = 0; k < 6; k++)
+        arb_poly_init(P.f[k]);
+    arb_poly_set_fmpq_poly(P.f[0], M->q[0], prec);
+    arb_poly_set_fmpq_poly(P.f[1], M->q[1], prec);
+    arb_poly_set_fmpq_poly(P.f[2], M->q[2], prec);
+    arb_poly_set_fmpq_poly(P.f[3], M->p[0], prec);
+    arb_poly_set_fmpq_poly(P.f[4], M->p[1], prec);
+    arb_poly_set_fmpq_poly(P.f[5], D, prec);
+    arb_zero(acc);
+    _pieces(acc, &P, what, M->y, N + 1, N2, prec);
+    arb_add(acc, acc, lead, prec);
+    for (k = 0; k < 6; k++)
+        arb_poly_clear(P.f[k]);
+    fmpq_poly_clear(D); fmpq_poly_clear(t);
+    arb_clear(lead);
+}
+
 void
 time_tail_bound(mag_t bound, const time_modes_t M, int what, slong N, slong prec)
 {
@@ -192,10 +390,12 @@ time_tail_bound(mag_t bound, const time_modes_t M, int what, slong N, slong prec
     arb_init(acc);
     if (N < 1)
         arb_pos_inf(acc);
-    else if (fmpq_poly_is_zero(M->q[0]) && fmpq_poly_is_zero(M->p[0]))
-        _tail_one(acc, M, what, N, prec);
     else
-        _tail_two(acc, M, what, N, prec);
+    {
+        _tail_lead(acc, M, what, N, prec);
+        if (!arb_is_finite(acc))
+            _tail_pieces(acc, M, what, N, prec);
+    }
     arb_get_mag(bound, acc);
     if (!arb_is_finite(acc))
         mag_inf(bound);
