@@ -354,6 +354,43 @@ check_msd(int model)
     arb_clear(k0); arb_clear(m); arb_clear(minf); arb_clear(ex); arb_clear(t); arb_clear(r30); arb_clear(r60);
 }
 
+/* the true remainder |full - (3b/4) sum_{n<=N} y^n f_n(tau)| (err) and the
+   tail bound (3b/4) time_tail_bound(N) (tb), this file's own partial sum */
+static void
+_remainder(mag_t err, mag_t tb, const arb_t full, const time_modes_t M, const capmob_time_point_t p,
+           int kind, slong N, slong prec)
+{
+    time_mode_t m;
+    arb_t part, t, yn, y, tau, f;
+    mag_t fm;
+    slong n;
+    time_mode_init(m);
+    arb_init(part); arb_init(t); arb_init(yn); arb_init(y); arb_init(tau); arb_init(f);
+    mag_init(fm);
+    arb_set_fmpq(tau, p->tau, prec);
+    arb_set_fmpq(y, M->y, prec);
+    arb_set_fmpq(f, p->b, prec);
+    arb_mul_si(f, f, 3, prec);
+    arb_mul_2exp_si(f, f, -2);                    /* 3b/4 */
+    arb_one(yn);
+    for (n = 1; n <= N; n++)
+    {
+        arb_mul(yn, yn, y, prec);
+        time_mode_set(m, M, n);
+        time_mode_response(t, m, kind, tau, 0, prec);
+        arb_addmul(part, t, yn, prec);
+    }
+    arb_mul(part, part, f, prec);
+    arb_sub(t, full, part, prec);
+    arb_get_mag(err, t);
+    time_tail_bound(tb, M, kind, N, prec);
+    arb_get_mag(fm, f);
+    mag_mul(tb, tb, fm);
+    time_mode_clear(m);
+    arb_clear(part); arb_clear(t); arb_clear(yn); arb_clear(y); arb_clear(tau); arb_clear(f);
+    mag_clear(fm);
+}
+
 /* 6. the tail bound of time_tail_bound covers the true remainder: the
    60-digit value minus this file's own partial sum of N modes (computed
    from time_mode_response), for small N where the remainder is large */
@@ -362,18 +399,17 @@ check_tail(int model)
 {
     capmob_time_point_t p;
     time_modes_t M;
-    time_mode_t m;
-    arb_t full, part, t, yn, y, tau, f;
-    mag_t tb, err, err2;
-    fmpq_t a0, c0, B, h3;
+    arb_t full;
+    mag_t tb, err;
+    fmpq_t a0, c0, h3;
     const char *taus[3] = { "0", "1/2", "5" };
     const slong Ns[4] = { 3, 8, 20, 40 };
     int j, i, w;
-    slong n, prec = 256;
-    capmob_time_point_init(p); time_modes_init(M); time_mode_init(m);
-    arb_init(full); arb_init(part); arb_init(t); arb_init(yn); arb_init(y); arb_init(tau); arb_init(f);
-    mag_init(tb); mag_init(err); mag_init(err2);
-    fmpq_init(a0); fmpq_init(c0); fmpq_init(B); fmpq_init(h3);
+    slong prec = 256;
+    capmob_time_point_init(p); time_modes_init(M);
+    arb_init(full);
+    mag_init(tb); mag_init(err);
+    fmpq_init(a0); fmpq_init(c0); fmpq_init(h3);
     for (j = 0; j < 3; j++)
         for (w = 0; w < 2; w++)      /* kernel, step */
         {
@@ -382,7 +418,6 @@ check_tail(int model)
             if (what == CAPMOB_TIME_STEP && j == 0)
                 continue;
             /* the membrane as capmob.h defines it: alpha = a0/s, alphaB = c0/s */
-            fmpq_set_si(B, 1, 1);
             fmpq_zero(a0); fmpq_zero(c0);
             fmpq_mul(h3, p->h, p->h); fmpq_mul(h3, h3, p->h);
             if (model != CAPMOB_MODEL_BENDING)
@@ -393,37 +428,17 @@ check_tail(int model)
                 fmpq_mul_si(c0, h3, 32);
             time_modes_set(M, p->C, a0, c0, p->h);
             CHECK(_time(full, what, p, 60) == CAPMOB_OK, "full value");
-            arb_set_fmpq(tau, p->tau, prec);
-            arb_set_fmpq(y, M->y, prec);
-            arb_set_fmpq(f, p->b, prec);
-            arb_mul_si(f, f, 3, prec);
-            arb_mul_2exp_si(f, f, -2);
             for (i = 0; i < 4; i++)
             {
-                arb_zero(part);
-                arb_one(yn);
-                for (n = 1; n <= Ns[i]; n++)
-                {
-                    arb_mul(yn, yn, y, prec);
-                    time_mode_set(m, M, n);
-                    time_mode_response(t, m, w == 0 ? TIME_KERNEL : TIME_STEP, tau, 0, prec);
-                    arb_addmul(part, t, yn, prec);
-                }
-                arb_mul(part, part, f, prec);
-                arb_sub(t, full, part, prec);
-                arb_get_mag(err, t);
-                time_tail_bound(tb, M, w == 0 ? TIME_KERNEL : TIME_STEP, Ns[i], prec);
-                arb_get_mag(err2, f);                 /* times 3b/4 */
-                mag_mul(tb, tb, err2);
-                arb_get_mag(err, t);
+                _remainder(err, tb, full, M, p, w == 0 ? TIME_KERNEL : TIME_STEP, Ns[i], prec);
                 CHECK(mag_cmp(err, tb) <= 0, "%s %s tau=%s N=%ld: remainder %g above the bound %g", mname[model],
                       w == 0 ? "kernel" : "step", taus[j], (long) Ns[i], mag_get_d(err), mag_get_d(tb));
             }
         }
-    capmob_time_point_clear(p); time_modes_clear(M); time_mode_clear(m);
-    arb_clear(full); arb_clear(part); arb_clear(t); arb_clear(yn); arb_clear(y); arb_clear(tau); arb_clear(f);
-    mag_clear(tb); mag_clear(err); mag_clear(err2);
-    fmpq_clear(a0); fmpq_clear(c0); fmpq_clear(B); fmpq_clear(h3);
+    capmob_time_point_clear(p); time_modes_clear(M);
+    arb_clear(full);
+    mag_clear(tb); mag_clear(err);
+    fmpq_clear(a0); fmpq_clear(c0); fmpq_clear(h3);
 }
 
 /* 7. the planar membrane: Talbot on -(9/16)(b/h) e^s E_4(s)/s, the Laplace
@@ -627,53 +642,33 @@ check_tail_pieces(void)
 {
     capmob_time_point_t p;
     time_modes_t M;
-    time_mode_t m;
-    arb_t full, part, t, yn, y, tau, f;
-    mag_t tb, err, fm;
+    arb_t full;
+    mag_t tb, err;
     fmpq_t a0, c0;
     const slong Ns[2] = { 30, 100 };
     int i, w;
-    slong n, prec = 256;
-    capmob_time_point_init(p); time_modes_init(M); time_mode_init(m);
-    arb_init(full); arb_init(part); arb_init(t); arb_init(yn); arb_init(y); arb_init(tau); arb_init(f);
-    mag_init(tb); mag_init(err); mag_init(fm); fmpq_init(a0); fmpq_init(c0);
+    slong prec = 256;
+    capmob_time_point_init(p); time_modes_init(M);
+    arb_init(full);
+    mag_init(tb); mag_init(err); fmpq_init(a0); fmpq_init(c0);
     _tp(p, CAPMOB_MODEL_BOTH, 10, "1");
     fmpq_set_si(p->EB, 1, 1000000);
     fmpq_mul_2exp(a0, p->h, 2);                      /* 4 B h, B = 1 */
     fmpq_mul(c0, p->h, p->h); fmpq_mul(c0, c0, p->h); fmpq_mul(c0, c0, p->EB); fmpq_mul_si(c0, c0, 6);
     time_modes_set(M, p->C, a0, c0, p->h);
-    arb_set_fmpq(tau, p->tau, prec);
-    arb_set_fmpq(y, M->y, prec);
-    arb_set_fmpq(f, p->b, prec);
-    arb_mul_si(f, f, 3, prec);
-    arb_mul_2exp_si(f, f, -2);
-    arb_get_mag(fm, f);
     for (w = 0; w < 2; w++)
     {
         CHECK(_time(full, w == 0 ? CAPMOB_TIME_KERNEL : CAPMOB_TIME_STEP, p, 60) == CAPMOB_OK, "full value");
         for (i = 0; i < 2; i++)
         {
-            arb_zero(part);
-            arb_one(yn);
-            for (n = 1; n <= Ns[i]; n++)
-            {
-                arb_mul(yn, yn, y, prec);
-                time_mode_set(m, M, n);
-                time_mode_response(t, m, w == 0 ? TIME_KERNEL : TIME_STEP, tau, 0, prec);
-                arb_addmul(part, t, yn, prec);
-            }
-            arb_mul(part, part, f, prec);
-            arb_sub(t, full, part, prec);
-            arb_get_mag(err, t);
-            time_tail_bound(tb, M, w == 0 ? TIME_KERNEL : TIME_STEP, Ns[i], prec);
-            mag_mul(tb, tb, fm);
+            _remainder(err, tb, full, M, p, w == 0 ? TIME_KERNEL : TIME_STEP, Ns[i], prec);
             CHECK(mag_is_finite(tb) && mag_cmp(err, tb) <= 0, "E_B = 1e-6 %s N=%ld: remainder %g, bound %g",
                   w == 0 ? "kernel" : "step", (long) Ns[i], mag_get_d(err), mag_get_d(tb));
         }
     }
-    capmob_time_point_clear(p); time_modes_clear(M); time_mode_clear(m);
-    arb_clear(full); arb_clear(part); arb_clear(t); arb_clear(yn); arb_clear(y); arb_clear(tau); arb_clear(f);
-    mag_clear(tb); mag_clear(err); mag_clear(fm); fmpq_clear(a0); fmpq_clear(c0);
+    capmob_time_point_clear(p); time_modes_clear(M);
+    arb_clear(full);
+    mag_clear(tb); mag_clear(err); fmpq_clear(a0); fmpq_clear(c0);
 }
 
 int
