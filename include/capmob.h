@@ -144,7 +144,7 @@ void capmob_physical_time_scale(fmpq_t T, const capmob_point_t p);
 /* The factor from the scaled value of a quantity to physical units, and the
    unit: self, planar-self: mu0 = 1/(6 pi eta b) (s/kg); pair: 1/(6 pi eta a)
    (s/kg); ur, utheta: psi = U/(8 pi eta a i omega) (m/N); in time
-   (docs/physical-units.md): self-step mu0 (s/kg), self-kernel mu0/T (1/kg),
+   (docs/physical-units.md): self-step mu0 (s/kg), self-kernel mu0/T (kg^-1),
    self-msd 2 kB T_K mu0 t (m^2, kB the Boltzmann constant, exact in SI),
    self-msd-exponent 1. */
 void capmob_physical_scale(acb_t s, int quantity, const capmob_point_t p, slong prec);

@@ -257,7 +257,7 @@ refuse "key 'tau' is not used by self-spectrum" eval self-spectrum $base tau=1
 phys_t="a=5e-6 b=5e-7 h=1e-6 eta=1e-3 kS=5e-6 kB=2e-19 t=1e-3"
 "$capmob" eval self-msd $phys_t T_K=300 >"$out" 2>"$err" && [ "$(tail -1 "$out" | awk -F, '{ print $NF }')" = "m^2" ] && ok \
     || bad "physical self-msd: $(cat "$out" "$err")"
-"$capmob" eval self-kernel $phys_t >"$out" 2>"$err" && [ "$(tail -1 "$out" | awk -F, '{ print $NF }')" = "1/kg" ] && ok \
+"$capmob" eval self-kernel $phys_t >"$out" 2>"$err" && [ "$(tail -1 "$out" | awk -F, '{ print $NF }')" = "kg^-1" ] && ok \
     || bad "physical self-kernel: $(cat "$out" "$err")"
 refuse "missing key 'T_K'" eval self-msd $phys_t
 refuse "key 'T_K' is not used by self-step" eval self-step $phys_t T_K=300

@@ -623,7 +623,7 @@ check_physical(void)
             capmob_physical_scale(s, q, P, prec);
             CHECK(arb_overlaps(acb_realref(s), f) && arb_is_zero(acb_imagref(s))
                   && arb_rel_accuracy_bits(acb_realref(s)) > 150 && !strcmp(capmob_physical_unit(q),
-                  q == CAPMOB_SELF_KERNEL ? "1/kg" : q == CAPMOB_SELF_STEP ? "s/kg" : q == CAPMOB_SELF_MSD ? "m^2" : "1"),
+                  q == CAPMOB_SELF_KERNEL ? "kg^-1" : q == CAPMOB_SELF_STEP ? "s/kg" : q == CAPMOB_SELF_MSD ? "m^2" : "1"),
                   "%s: physical factor %s against %s", capmob_quantity_name(q), arb_get_str(acb_realref(s), 20, 0),
                   arb_get_str(f, 20, 0));
         }

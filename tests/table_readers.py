@@ -18,6 +18,10 @@ import sys
 
 F = fractions.Fraction
 NUMBER = re.compile(r"^-?[0-9](\.[0-9]+)?e[+-]?[0-9]+$|^0$|^-?inf$|^nan$")
+# what C strtod (and gnuplot, which reads data through it) takes as the
+# start of a number: a text cell must not begin like one unless all of it is
+STRTOD_PREFIX = re.compile(r"[ \t]*[+-]?(0[xX]([0-9a-fA-F]+\.?[0-9a-fA-F]*|\.[0-9a-fA-F]+)([pP][+-]?[0-9]+)?"
+                           r"|([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?|[iI][nN][fF]([iI][nN][iI][tT][yY])?|[nN][aA][nN])")
 fails = 0
 types = {"seconds": "number"}   # sweep --timing only: no manifest lists it
 
@@ -32,6 +36,8 @@ def exact_value(s):
     """capmob's exact forms: a decimal or p/q, q*pi, pi, inf, nan"""
     if s in ("inf", "nan"):
         return float(s)
+    if s.startswith("[") and s.endswith("]"):
+        s = s[1:-1]                  # a fraction or multiple of pi, written as text
     if s.endswith("pi"):
         q = s[:-2].rstrip("*")
         return float(F(q) if q else 1) * math.pi, True
@@ -73,6 +79,14 @@ def check(path, checker):
     unknown = [h for h in head if h not in types and not h.endswith("_exact")]
     if unknown:
         bad("%s: columns without a type in the dictionary: %s" % (path, unknown))
+    # no cell of any column is read by strtod or gnuplot as its leading
+    # digits: 2/3 would be 2, 1/kg would be 1 (a text cell is text throughout)
+    for r in body:
+        for i, c in enumerate(r):
+            m = STRTOD_PREFIX.match(c)
+            if m and m.end() != len(c):
+                bad("%s: column %s: strtod and gnuplot read %r as the number %r" % (path, head[i], c, c[:m.end()]))
+                return
     # Python float() and int()
     for r in body:
         for i in numeric:

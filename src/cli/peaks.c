@@ -139,7 +139,14 @@ cmd_peaks(int argc, char **argv)
                 if (fmpq_cmp_ui(p->h, 1) > 0)
                     continue;
                 capmob_point_set_beta(p, one);
-                snprintf(prefix, sizeof(prefix), "%ld,%s,%g,", (long) ratio[j], bs[k], fmpq_get_d(p->h));
+                {
+                    /* b and h in the tables' one notation (1e-3, 2e-3; docs/table-format.md) */
+                    int exact;
+                    char *b = text_format_fmpq(p->b, &exact), *h = text_format_fmpq(p->h, &exact);
+                    snprintf(prefix, sizeof(prefix), "%ld,%s,%s,", (long) ratio[j], b, h);
+                    flint_free(b);
+                    flint_free(h);
+                }
                 if (_peaks(p, bmin, bmax, digits, prefix, 1) < 0)
                     goto fail;
                 fflush(stdout);

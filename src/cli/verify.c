@@ -53,8 +53,9 @@ static int
 _canon(char *out, size_t len, const char *v, int by_double)
 {
     fmpq_t q;
-    char m[200];
+    char m[200], inner[400];
     int is_pi, ok = 1;
+    v = text_exact_unwrap(inner, sizeof(inner), v);   /* an exact cell "[2/3]" */
     if (!strcasecmp(v, "inf") || !strcasecmp(v, "+inf") || !strcasecmp(v, "-inf") || !strcasecmp(v, "nan"))
     {
         snprintf(out, len, "%s", v[0] == '-' ? "-inf" : (v[0] == 'n' || v[0] == 'N') ? "nan" : "inf");

@@ -214,7 +214,7 @@ capmob_physical_unit(int quantity)
     switch (quantity)
     {
         case CAPMOB_UR: case CAPMOB_UTHETA: return "m/N";
-        case CAPMOB_SELF_KERNEL: return "1/kg";
+        case CAPMOB_SELF_KERNEL: return "kg^-1";      /* not 1/kg: strtod reads that as 1 */
         case CAPMOB_SELF_MSD: return "m^2";
         case CAPMOB_SELF_MSD_EXPONENT: return "1";
         default: return "s/kg";

@@ -199,9 +199,9 @@ static char *
 _format_pi(const fmpq_t q, char **exact)
 {
     char *r = fmpq_get_str(NULL, 10, q), *s;
-    size_t l = strlen(r) + 8;
+    size_t l = strlen(r) + 10;
     *exact = flint_malloc(l);
-    snprintf(*exact, l, fmpq_is_one(q) ? "pi" : "%s*pi", r);
+    snprintf(*exact, l, fmpq_is_one(q) ? "[pi]" : "[%s*pi]", r);
     flint_free(r);
     if (fmpq_is_zero(q))
     {
@@ -210,6 +210,31 @@ _format_pi(const fmpq_t q, char **exact)
         return s;
     }
     return _format_rounded(q, 1);
+}
+
+/* "[p/q]": an exact form that is not a number is written in brackets, so
+   that strtod, gnuplot, numpy and a spreadsheet read it as text, never as
+   its leading digits (2 for 2/3) or as a date (docs/table-format.md) */
+static char *
+_bracketed(const fmpq_t q)
+{
+    char *r = fmpq_get_str(NULL, 10, q), *s;
+    size_t l = strlen(r) + 3;
+    s = flint_malloc(l);
+    snprintf(s, l, "[%s]", r);
+    flint_free(r);
+    return s;
+}
+
+const char *
+text_exact_unwrap(char *buf, size_t len, const char *cell)
+{
+    size_t l = strlen(cell);
+    if (l < 2 || cell[0] != '[' || cell[l - 1] != ']' || l - 1 > len)
+        return cell;
+    memcpy(buf, cell + 1, l - 2);
+    buf[l - 2] = '\0';
+    return buf;
 }
 
 /* the value of one reduced or physical column of p (exact rational), or
@@ -322,7 +347,7 @@ text_input_values(char **val, char **exact, int *is_decimal, const capmob_point_
             if (is_decimal[k])
                 exact[k] = _capmob_strdup(val[k]);
             else
-                exact[k] = fmpq_get_str(NULL, 10, q);
+                exact[k] = _bracketed(q);
         }
     }
     fmpq_clear(q);
@@ -396,13 +421,13 @@ text_point_from_columns(capmob_point_t p, int quantity, int physical, char **exa
                         char *msg, size_t len)
 {
     const char **cols = text_input_columns(quantity, physical);
-    char buf[TEXT_MAX_KEYS][400];
+    char buf[TEXT_MAX_KEYS][400], unwrapped[32][400];
     const char *v[32];
     text_kv_t kv;
     int k, n = 0, nk;
     memset(&kv, 0, sizeof(kv));
     for (nk = 0; cols[nk] != NULL; nk++)
-        v[nk] = exact[nk];
+        v[nk] = text_exact_unwrap(unwrapped[nk], sizeof(unwrapped[0]), exact[nk]);
     if (CAPMOB_IS_TIME(quantity) && physical)
     {
         /* every column as it stands; a zero kS or kB is no such part */

@@ -236,8 +236,9 @@ text_column_describe(const char **meaning, const char **unit, const char **type,
         }
     if (l > 6 && !strcmp(name + l - 6, "_exact"))
     {
-        *meaning = "the exact value of the input column of that name (a fraction, or a multiple of pi), "
-                   "when a row's number is not a finite decimal";
+        *meaning = "the exact value of the input column of that name: the decimal itself, or, when a "
+                   "row's number is not a finite decimal, a fraction or multiple of pi in brackets ([2/3], "
+                   "[1/2*pi]) so that no reader takes it for a number";
         *unit = "";
         *type = "text";
         return 1;

@@ -50,6 +50,9 @@ void text_row_print(FILE *f, const text_row_t *row);
 char *text_row_format(const text_row_t *row);
 
 /* ---- inputs.c: a point's inputs as table columns (docs/table-format.md) */
+/* the inside of an exact cell "[2/3]" (copied into buf), or the cell itself
+   when it is not bracketed (a decimal, inf, nan) or longer than buf */
+const char *text_exact_unwrap(char *buf, size_t len, const char *cell);
 /* the input columns of a quantity's table (NULL-terminated), reduced or physical */
 const char **text_input_columns(int quantity, int physical);
 int text_input_count(int quantity, int physical);
