@@ -671,6 +671,38 @@ check_tail_pieces(void)
     mag_clear(tb); mag_clear(err); fmpq_clear(a0); fmpq_clear(c0);
 }
 
+/* 10. the leading coefficient q2 = 2 (2n-1)^3 (2n+1)^2 (2n+3)^3, exactly, for
+   every membrane (docs/time-domain.md): no mode loses its s^2 term */
+static void
+check_q2(void)
+{
+    time_modes_t M;
+    fmpq_poly_t e, f;
+    fmpq_t C, a0, c0, h;
+    int k;
+    time_modes_init(M); fmpq_poly_init(e); fmpq_poly_init(f);
+    fmpq_init(C); fmpq_init(a0); fmpq_init(c0); fmpq_init(h);
+    fmpq_poly_set_si(e, 2);
+    for (k = 0; k < 8; k++)
+    {
+        fmpq_poly_zero(f);
+        fmpq_poly_set_coeff_si(f, 1, 2);
+        fmpq_poly_set_coeff_si(f, 0, k < 3 ? -1 : k < 5 ? 1 : 3);   /* 2n-1 three times, 2n+1 twice, 2n+3 three times */
+        fmpq_poly_mul(e, e, f);
+    }
+    for (k = 0; k < 3; k++)
+    {
+        fmpq_set_si(C, k, 1);
+        fmpq_set_si(h, 1, 5 + k);
+        fmpq_set_si(a0, k == 1 ? 0 : 3, 7);
+        fmpq_set_si(c0, k == 0 ? 0 : 1, 1000);
+        time_modes_set(M, C, a0, c0, h);
+        CHECK(fmpq_poly_equal(M->q[2], e), "q2 of membrane %d is not 2 (2n-1)^3 (2n+1)^2 (2n+3)^3", k);
+    }
+    time_modes_clear(M); fmpq_poly_clear(e); fmpq_poly_clear(f);
+    fmpq_clear(C); fmpq_clear(a0); fmpq_clear(c0); fmpq_clear(h);
+}
+
 int
 main(void)
 {
@@ -687,5 +719,6 @@ main(void)
     check_planar();
     check_physical();
     check_tail_pieces();
+    check_q2();
     return test_finish();
 }

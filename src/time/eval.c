@@ -65,25 +65,51 @@ _modes_from_point(time_modes_t M, const capmob_time_point_t p)
     fmpq_clear(a0); fmpq_clear(c0); fmpq_clear(B); fmpq_clear(h3);
 }
 
+/* every mode n <= N has its poles in the left half-plane (decided exactly;
+   the tail bound proves it for n > N); 0, or the first mode that does not */
+static slong
+_unstable_mode(const time_modes_t M, slong N)
+{
+    time_mode_t m;
+    slong n, bad = 0;
+    int stable;
+    time_mode_init(m);
+    for (n = 1; n <= N && bad == 0; n++)
+    {
+        time_mode_set(m, M, n);
+        time_mode_kind(m, &stable);
+        if (!stable)
+            bad = n;
+    }
+    time_mode_clear(m);
+    return bad;
+}
+
 /* the partial sums (3b/4) sum_{n<=N} y^n f_n(tau) of the step response and
-   of its integral, or of the kernel */
+   of its integral, or of the kernel; *unstable: the first mode whose poles
+   are not all in the left half-plane, or 0 (decided on the way) */
 static void
-_sums(arb_t step, arb_t integral, arb_t kernel, const time_modes_t M, const capmob_time_point_t p,
-      int what, slong N, slong prec)
+_sums(arb_t step, arb_t integral, arb_t kernel, slong *unstable, const time_modes_t M,
+      const capmob_time_point_t p, int what, slong N, slong prec)
 {
     time_mode_t m;
     arb_t tau, yn, y, t;
     slong n;
+    int stable;
     time_mode_init(m);
     arb_init(tau); arb_init(yn); arb_init(y); arb_init(t);
     arb_set_fmpq(tau, p->tau, prec);
     arb_set_fmpq(y, M->y, prec);
     arb_one(yn);
     arb_zero(step); arb_zero(integral); arb_zero(kernel);
+    *unstable = 0;
     for (n = 1; n <= N; n++)
     {
         arb_mul(yn, yn, y, prec);
         time_mode_set(m, M, n);
+        time_mode_kind(m, &stable);
+        if (!stable && *unstable == 0)
+            *unstable = n;
         if (what == CAPMOB_TIME_KERNEL)
         {
             time_mode_response(t, m, TIME_KERNEL, tau, p->tau_inf, prec);
@@ -108,9 +134,12 @@ _sums(arb_t step, arb_t integral, arb_t kernel, const time_modes_t M, const capm
     arb_clear(tau); arb_clear(yn); arb_clear(y); arb_clear(t);
 }
 
-/* the value at N terms and precision prec, the tail included; *tail its part */
+/* the value at N terms and precision prec, the tail included; *tail its
+   part; *unstable as in _sums (0 where the value does not rest on the
+   poles' stability) */
 static void
-_value(arb_t res, mag_t tail, const time_modes_t M, const capmob_time_point_t p, int what, slong N, slong prec)
+_value(arb_t res, mag_t tail, slong *unstable, const time_modes_t M, const capmob_time_point_t p, int what,
+       slong N, slong prec)
 {
     arb_t step, integral, kernel, t;
     mag_t tb;
@@ -122,6 +151,7 @@ _value(arb_t res, mag_t tail, const time_modes_t M, const capmob_time_point_t p,
     arb_mul_2exp_si(t, t, -2);
     arb_get_mag(tail, t);
     mag_mul(tail, tail, tb);                         /* (3b/4) sum_{n>N} ... */
+    *unstable = 0;
     if ((what == CAPMOB_TIME_MSD || what == CAPMOB_TIME_MSD_EXPONENT)
         && !p->tau_inf && fmpq_is_zero(p->tau))
     {
@@ -133,11 +163,13 @@ _value(arb_t res, mag_t tail, const time_modes_t M, const capmob_time_point_t p,
         || (what == CAPMOB_TIME_KERNEL && p->tau_inf))
     {
         /* every mode is 0 there; at tau = inf because the poles are stable,
-           which the tail bound proves for n > N (and _unstable_mode for n <= N) */
+           which the tail bound proves for n > N and _unstable_mode for n <= N */
         if (mag_is_inf(tail))
             arb_indeterminate(res);
         else
             arb_zero(res), mag_zero(tail);
+        if (p->tau_inf)
+            *unstable = _unstable_mode(M, N);
         goto cleanup;
     }
     if (what == CAPMOB_TIME_MSD_EXPONENT && p->tau_inf)
@@ -147,9 +179,10 @@ _value(arb_t res, mag_t tail, const time_modes_t M, const capmob_time_point_t p,
             arb_indeterminate(res);
         else
             arb_one(res), mag_zero(tail);
+        *unstable = _unstable_mode(M, N);
         goto cleanup;
     }
-    _sums(step, integral, kernel, M, p, what, N, prec);
+    _sums(step, integral, kernel, unstable, M, p, what, N, prec);
     if (what == CAPMOB_TIME_KERNEL)
         arb_swap(res, kernel);
     else
@@ -185,26 +218,6 @@ cleanup:
     mag_clear(tb);
 }
 
-/* every mode n <= N has its poles in the left half-plane (decided exactly;
-   the tail bound proves it for n > N); 0, or the first mode that does not */
-static slong
-_unstable_mode(const time_modes_t M, slong N)
-{
-    time_mode_t m;
-    slong n, bad = 0;
-    int stable;
-    time_mode_init(m);
-    for (n = 1; n <= N && bad == 0; n++)
-    {
-        time_mode_set(m, M, n);
-        time_mode_kind(m, &stable);
-        if (!stable)
-            bad = n;
-    }
-    time_mode_clear(m);
-    return bad;
-}
-
 /* the first N: where y^N reaches the tolerance, plus room for the
    polynomial factors */
 static slong
@@ -224,7 +237,7 @@ capmob_time_eval(arb_t res, capmob_info_t info, int what, const capmob_time_poin
     time_modes_t M;
     mag_t tail, thr;
     acb_t z;
-    slong N, prec, max_terms, max_prec;
+    slong N, prec, max_terms, max_prec, bad;
     int status = CAPMOB_ERR_TOLERANCE;
     arb_indeterminate(res);
     info->terms = 0;
@@ -253,14 +266,13 @@ capmob_time_eval(arb_t res, capmob_info_t info, int what, const capmob_time_poin
                      "yet available in the time domain)", (long) max_terms, fmpq_get_d(p->h));
             break;
         }
-        _value(res, tail, M, p, what, N, prec);
+        _value(res, tail, &bad, M, p, what, N, prec);
         info->terms = N;
         info->prec = prec;
         mag_set(info->tail, tail);
         acb_set_arb(z, res);
         if (capmob_tol_met(z, tol, prec))
         {
-            slong bad = _unstable_mode(M, N);
             if (bad == 0)
                 status = CAPMOB_OK;
             else

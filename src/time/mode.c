@@ -41,10 +41,10 @@ time_mode_set(time_mode_t m, const time_modes_t M, slong n)
         fmpq_zero(m->p1);
         m->deg--;
     }
+    /* q2 != 0 for every n >= 1 (docs/time-domain.md); were it 0, the
+       quadratic path would divide by it and give no finite ball */
     if (fmpq_is_zero(m->p0) && fmpq_is_zero(m->p1))
         m->deg = 0;                                 /* g_n = 0 */
-    else if (m->deg == 2 && fmpq_is_zero(m->q2))
-        m->deg = 1;                                 /* not met: q2 != 0 for n >= 1 */
     if (m->deg == 2)
     {
         fmpq_mul(m->disc, m->q1, m->q1);
