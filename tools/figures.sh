@@ -23,16 +23,15 @@ set key below nobox noopaque spacing 1 height 0.5
 # fig NAME: draws the gnuplot text on stdin as NAME.png and NAME.svg, in the
 # figure style (tools/figure-style.md)
 fig() {
-    local name=$1 body
+    local name=$1 body ext term
     body=$(cat)
-    gnuplot <<<"set terminal pngcairo size 900,620 font 'sans,11'
-set output '$out/$name.png'
+    for ext in png svg; do
+        term=pngcairo; [ $ext = svg ] && term="svg dynamic"
+        gnuplot <<<"set terminal $term size 900,620 font 'sans,11'
+set output '$out/$name.$ext'
 $common
 $body"
-    gnuplot <<<"set terminal svg size 900,620 dynamic font 'sans,11'
-set output '$out/$name.svg'
-$common
-$body"
+    done
 }
 # gnuplot helpers: rows of a table whose column c is the string v (the
 # tables write each input one way: 1e-1, 2e-1, ...), of finite alpha_re
