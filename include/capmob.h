@@ -299,7 +299,8 @@ void capmob_free(void *ptr);
    elsewhere, where the closed form integrates once per pole), else the closed
    form, and falls back to the direct sum if the closed form cannot be
    certified.  Other quantities have closed forms anyway. */
-enum { CAPMOB_METHOD_AUTO = 0, CAPMOB_METHOD_DIRECT = 1, CAPMOB_METHOD_FRACTION = 2 };
+enum { CAPMOB_METHOD_AUTO = 0, CAPMOB_METHOD_DIRECT = 1, CAPMOB_METHOD_FRACTION = 2,
+       CAPMOB_METHOD_EULER_MACLAURIN = 3 };  /* the last: time domain near the plane */
 #define CAPMOB_FRACTION_THRESHOLD 1000
 
 /* The largest number of series terms (and so the largest mode index n) any

@@ -244,7 +244,11 @@ refuse "did you mean 'tau'" eval self-step $base tua=1
 refuse "model=both needs EB" eval self-step $base tau=1 model=both
 refuse "key 'model': 'elastic' is not shear, bending or both" eval self-step $base tau=1 model=elastic
 refuse "the time domain has the arb engine only" eval self-step $base tau=1 --engine mpfr
-refuse "more than 1000 modes (max_terms)" eval self-step b=1e-4 h=2e-4 tau=1 --max-terms 1000
+refuse "more than 1000 modes (max_terms)" eval self-step b=1e-4 h=2e-4 tau=1 --max-terms 1000 --method direct
+# near the plane max_terms does not bind the Euler-Maclaurin sum (docs/time-domain.md)
+"$capmob" eval self-step b=1e-6 h=2e-6 tau=1 --max-terms 1000 >"$out" 2>"$err" \
+    && [ "$(tail -1 "$out" | cut -d, -f12)" = "euler-maclaurin" ] && ok \
+    || bad "self-step b=1e-6: $(cat "$err") $(tail -1 "$out")"
 # the planar membrane's step ends at -(3/16) b/h; the spectrum's rates are
 # positive and its poles proved real (the last column)
 "$capmob" eval planar-step $base tau=inf --digits 20 >"$out" 2>"$err" && [ "$(tail -1 "$out" | cut -d, -f9)" = "-0.09375" ] && ok \

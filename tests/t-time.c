@@ -10,7 +10,9 @@
       dmu_step at a few tau;
    4. MSD/(2 D0 t) -> 1 + kernel(0) tau/2 as tau -> 0 and -> its tau = inf
       value as tau -> inf; the exponent is 1 at both ends and below 1 between;
-   5. every certified ball at 30 digits contains the 60-digit one. */
+   5. every certified ball at 30 digits contains the 60-digit one;
+   11. near the plane, Euler-Maclaurin against the direct sum, Talbot, and
+       itself at twice the digits. */
 
 #include <string.h>
 #include "testlib.h"
@@ -140,18 +142,27 @@ check_modes(int model)
 }
 
 static int
-_time(arb_t r, int what, const capmob_time_point_t p, slong digits)
+_time_method(arb_t r, int *method, int what, const capmob_time_point_t p, slong digits, int force)
 {
     capmob_tol_t tol;
     capmob_info_t info;
     int st;
     capmob_tol_init(tol); capmob_info_init(info);
     capmob_tol_set_digits(tol, digits);
+    tol->method = force;
     st = capmob_time_eval(r, info, what, p, tol);
+    *method = info->method;
     if (st != CAPMOB_OK)
         printf("  (%s: %s)\n", capmob_time_quantity_name(what), info->reason);
     capmob_tol_clear(tol); capmob_info_clear(info);
     return st;
+}
+
+static int
+_time(arb_t r, int what, const capmob_time_point_t p, slong digits)
+{
+    int method;
+    return _time_method(r, &method, what, p, digits, CAPMOB_METHOD_AUTO);
 }
 
 /* 2. initial and final values */
@@ -287,20 +298,21 @@ _talbot(arb_t f, const capmob_time_point_t p, const arb_t tau, slong M, slong pr
 }
 
 static void
-check_talbot(int model, const char *taus)
+check_talbot(int model, slong bden, const char *taus)
 {
     capmob_time_point_t p;
     arb_t r, f, tau, d;
     capmob_time_point_init(p);
     arb_init(r); arb_init(f); arb_init(tau); arb_init(d);
-    _tp(p, model, 10, taus);
+    _tp(p, model, bden, taus);
     arb_set_fmpq(tau, p->tau, 200);
     _talbot(f, p, tau, 36, 200);
     CHECK(_time(r, CAPMOB_TIME_STEP, p, 30) == CAPMOB_OK, "%s step(%s)", mname[model], taus);
     arb_sub(d, r, f, 200);
     /* Talbot with 36 nodes: about 10^{-0.6*36}, far below 1e-15 */
     CHECK(arf_cmpabs_2exp_si(arb_midref(d), -50) < 0,
-          "%s tau=%s: step %s, Talbot %s", mname[model], taus, arb_get_str(r, 25, 0), arb_get_str(f, 25, 0));
+          "%s b=1/%ld tau=%s: step %s, Talbot %s", mname[model], (long) bden, taus, arb_get_str(r, 25, 0),
+          arb_get_str(f, 25, 0));
     capmob_time_point_clear(p);
     arb_clear(r); arb_clear(f); arb_clear(tau); arb_clear(d);
 }
@@ -703,6 +715,52 @@ check_q2(void)
     fmpq_clear(C); fmpq_clear(a0); fmpq_clear(c0); fmpq_clear(h);
 }
 
+/* 11. near the plane (docs/time-domain.md, Euler-Maclaurin): against the
+   direct sum at b = 1/500, every quantity and model, the balls overlapping;
+   at b = 1/10000 (where the direct sum is dear) against Talbot's inversion
+   of the frequency domain, and 20 digits containing 40 */
+static void
+check_em(void)
+{
+    const int whats[3] = { CAPMOB_TIME_KERNEL, CAPMOB_TIME_STEP, CAPMOB_TIME_MSD };  /* the exponent's parts */
+    const char *taus[4] = { "1/1000", "1", "100", "inf" };
+    capmob_time_point_t p;
+    arb_t r, d, r40;
+    int model, k, t, m1, m2, em = 0;
+    capmob_time_point_init(p);
+    arb_init(r); arb_init(d); arb_init(r40);
+    for (model = 0; model < 3; model++)
+        for (k = 0; k < 3; k++)
+            for (t = 0; t < 4; t++)
+            {
+                if (t == 3 && whats[k] != CAPMOB_TIME_STEP && whats[k] != CAPMOB_TIME_MSD)
+                    continue;                        /* exact there */
+                if (model == CAPMOB_MODEL_BOTH && t != 0)
+                    continue;                        /* falls back to the direct sum (docs) */
+                _tp(p, model, 500, taus[t]);
+                CHECK(_time_method(r, &m1, whats[k], p, 30, CAPMOB_METHOD_AUTO) == CAPMOB_OK
+                      && _time_method(d, &m2, whats[k], p, 30, CAPMOB_METHOD_DIRECT) == CAPMOB_OK
+                      && m2 == CAPMOB_METHOD_DIRECT && arb_overlaps(r, d),
+                      "%s %s tau=%s b=1/500: %s, direct %s", mname[model], capmob_time_quantity_name(whats[k]),
+                      taus[t], arb_get_str(r, 25, 0), arb_get_str(d, 25, 0));
+                em += m1 == CAPMOB_METHOD_EULER_MACLAURIN;
+            }
+    /* most of them must have been summed by Euler-Maclaurin, or this checks nothing */
+    CHECK(em >= 16, "only %d of the b = 1/500 values used Euler-Maclaurin", em);
+    for (model = 0; model < 2; model++)
+    {
+        check_talbot(model, 10000, "1");
+        _tp(p, model, 10000, "3");
+        CHECK(_time_method(r, &m1, CAPMOB_TIME_MSD, p, 20, CAPMOB_METHOD_AUTO) == CAPMOB_OK
+              && m1 == CAPMOB_METHOD_EULER_MACLAURIN
+              && _time_method(r40, &m2, CAPMOB_TIME_MSD, p, 40, CAPMOB_METHOD_AUTO) == CAPMOB_OK
+              && arb_contains(r, r40), "%s msd b=1/10000: 20 digits %s do not contain 40 digits %s",
+              mname[model], arb_get_str(r, 25, 0), arb_get_str(r40, 45, 0));
+    }
+    capmob_time_point_clear(p);
+    arb_clear(r); arb_clear(d); arb_clear(r40);
+}
+
 int
 main(void)
 {
@@ -711,8 +769,8 @@ main(void)
     {
         check_modes(model);
         check_limits(model);
-        check_talbot(model, "1/2");
-        check_talbot(model, "3");
+        check_talbot(model, 10, "1/2");
+        check_talbot(model, 10, "3");
         check_msd(model);
         check_tail(model);
     }
@@ -720,5 +778,6 @@ main(void)
     check_physical();
     check_tail_pieces();
     check_q2();
+    check_em();
     return test_finish();
 }

@@ -382,7 +382,9 @@ _row_from_value(text_row_t *row, int quantity, const capmob_point_t p, const tex
     /* how the value was summed (docs/fraction-sum.md); the other engines sum
        directly; the planar reference is a closed form */
     row->method = quantity == CAPMOB_PLANAR_SELF ? "closed-form"
-        : (o->engine == CAPMOB_ENGINE_ARB && info->method == CAPMOB_METHOD_FRACTION) ? "fraction" : "direct";
+        : (o->engine == CAPMOB_ENGINE_ARB && info->method == CAPMOB_METHOD_FRACTION) ? "fraction"
+        : (o->engine == CAPMOB_ENGINE_ARB && info->method == CAPMOB_METHOD_EULER_MACLAURIN) ? "euler-maclaurin"
+        : "direct";
     if (p->phys)
     {
         acb_t s;
@@ -516,7 +518,8 @@ text_eval_time(text_row_t *row, int what, const capmob_time_point_t p, const tex
     row->seconds = _now() - t0;
     row->quantity = TEXT_TIME_BASE + what;
     row->certified = 1;
-    row->method = what >= TEXT_TIME_PLANAR ? "closed-form" : "direct";
+    row->method = what >= TEXT_TIME_PLANAR ? "closed-form"
+        : info->method == CAPMOB_METHOD_EULER_MACLAURIN ? "euler-maclaurin" : "direct";
     row->extra = _capmob_strdup("");
     snprintf(reason, sizeof(reason), "%s", info->reason);
     status = _row_fill(row, z, info, status, o, reason);

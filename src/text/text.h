@@ -21,7 +21,7 @@ typedef struct
     char re_hex[40], im_hex[40];    /* the same doubles as %a, or "nan" */
     int re_ok, im_ok;           /* 1: the ball decides the double (else "nan") */
     int quantity;
-    const char *method;         /* "direct", "fraction" or "closed-form" */
+    const char *method;         /* "direct", "fraction", "euler-maclaurin" or "closed-form" */
     const char *unit;           /* physical inputs: the value's unit, else NULL */
     int status;
     char reason[256];

@@ -12,6 +12,8 @@
    otherwise (about 30 us a mode: a minute) */
 #define TIME_DEFAULT_MAX_TERMS 2000000
 #define TIME_DEFAULT_MAX_PREC 65536
+/* past this many modes the sum is taken by Euler-Maclaurin (em.c) */
+#define TIME_EM_MIN_TERMS 4096
 
 static const char *names[CAPMOB_TIME_NUM] = { "self-kernel", "self-step", "self-msd", "self-msd-exponent" };
 
@@ -134,18 +136,55 @@ _sums(arb_t step, arb_t integral, arb_t kernel, slong *unstable, const time_mode
     arb_clear(tau); arb_clear(yn); arb_clear(y); arb_clear(t);
 }
 
+/* Near the plane (em.c): to the partial sums of modes n < N0 add those of
+   n = N0..X by Euler-Maclaurin, each aimed at goal (before the factor 3b/4);
+   1 when every part was proved */
+static int
+_sums_em(arb_t step, arb_t integral, arb_t kernel, slong *evals, const time_modes_t M,
+         const capmob_time_point_t p, int what, slong N0, slong X, const mag_t goal, slong prec)
+{
+    arb_t tau, t, f;
+    slong ev;
+    int ok = 1, k;
+    arb_ptr out[3];
+    arb_init(tau); arb_init(t); arb_init(f);
+    arb_set_fmpq(tau, p->tau, prec);
+    out[TIME_KERNEL] = kernel; out[TIME_STEP] = step; out[TIME_INTEGRAL] = integral;
+    arb_set_fmpq(f, p->b, prec);
+    arb_mul_si(f, f, 3, prec);
+    arb_mul_2exp_si(f, f, -2);                       /* 3b/4 */
+    *evals = 0;
+    for (k = 0; k < 3 && ok; k++)
+    {
+        /* the parts _value uses: the kernel; the step for the step and the
+           exponent; the integral for the MSD and the exponent */
+        if (k == TIME_KERNEL ? what != CAPMOB_TIME_KERNEL
+            : k == TIME_STEP ? what == CAPMOB_TIME_KERNEL || (what == CAPMOB_TIME_MSD && !p->tau_inf)
+            : what == CAPMOB_TIME_KERNEL || what == CAPMOB_TIME_STEP || p->tau_inf)
+            continue;
+        ok = time_em_sum(t, &ev, M, k, tau, p->tau_inf, N0, X, goal, prec);
+        *evals += ev;
+        arb_mul(t, t, f, prec);
+        arb_add(out[k], out[k], t, prec);
+    }
+    arb_clear(tau); arb_clear(t); arb_clear(f);
+    return ok;
+}
+
 /* the value at N terms and precision prec, the tail included; *tail its
    part; *unstable as in _sums (0 where the value does not rest on the
    poles' stability) */
-static void
-_value(arb_t res, mag_t tail, slong *unstable, const time_modes_t M, const capmob_time_point_t p, int what,
-       slong N, slong prec)
+static int
+_value(arb_t res, mag_t tail, slong *unstable, slong *evals, const time_modes_t M, const capmob_time_point_t p,
+       int what, slong N, slong X, const mag_t goal, slong prec)
 {
     arb_t step, integral, kernel, t;
     mag_t tb;
+    int ok = 1;
     arb_init(step); arb_init(integral); arb_init(kernel); arb_init(t);
     mag_init(tb);
-    time_tail_bound(tb, M, what == CAPMOB_TIME_KERNEL ? TIME_KERNEL : TIME_STEP, N, prec);
+    *evals = 0;
+    time_tail_bound(tb, M, what == CAPMOB_TIME_KERNEL ? TIME_KERNEL : TIME_STEP, FLINT_MAX(N, X), prec);
     arb_set_fmpq(t, p->b, prec);
     arb_mul_si(t, t, 3, prec);
     arb_mul_2exp_si(t, t, -2);
@@ -183,6 +222,8 @@ _value(arb_t res, mag_t tail, slong *unstable, const time_modes_t M, const capmo
         goto cleanup;
     }
     _sums(step, integral, kernel, unstable, M, p, what, N, prec);
+    if (X > N)
+        ok = _sums_em(step, integral, kernel, evals, M, p, what, N + 1, X, goal, prec);
     if (what == CAPMOB_TIME_KERNEL)
         arb_swap(res, kernel);
     else
@@ -216,6 +257,7 @@ _value(arb_t res, mag_t tail, slong *unstable, const time_modes_t M, const capmo
 cleanup:
     arb_clear(step); arb_clear(integral); arb_clear(kernel); arb_clear(t);
     mag_clear(tb);
+    return ok;
 }
 
 /* the first N: where y^N reaches the tolerance, plus room for the
@@ -237,8 +279,9 @@ capmob_time_eval(arb_t res, capmob_info_t info, int what, const capmob_time_poin
     time_modes_t M;
     mag_t tail, thr;
     acb_t z;
-    slong N, prec, max_terms, max_prec, bad;
-    int status = CAPMOB_ERR_TOLERANCE;
+    mag_t goal;
+    slong N, prec, max_terms, max_prec, bad, N_first, prec_first;
+    int status = CAPMOB_ERR_TOLERANCE, use_em;
     arb_indeterminate(res);
     info->terms = 0;
     info->prec = 0;
@@ -250,24 +293,50 @@ capmob_time_eval(arb_t res, capmob_info_t info, int what, const capmob_time_poin
     max_terms = tol->max_terms > 0 ? tol->max_terms : TIME_DEFAULT_MAX_TERMS;
     max_prec = tol->max_prec > 0 ? tol->max_prec : TIME_DEFAULT_MAX_PREC;
     time_modes_init(M);
-    mag_init(tail); mag_init(thr); acb_init(z);
+    mag_init(tail); mag_init(thr); acb_init(z); mag_init(goal);
     _modes_from_point(M, p);
     N = _first_N(M, tol);
     prec = (slong) (fmpq_sgn(tol->rel_tol) > 0 ? -_capmob_fmpq_log2(tol->rel_tol) : 64) + 32
            + (slong) log2((double) FLINT_MIN(N, max_terms) + 1);
     prec = FLINT_MAX(prec, 64);
+    N_first = N;
+    prec_first = prec;
+    use_em = N > TIME_EM_MIN_TERMS && tol->method != CAPMOB_METHOD_DIRECT;
     for (;;)
     {
-        if (N > max_terms)
+        slong N0 = 0, X = 0, evals = 0;
+        if (use_em)
+        {
+            /* the direct sum to N0 - 1, Euler-Maclaurin from N0 to N, the
+               remainder aimed at 2^{24-prec} of the sum's scale 4/(3b) */
+            N0 = prec / 4 + 32;
+            X = 2 * N;                               /* X costs log X: no rerun for the tail */
+            arb_set_fmpq(acb_realref(z), p->b, 64);
+            arb_mul_ui(acb_realref(z), acb_realref(z), 3, 64);
+            arb_get_mag_lower(goal, acb_realref(z));
+            mag_inv(goal, goal);
+            mag_mul_2exp_si(goal, goal, 26 - prec);
+            if (!_value(res, tail, &bad, &evals, M, p, what, N0 - 1, X, goal, prec))
+            {
+                use_em = 0;                          /* not proved: the direct sum, */
+                N = N_first;                         /* from the start */
+                prec = prec_first;
+                continue;
+            }
+            if (bad == 0 && !time_stable_from(M, N0, prec))
+                bad = -1;
+        }
+        else if (N > max_terms)
         {
             snprintf(info->reason, sizeof(info->reason),
                      "the time-domain sum needs more than %ld modes (max_terms) at this tolerance (h = %g): "
-                     "raise --max-terms, or ask for fewer digits (near the plane the closed form is not "
-                     "yet available in the time domain)", (long) max_terms, fmpq_get_d(p->h));
+                     "raise --max-terms, or ask for fewer digits", (long) max_terms, fmpq_get_d(p->h));
             break;
         }
-        _value(res, tail, &bad, M, p, what, N, prec);
-        info->terms = N;
+        else
+            _value(res, tail, &bad, &evals, M, p, what, N, 0, goal, prec);
+        info->terms = use_em ? N0 - 1 + evals : N;
+        info->method = use_em ? CAPMOB_METHOD_EULER_MACLAURIN : CAPMOB_METHOD_DIRECT;
         info->prec = prec;
         mag_set(info->tail, tail);
         acb_set_arb(z, res);
@@ -275,6 +344,10 @@ capmob_time_eval(arb_t res, capmob_info_t info, int what, const capmob_time_poin
         {
             if (bad == 0)
                 status = CAPMOB_OK;
+            else if (bad < 0)
+                snprintf(info->reason, sizeof(info->reason), "the poles of the modes past %ld are not proved "
+                         "to lie in the left half-plane (docs/time-domain.md)", (long) (N0 - 1)),
+                status = CAPMOB_ERR_SINGULAR;
             else
                 snprintf(info->reason, sizeof(info->reason), "mode %ld has a pole with a real part >= 0: "
                          "no decaying response (docs/time-domain.md)", (long) bad), status = CAPMOB_ERR_SINGULAR;
@@ -293,7 +366,7 @@ capmob_time_eval(arb_t res, capmob_info_t info, int what, const capmob_time_poin
         }
     }
     time_modes_clear(M);
-    mag_clear(tail); mag_clear(thr); acb_clear(z);
+    mag_clear(tail); mag_clear(thr); acb_clear(z); mag_clear(goal);
     return status;
 }
 

@@ -69,6 +69,12 @@ _poly_sign(const fmpq_poly_t f, slong N, slong prec)
     return s;
 }
 
+int
+time_poly_sign_from(const fmpq_poly_t f, slong N, slong prec)
+{
+    return _poly_sign(f, N, prec);
+}
+
 /* acc += K sum_{n>N} n^e y^n, K >= 0 a ball, e = num/2 */
 static void
 _add_series(arb_t acc, const arb_t K, slong e2, const fmpq_t y, slong N, slong prec)

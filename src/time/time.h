@@ -101,4 +101,22 @@ int time_mode_poles(acb_struct *pole, acb_struct *residue, const time_mode_t m, 
    at this N (the polynomials' leading terms do not dominate yet). */
 void time_tail_bound(mag_t bound, const time_modes_t M, int what, slong N, slong prec);
 
+/* the sign of f(n) for every n >= N+1 when its leading term dominates
+   there (tail.c), else 0 */
+int time_poly_sign_from(const fmpq_poly_t f, slong N, slong prec);
+
+/* every mode n >= N0 has its poles in the left half-plane: q2, q1, q0 (the
+   nonzero ones) of one sign for every real n >= N0, proved by centred-form
+   enclosures on intervals, halved as needed, up to where the leading terms
+   dominate (em.c) */
+int time_stable_from(const time_modes_t M, slong N0, slong prec);
+
+/* sum_{n=N0}^{X} y^n f_n(tau) by the Euler-Maclaurin formula with a proved
+   remainder (em.c, docs/time-domain.md "Near the plane"), f_n the kernel, the
+   step or its integral (what); the remainder and the integral aimed at goal.
+   0 when nothing is proved (q2 might vanish near [N0, X], or some bound is
+   not finite); *evals counts the evaluations of the summand. */
+int time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t tau, int tau_inf,
+                slong N0, slong X, const mag_t goal, slong prec);
+
 #endif

@@ -1,0 +1,951 @@
+/* Near the plane: the sum over modes n = N0..X by the Euler-Maclaurin
+   formula (docs/time-domain.md, "Near the plane").
+
+   The summand F(n) = y^n f_n(tau) is, for fixed tau, an analytic function of
+   n wherever the leading coefficient q2(n) of Q is not 0: f_n is the contour
+   integral of e^{s tau} P/(s^j Q) around the poles, which stay bounded there.
+   It is evaluated at complex n, in ball arithmetic, as a divided difference
+   over the poles of entire functions (below), which keeps a ball about n
+   narrow.  Then
+
+     sum_{n=a}^{b} F(n) = int_a^b F + (F(a) + F(b))/2
+                          + sum_{k=1}^{m} B_{2k}/(2k) [c_{2k-1}(b) - c_{2k-1}(a)] + R,
+     |R| <= |B_{2m}| sum_j (x_{j+1} - x_j) M_j / rho_j^{2m},
+
+   c_k(z) the Taylor coefficients of F at z (power series in ball
+   arithmetic), M_j a bound of |F| on the stadium of radius rho_j (x_j/2, or
+   thinner) around the piece [x_j, x_{j+1}] of a doubling partition (Cauchy's estimate
+   |F^{(2m)}| <= (2m)! M_j/rho_j^{2m}, the maximum taken on the stadium's
+   boundary), and the integral by Gauss-Legendre on each piece with the error
+   bound that the same M_j gives. */
+
+#include <math.h>
+#include "time/time.h"
+#if CAPMOB_FLINT3
+#include "flint/acb_poly.h"
+#include "flint/arb_hypgeom.h"
+#include "flint/arb_poly.h"
+#else
+#include "acb_poly.h"
+#include "arb_hypgeom.h"
+#include "arb_poly.h"
+#endif
+
+enum { EM_S = 0, EM_P, EM_A, EM_B, EM_W, EM_C, EM_RATIOS };
+
+/* the summand's data: deg 2 (Q = q2 s^2 + q1 s + q0, P = p1 s + p0) or 1
+   (Q = q1 s + q0, P = p0: the common factor s of a bending-only membrane
+   divided out), as in time_mode_t but polynomials in n */
+typedef struct
+{
+    int deg, what, tau_inf;
+    slong evals;                /* evaluations at a point or ball */
+    /* the ratios the formulas use, each reduced exactly by its gcd (fewer
+       small roots: a ball about n widens less), numerator and denominator;
+       two poles: q1/q2, q0/q2, p1/q2, p0/q2, D/q1^2 (D = q1^2 - 4 q2 q0),
+       p0/q0; one pole: q0/q1, p0/q1, -, -, -, p0/q0 */
+    acb_poly_struct num[EM_RATIOS], den[EM_RATIOS];
+    arb_t logy, tau;
+}
+em_struct;
+typedef em_struct em_t[1];
+
+/* num/den = a/b reduced, as balls */
+static void
+_ratio_set(acb_poly_t num, acb_poly_t den, const fmpq_poly_t a, const fmpq_poly_t b, slong prec)
+{
+    fmpq_poly_t g, u, v;
+    fmpq_poly_init(g); fmpq_poly_init(u); fmpq_poly_init(v);
+    fmpq_poly_gcd(g, a, b);
+    fmpq_poly_div(u, a, g);
+    fmpq_poly_div(v, b, g);
+    acb_poly_set_fmpq_poly(num, u, prec);
+    acb_poly_set_fmpq_poly(den, v, prec);
+    fmpq_poly_clear(g); fmpq_poly_clear(u); fmpq_poly_clear(v);
+}
+
+static void
+_em_init(em_t e, const time_modes_t M, int what, const arb_t tau, int tau_inf, slong prec)
+{
+    int k;
+    for (k = 0; k < EM_RATIOS; k++)
+        acb_poly_init(e->num + k), acb_poly_init(e->den + k);
+    arb_init(e->logy); arb_init(e->tau);
+    e->deg = fmpq_poly_is_zero(M->q[0]) && fmpq_poly_is_zero(M->p[0]) ? 1 : 2;
+    if (e->deg == 2)
+    {
+        fmpq_poly_t D, t;
+        fmpq_poly_init(D); fmpq_poly_init(t);
+        fmpq_poly_mul(D, M->q[1], M->q[1]);
+        fmpq_poly_mul(t, M->q[2], M->q[0]);
+        fmpq_poly_scalar_mul_si(t, t, 4);
+        fmpq_poly_sub(D, D, t);
+        fmpq_poly_mul(t, M->q[1], M->q[1]);
+        _ratio_set(e->num + EM_S, e->den + EM_S, M->q[1], M->q[2], prec);
+        _ratio_set(e->num + EM_P, e->den + EM_P, M->q[0], M->q[2], prec);
+        _ratio_set(e->num + EM_A, e->den + EM_A, M->p[1], M->q[2], prec);
+        _ratio_set(e->num + EM_B, e->den + EM_B, M->p[0], M->q[2], prec);
+        _ratio_set(e->num + EM_W, e->den + EM_W, D, t, prec);
+        _ratio_set(e->num + EM_C, e->den + EM_C, M->p[0], M->q[0], prec);
+        fmpq_poly_clear(D); fmpq_poly_clear(t);
+    }
+    else
+    {
+        /* Q = q2 s + q1, P = p1 after the factor s: "q0/q1" is q[1]/q[2] */
+        _ratio_set(e->num + EM_S, e->den + EM_S, M->q[1], M->q[2], prec);
+        _ratio_set(e->num + EM_A, e->den + EM_A, M->p[1], M->q[2], prec);
+        _ratio_set(e->num + EM_C, e->den + EM_C, M->p[1], M->q[1], prec);
+    }
+    arb_set_fmpq(e->logy, M->y, prec);
+    arb_log(e->logy, e->logy, prec);
+    arb_set(e->tau, tau);
+    e->what = what;
+    e->tau_inf = tau_inf;
+    e->evals = 0;
+}
+
+static void
+_em_clear(em_t e)
+{
+    int k;
+    for (k = 0; k < EM_RATIOS; k++)
+        acb_poly_clear(e->num + k), acb_poly_clear(e->den + k);
+    arb_clear(e->logy); arb_clear(e->tau);
+}
+
+/* r = f t, coefficient by coefficient */
+static void
+_scal(acb_poly_t r, const acb_poly_t f, const arb_t t, slong prec)
+{
+    slong k;
+    acb_poly_set(r, f);
+    for (k = 0; k < r->length; k++)
+        acb_mul_arb(r->coeffs + k, r->coeffs + k, t, prec);
+}
+
+/* r(u) = f(z + u) to O(u^len) */
+static void
+_poly_at(acb_poly_t r, const acb_poly_t f, const acb_t z, slong len, slong prec)
+{
+    acb_t c, d;
+    acb_init(c); acb_init(d);
+    if (len == 1 && mag_cmp_2exp_si(arb_radref(acb_realref(z)), -prec / 2) < 0
+        && mag_cmp_2exp_si(arb_radref(acb_imagref(z)), -prec / 2) < 0)
+    {
+        acb_poly_evaluate(d, f, z, prec);            /* a point: Horner */
+        acb_poly_set_acb(r, d);
+    }
+    else if (len == 1)
+    {
+        /* the centred form: the polynomial shifted to the ball's exact
+           centre, then evaluated on the radius; Horner on the ball itself
+           loses to the cancellation between the coefficients near the plane */
+        acb_get_mid(c, z);
+        acb_sub(d, z, c, prec);
+        acb_poly_taylor_shift(r, f, c, prec);
+        acb_poly_evaluate(d, r, d, prec);
+        acb_poly_set_acb(r, d);
+    }
+    else
+    {
+        acb_poly_taylor_shift(r, f, z, prec);
+        acb_poly_truncate(r, len);
+    }
+    acb_clear(c); acb_clear(d);
+}
+
+/* r(u) = ratio k at z + u to O(u^len) */
+static void
+_ratio_at(acb_poly_t r, const em_t e, int k, const acb_t z, slong len, slong prec)
+{
+    acb_poly_t d;
+    acb_poly_init(d);
+    _poly_at(r, e->num + k, z, len, prec);
+    _poly_at(d, e->den + k, z, len, prec);
+    acb_poly_div_series(r, r, d, len, prec);
+    acb_poly_clear(d);
+}
+
+/* The functions of the poles.  With x = s tau,
+     e_j(x) = sum_{k>=0} x^k/(k+j)!:  e_0 = e^x, e_1 = (e^x - 1)/x, e_2 = (e^x - 1 - x)/x^2,
+   entire; E_j(s) = tau^j e_j(s tau) is the inverse transform of 1/(s^j (s - s')) at s' = s,
+   up to terms free of s.  On a ball with |x| <= 4 they are summed as series (the
+   rest after the term u_K is at most 2 |u_K| once K >= 2|x|), so that a ball
+   about a small x stays as narrow as the ball x: the closed forms would lose
+   the cancellation in e^x - 1 to the ball's radius. */
+
+#define EM_MAX_EVALS 8000                           /* then the direct sum is cheaper */
+#define EM_MAX_DEPTH 6                              /* box subdivisions in _max_on */
+
+/* e_j on one ball (r and x distinct) */
+static void
+_ej_ball(acb_t r, const acb_t x, int j, slong prec)
+{
+    mag_t m, t;
+    mag_init(m); mag_init(t);
+    acb_get_mag(m, x);
+    if (mag_cmp_2exp_si(m, 2) <= 0)
+    {
+        acb_t u;
+        slong k;
+        acb_init(u);
+        acb_one(u);
+        for (k = 2; k <= j; k++)
+            acb_div_ui(u, u, (ulong) k, prec);         /* 1/j! */
+        acb_zero(r);
+        for (k = 0; ; k++)
+        {
+            acb_get_mag(t, u);
+            if (k >= 8 && mag_cmp_2exp_si(t, -prec - 4) < 0)
+                break;
+            acb_add(r, r, u, prec);                  /* x^k/(k+j)! */
+            acb_mul(u, u, x, prec);
+            acb_div_ui(u, u, (ulong) (k + j + 1), prec);
+        }
+        mag_mul_2exp_si(t, t, 1);
+        acb_add_error_mag(r, t);
+        acb_clear(u);
+    }
+    else if (j == 0)
+        acb_exp(r, x, prec);
+    else
+    {
+        acb_expm1(r, x, prec);
+        if (j == 2)
+            acb_sub(r, r, x, prec);
+        acb_div(r, r, x, prec);
+        if (j == 2)
+            acb_div(r, r, x, prec);
+    }
+    mag_clear(m); mag_clear(t);
+}
+
+/* e_j of a power series x: the closed forms, except for one ball (len 1);
+   at a point the bits lost to e^x - 1 at a small x are bits, not radius */
+static void
+_ej(acb_poly_t r, const acb_poly_t x, int j, slong len, slong prec)
+{
+    if (len == 1)
+    {
+        acb_t v, w;
+        acb_init(v); acb_init(w);
+        acb_poly_get_coeff_acb(v, x, 0);
+        _ej_ball(w, v, j, prec);
+        acb_poly_set_acb(r, w);
+        acb_clear(v); acb_clear(w);
+        return;
+    }
+    acb_poly_exp_series(r, x, len, prec);
+    if (j == 0)
+        return;
+    acb_poly_add_si(r, r, -1, prec);
+    if (j == 2)
+        acb_poly_sub(r, r, x, prec);
+    acb_poly_div_series(r, r, x, len, prec);
+    if (j == 2)
+        acb_poly_div_series(r, r, x, len, prec);
+}
+
+/* The divided differences d_i = [x1, x2] e_i (i >= 0) and
+   d_{-1} = [x1, x2] (x e^x), for i = j-1 and j, from the poles:
+   d_0 = e^{x2} e_1(x1 - x2), d_i = (d_{i-1} - e_i(x2))/x1, d_{-1} = e^{x2} + x1 d_0,
+   x1 the larger pole (x e_i = e_{i-1} - 1/(i-1)!, and Leibniz's rule) */
+static void
+_d_poles(acb_poly_t dm, acb_poly_t dj, const acb_poly_t x1, const acb_poly_t x2, int j, slong len, slong prec)
+{
+    acb_poly_t t, E2;
+    int i;
+    acb_poly_init(t); acb_poly_init(E2);
+    acb_poly_sub(t, x1, x2, prec);
+    _ej(dj, t, 1, len, prec);
+    _ej(E2, x2, 0, len, prec);
+    acb_poly_mullow(dj, dj, E2, len, prec);          /* d_0 */
+    acb_poly_mullow(dm, x1, dj, len, prec);
+    acb_poly_add(dm, dm, E2, prec);                  /* d_{-1} */
+    for (i = 1; i <= j; i++)
+    {
+        acb_poly_swap(dm, dj);                       /* d_{i-1} */
+        _ej(t, x2, i, len, prec);
+        acb_poly_sub(dj, dm, t, prec);
+        acb_poly_div_series(dj, dj, x1, len, prec);
+    }
+    acb_poly_clear(t); acb_poly_clear(E2);
+}
+
+/* The same from the symmetric functions s = x1 + x2, p = x1 x2 on one ball,
+   no root taken: d_i = sum_{m>=0} h_m/(m+1+i)!, h_m = sum_{a+b=m} x1^a x2^b,
+   h_0 = 1, h_1 = s, h_m = s h_{m-1} - p h_{m-2}; |h_m| <= (m+1) R^m with R a
+   bound of |x1|, |x2|, so for R <= 4 and K >= 16 the rest after the term K is
+   at most twice the bound (K+1) R^K/(K+1+i)! of that term */
+static void
+_d_sym(acb_t dm, acb_t dj, const acb_t s, const acb_t p, const mag_t R, int j, slong prec)
+{
+    acb_t h0, h1, t;
+    arb_t f[2];                                      /* 1/(m+1+i)! for i = j-1, j */
+    mag_t b, Rm;
+    acb_struct *d[2];
+    slong m, i, k;
+    acb_init(h0); acb_init(h1); acb_init(t); arb_init(f[0]); arb_init(f[1]);
+    mag_init(b); mag_init(Rm);
+    d[0] = dm; d[1] = dj;
+    for (k = 0; k < 2; k++)
+    {
+        i = j - 1 + k;
+        arb_one(f[k]);
+        for (m = 2; m <= i + 1; m++)
+            arb_div_ui(f[k], f[k], (ulong) m, prec);  /* 1/(1+i)! */
+        acb_zero(d[k]);
+    }
+    acb_zero(h0);
+    acb_one(h1);                                     /* h_{-1} = 0, h_0 = 1 */
+    mag_one(Rm);
+    for (m = 0; ; m++)
+    {
+        /* the bound (m+1) R^m/(m+1+i)! of term m, for the larger i = j-1 */
+        arb_get_mag(b, f[0]);
+        mag_mul(b, b, Rm);
+        mag_mul_ui(b, b, (ulong) (m + 1));
+        if (m >= 16 && mag_cmp_2exp_si(b, -prec - 4) < 0)
+            break;
+        for (k = 0; k < 2; k++)
+        {
+            acb_addmul_arb(d[k], h1, f[k], prec);
+            arb_div_ui(f[k], f[k], (ulong) (m + 2 + j - 1 + k), prec);
+        }
+        acb_mul(t, h1, s, prec);
+        acb_submul(t, h0, p, prec);                  /* h_{m+1} */
+        acb_swap(h0, h1);
+        acb_swap(h1, t);
+        mag_mul(Rm, Rm, R);
+    }
+    mag_mul_2exp_si(b, b, 1);
+    acb_add_error_mag(dm, b);
+    acb_add_error_mag(dj, b);                        /* d_j's terms are smaller */
+    acb_clear(h0); acb_clear(h1); acb_clear(t); arb_clear(f[0]); arb_clear(f[1]);
+    mag_clear(b); mag_clear(Rm);
+}
+
+/* Two poles s1, s2 of Q = q2 (s - s1)(s - s2): the inverse transform of
+   P/(s^j Q) is (1/q2) [s1, s2] of P(s) E_j(s) (the partial fractions; the
+   terms free of s drop out), and with x = s tau, P = p1 x/tau + p0 and
+   x e_j = e_{j-1} - const,
+     f_j = (tau^j/q2) (p0 tau d_j + p1 d_{j-1}),
+   j = 0 the kernel, 1 the step, 2 its integral: entire in the poles, so
+   right at a double pole too.  On one ball with small poles, d from the
+   symmetric functions -q1 tau/q2, q0 tau^2/q2 (no root); else from the poles,
+   t = -q1 - sqrt(D) with the root along q1, x1 = t tau/(2 q2) the larger and
+   x2 = 2 q0 tau/t, both without cancellation. */
+static void
+_f_quad(acb_poly_t f, const em_t e, const acb_t z, slong len, slong prec)
+{
+    acb_poly_t sg, pi, A, B, w, x1, x2, dm, dj;
+    acb_t c, d, tj;
+    mag_t R, m;
+    int j = e->what == TIME_KERNEL ? 0 : e->what == TIME_STEP ? 1 : 2, small = 0;
+    acb_poly_init(sg); acb_poly_init(pi); acb_poly_init(A); acb_poly_init(B); acb_poly_init(w);
+    acb_poly_init(x1); acb_poly_init(x2); acb_poly_init(dm); acb_poly_init(dj);
+    acb_init(c); acb_init(d); acb_init(tj); mag_init(R); mag_init(m);
+    acb_poly_zero(f);
+    if (e->tau_inf)
+    {
+        if (e->what == TIME_STEP)
+            _ratio_at(f, e, EM_C, z, len, prec);     /* step(inf) = p0/q0 */
+        goto cleanup;
+    }
+    /* s = x1 + x2 = -(q1/q2) tau, p = x1 x2 = (q0/q2) tau^2 */
+    _ratio_at(sg, e, EM_S, z, len, prec);
+    _scal(sg, sg, e->tau, prec);
+    acb_poly_neg(sg, sg);
+    _ratio_at(pi, e, EM_P, z, len, prec);
+    _scal(pi, pi, e->tau, prec);
+    _scal(pi, pi, e->tau, prec);
+    if (len == 1)
+    {
+        /* R = |s| + sqrt|p| bounds |x1|, |x2| */
+        acb_get_mag(R, sg->coeffs);
+        acb_get_mag(m, pi->coeffs);
+        mag_sqrt(m, m);
+        mag_add(R, R, m);
+        small = mag_cmp_2exp_si(R, 2) <= 0;
+        if (small)
+        {
+            acb_poly_fit_length(dm, 1);
+            acb_poly_fit_length(dj, 1);
+            _d_sym(dm->coeffs, dj->coeffs, sg->coeffs, pi->coeffs, R, j, prec);
+            _acb_poly_set_length(dm, 1);
+            _acb_poly_set_length(dj, 1);
+        }
+    }
+    if (!small)
+    {
+        /* x1 = s (1 + sqrt(w))/2, w = D/q1^2 = (x1 - x2)^2/s^2, the root of
+           real part >= 0 or, for w left of the imaginary axis, i sqrt(-w):
+           the principal root's cut stays away from the ball either way
+           (near it both roots are equally good); x2 = p/x1 */
+        _ratio_at(w, e, EM_W, z, len, prec);
+        acb_poly_get_coeff_acb(c, w, 0);
+        if (arf_sgn(arb_midref(acb_realref(c))) < 0)
+        {
+            acb_poly_neg(w, w);
+            acb_poly_sqrt_series(w, w, len, prec);
+            acb_onei(c);
+            acb_poly_scalar_mul(w, w, c, prec);
+        }
+        else
+            acb_poly_sqrt_series(w, w, len, prec);
+        acb_poly_add_si(w, w, 1, prec);
+        acb_poly_mullow(x1, sg, w, len, prec);
+        acb_poly_scalar_mul_2exp_si(x1, x1, -1);
+        acb_poly_div_series(x2, pi, x1, len, prec);
+        _d_poles(dm, dj, x1, x2, j, len, prec);
+    }
+    /* tau^j (tau (p0/q2) d_j + (p1/q2) d_{j-1}) */
+    _ratio_at(A, e, EM_A, z, len, prec);
+    _ratio_at(B, e, EM_B, z, len, prec);
+    acb_poly_mullow(dj, dj, B, len, prec);
+    _scal(dj, dj, e->tau, prec);
+    acb_poly_mullow(dm, dm, A, len, prec);
+    acb_poly_add(f, dj, dm, prec);
+    acb_set_arb(tj, e->tau);
+    acb_pow_ui(tj, tj, (ulong) j, prec);
+    acb_poly_scalar_mul(f, f, tj, prec);
+cleanup:
+    acb_poly_clear(sg); acb_poly_clear(pi); acb_poly_clear(A); acb_poly_clear(B); acb_poly_clear(w);
+    acb_poly_clear(x1); acb_poly_clear(x2); acb_poly_clear(dm); acb_poly_clear(dj);
+    acb_clear(c); acb_clear(d); acb_clear(tj); mag_clear(R); mag_clear(m);
+}
+
+/* one pole s1 = -q0/q1 (a bending-only membrane, Q = q1 s + q0, P = p0):
+   f_j = (p0/q1) tau^j e_j(s1 tau) */
+static void
+_f_linear(acb_poly_t f, const em_t e, const acb_t z, slong len, slong prec)
+{
+    acb_poly_t x, A;
+    acb_t tj;
+    int j = e->what == TIME_KERNEL ? 0 : e->what == TIME_STEP ? 1 : 2;
+    acb_poly_init(x); acb_poly_init(A);
+    acb_init(tj);
+    acb_poly_zero(f);
+    if (e->tau_inf)
+    {
+        if (e->what == TIME_STEP)
+            _ratio_at(f, e, EM_C, z, len, prec);
+    }
+    else
+    {
+        _ratio_at(x, e, EM_S, z, len, prec);
+        acb_poly_neg(x, x);
+        _scal(x, x, e->tau, prec);
+        _ej(f, x, j, len, prec);
+        _ratio_at(A, e, EM_A, z, len, prec);
+        acb_poly_mullow(f, f, A, len, prec);
+        acb_set_arb(tj, e->tau);
+        acb_pow_ui(tj, tj, (ulong) j, prec);
+        acb_poly_scalar_mul(f, f, tj, prec);
+    }
+    acb_poly_clear(x); acb_poly_clear(A);
+    acb_clear(tj);
+}
+
+/* F(z + u) = y^{z+u} f_{z+u}(tau) to O(u^len) in F[0..len-1]; 1 when every
+   coefficient is finite */
+static int
+_em_series(acb_ptr F, em_t e, const acb_t z, slong len, slong prec)
+{
+    acb_poly_t f, Y;
+    slong k;
+    int ok = 1;
+    e->evals++;
+    acb_poly_init(f); acb_poly_init(Y);
+    if (e->deg == 2)
+        _f_quad(f, e, z, len, prec);
+    else
+        _f_linear(f, e, z, len, prec);
+    acb_poly_set_coeff_acb(Y, 0, z);
+    acb_poly_set_coeff_si(Y, 1, 1);
+    _scal(Y, Y, e->logy, prec);                      /* (z + u) log y */
+    acb_poly_exp_series(Y, Y, len, prec);
+    acb_poly_mullow(f, f, Y, len, prec);
+    for (k = 0; k < len; k++)
+    {
+        acb_poly_get_coeff_acb(F + k, f, k);
+        ok = ok && acb_is_finite(F + k);
+    }
+    acb_poly_clear(f); acb_poly_clear(Y);
+    return ok;
+}
+
+/* the box of centre (re, im) and radii (rr, ri), all given as halves:
+   re/2 + i im/2 +- (rr/2, ri/2); the radii rounded up */
+static void
+_box(acb_t z, const arb_t re, const arb_t im, const mag_t rr, const mag_t ri)
+{
+    arb_set(acb_realref(z), re);
+    arb_set(acb_imagref(z), im);
+    arb_add_error_mag(acb_realref(z), rr);
+    arb_add_error_mag(acb_imagref(z), ri);
+}
+
+/* M = max(M, an upper bound of |F| on the box z).  A box whose enclosure is
+   not finite is cut into four (two for a segment), down to depth
+   EM_MAX_DEPTH.  A finite enclosure is kept however wide: M enters the
+   remainder through M/rho^{2m}, and a larger m pays for it. */
+static int
+_max_on(mag_t M, em_t e, const acb_t z, int depth, slong prec)
+{
+    acb_t v, w;
+    mag_t t, rr, ri;
+    arb_t d;
+    int ok, k, parts;
+    if (e->evals >= EM_MAX_EVALS)
+        return 0;                                    /* the budget is spent */
+    acb_init(v); acb_init(w); mag_init(t); mag_init(rr); mag_init(ri); arb_init(d);
+    ok = _em_series(v, e, z, 1, prec);
+    acb_get_mag(t, v);
+    if (ok)
+        mag_max(M, M, t);
+    else if (depth < EM_MAX_DEPTH)
+    {
+        /* the quarters (halves of a segment): centres at +-r/2, radii r/2 */
+        mag_mul_2exp_si(rr, arb_radref(acb_realref(z)), -1);
+        mag_mul_2exp_si(ri, arb_radref(acb_imagref(z)), -1);
+        parts = mag_is_zero(ri) ? 2 : 4;
+        ok = 1;
+        for (k = 0; k < parts && ok; k++)
+        {
+            acb_get_mid(w, z);
+            arb_zero(d);
+            arf_set_mag(arb_midref(d), rr);
+            if (k & 1)
+                arb_neg(d, d);
+            arb_add(acb_realref(w), acb_realref(w), d, prec);
+            arf_set_mag(arb_midref(d), ri);
+            if (k & 2)
+                arb_neg(d, d);
+            arb_add(acb_imagref(w), acb_imagref(w), d, prec);
+            arb_add_error_mag(acb_realref(w), rr);
+            arb_add_error_mag(acb_imagref(w), ri);
+            ok = _max_on(M, e, w, depth + 1, prec);
+        }
+    }
+    acb_clear(v); acb_clear(w); mag_clear(t); mag_clear(rr); mag_clear(ri); arb_clear(d);
+    return ok;
+}
+
+/* A bound M of |F| on the stadium {z : dist(z, [a, c]) <= rho}.  F is real on
+   the real axis, so |F(conj z)| = |F(z)| and the upper half will do; F is
+   holomorphic in the stadium (q2 has no zero there, the caller checks), so
+   by the maximum principle its boundary will do: the top segment cut into K
+   boxes and the two quarter circles into K arcs each, each arc of half-angle
+   phi inside the box of radius rho phi about its midpoint.  whole = 1 tries
+   one box holding the whole stadium instead (cruder, one evaluation).
+   0 when an evaluation is not finite. */
+static int
+_stadium_bound(mag_t M, em_t e, slong a, slong c, slong rho, slong K, int whole, slong prec)
+{
+    acb_t z;
+    arb_t re, im, s, co;
+    mag_t rr, ri;
+    slong k;
+    int ok = 1, side;
+    acb_init(z); arb_init(re); arb_init(im); arb_init(s); arb_init(co);
+    mag_init(rr); mag_init(ri);
+    mag_zero(M);
+    if (whole)
+    {
+        arb_set_si(re, a + c);
+        arb_mul_2exp_si(re, re, -1);
+        arb_zero(im);
+        mag_set_ui(rr, (ulong) (c - a + 2 * rho));
+        mag_mul_2exp_si(rr, rr, -1);
+        mag_set_ui(ri, (ulong) rho);
+        _box(z, re, im, rr, ri);
+        ok = _max_on(M, e, z, EM_MAX_DEPTH, prec);   /* one evaluation, not cut */
+        goto cleanup;
+    }
+    /* the top segment [a, c] + i rho */
+    mag_set_ui(rr, (ulong) (c - a));
+    mag_div_ui(rr, rr, (ulong) (2 * K));
+    mag_zero(ri);
+    for (k = 0; k < K && ok; k++)
+    {
+        arb_set_si(re, 2 * k + 1);
+        arb_mul_si(re, re, c - a, prec);
+        arb_div_si(re, re, 2 * K, prec);
+        arb_add_si(re, re, a, prec);
+        arb_set_si(im, rho);
+        _box(z, re, im, rr, ri);
+        ok = _max_on(M, e, z, 0, prec);
+    }
+    /* the quarter circles about a (angles pi/2..pi) and c (0..pi/2): K
+       arcs each, of half-angle phi = pi/(4K), in boxes of radius rho phi */
+    mag_set_ui(rr, (ulong) rho);
+    mag_mul_ui(rr, rr, 3217);
+    mag_div_ui(rr, rr, 1024 * 4 * (ulong) K);         /* rho pi/(4K), pi <= 3217/1024 */
+    for (side = 0; side < 2 && ok; side++)
+        for (k = 0; k < K && ok; k++)
+        {
+            /* angle pi (2k + 1)/(4K), from the real axis outwards */
+            arb_set_si(s, 2 * k + 1);
+            arb_div_si(s, s, 4 * K, prec);
+            arb_sin_cos_pi(im, co, s, prec);
+            arb_mul_si(im, im, rho, prec);
+            arb_mul_si(re, co, rho, prec);
+            if (side == 0)
+                arb_sub_si(re, re, a, prec), arb_neg(re, re);  /* a - rho cos */
+            else
+                arb_add_si(re, re, c, prec);                   /* c + rho cos */
+            _box(z, re, im, rr, rr);                 /* the centre's radius kept */
+            ok = _max_on(M, e, z, 0, prec);
+        }
+cleanup:
+    if (!ok)
+        mag_inf(M);
+    acb_clear(z); arb_clear(re); arb_clear(im); arb_clear(s); arb_clear(co);
+    mag_clear(rr); mag_clear(ri);
+    return ok;
+}
+
+/* every zero of q2 has modulus below this (Cauchy: 1 + max |c_i/c_d|) */
+static double
+_q2_root_bound(const time_modes_t M)
+{
+    slong d = fmpq_poly_degree(M->q[2]), i;
+    fmpq_t c, l;
+    double r = 0;
+    if (d < 1)
+        return d == 0 ? 0 : HUGE_VAL;
+    fmpq_init(c); fmpq_init(l);
+    fmpq_poly_get_coeff_fmpq(l, M->q[2], d);
+    for (i = 0; i < d; i++)
+    {
+        fmpq_poly_get_coeff_fmpq(c, M->q[2], i);
+        fmpq_div(c, c, l);
+        fmpq_abs(c, c);
+        r = FLINT_MAX(r, fmpq_get_d(c) * (1 + 1e-10));
+    }
+    fmpq_clear(c); fmpq_clear(l);
+    return 1 + r;
+}
+
+/* the remainder bound for m: sum_j (x_{j+1} - x_j) M_j |B_{2m}| / rho_j^{2m},
+   |B_{2m}| <= 4 (2m)!/(2 pi)^{2m} (zeta(2m) <= zeta(2) < 2) */
+static void
+_remainder(mag_t R, const mag_struct *Mj, const slong *x, const slong *rho, slong J, slong m)
+{
+    mag_t t, L, f;
+    slong j;
+    mag_init(t); mag_init(L); mag_init(f);
+    mag_zero(R);
+    mag_fac_ui(f, (ulong) (2 * m));
+    mag_mul_2exp_si(f, f, 2);
+    for (j = 0; j < J; j++)
+    {
+        mag_set_ui_lower(L, (ulong) rho[j] * 25);
+        mag_mul_2exp_si(L, L, -2);                   /* 2 pi rho_j >= (25/4) rho_j */
+        mag_pow_ui_lower(L, L, (ulong) (2 * m));
+        mag_div(t, f, L);
+        mag_mul(t, t, Mj + j);
+        mag_mul_ui(t, t, (ulong) (x[j + 1] - x[j]));
+        mag_add(R, R, t);
+    }
+    mag_clear(t); mag_clear(L); mag_clear(f);
+}
+
+#define EM_MAX_PIECES 64
+#define EM_MAX_ROUNDS 3                             /* refinements of the M_j */
+
+/* The integral over [a, b] by Gauss-Legendre with the n nodes and weights
+   (xk, wk) of [-1, 1]: F is analytic with |F| <= Mj in the stadium of
+   radius rho >= (b - a)/2 about [a, b], which holds the Bernstein ellipse
+   E_2 of [a, b] (semi-axes 5l/4 and 3l/4, l = (b - a)/2: its points beyond
+   the ends lie within sqrt((l/4)^2 + (3l/4)^2) < l of them), so the error is
+   at most (64/15) Mj 4^{-n}/(4 - 1) l (Trefethen, Approximation Theory and
+   Approximation Practice, Thm 19.3). */
+static int
+_gauss(acb_t Iv, em_t e, slong a, slong b, const mag_t Mj, arb_srcptr xk, arb_srcptr wk, slong n, slong prec)
+{
+    acb_t z, v;
+    arb_t c, l;
+    mag_t err;
+    slong k;
+    int ok = 1;
+    acb_init(z); acb_init(v); arb_init(c); arb_init(l); mag_init(err);
+    arb_set_si(c, a + b);
+    arb_mul_2exp_si(c, c, -1);
+    arb_set_si(l, b - a);
+    arb_mul_2exp_si(l, l, -1);
+    acb_zero(Iv);
+    for (k = 0; k < n && ok; k++)
+    {
+        acb_zero(z);
+        arb_mul(acb_realref(z), xk + k, l, prec);
+        arb_add(acb_realref(z), acb_realref(z), c, prec);
+        ok = _em_series(v, e, z, 1, prec);
+        acb_addmul_arb(Iv, v, wk + k, prec);
+    }
+    acb_mul_arb(Iv, Iv, l, prec);
+    /* (64/45) Mj l 4^{-n} */
+    mag_mul_ui(err, Mj, 64);
+    mag_div_ui(err, err, 45);
+    mag_mul_ui(err, err, (ulong) (b - a + 1));
+    mag_mul_2exp_si(err, err, -1 - 2 * n);
+    acb_add_error_mag(Iv, err);
+    acb_clear(z); acb_clear(v); arb_clear(c); arb_clear(l); mag_clear(err);
+    return ok && acb_is_finite(Iv);
+}
+
+/* the number of sub-pieces of piece j, each of length <= 2 rho_j */
+static slong _subs(const slong *x, const slong *rho, slong j);
+
+/* the nodes (a multiple of 4, at most prec) that bring the Gauss-Legendre
+   error of piece j below pg (_gauss), or 0 when none do */
+static slong
+_gauss_nodes(const mag_t Mj, const slong *x, const slong *rho, slong j, const mag_t pg, slong prec)
+{
+    mag_t t;
+    slong n;
+    mag_init(t);
+    for (n = 8; n <= prec; n += 4)
+    {
+        mag_mul_ui(t, Mj, 2 * (ulong) (x[j + 1] - x[j] + 2 * _subs(x, rho, j)));
+        mag_mul_2exp_si(t, t, -2 * n);
+        if (mag_cmp(t, pg) <= 0)
+            break;
+    }
+    mag_clear(t);
+    return n <= prec ? n : 0;
+}
+
+static slong
+_subs(const slong *x, const slong *rho, slong j)
+{
+    slong L = x[j + 1] - x[j];
+    return (L + 2 * rho[j] - 1) / (2 * rho[j]);      /* lengths floor or ceil of L/ns <= 2 rho_j */
+}
+
+/* the first m whose remainder bound meets goal, else the best (up to mmax),
+   for the bounds M_j; and that bound */
+static slong
+_best_m(mag_t Rbest, const mag_struct *Mj, const slong *x, const slong *rho, slong J, const mag_t goal, slong mmax)
+{
+    mag_t R;
+    slong m, mbest = 0;
+    mag_init(R);
+    mag_inf(Rbest);
+    for (m = 1; m <= mmax; m++)
+    {
+        _remainder(R, Mj, x, rho, J, m);
+        if (mag_cmp(R, Rbest) < 0)
+            mag_set(Rbest, R), mbest = m;
+        else if (m > mbest + 4)
+            break;                                   /* past the minimum */
+        if (mag_cmp(R, goal) <= 0)
+            break;                                   /* enough: the ends cost m^2 */
+    }
+    mag_clear(R);
+    return mbest;
+}
+
+int
+time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t tau, int tau_inf,
+            slong N0, slong X, const mag_t goal, slong prec)
+{
+    em_t e;
+    slong x[EM_MAX_PIECES + 1], J = 0, j, m = 0, k, n, round;
+    mag_struct Mj[EM_MAX_PIECES];
+    int level[EM_MAX_PIECES];                        /* 0: one box, else K = 8 << level */
+    slong rho[EM_MAX_PIECES], rr;
+    mag_t u;
+    mag_t R, pg, t;
+    acb_ptr Fa = NULL, Fb = NULL;
+    acb_t a, b, Iv, S;
+    arb_t B;
+    arb_ptr xk = NULL, wk = NULL;
+    int ok = 1;
+    *evals = 0;
+    arb_indeterminate(res);
+    if (N0 < 8 || X <= N0 || N0 <= 2 * _q2_root_bound(M) + 2)
+        return 0;                                    /* q2 might vanish in a stadium */
+    for (x[0] = N0; x[J] < X; J++)
+    {
+        if (J == EM_MAX_PIECES)
+            return 0;
+        x[J + 1] = x[J] > X / 2 ? X : 2 * x[J];
+    }
+    _em_init(e, M, what, tau, tau_inf, prec);
+    mag_init(R); mag_init(pg); mag_init(t);
+    acb_init(a); acb_init(b); acb_init(Iv); acb_init(S); arb_init(B);
+    for (j = 0; j < J; j++)
+        mag_init(Mj + j), level[j] = 0;
+    /* M_j and rho_j: the stadium of radius x_j/2 first, one box holding it,
+       then its boundary in boxes; where |F| grows too fast off the axis (the
+       bending rates grow like n^3) or the boxes stay not finite, a thinner
+       stadium, down to x_j/32; then, while the remainder is too large, the
+       pieces with the larger shares get finer boxes or a thinner stadium */
+    mag_div_ui(pg, goal, (ulong) (8 * J));
+    for (j = 0; j < J && ok; j++)
+    {
+        for (rho[j] = x[j] / 2, ok = 0; !ok && rho[j] >= x[j] / 32 && rho[j] > 0; rho[j] /= 2)
+        {
+            level[j] = 0;
+            ok = _stadium_bound(Mj + j, e, x[j], x[j + 1], rho[j], 1, 1, prec)
+                 || (level[j] = 1, _stadium_bound(Mj + j, e, x[j], x[j + 1], rho[j], 16, 0, prec));
+            if (ok)
+                break;
+        }
+    }
+    for (round = 0; ok && round <= EM_MAX_ROUNDS; round++)
+    {
+        m = _best_m(R, Mj, x, rho, J, goal, prec);
+        if (m > 0 && mag_cmp(R, goal) <= 0)
+            break;
+        for (j = 0; j < J && e->evals < EM_MAX_EVALS; j++)
+        {
+            _remainder(t, Mj + j, x + j, rho + j, 1, m);
+            if (mag_cmp(t, pg) <= 0 && _gauss_nodes(Mj + j, x, rho, j, pg, prec) > 0)
+                continue;
+            /* finer boxes, or the same at half the radius: the smaller share */
+            mag_init(u);
+            if (_stadium_bound(u, e, x[j], x[j + 1], rho[j], WORD(16) << (level[j] + 1), 0, prec))
+            {
+                _remainder(t, u, x + j, rho + j, 1, m);
+                rr = rho[j] / 2;
+                if (rr > 0 && _stadium_bound(Mj + j, e, x[j], x[j + 1], rr, WORD(16) << level[j], 0, prec))
+                {
+                    mag_t t2;
+                    mag_init(t2);
+                    _remainder(t2, Mj + j, x + j, &rr, 1, m);
+                    if (mag_cmp(t2, t) < 0)
+                        rho[j] = rr;
+                    else
+                        mag_set(Mj + j, u), level[j]++;
+                    mag_clear(t2);
+                }
+                else
+                    mag_set(Mj + j, u), level[j]++;
+            }
+            mag_clear(u);
+        }
+    }
+    ok = ok && m > 0 && mag_cmp(R, goal) <= 0 && e->evals < EM_MAX_EVALS;
+    for (j = 0; j < J && ok; j++)
+        ok = _gauss_nodes(Mj + j, x, rho, j, pg, prec) > 0;
+    if (!ok)
+        goto cleanup;
+    /* the integral: piece j in sub-pieces of length <= 2 rho_j (whose
+       stadiums of radius rho_j lie in piece j's), one node count for all */
+    for (n = 8, j = 0; j < J; j++)
+        n = FLINT_MAX(n, _gauss_nodes(Mj + j, x, rho, j, pg, prec));
+    xk = _arb_vec_init(n);
+    wk = _arb_vec_init(n);
+    for (k = 0; k < n; k++)
+        arb_hypgeom_legendre_p_ui_root(xk + k, wk + k, (ulong) n, (ulong) k, prec);
+    acb_zero(S);
+    for (j = 0; j < J && ok; j++)
+    {
+        slong q, ns = _subs(x, rho, j), lo = x[j], hi;
+        for (q = 0; q < ns && ok; q++, lo = hi)
+        {
+            hi = x[j] + ((q + 1) * (x[j + 1] - x[j])) / ns;
+            ok = hi - lo <= 2 * rho[j] && _gauss(Iv, e, lo, hi, Mj + j, xk, wk, n, prec);
+            acb_add(S, S, Iv, prec);
+        }
+    }
+    /* the ends: (F(a) + F(b))/2 and the Bernoulli terms */
+    Fa = _acb_vec_init(2 * m);
+    Fb = _acb_vec_init(2 * m);
+    acb_set_si(a, x[0]);
+    acb_set_si(b, x[J]);
+    ok = ok && _em_series(Fa, e, a, 2 * m, prec) && _em_series(Fb, e, b, 2 * m, prec);
+    if (ok)
+    {
+        acb_add(Iv, Fa, Fb, prec);
+        acb_mul_2exp_si(Iv, Iv, -1);
+        acb_add(S, S, Iv, prec);
+        for (k = 1; k <= m; k++)
+        {
+            arb_bernoulli_ui(B, (ulong) (2 * k), prec);
+            arb_div_ui(B, B, (ulong) (2 * k), prec);
+            acb_sub(Iv, Fb + 2 * k - 1, Fa + 2 * k - 1, prec);
+            acb_mul_arb(Iv, Iv, B, prec);
+            acb_add(S, S, Iv, prec);
+        }
+        /* F is real on the real axis: the real part, with the remainder */
+        arb_set(res, acb_realref(S));
+        arb_add_error_mag(res, R);
+        /* ends or nodes that lost too much precision: not worth a pass */
+        mag_mul_ui(t, goal, 16);
+        ok = mag_cmp(arb_radref(res), t) <= 0;
+    }
+cleanup:
+    *evals = e->evals;
+    if (Fa != NULL)
+        _acb_vec_clear(Fa, 2 * m), _acb_vec_clear(Fb, 2 * m);
+    if (xk != NULL)
+        _arb_vec_clear(xk, n), _arb_vec_clear(wk, n);
+    for (j = 0; j < J; j++)
+        mag_clear(Mj + j);
+    _em_clear(e);
+    mag_clear(R); mag_clear(pg); mag_clear(t);
+    acb_clear(a); acb_clear(b); acb_clear(Iv); acb_clear(S); arb_clear(B);
+    return ok && arb_is_finite(res);
+}
+
+/* the sign of f on the real interval [A, B] (the centred form), or 0 */
+static int
+_sign_on(const arb_poly_t f, slong A, slong B, slong prec)
+{
+    arb_poly_t g;
+    arb_t c, d;
+    int s;
+    arb_poly_init(g); arb_init(c); arb_init(d);
+    arb_set_si(c, A + B);
+    arb_mul_2exp_si(c, c, -1);
+    arb_poly_taylor_shift(g, f, c, prec);
+    arb_zero(d);
+    mag_set_ui(arb_radref(d), (ulong) (B - A));
+    mag_mul_2exp_si(arb_radref(d), arb_radref(d), -1);
+    arb_poly_evaluate(d, g, d, prec);
+    s = arb_is_positive(d) ? 1 : arb_is_negative(d) ? -1 : 0;
+    arb_poly_clear(g); arb_clear(c); arb_clear(d);
+    return s;
+}
+
+/* f has the sign sg on every integer of [A, B], halving while not proved */
+static int
+_sign_prove(const arb_poly_t f, int sg, slong A, slong B, int depth, slong prec)
+{
+    slong m;
+    if (_sign_on(f, A, B, prec) == sg)
+        return 1;
+    if (B == A || depth > 60)
+        return 0;
+    m = A + (B - A) / 2;
+    return _sign_prove(f, sg, A, m, depth + 1, prec) && _sign_prove(f, sg, m + 1, B, depth + 1, prec);
+}
+
+int
+time_stable_from(const time_modes_t M, slong N0, slong prec)
+{
+    int k, sg = time_poly_sign_from(M->q[2], N0 - 1, prec), ok = sg != 0;
+    for (k = 0; k < 2 && ok; k++)
+    {
+        arb_poly_t f;
+        slong Nd = N0 - 1;
+        if (fmpq_poly_is_zero(M->q[k]))
+            continue;                                /* the factor s of bending only */
+        /* where the leading term takes over, then the intervals below it */
+        while (Nd < CAPMOB_MAX_TERMS_LIMIT && time_poly_sign_from(M->q[k], Nd, prec) != sg)
+            Nd = 2 * Nd + 1;
+        ok = Nd < CAPMOB_MAX_TERMS_LIMIT;
+        if (ok && Nd > N0 - 1)
+        {
+            arb_poly_init(f);
+            arb_poly_set_fmpq_poly(f, M->q[k], prec);
+            ok = _sign_prove(f, sg, N0, Nd, 0, prec);
+            arb_poly_clear(f);
+        }
+    }
+    return ok;
+}
