@@ -252,8 +252,11 @@ _self_at(acb_t F, const capmob_time_point_t p, const acb_t s, slong prec)
     fmpz_clear(m); fmpz_clear(e);
 }
 
+/* a Laplace transform F(s) of the point p, to invert */
+typedef void (*transform_t)(acb_t F, const capmob_time_point_t p, const acb_t s, slong prec);
+
 static void
-_talbot(arb_t f, const capmob_time_point_t p, const arb_t tau, slong M, slong prec)
+_talbot(arb_t f, transform_t Fs, const capmob_time_point_t p, const arb_t tau, slong M, slong prec)
 {
     arb_t r, th, ct, sig, pi;
     acb_t s, F, e, w;
@@ -265,7 +268,7 @@ _talbot(arb_t f, const capmob_time_point_t p, const arb_t tau, slong M, slong pr
     arb_div(r, r, tau, prec);
     arb_const_pi(pi, prec);
     acb_set_arb(s, r);
-    _self_at(F, p, s, prec);
+    Fs(F, p, s, prec);
     arb_mul(acb_realref(e), r, tau, prec);
     arb_exp(acb_realref(e), acb_realref(e), prec);
     arb_mul(f, acb_realref(F), acb_realref(e), prec);
@@ -282,7 +285,7 @@ _talbot(arb_t f, const capmob_time_point_t p, const arb_t tau, slong M, slong pr
         arb_sub_ui(sig, sig, 1, prec);
         arb_mul(sig, sig, ct, prec);
         arb_add(sig, sig, th, prec);                  /* sigma(th) */
-        _self_at(F, p, s, prec);
+        Fs(F, p, s, prec);
         acb_mul_arb(e, s, tau, prec);
         acb_exp(e, e, prec);
         acb_mul(e, e, F, prec);
@@ -306,7 +309,7 @@ check_talbot(int model, slong bden, const char *taus)
     arb_init(r); arb_init(f); arb_init(tau); arb_init(d);
     _tp(p, model, bden, taus);
     arb_set_fmpq(tau, p->tau, 200);
-    _talbot(f, p, tau, 36, 200);
+    _talbot(f, _self_at, p, tau, 36, 200);
     CHECK(_time(r, CAPMOB_TIME_STEP, p, 30) == CAPMOB_OK, "%s step(%s)", mname[model], taus);
     arb_sub(d, r, f, 200);
     /* Talbot with 36 nodes: about 10^{-0.6*36}, far below 1e-15 */
@@ -459,18 +462,22 @@ check_tail(int model)
    approaching it as b -> 0 at h = 2b, the gap shrinking like b (from
    b = 1e-3 on; at b = 1e-2 it has the other sign) */
 static void
-_planar_F(acb_t F, const acb_t s, slong prec)
+_planar_F(acb_t F, const capmob_time_point_t p, const acb_t s, slong prec)
 {
     acb_t four, e;
-    acb_init(four); acb_init(e);
+    arb_t bh;
+    acb_init(four); acb_init(e); arb_init(bh);
     acb_set_si(four, 4);
     acb_hypgeom_expint(F, four, s, prec);
     acb_exp(e, s, prec);
     acb_mul(F, F, e, prec);
+    arb_set_fmpq(bh, p->b, prec);
+    time_arb_div_fmpq(bh, bh, p->h, prec);
+    acb_mul_arb(F, F, bh, prec);
     acb_mul_si(F, F, -9, prec);
-    acb_div_si(F, F, 32, prec);                 /* b/h = 1/2 */
+    acb_div_si(F, F, 16, prec);                 /* -(9/16)(b/h) */
     acb_div(F, F, s, prec);
-    acb_clear(four); acb_clear(e);
+    acb_clear(four); acb_clear(e); arb_clear(bh);
 }
 
 static void
@@ -479,55 +486,20 @@ check_planar(void)
     capmob_time_point_t p;
     capmob_tol_t tol;
     capmob_info_t info;
-    arb_t r, f, tau, th, ct, sig, pi, rr, prev, gap;
-    acb_t s, F, e, w;
-    slong k, M = 36, prec = 200, bden;
+    arb_t r, f, tau, d, prev, gap, lo, hi;
+    slong prec = 200, bden;
     int j;
     const char *taus[3] = { "1/2", "3", "40" };
     capmob_time_point_init(p); capmob_tol_init(tol); capmob_info_init(info);
-    arb_init(r); arb_init(f); arb_init(tau); arb_init(th); arb_init(ct); arb_init(sig); arb_init(pi);
-    arb_init(rr); arb_init(prev); arb_init(gap);
-    acb_init(s); acb_init(F); acb_init(e); acb_init(w);
-    arb_const_pi(pi, prec);
+    arb_init(r); arb_init(f); arb_init(tau); arb_init(d); arb_init(prev); arb_init(gap); arb_init(lo); arb_init(hi);
     for (j = 0; j < 3; j++)
     {
         _tp(p, CAPMOB_MODEL_SHEAR, 10, taus[j]);
         arb_set_fmpq(tau, p->tau, prec);
-        arb_set_si(rr, 2 * M);
-        arb_div_si(rr, rr, 5, prec);
-        arb_div(rr, rr, tau, prec);
-        acb_set_arb(s, rr);
-        _planar_F(F, s, prec);
-        arb_mul(acb_realref(e), rr, tau, prec);
-        arb_exp(acb_realref(e), acb_realref(e), prec);
-        arb_mul(f, acb_realref(F), acb_realref(e), prec);
-        arb_mul_2exp_si(f, f, -1);
-        for (k = 1; k < M; k++)
-        {
-            arb_mul_si(th, pi, k, prec);
-            arb_div_si(th, th, M, prec);
-            arb_cot(ct, th, prec);
-            arb_mul(acb_realref(s), th, ct, prec);
-            arb_set(acb_imagref(s), th);
-            acb_mul_arb(s, s, rr, prec);
-            arb_mul(sig, th, ct, prec);
-            arb_sub_ui(sig, sig, 1, prec);
-            arb_mul(sig, sig, ct, prec);
-            arb_add(sig, sig, th, prec);
-            _planar_F(F, s, prec);
-            acb_mul_arb(e, s, tau, prec);
-            acb_exp(e, e, prec);
-            acb_mul(e, e, F, prec);
-            acb_one(w);
-            arb_set(acb_imagref(w), sig);
-            acb_mul(e, e, w, prec);
-            arb_add(f, f, acb_realref(e), prec);
-        }
-        arb_mul(f, f, rr, prec);
-        arb_div_si(f, f, M, prec);
+        _talbot(f, _planar_F, p, tau, 36, prec);
         CHECK(capmob_time_planar(r, info, CAPMOB_TIME_STEP, p, tol) == CAPMOB_OK, "planar step: %s", info->reason);
-        arb_sub(th, r, f, prec);
-        CHECK(arf_cmpabs_2exp_si(arb_midref(th), -50) < 0, "planar step at tau=%s: %s, Talbot %s", taus[j],
+        arb_sub(d, r, f, prec);
+        CHECK(arf_cmpabs_2exp_si(arb_midref(d), -50) < 0, "planar step at tau=%s: %s, Talbot %s", taus[j],
               arb_get_str(r, 25, 0), arb_get_str(f, 25, 0));
     }
     /* the sphere's step approaches the plane's: the gap at tau = 1 falls by
@@ -542,18 +514,16 @@ check_planar(void)
         arb_abs(gap, gap);
         if (bden > 1000)
         {
-            arb_div(th, prev, gap, prec);
-            arb_set_si(ct, 5);
-            arb_set_si(sig, 20);
-            CHECK(arb_gt(th, ct) && arb_lt(th, sig), "b = 1/%ld: the gap to the plane fell by %s, not about 10",
-                  (long) bden, arb_get_str(th, 10, 0));
+            arb_div(d, prev, gap, prec);
+            arb_set_si(lo, 5);
+            arb_set_si(hi, 20);
+            CHECK(arb_gt(d, lo) && arb_lt(d, hi), "b = 1/%ld: the gap to the plane fell by %s, not about 10",
+                  (long) bden, arb_get_str(d, 10, 0));
         }
         arb_set(prev, gap);
     }
     capmob_time_point_clear(p); capmob_tol_clear(tol); capmob_info_clear(info);
-    arb_clear(r); arb_clear(f); arb_clear(tau); arb_clear(th); arb_clear(ct); arb_clear(sig); arb_clear(pi);
-    arb_clear(rr); arb_clear(prev); arb_clear(gap);
-    acb_clear(s); acb_clear(F); acb_clear(e); acb_clear(w);
+    arb_clear(r); arb_clear(f); arb_clear(tau); arb_clear(d); arb_clear(prev); arb_clear(gap); arb_clear(lo); arb_clear(hi);
 }
 
 /* 8. physical inputs (docs/physical-units.md): a point in SI units against
@@ -752,8 +722,9 @@ check_em(void)
         check_talbot(model, 10000, "1");
         _tp(p, model, 10000, "3");
         CHECK(_time_method(r, &m1, CAPMOB_TIME_MSD, p, 20, CAPMOB_METHOD_AUTO) == CAPMOB_OK
-              && m1 == CAPMOB_METHOD_EULER_MACLAURIN
-              && _time_method(r40, &m2, CAPMOB_TIME_MSD, p, 40, CAPMOB_METHOD_AUTO) == CAPMOB_OK
+              && m1 == CAPMOB_METHOD_EULER_MACLAURIN, "%s msd b=1/10000, 20 digits: not by Euler-Maclaurin",
+              mname[model]);
+        CHECK(_time_method(r40, &m2, CAPMOB_TIME_MSD, p, 40, CAPMOB_METHOD_AUTO) == CAPMOB_OK
               && arb_contains(r, r40), "%s msd b=1/10000: 20 digits %s do not contain 40 digits %s",
               mname[model], arb_get_str(r, 25, 0), arb_get_str(r40, 45, 0));
     }

@@ -93,6 +93,23 @@ _spectrum(const capmob_time_point_t p, slong modes, const text_opts_t *o)
 }
 
 /* a time-domain quantity: the same options, keys and row (docs/time-domain.md) */
+/* the evaluated row on stdout with its header (0), or why the tolerance
+   was not met on stderr (1); the row cleared either way */
+static int
+_print_row(text_row_t *row, int ok, int header, int phys)
+{
+    if (ok)
+    {
+        printf("%s\n", text_row_header(header, phys));
+        text_row_print(stdout, row);
+    }
+    else
+        fprintf(stderr, "capmob: tolerance not met: %s (best radii: re %s, im %s; %ld terms, %ld bits)\n",
+                row->reason, row->re_rad, row->im_rad, (long) row->terms, (long) row->prec);
+    text_row_clear(row);
+    return ok ? 0 : 1;
+}
+
 static int
 _eval_time(int what, int argc, char **argv)
 {
@@ -154,19 +171,7 @@ _eval_time(int what, int argc, char **argv)
         ret = _spectrum(p, modes, &o);
         goto done;
     }
-    if (text_eval_time(&row, what, p, &o) == CAPMOB_OK)
-    {
-        printf("%s\n", text_row_header(TEXT_TIME_BASE + what, 0));
-        text_row_print(stdout, &row);
-        ret = 0;
-    }
-    else
-    {
-        fprintf(stderr, "capmob: tolerance not met: %s (best radius %s; %ld modes, %ld bits)\n",
-                row.reason, row.re_rad, (long) row.terms, (long) row.prec);
-        ret = 1;
-    }
-    text_row_clear(&row);
+    ret = _print_row(&row, text_eval_time(&row, what, p, &o) == CAPMOB_OK, TEXT_TIME_BASE + what, 0);
     goto done;
 error:
     fprintf(stderr, "capmob: error: %s\n", msg);
@@ -240,19 +245,7 @@ cmd_eval(int argc, char **argv)
         goto error;
     }
 
-    if (text_eval_point(&row, quantity, p, &o) == CAPMOB_OK)
-    {
-        printf("%s\n", text_row_header(quantity, p->phys));
-        text_row_print(stdout, &row);
-        ret = 0;
-    }
-    else
-    {
-        fprintf(stderr, "capmob: tolerance not met: %s (best radii: re %s, im %s; %ld terms, %ld bits)\n",
-                row.reason, row.re_rad, row.im_rad, (long) row.terms, (long) row.prec);
-        ret = 1;
-    }
-    text_row_clear(&row);
+    ret = _print_row(&row, text_eval_point(&row, quantity, p, &o) == CAPMOB_OK, quantity, p->phys);
     goto done;
 
 error:

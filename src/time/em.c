@@ -754,7 +754,8 @@ time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t
     em_t e;
     slong x[EM_MAX_PIECES + 1], J = 0, j, m = 0, k, n, round;
     mag_struct Mj[EM_MAX_PIECES];
-    int level[EM_MAX_PIECES];                        /* 0: one box, else K = 8 << level */
+    int level[EM_MAX_PIECES];                        /* 0: one box; 1: 16 boxes a side, then
+                                                        refined to 16 << (level + 1) */
     slong rho[EM_MAX_PIECES], rr;
     mag_t u;
     mag_t R, pg, t;

@@ -67,6 +67,28 @@ _modes_from_point(time_modes_t M, const capmob_time_point_t p)
     fmpq_clear(a0); fmpq_clear(c0); fmpq_clear(B); fmpq_clear(h3);
 }
 
+/* 3b/4, the factor of every mode of the self-mobility series */
+static void
+_prefactor(arb_t f, const capmob_time_point_t p, slong prec)
+{
+    arb_set_fmpq(f, p->b, prec);
+    arb_mul_si(f, f, 3, prec);
+    arb_mul_2exp_si(f, f, -2);
+}
+
+/* the parts _value combines: the kernel; the step (for the step, the
+   exponent, and the MSD at tau = inf); the step's integral (for the MSD and
+   the exponent at finite tau) */
+static int
+_needs(int part, int what, int tau_inf)
+{
+    if (part == TIME_KERNEL)
+        return what == CAPMOB_TIME_KERNEL;
+    if (part == TIME_STEP)
+        return what == CAPMOB_TIME_STEP || what == CAPMOB_TIME_MSD_EXPONENT || (what == CAPMOB_TIME_MSD && tau_inf);
+    return (what == CAPMOB_TIME_MSD || what == CAPMOB_TIME_MSD_EXPONENT) && !tau_inf;
+}
+
 /* every mode n <= N has its poles in the left half-plane (decided exactly;
    the tail bound proves it for n > N); 0, or the first mode that does not */
 static slong
@@ -126,9 +148,7 @@ _sums(arb_t step, arb_t integral, arb_t kernel, slong *unstable, const time_mode
             arb_addmul(integral, t, yn, prec);
         }
     }
-    arb_set_fmpq(t, p->b, prec);
-    arb_mul_si(t, t, 3, prec);
-    arb_mul_2exp_si(t, t, -2);                       /* 3b/4 */
+    _prefactor(t, p, prec);
     arb_mul(step, step, t, prec);
     arb_mul(integral, integral, t, prec);
     arb_mul(kernel, kernel, t, prec);
@@ -150,17 +170,11 @@ _sums_em(arb_t step, arb_t integral, arb_t kernel, slong *evals, const time_mode
     arb_init(tau); arb_init(t); arb_init(f);
     arb_set_fmpq(tau, p->tau, prec);
     out[TIME_KERNEL] = kernel; out[TIME_STEP] = step; out[TIME_INTEGRAL] = integral;
-    arb_set_fmpq(f, p->b, prec);
-    arb_mul_si(f, f, 3, prec);
-    arb_mul_2exp_si(f, f, -2);                       /* 3b/4 */
+    _prefactor(f, p, prec);
     *evals = 0;
     for (k = 0; k < 3 && ok; k++)
     {
-        /* the parts _value uses: the kernel; the step for the step and the
-           exponent; the integral for the MSD and the exponent */
-        if (k == TIME_KERNEL ? what != CAPMOB_TIME_KERNEL
-            : k == TIME_STEP ? what == CAPMOB_TIME_KERNEL || (what == CAPMOB_TIME_MSD && !p->tau_inf)
-            : what == CAPMOB_TIME_KERNEL || what == CAPMOB_TIME_STEP || p->tau_inf)
+        if (!_needs(k, what, p->tau_inf))
             continue;
         ok = time_em_sum(t, &ev, M, k, tau, p->tau_inf, N0, X, goal, prec);
         *evals += ev;
@@ -185,9 +199,7 @@ _value(arb_t res, mag_t tail, slong *unstable, slong *evals, const time_modes_t 
     mag_init(tb);
     *evals = 0;
     time_tail_bound(tb, M, what == CAPMOB_TIME_KERNEL ? TIME_KERNEL : TIME_STEP, FLINT_MAX(N, X), prec);
-    arb_set_fmpq(t, p->b, prec);
-    arb_mul_si(t, t, 3, prec);
-    arb_mul_2exp_si(t, t, -2);
+    _prefactor(t, p, prec);
     arb_get_mag(tail, t);
     mag_mul(tail, tail, tb);                         /* (3b/4) sum_{n>N} ... */
     *unstable = 0;
@@ -311,11 +323,10 @@ capmob_time_eval(arb_t res, capmob_info_t info, int what, const capmob_time_poin
                remainder aimed at 2^{24-prec} of the sum's scale 4/(3b) */
             N0 = prec / 4 + 32;
             X = 2 * N;                               /* X costs log X: no rerun for the tail */
-            arb_set_fmpq(acb_realref(z), p->b, 64);
-            arb_mul_ui(acb_realref(z), acb_realref(z), 3, 64);
+            _prefactor(acb_realref(z), p, 64);       /* z is scratch until the pass */
             arb_get_mag_lower(goal, acb_realref(z));
             mag_inv(goal, goal);
-            mag_mul_2exp_si(goal, goal, 26 - prec);
+            mag_mul_2exp_si(goal, goal, 24 - prec);
             if (!_value(res, tail, &bad, &evals, M, p, what, N0 - 1, X, goal, prec))
             {
                 use_em = 0;                          /* not proved: the direct sum, */
@@ -499,9 +510,7 @@ capmob_time_spectrum(acb_ptr poles, acb_ptr residues, slong *npoles, int *real, 
     /* the residues of dmu(s)/mu0: times (3b/4) x^{2n} */
     arb_set_fmpq(y, M->y, prec);
     arb_pow_ui(y, y, n, prec);
-    arb_set_fmpq(f, p->b, prec);
-    arb_mul_si(f, f, 3, prec);
-    arb_mul_2exp_si(f, f, -2);
+    _prefactor(f, p, prec);
     arb_mul(f, f, y, prec);
     for (k = 0; k < *npoles; k++)
         acb_mul_arb(residues + k, residues + k, f, prec);
