@@ -705,8 +705,6 @@ check_em(void)
             {
                 if (t == 3 && whats[k] != CAPMOB_TIME_STEP && whats[k] != CAPMOB_TIME_MSD)
                     continue;                        /* exact there */
-                if (model == CAPMOB_MODEL_BOTH && t != 0)
-                    continue;                        /* falls back to the direct sum (docs) */
                 _tp(p, model, 500, taus[t]);
                 CHECK(_time_method(r, &m1, whats[k], p, 30, CAPMOB_METHOD_AUTO) == CAPMOB_OK
                       && _time_method(d, &m2, whats[k], p, 30, CAPMOB_METHOD_DIRECT) == CAPMOB_OK
@@ -716,8 +714,8 @@ check_em(void)
                 em += m1 == CAPMOB_METHOD_EULER_MACLAURIN;
             }
     /* most of them must have been summed by Euler-Maclaurin, or this checks nothing */
-    CHECK(em >= 16, "only %d of the b = 1/500 values used Euler-Maclaurin", em);
-    for (model = 0; model < 2; model++)
+    CHECK(em >= 24, "only %d of the b = 1/500 values used Euler-Maclaurin", em);
+    for (model = 0; model < 3; model++)
     {
         check_talbot(model, 10000, "1");
         _tp(p, model, 10000, "3");
@@ -727,6 +725,14 @@ check_em(void)
         CHECK(_time_method(r40, &m2, CAPMOB_TIME_MSD, p, 40, CAPMOB_METHOD_AUTO) == CAPMOB_OK
               && arb_contains(r, r40), "%s msd b=1/10000: 20 digits %s do not contain 40 digits %s",
               mname[model], arb_get_str(r, 25, 0), arb_get_str(r40, 45, 0));
+        /* b = 1e-6 (3.7e7 modes; Talbot there costs seconds): two tolerances,
+           which take other rectangles, node counts and m */
+        _tp(p, model, 1000000, "1/10");
+        CHECK(_time_method(r, &m1, CAPMOB_TIME_STEP, p, 20, CAPMOB_METHOD_AUTO) == CAPMOB_OK
+              && m1 == CAPMOB_METHOD_EULER_MACLAURIN
+              && _time_method(r40, &m2, CAPMOB_TIME_STEP, p, 40, CAPMOB_METHOD_AUTO) == CAPMOB_OK
+              && arb_contains(r, r40), "%s step b=1e-6: 20 digits %s, 40 digits %s", mname[model],
+              arb_get_str(r, 25, 0), arb_get_str(r40, 45, 0));
     }
     capmob_time_point_clear(p);
     arb_clear(r); arb_clear(d); arb_clear(r40);

@@ -18,6 +18,60 @@ _cmp(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
+/* The time domain near the plane (issue 19): the step response at tau = 1,
+   30 digits, for each membrane at b = 1/10 (the direct sum) down to 1e-6
+   (Euler-Maclaurin past 4096 modes), median over runs in one process, and
+   the ratio to b = 1/10 of the same membrane in the same run. */
+static void
+_bench_time(int quick)
+{
+    static const char *bs[] = { "1/10", "1/1000", "1/10000", "1/1000000" };
+    static const char *mname[] = { "shear", "bending", "both" };
+    static const char *meth[] = { "auto", "direct", "fraction", "euler-maclaurin" };
+    int model, i, r, reps = quick ? 3 : 15;
+    double base = 0;
+    printf("\ntime domain, self-step at tau = 1, 30 digits: model,b,h,method,terms,prec,median_seconds,"
+           "ratio_to_b_1/10,runs\n");
+    for (model = 0; model < 3; model++)
+        for (i = 0; i < 4; i++)
+        {
+            capmob_time_point_t p;
+            capmob_tol_t tol;
+            capmob_info_t info;
+            arb_t v;
+            double *t = io_malloc(sizeof(double) * reps), med;
+            int status = CAPMOB_OK;
+            capmob_time_point_init(p); capmob_tol_init(tol); capmob_info_init(info); arb_init(v);
+            fmpq_set_str(p->b, bs[i], 10);
+            fmpq_mul_ui(p->h, p->b, 2);
+            p->model = model == 0 ? CAPMOB_MODEL_SHEAR : model == 1 ? CAPMOB_MODEL_BENDING : CAPMOB_MODEL_BOTH;
+            if (model == 2)
+                fmpq_set_si(p->EB, 2, 3);
+            capmob_tol_set_digits(tol, 30);
+            for (r = 0; r < reps && status == CAPMOB_OK; r++)
+            {
+                double t0 = cli_now();
+                status = capmob_time_eval(v, info, CAPMOB_TIME_STEP, p, tol);
+                t[r] = cli_now() - t0;
+            }
+            if (status != CAPMOB_OK)
+                printf("%s,%s,2b,failed: %s\n", mname[model], bs[i], info->reason);
+            else
+            {
+                qsort(t, reps, sizeof(double), _cmp);
+                med = t[reps / 2];
+                if (i == 0)
+                    base = med;
+                printf("%s,%s,2b,%s,%ld,%ld,%.3e,%.1f,%d\n", mname[model], bs[i],
+                       info->method >= 0 && info->method < 4 ? meth[info->method] : "?", (long) info->terms,
+                       (long) info->prec, med, med / base, reps);
+            }
+            fflush(stdout);
+            free(t);
+            capmob_time_point_clear(p); capmob_tol_clear(tol); capmob_info_clear(info); arb_clear(v);
+        }
+}
+
 /* median seconds of `reps` evaluations of self at b, h = 2b, beta, digits */
 static int
 _bench_point(const char *b, const char *beta, const char *EB, slong digits, int method, int reps,
@@ -447,5 +501,6 @@ cmd_bench(int argc, char **argv)
     _bench_engines(quick);
     _bench_double_planar(quick);
     _bench_double_deformation(quick);
+    _bench_time(quick);
     return 0;
 }

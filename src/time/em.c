@@ -13,11 +13,12 @@
      |R| <= |B_{2m}| sum_j (x_{j+1} - x_j) M_j / rho_j^{2m},
 
    c_k(z) the Taylor coefficients of F at z (power series in ball
-   arithmetic), M_j a bound of |F| on the stadium of radius rho_j (x_j/2, or
-   thinner) around the piece [x_j, x_{j+1}] of a doubling partition (Cauchy's estimate
-   |F^{(2m)}| <= (2m)! M_j/rho_j^{2m}, the maximum taken on the stadium's
+   arithmetic), M_j a bound of |F| on the rectangle [x_j - rho_j,
+   x_{j+1} + rho_j] x [-7 rho_j/4, 7 rho_j/4] about the piece [x_j, x_{j+1}]
+   of a doubling partition, rho_j = x_j/2 or thinner (Cauchy's estimate
+   |F^{(2m)}| <= (2m)! M_j/rho_j^{2m}, the maximum taken on the rectangle's
    boundary), and the integral by Gauss-Legendre on each piece with the error
-   bound that the same M_j gives. */
+   bound that the same M_j gives on the Bernstein ellipses inside it. */
 
 #include <math.h>
 #include "time/time.h"
@@ -45,6 +46,12 @@ typedef struct
        two poles: q1/q2, q0/q2, p1/q2, p0/q2, D/q1^2 (D = q1^2 - 4 q2 q0),
        p0/q0; one pole: q0/q1, p0/q1, -, -, -, p0/q0 */
     acb_poly_struct num[EM_RATIOS], den[EM_RATIOS];
+    /* the same reversed, n^-deg num(n) and n^-deg den(n) as polynomials in
+       1/n, and deg num - deg den: for wide boxes (_ratio_box) */
+    acb_poly_struct rnum[EM_RATIOS], rden[EM_RATIOS];
+    slong shift[EM_RATIOS];
+    /* num and den again as real polynomials: Horner at the real nodes */
+    arb_poly_struct anum[EM_RATIOS], aden[EM_RATIOS];
     arb_t logy, tau;
 }
 em_struct;
@@ -64,12 +71,36 @@ _ratio_set(acb_poly_t num, acb_poly_t den, const fmpq_poly_t a, const fmpq_poly_
     fmpq_poly_clear(g); fmpq_poly_clear(u); fmpq_poly_clear(v);
 }
 
+/* r = x^deg f(1/x) */
+static void
+_reverse(acb_poly_t r, const acb_poly_t f)
+{
+    slong d = acb_poly_degree(f), i;
+    acb_poly_zero(r);
+    for (i = 0; i <= d; i++)
+        acb_poly_set_coeff_acb(r, d - i, f->coeffs + i);
+}
+
+/* r = the real parts of f's coefficients (f has real coefficients) */
+static void
+_real_part(arb_poly_t r, const acb_poly_t f)
+{
+    slong i;
+    arb_poly_fit_length(r, f->length);
+    for (i = 0; i < f->length; i++)
+        arb_set(r->coeffs + i, acb_realref(f->coeffs + i));
+    _arb_poly_set_length(r, f->length);
+    _arb_poly_normalise(r);
+}
+
 static void
 _em_init(em_t e, const time_modes_t M, int what, const arb_t tau, int tau_inf, slong prec)
 {
     int k;
     for (k = 0; k < EM_RATIOS; k++)
-        acb_poly_init(e->num + k), acb_poly_init(e->den + k);
+        acb_poly_init(e->num + k), acb_poly_init(e->den + k),
+        acb_poly_init(e->rnum + k), acb_poly_init(e->rden + k), e->shift[k] = 0,
+        arb_poly_init(e->anum + k), arb_poly_init(e->aden + k);
     arb_init(e->logy); arb_init(e->tau);
     e->deg = fmpq_poly_is_zero(M->q[0]) && fmpq_poly_is_zero(M->p[0]) ? 1 : 2;
     if (e->deg == 2)
@@ -96,6 +127,18 @@ _em_init(em_t e, const time_modes_t M, int what, const arb_t tau, int tau_inf, s
         _ratio_set(e->num + EM_A, e->den + EM_A, M->p[1], M->q[2], prec);
         _ratio_set(e->num + EM_C, e->den + EM_C, M->p[1], M->q[1], prec);
     }
+    for (k = 0; k < EM_RATIOS; k++)
+    {
+        slong dn = acb_poly_degree(e->num + k), dd = acb_poly_degree(e->den + k);
+        if (dn >= 0 && dd >= 0)
+        {
+            _reverse(e->rnum + k, e->num + k);
+            _reverse(e->rden + k, e->den + k);
+            e->shift[k] = dn - dd;
+            _real_part(e->anum + k, e->num + k);
+            _real_part(e->aden + k, e->den + k);
+        }
+    }
     arb_set_fmpq(e->logy, M->y, prec);
     arb_log(e->logy, e->logy, prec);
     arb_set(e->tau, tau);
@@ -109,7 +152,9 @@ _em_clear(em_t e)
 {
     int k;
     for (k = 0; k < EM_RATIOS; k++)
-        acb_poly_clear(e->num + k), acb_poly_clear(e->den + k);
+        acb_poly_clear(e->num + k), acb_poly_clear(e->den + k),
+        acb_poly_clear(e->rnum + k), acb_poly_clear(e->rden + k),
+        arb_poly_clear(e->anum + k), arb_poly_clear(e->aden + k);
     arb_clear(e->logy); arb_clear(e->tau);
 }
 
@@ -154,11 +199,63 @@ _poly_at(acb_poly_t r, const acb_poly_t f, const acb_t z, slong len, slong prec)
     acb_clear(c); acb_clear(d);
 }
 
+/* ratio k on a wide ball z (excluding 0), as z^shift num~(1/z)/den~(1/z)
+   with the reversed polynomials: their values are their leading
+   coefficients up to O(root/z), however wide z is, where the centred form
+   needs z's radius small beside |z| for the denominator to exclude 0 */
+static void
+_ratio_box(acb_t r, const em_t e, int k, const acb_t z, slong prec)
+{
+    acb_t w, d;
+    acb_init(w); acb_init(d);
+    acb_inv(w, z, prec);
+    acb_poly_evaluate(r, e->rnum + k, w, prec);
+    acb_poly_evaluate(d, e->rden + k, w, prec);
+    acb_div(r, r, d, prec);
+    if (e->shift[k] > 0)
+        acb_pow_ui(w, z, (ulong) e->shift[k], prec);   /* 1/z of a wide box may hold 0 */
+    else
+        acb_pow_ui(w, w, (ulong) -e->shift[k], prec);
+    acb_mul(r, r, w, prec);
+    acb_clear(w); acb_clear(d);
+}
+
 /* r(u) = ratio k at z + u to O(u^len) */
 static void
 _ratio_at(acb_poly_t r, const em_t e, int k, const acb_t z, slong len, slong prec)
 {
     acb_poly_t d;
+    if (len == 1)
+    {
+        acb_poly_fit_length(r, 1);
+        _acb_poly_set_length(r, 1);
+        if (mag_cmp_2exp_si(arb_radref(acb_realref(z)), -prec / 2) >= 0
+            || mag_cmp_2exp_si(arb_radref(acb_imagref(z)), -prec / 2) >= 0)
+            _ratio_box(r->coeffs, e, k, z, prec);
+        else if (arb_is_zero(acb_imagref(z)))
+        {
+            /* a real point (a node): Horner in real arithmetic */
+            arb_ptr v = acb_realref(r->coeffs);
+            arb_t t;
+            arb_init(t);
+            arb_poly_evaluate(v, e->anum + k, acb_realref(z), prec);
+            arb_poly_evaluate(t, e->aden + k, acb_realref(z), prec);
+            arb_div(v, v, t, prec);
+            arb_zero(acb_imagref(r->coeffs));
+            arb_clear(t);
+        }
+        else
+        {
+            acb_t t;
+            acb_init(t);
+            acb_poly_evaluate(r->coeffs, e->num + k, z, prec);
+            acb_poly_evaluate(t, e->den + k, z, prec);
+            acb_div(r->coeffs, r->coeffs, t, prec);
+            acb_clear(t);
+        }
+        _acb_poly_normalise(r);
+        return;
+    }
     acb_poly_init(d);
     _poly_at(r, e->num + k, z, len, prec);
     _poly_at(d, e->den + k, z, len, prec);
@@ -176,6 +273,8 @@ _ratio_at(acb_poly_t r, const em_t e, int k, const acb_t z, slong len, slong pre
 
 #define EM_MAX_EVALS 8000                           /* then the direct sum is cheaper */
 #define EM_MAX_DEPTH 6                              /* box subdivisions in _max_on */
+#define EM_BOX_PREC 64                              /* the precision of the bounds M_j */
+#define EM_FIRST_CUTS 2                             /* in the first pass: then a thinner rectangle */
 
 /* e_j on one ball (r and x distinct) */
 static void
@@ -308,10 +407,9 @@ _d_sym(acb_t dm, acb_t dj, const acb_t s, const acb_t p, const mag_t R, int j, s
         if (m >= 16 && mag_cmp_2exp_si(b, -prec - 4) < 0)
             break;
         for (k = 0; k < 2; k++)
-        {
             acb_addmul_arb(d[k], h1, f[k], prec);
-            arb_div_ui(f[k], f[k], (ulong) (m + 2 + j - 1 + k), prec);
-        }
+        arb_swap(f[0], f[1]);                        /* 1/(m+1+j)! is the next f[0] */
+        arb_div_ui(f[1], f[0], (ulong) (m + 2 + j), prec);
         acb_mul(t, h1, s, prec);
         acb_submul(t, h0, p, prec);                  /* h_{m+1} */
         acb_swap(h0, h1);
@@ -486,6 +584,76 @@ _box(acb_t z, const arb_t re, const arb_t im, const mag_t rr, const mag_t ri)
     arb_add_error_mag(acb_imagref(z), ri);
 }
 
+/* r >= |F| on the box z, for two poles (t finite), without the divided
+   differences' divisions: by Hermite-Genocchi and e_i(x) =
+   int_0^1 (1-v)^{i-1}/(i-1)! e^{vx} dv (i >= 1),
+     |d_i| <= E/(i+1)!,  |d_{-1}| <= (1 + X) E,
+   E = max(1, e^{max Re x_k}), X = max |x_k|, the poles s/2 +- sqrt(s^2/4 - p)
+   (any root: the pair is the same).  A box near a zero of q1 or of x1 - x2,
+   where the exact formulas divide, stays finite this way. */
+static int
+_quad_mag(mag_t r, const em_t e, const acb_t z, slong prec)
+{
+    acb_t s, p, R, a, b;
+    arb_t u;
+    arf_t h;
+    mag_t E, X, t, m;
+    int j = e->what == TIME_KERNEL ? 0 : e->what == TIME_STEP ? 1 : 2, i, ok;
+    acb_init(s); acb_init(p); acb_init(R); acb_init(a); acb_init(b);
+    arb_init(u); arf_init(h); mag_init(E); mag_init(X); mag_init(t); mag_init(m);
+    _ratio_box(s, e, EM_S, z, prec);                 /* s = -(q1/q2) tau */
+    acb_mul_arb(s, s, e->tau, prec);
+    acb_neg(s, s);
+    _ratio_box(p, e, EM_P, z, prec);                 /* p = (q0/q2) tau^2 */
+    acb_mul_arb(p, p, e->tau, prec);
+    acb_mul_arb(p, p, e->tau, prec);
+    acb_mul_2exp_si(s, s, -1);                       /* s/2 */
+    acb_sqr(R, s, prec);
+    acb_sub(R, R, p, prec);
+    acb_sqrt(R, R, prec);
+    /* max Re x_k <= sup Re(s/2) + sup |Re R|; E = max(1, e^that) */
+    arb_abs(u, acb_realref(R));
+    arb_add(u, u, acb_realref(s), prec);
+    arb_get_ubound_arf(h, u, prec);
+    if (arf_sgn(h) < 0)
+        arf_zero(h);
+    arb_set_arf(u, h);
+    arb_exp(u, u, prec);
+    arb_get_mag(E, u);
+    acb_get_mag(X, s);
+    acb_get_mag(t, R);
+    mag_add(X, X, t);
+    mag_add_ui(X, X, 1);                             /* 1 + X */
+    /* tau^j [tau |p0/q2| E/(j+1)! + |p1/q2| |d_{j-1}|] */
+    _ratio_box(b, e, EM_B, z, prec);
+    _ratio_box(a, e, EM_A, z, prec);
+    acb_get_mag(m, b);
+    arb_get_mag(t, e->tau);
+    mag_mul(m, m, t);
+    mag_mul(m, m, E);
+    for (i = 2; i <= j + 1; i++)
+        mag_div_ui(m, m, (ulong) i);
+    acb_get_mag(t, a);
+    mag_mul(t, t, E);
+    if (j == 0)
+        mag_mul(t, t, X);
+    for (i = 2; i <= j; i++)
+        mag_div_ui(t, t, (ulong) i);
+    mag_add(r, m, t);
+    arb_get_mag(t, e->tau);
+    for (i = 0; i < j; i++)
+        mag_mul(r, r, t);
+    /* |y^z| */
+    acb_mul_arb(a, z, e->logy, prec);
+    acb_exp(a, a, prec);
+    acb_get_mag(t, a);
+    mag_mul(r, r, t);
+    ok = mag_is_finite(r);
+    acb_clear(s); acb_clear(p); acb_clear(R); acb_clear(a); acb_clear(b);
+    arb_clear(u); arf_clear(h); mag_clear(E); mag_clear(X); mag_clear(t); mag_clear(m);
+    return ok;
+}
+
 /* M = max(M, an upper bound of |F| on the box z).  A box whose enclosure is
    not finite is cut into four (two for a segment), down to depth
    EM_MAX_DEPTH.  A finite enclosure is kept however wide: M enters the
@@ -502,6 +670,8 @@ _max_on(mag_t M, em_t e, const acb_t z, int depth, slong prec)
     acb_init(v); acb_init(w); mag_init(t); mag_init(rr); mag_init(ri); arb_init(d);
     ok = _em_series(v, e, z, 1, prec);
     acb_get_mag(t, v);
+    if (!ok && e->deg == 2 && !e->tau_inf)
+        ok = _quad_mag(t, e, z, prec);               /* cruder, but without the divisions */
     if (ok)
         mag_max(M, M, t);
     else if (depth < EM_MAX_DEPTH)
@@ -532,76 +702,79 @@ _max_on(mag_t M, em_t e, const acb_t z, int depth, slong prec)
     return ok;
 }
 
-/* A bound M of |F| on the stadium {z : dist(z, [a, c]) <= rho}.  F is real on
-   the real axis, so |F(conj z)| = |F(z)| and the upper half will do; F is
-   holomorphic in the stadium (q2 has no zero there, the caller checks), so
-   by the maximum principle its boundary will do: the top segment cut into K
-   boxes and the two quarter circles into K arcs each, each arc of half-angle
-   phi inside the box of radius rho phi about its midpoint.  whole = 1 tries
-   one box holding the whole stadium instead (cruder, one evaluation).
-   0 when an evaluation is not finite. */
+/* The rectangle of piece [a, c] with margin rho: [a - rho, c + rho] x
+   [-H, H], H = 7 rho/4.  It holds the discs of radius rho about [a, c]
+   (Cauchy's estimates) and the Bernstein ellipses of its Gauss-Legendre
+   sub-pieces (_gauss); its left side is at Re z >= x_j/2. */
+#define EM_H_NUM 7
+#define EM_H_DEN 4
+
+/* A bound M of |F| on that rectangle.  F is real on the real axis, so
+   |F(conj z)| = |F(z)| and the upper half will do; F is holomorphic there
+   (q2 has no zero, the caller checks), so by the maximum principle its
+   boundary will do: the top side and the two vertical sides, K boxes each,
+   a box not finite cut up to `cuts` times (_max_on).  cuts < 0 tries one
+   box holding the whole rectangle instead (one evaluation; on a wide box
+   the ratios are summed in 1/n, _ratio_box).  0 when an evaluation is not
+   finite. */
 static int
-_stadium_bound(mag_t M, em_t e, slong a, slong c, slong rho, slong K, int whole, slong prec)
+_rect_bound(mag_t M, em_t e, slong a, slong c, slong rho, slong K, int cuts, slong prec)
 {
     acb_t z;
-    arb_t re, im, s, co;
+    arb_t re, im;
     mag_t rr, ri;
-    slong k;
+    slong k, H = (EM_H_NUM * rho + EM_H_DEN - 1) / EM_H_DEN;   /* H >= 7 rho/4 */
     int ok = 1, side;
-    acb_init(z); arb_init(re); arb_init(im); arb_init(s); arb_init(co);
+    /* an upper bound only: boxes wider than 2^-20 of their centre lose
+       nothing to 64-bit rounding, and the evaluations cost a third */
+    prec = FLINT_MIN(prec, EM_BOX_PREC);
+    acb_init(z); arb_init(re); arb_init(im);
     mag_init(rr); mag_init(ri);
     mag_zero(M);
-    if (whole)
+    if (cuts < 0)
     {
         arb_set_si(re, a + c);
         arb_mul_2exp_si(re, re, -1);
         arb_zero(im);
         mag_set_ui(rr, (ulong) (c - a + 2 * rho));
         mag_mul_2exp_si(rr, rr, -1);
-        mag_set_ui(ri, (ulong) rho);
+        mag_set_ui(ri, (ulong) H);
         _box(z, re, im, rr, ri);
         ok = _max_on(M, e, z, EM_MAX_DEPTH, prec);   /* one evaluation, not cut */
         goto cleanup;
     }
-    /* the top segment [a, c] + i rho */
-    mag_set_ui(rr, (ulong) (c - a));
+    /* the top side [a - rho, c + rho] + i H */
+    mag_set_ui(rr, (ulong) (c - a + 2 * rho));
     mag_div_ui(rr, rr, (ulong) (2 * K));
     mag_zero(ri);
     for (k = 0; k < K && ok; k++)
     {
         arb_set_si(re, 2 * k + 1);
-        arb_mul_si(re, re, c - a, prec);
+        arb_mul_si(re, re, c - a + 2 * rho, prec);
         arb_div_si(re, re, 2 * K, prec);
-        arb_add_si(re, re, a, prec);
-        arb_set_si(im, rho);
+        arb_add_si(re, re, a - rho, prec);
+        arb_set_si(im, H);
         _box(z, re, im, rr, ri);
-        ok = _max_on(M, e, z, 0, prec);
+        ok = _max_on(M, e, z, EM_MAX_DEPTH - cuts, prec);
     }
-    /* the quarter circles about a (angles pi/2..pi) and c (0..pi/2): K
-       arcs each, of half-angle phi = pi/(4K), in boxes of radius rho phi */
-    mag_set_ui(rr, (ulong) rho);
-    mag_mul_ui(rr, rr, 3217);
-    mag_div_ui(rr, rr, 1024 * 4 * (ulong) K);         /* rho pi/(4K), pi <= 3217/1024 */
+    /* the sides Re z = a - rho and c + rho, Im z in [0, H] */
+    mag_zero(rr);
+    mag_set_ui(ri, (ulong) H);
+    mag_div_ui(ri, ri, (ulong) (2 * K));
     for (side = 0; side < 2 && ok; side++)
         for (k = 0; k < K && ok; k++)
         {
-            /* angle pi (2k + 1)/(4K), from the real axis outwards */
-            arb_set_si(s, 2 * k + 1);
-            arb_div_si(s, s, 4 * K, prec);
-            arb_sin_cos_pi(im, co, s, prec);
-            arb_mul_si(im, im, rho, prec);
-            arb_mul_si(re, co, rho, prec);
-            if (side == 0)
-                arb_sub_si(re, re, a, prec), arb_neg(re, re);  /* a - rho cos */
-            else
-                arb_add_si(re, re, c, prec);                   /* c + rho cos */
-            _box(z, re, im, rr, rr);                 /* the centre's radius kept */
-            ok = _max_on(M, e, z, 0, prec);
+            arb_set_si(re, side == 0 ? a - rho : c + rho);
+            arb_set_si(im, 2 * k + 1);
+            arb_mul_si(im, im, H, prec);
+            arb_div_si(im, im, 2 * K, prec);
+            _box(z, re, im, rr, ri);
+            ok = _max_on(M, e, z, EM_MAX_DEPTH - cuts, prec);
         }
 cleanup:
     if (!ok)
         mag_inf(M);
-    acb_clear(z); arb_clear(re); arb_clear(im); arb_clear(s); arb_clear(co);
+    acb_clear(z); arb_clear(re); arb_clear(im);
     mag_clear(rr); mag_clear(ri);
     return ok;
 }
@@ -653,15 +826,29 @@ _remainder(mag_t R, const mag_struct *Mj, const slong *x, const slong *rho, slon
 }
 
 #define EM_MAX_PIECES 64
+#define EM_MIN_RHO 256                              /* rho_j >= x_j/256 */
 #define EM_MAX_ROUNDS 3                             /* refinements of the M_j */
 
 /* The integral over [a, b] by Gauss-Legendre with the n nodes and weights
-   (xk, wk) of [-1, 1]: F is analytic with |F| <= Mj in the stadium of
-   radius rho >= (b - a)/2 about [a, b], which holds the Bernstein ellipse
-   E_2 of [a, b] (semi-axes 5l/4 and 3l/4, l = (b - a)/2: its points beyond
-   the ends lie within sqrt((l/4)^2 + (3l/4)^2) < l of them), so the error is
-   at most (64/15) Mj 4^{-n}/(4 - 1) l (Trefethen, Approximation Theory and
-   Approximation Practice, Thm 19.3). */
+   (xk, wk) of [-1, 1]: with l = (b - a)/2 <= rho, F is analytic with
+   |F| <= Mj on piece j's rectangle, which holds the Bernstein ellipse E_r of
+   [a, b] for r = 2 + sqrt 3 (semi-axes l (r + 1/r)/2 = 2l <= l + rho and
+   l (r - 1/r)/2 = sqrt(3) l <= 7 rho/4), so the error is at most
+   (64/15) Mj r^{-2n}/(r^2 - 1) l <= (16/45) Mj l 13^{-n} (r^2 = 7 + 4 sqrt 3;
+   Trefethen, Approximation Theory and Approximation Practice, Thm 19.3). */
+/* t >= 13^{-n} */
+static void
+_pow13(mag_t t, slong n)
+{
+    mag_t u;
+    mag_init(u);
+    mag_set_ui_lower(u, 13);
+    mag_pow_ui_lower(u, u, (ulong) n);
+    mag_one(t);
+    mag_div(t, t, u);
+    mag_clear(u);
+}
+
 static int
 _gauss(acb_t Iv, em_t e, slong a, slong b, const mag_t Mj, arb_srcptr xk, arb_srcptr wk, slong n, slong prec)
 {
@@ -685,11 +872,11 @@ _gauss(acb_t Iv, em_t e, slong a, slong b, const mag_t Mj, arb_srcptr xk, arb_sr
         acb_addmul_arb(Iv, v, wk + k, prec);
     }
     acb_mul_arb(Iv, Iv, l, prec);
-    /* (64/45) Mj l 4^{-n} */
-    mag_mul_ui(err, Mj, 64);
-    mag_div_ui(err, err, 45);
+    /* (16/45) Mj l 13^{-n} <= Mj (b - a + 1) 13^{-n}/4 */
+    _pow13(err, n);
+    mag_mul(err, err, Mj);
     mag_mul_ui(err, err, (ulong) (b - a + 1));
-    mag_mul_2exp_si(err, err, -1 - 2 * n);
+    mag_mul_2exp_si(err, err, -2);
     acb_add_error_mag(Iv, err);
     acb_clear(z); acb_clear(v); arb_clear(c); arb_clear(l); mag_clear(err);
     return ok && acb_is_finite(Iv);
@@ -698,7 +885,7 @@ _gauss(acb_t Iv, em_t e, slong a, slong b, const mag_t Mj, arb_srcptr xk, arb_sr
 /* the number of sub-pieces of piece j, each of length <= 2 rho_j */
 static slong _subs(const slong *x, const slong *rho, slong j);
 
-/* the nodes (a multiple of 4, at most prec) that bring the Gauss-Legendre
+/* the nodes (a multiple of 8, at most prec) that bring the Gauss-Legendre
    error of piece j below pg (_gauss), or 0 when none do */
 static slong
 _gauss_nodes(const mag_t Mj, const slong *x, const slong *rho, slong j, const mag_t pg, slong prec)
@@ -706,10 +893,11 @@ _gauss_nodes(const mag_t Mj, const slong *x, const slong *rho, slong j, const ma
     mag_t t;
     slong n;
     mag_init(t);
-    for (n = 8; n <= prec; n += 4)
+    for (n = 8; n <= prec; n += 8)
     {
-        mag_mul_ui(t, Mj, 2 * (ulong) (x[j + 1] - x[j] + 2 * _subs(x, rho, j)));
-        mag_mul_2exp_si(t, t, -2 * n);
+        _pow13(t, n);                                /* the sub-pieces' (b - a + 1)/4 add up */
+        mag_mul(t, t, Mj);
+        mag_mul_ui(t, t, (ulong) (x[j + 1] - x[j] + _subs(x, rho, j)));
         if (mag_cmp(t, pg) <= 0)
             break;
     }
@@ -722,6 +910,38 @@ _subs(const slong *x, const slong *rho, slong j)
 {
     slong L = x[j + 1] - x[j];
     return (L + 2 * rho[j] - 1) / (2 * rho[j]);      /* lengths floor or ceil of L/ns <= 2 rho_j */
+}
+
+/* An n-point Gauss-Legendre rule on [-1, 1] (Arb's nodes and weights,
+   balls); the pieces share them by n */
+typedef struct
+{
+    slong n;
+    arb_ptr x, w;
+}
+gl_rule_struct;
+
+/* the rule of n points from rules[0..*nr-1], computed and added if absent
+   (the roots come in pairs +-x: half of them are computed) */
+static const gl_rule_struct *
+_rule(gl_rule_struct *rules, slong *nr, slong n, slong prec)
+{
+    slong i, k;
+    gl_rule_struct *g;
+    for (i = 0; i < *nr; i++)
+        if (rules[i].n == n)
+            return rules + i;
+    g = rules + (*nr)++;
+    g->n = n;
+    g->x = _arb_vec_init(n);
+    g->w = _arb_vec_init(n);
+    for (k = 0; k < (n + 1) / 2; k++)
+    {
+        arb_hypgeom_legendre_p_ui_root(g->x + k, g->w + k, (ulong) n, (ulong) k, prec);
+        arb_neg(g->x + n - 1 - k, g->x + k);
+        arb_set(g->w + n - 1 - k, g->w + k);
+    }
+    return g;
 }
 
 /* the first m whose remainder bound meets goal, else the best (up to mmax),
@@ -747,12 +967,29 @@ _best_m(mag_t Rbest, const mag_struct *Mj, const slong *x, const slong *rho, slo
     return mbest;
 }
 
+/* 1 when piece j alone can meet pg with its M_j: by some m (its share of
+   the remainder) and by some node count (its quadrature).  A finite M_j can
+   still be useless: off the axis e^{x1} grows like e^{c n^3 tau} for
+   bending, and a thinner rectangle is then the cheaper way */
+static int
+_fits(const mag_t Mj, const slong *x, const slong *rho, slong j, const mag_t pg, slong prec)
+{
+    mag_t R;
+    slong m;
+    int ok;
+    mag_init(R);
+    m = _best_m(R, Mj, x + j, rho + j, 1, pg, prec);
+    ok = m > 0 && mag_cmp(R, pg) <= 0 && _gauss_nodes(Mj, x, rho, j, pg, prec) > 0;
+    mag_clear(R);
+    return ok;
+}
+
 int
 time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t tau, int tau_inf,
             slong N0, slong X, const mag_t goal, slong prec)
 {
     em_t e;
-    slong x[EM_MAX_PIECES + 1], J = 0, j, m = 0, k, n, round;
+    slong x[EM_MAX_PIECES + 1], J = 0, j, m = 0, k, round;
     mag_struct Mj[EM_MAX_PIECES];
     int level[EM_MAX_PIECES];                        /* 0: one box; 1: 16 boxes a side, then
                                                         refined to 16 << (level + 1) */
@@ -762,12 +999,13 @@ time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t
     acb_ptr Fa = NULL, Fb = NULL;
     acb_t a, b, Iv, S;
     arb_t B;
-    arb_ptr xk = NULL, wk = NULL;
+    gl_rule_struct rules[EM_MAX_PIECES];
+    slong nrules = 0;
     int ok = 1;
     *evals = 0;
     arb_indeterminate(res);
     if (N0 < 8 || X <= N0 || N0 <= 2 * _q2_root_bound(M) + 2)
-        return 0;                                    /* q2 might vanish in a stadium */
+        return 0;                                    /* q2 might vanish in a rectangle */
     for (x[0] = N0; x[J] < X; J++)
     {
         if (J == EM_MAX_PIECES)
@@ -779,19 +1017,21 @@ time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t
     acb_init(a); acb_init(b); acb_init(Iv); acb_init(S); arb_init(B);
     for (j = 0; j < J; j++)
         mag_init(Mj + j), level[j] = 0;
-    /* M_j and rho_j: the stadium of radius x_j/2 first, one box holding it,
-       then its boundary in boxes; where |F| grows too fast off the axis (the
-       bending rates grow like n^3) or the boxes stay not finite, a thinner
-       stadium, down to x_j/32; then, while the remainder is too large, the
-       pieces with the larger shares get finer boxes or a thinner stadium */
+    /* M_j and rho_j: the rectangle of margin x_j/2 first, one box holding
+       it, then its boundary in boxes; where |F| grows too fast off the axis
+       (the bending rates grow like n^3) or the boxes stay not finite, a
+       thinner one, down to x_j/256 (_fits); then, while the remainder is too
+       large, the pieces with the larger shares get finer boxes or a thinner
+       rectangle */
     mag_div_ui(pg, goal, (ulong) (8 * J));
     for (j = 0; j < J && ok; j++)
     {
-        for (rho[j] = x[j] / 2, ok = 0; !ok && rho[j] >= x[j] / 32 && rho[j] > 0; rho[j] /= 2)
+        for (rho[j] = x[j] / 2, ok = 0; !ok && rho[j] >= x[j] / EM_MIN_RHO && rho[j] > 0; rho[j] /= 2)
         {
             level[j] = 0;
-            ok = _stadium_bound(Mj + j, e, x[j], x[j + 1], rho[j], 1, 1, prec)
-                 || (level[j] = 1, _stadium_bound(Mj + j, e, x[j], x[j + 1], rho[j], 16, 0, prec));
+            ok = (_rect_bound(Mj + j, e, x[j], x[j + 1], rho[j], 1, -1, prec) && _fits(Mj + j, x, rho, j, pg, prec))
+                 || (level[j] = 1, _rect_bound(Mj + j, e, x[j], x[j + 1], rho[j], 16, EM_FIRST_CUTS, prec)
+                                   && _fits(Mj + j, x, rho, j, pg, prec));
             if (ok)
                 break;
         }
@@ -808,11 +1048,11 @@ time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t
                 continue;
             /* finer boxes, or the same at half the radius: the smaller share */
             mag_init(u);
-            if (_stadium_bound(u, e, x[j], x[j + 1], rho[j], WORD(16) << (level[j] + 1), 0, prec))
+            if (_rect_bound(u, e, x[j], x[j + 1], rho[j], WORD(16) << (level[j] + 1), EM_MAX_DEPTH, prec))
             {
                 _remainder(t, u, x + j, rho + j, 1, m);
                 rr = rho[j] / 2;
-                if (rr > 0 && _stadium_bound(Mj + j, e, x[j], x[j + 1], rr, WORD(16) << level[j], 0, prec))
+                if (rr > 0 && _rect_bound(Mj + j, e, x[j], x[j + 1], rr, WORD(16) << level[j], EM_MAX_DEPTH, prec))
                 {
                     mag_t t2;
                     mag_init(t2);
@@ -834,22 +1074,17 @@ time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t
         ok = _gauss_nodes(Mj + j, x, rho, j, pg, prec) > 0;
     if (!ok)
         goto cleanup;
-    /* the integral: piece j in sub-pieces of length <= 2 rho_j (whose
-       stadiums of radius rho_j lie in piece j's), one node count for all */
-    for (n = 8, j = 0; j < J; j++)
-        n = FLINT_MAX(n, _gauss_nodes(Mj + j, x, rho, j, pg, prec));
-    xk = _arb_vec_init(n);
-    wk = _arb_vec_init(n);
-    for (k = 0; k < n; k++)
-        arb_hypgeom_legendre_p_ui_root(xk + k, wk + k, (ulong) n, (ulong) k, prec);
+    /* the integral: piece j in sub-pieces of length <= 2 rho_j, each with
+       piece j's node count (pieces whose M_j is crude need more) */
     acb_zero(S);
     for (j = 0; j < J && ok; j++)
     {
         slong q, ns = _subs(x, rho, j), lo = x[j], hi;
+        const gl_rule_struct *g = _rule(rules, &nrules, _gauss_nodes(Mj + j, x, rho, j, pg, prec), prec);
         for (q = 0; q < ns && ok; q++, lo = hi)
         {
             hi = x[j] + ((q + 1) * (x[j + 1] - x[j])) / ns;
-            ok = hi - lo <= 2 * rho[j] && _gauss(Iv, e, lo, hi, Mj + j, xk, wk, n, prec);
+            ok = hi - lo <= 2 * rho[j] && _gauss(Iv, e, lo, hi, Mj + j, g->x, g->w, g->n, prec);
             acb_add(S, S, Iv, prec);
         }
     }
@@ -883,8 +1118,8 @@ cleanup:
     *evals = e->evals;
     if (Fa != NULL)
         _acb_vec_clear(Fa, 2 * m), _acb_vec_clear(Fb, 2 * m);
-    if (xk != NULL)
-        _arb_vec_clear(xk, n), _arb_vec_clear(wk, n);
+    for (k = 0; k < nrules; k++)
+        _arb_vec_clear(rules[k].x, rules[k].n), _arb_vec_clear(rules[k].w, rules[k].n);
     for (j = 0; j < J; j++)
         mag_clear(Mj + j);
     _em_clear(e);
