@@ -1038,7 +1038,11 @@ time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t
     }
     for (round = 0; ok && round <= EM_MAX_ROUNDS; round++)
     {
-        m = _best_m(R, Mj, x, rho, J, goal, prec);
+        /* m aims at goal/64: the ends are cheap, and the remainder is part
+           of the radius (with crude M_j the first m meeting the goal left
+           radii wider than the direct sum's) */
+        mag_mul_2exp_si(t, goal, -6);
+        m = _best_m(R, Mj, x, rho, J, t, prec);
         if (m > 0 && mag_cmp(R, goal) <= 0)
             break;
         for (j = 0; j < J && e->evals < EM_MAX_EVALS; j++)
