@@ -100,7 +100,7 @@ set(CAPMOB_MODES  src/modes/mode_solve.c src/modes/lamb.c src/modes/pair.c src/m
 set(CAPMOB_SERIES src/series/tables.c src/series/table_poly.c src/series/self_term.c src/series/term.c
                   src/series/tail.c src/series/sum.c src/series/fraction.c)
 set(CAPMOB_PLANAR src/planar/planar.c)
-set(CAPMOB_TIME   src/time/poly.c src/time/mode.c src/time/tail.c src/time/em.c src/time/eval.c)
+set(CAPMOB_TIME   src/time/poly.c src/time/mode.c src/time/tail.c src/time/em.c src/time/planar.c src/time/eval.c)
 set(CAPMOB_EVAL   src/eval/eval.c src/eval/peaks.c src/eval/term_count.c)
 set(CAPMOB_MPFR   src/mpfr/engine.c)
 set(CAPMOB_DOUBLE src/double/engine.c src/double/em.c src/double/planar_tail.c

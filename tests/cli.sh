@@ -253,7 +253,9 @@ refuse "more than 1000 modes (max_terms)" eval self-step b=1e-4 h=2e-4 tau=1 --m
 # positive and its poles proved real (the last column)
 "$capmob" eval planar-step $base tau=inf --digits 20 >"$out" 2>"$err" && [ "$(tail -1 "$out" | cut -d, -f9)" = "-0.09375" ] && ok \
     || bad "planar-step at tau=inf: $(cat "$out" "$err")"
-refuse "available for shear only" eval planar-step $base tau=1 model=bending
+# the bending plane ends at -(15/16)(b/h) (docs/time-domain.md, "The planar limit")
+"$capmob" eval planar-step $base tau=inf model=bending --digits 20 >"$out" 2>"$err" \
+    && [ "$(tail -1 "$out" | cut -d, -f9)" = "-0.46875" ] && ok || bad "bending planar-step at tau=inf: $(cat "$out" "$err")"
 "$capmob" eval self-spectrum $base EB=2/3 --modes 5 >"$out" 2>"$err" && [ "$(wc -l <"$out")" -eq 10 ] \
     && awk -F, 'NR > 1 && ($3 <= 0 || $11 != 1) { exit 1 }' "$out" && ok || bad "self-spectrum: $(cat "$out" "$err")"
 refuse "key 'tau' is not used by self-spectrum" eval self-spectrum $base tau=1

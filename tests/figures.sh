@@ -48,7 +48,8 @@ done
 grep -q "$blue" "$d/report.svg" && grep -q "$blue" "$d/study.svg" && ok || bad "the tool's SVG plots are not in the figure style"
 # planar-study --time: the time domain's approach to the plane, drawn too
 "$capmob" planar-study --time 0.5,2 --b-min 1e-2 --digits 8 --plot "$d/time.svg" >"$d/out" 2>"$d/err" \
-    && [ "$(magic "$d/time.svg")" = svg ] && [ "$(wc -l <"$d/out")" -eq 5 ] && ok \
+    && [ "$(magic "$d/time.svg")" = svg ] && [ "$(wc -l <"$d/out")" -eq 13 ] \
+    && [ "$(grep -c '^bending,' "$d/out")" -eq 4 ] && grep -q "both, " "$d/time.svg" && ok \
     || bad "planar-study --time --plot time.svg: $(magic "$d/time.svg"), $(cat "$d/out" "$d/err")"
 grep -q "bending, .*= 3" "$d/study.svg" && ! grep -q "= 10'" "$d/study.svg" && ok || bad "planar-study --betaB 2,3 is not what it drew"
 

@@ -480,6 +480,209 @@ _planar_F(acb_t F, const capmob_time_point_t p, const acb_t s, slong prec)
     acb_clear(four); acb_clear(e); arb_clear(bh);
 }
 
+/* The paper's bending plane (delta_Mu_Bending_Planar), written out here for
+   a complex bB: (3 i bB/8)(b/h) [(bB^2/12 + i bB/6 + 1/6) phi_+
+   + (sqrt3/6)(bB + i) phi_- + 5i/(2 bB) + (bB^2/12 - i bB/3 - 1/3) e^{-i bB} E_1(-i bB)],
+   phi_pm = e^{-i conj(zB)} E_1(-i conj(zB)) pm e^{-i zB} E_1(-i zB),
+   zB = bB e^{2 i pi/3} (conj taken of the real-bB formula: zB' = bB e^{-2 i pi/3}).
+   It depends on bB^3 only (the three E_1 are the partial fractions over the
+   roots of t^3 + i bB^3) while no argument is on the cut, so any cube root
+   serves off the negative real axis of s */
+static void
+_e1(acb_t r, const acb_t w, slong prec)
+{
+    acb_t one, e;
+    acb_init(one); acb_init(e);
+    acb_one(one);
+    acb_hypgeom_expint(r, one, w, prec);
+    acb_exp(e, w, prec);
+    acb_mul(r, r, e, prec);
+    acb_clear(one); acb_clear(e);
+}
+
+static void
+_bending_plane(acb_t F, const arb_t bh, const acb_t bB, slong prec)
+{
+    acb_t om, z, zc, w, f1, f2, fm, c, S, t;
+    arb_t sq3;
+    acb_init(om); acb_init(z); acb_init(zc); acb_init(w); acb_init(f1); acb_init(f2); acb_init(fm);
+    acb_init(c); acb_init(S); acb_init(t); arb_init(sq3);
+    arb_sqrt_ui(sq3, 3, prec);
+    arb_set_si(acb_realref(om), -1);
+    arb_set(acb_imagref(om), sq3);
+    acb_mul_2exp_si(om, om, -1);                /* e^{2 i pi/3} */
+    acb_mul(z, bB, om, prec);
+    acb_conj(om, om);
+    acb_mul(zc, bB, om, prec);                  /* bB e^{-2 i pi/3} */
+    acb_mul_onei(w, zc); acb_neg(w, w); _e1(f1, w, prec);
+    acb_mul_onei(w, z); acb_neg(w, w); _e1(f2, w, prec);
+    acb_mul_onei(w, bB); acb_neg(w, w); _e1(fm, w, prec);
+    /* (bB^2/12 + i bB/6 + 1/6)(f1 + f2) */
+    acb_sqr(c, bB, prec); acb_add_ui(c, c, 2, prec); acb_div_ui(c, c, 12, prec);
+    acb_mul_onei(t, bB); acb_div_ui(t, t, 6, prec); acb_add(c, c, t, prec);
+    acb_add(t, f1, f2, prec); acb_mul(S, c, t, prec);
+    /* (sqrt3/6)(bB + i)(f1 - f2) */
+    acb_onei(c); acb_add(c, c, bB, prec); acb_mul_arb(c, c, sq3, prec); acb_div_ui(c, c, 6, prec);
+    acb_sub(t, f1, f2, prec); acb_addmul(S, c, t, prec);
+    /* 5i/(2 bB) */
+    acb_onei(c); acb_mul_ui(c, c, 5, prec); acb_div(c, c, bB, prec); acb_mul_2exp_si(c, c, -1);
+    acb_add(S, S, c, prec);
+    /* (bB^2/12 - i bB/3 - 1/3) fm */
+    acb_sqr(c, bB, prec); acb_sub_ui(c, c, 4, prec); acb_div_ui(c, c, 12, prec);
+    acb_mul_onei(t, bB); acb_div_ui(t, t, 3, prec); acb_sub(c, c, t, prec);
+    acb_addmul(S, c, fm, prec);
+    /* (3 i bB/8)(b/h) */
+    acb_mul_onei(S, S); acb_mul(S, S, bB, prec); acb_mul_ui(S, S, 3, prec); acb_mul_2exp_si(S, S, -3);
+    acb_mul_arb(F, S, bh, prec);
+    acb_clear(om); acb_clear(z); acb_clear(zc); acb_clear(w); acb_clear(f1); acb_clear(f2); acb_clear(fm);
+    acb_clear(c); acb_clear(S); acb_clear(t); arb_clear(sq3);
+}
+
+/* the plane's dmu(s) for the point's membrane: shear -(9/16)(b/h) e^s E_4(s),
+   bending at bB^3 = -i kappa s (kappa = 1 alone, 8(1+C)/(3 EB) with shear) */
+static void
+_plane_dmu(acb_t F, const capmob_time_point_t p, const acb_t s, slong prec)
+{
+    acb_t four, e, bB;
+    arb_t bh, k;
+    acb_init(four); acb_init(e); acb_init(bB); arb_init(bh); arb_init(k);
+    arb_set_fmpq(bh, p->b, prec);
+    time_arb_div_fmpq(bh, bh, p->h, prec);
+    acb_zero(F);
+    if (p->model != CAPMOB_MODEL_BENDING)
+    {
+        acb_set_si(four, 4);
+        acb_hypgeom_expint(F, four, s, prec);
+        acb_exp(e, s, prec);
+        acb_mul(F, F, e, prec);
+        acb_mul_arb(F, F, bh, prec);
+        acb_mul_si(F, F, -9, prec);
+        acb_div_si(F, F, 16, prec);             /* -(9/16)(b/h) */
+    }
+    if (p->model != CAPMOB_MODEL_SHEAR)
+    {
+        arb_one(k);
+        if (p->model == CAPMOB_MODEL_BOTH)
+        {
+            arb_set_fmpq(k, p->C, prec);
+            arb_add_ui(k, k, 1, prec);
+            arb_mul_ui(k, k, 8, prec);
+            time_arb_div_fmpq(k, k, p->EB, prec);
+            arb_div_ui(k, k, 3, prec);
+        }
+        acb_mul_arb(bB, s, k, prec);
+        acb_mul_onei(bB, bB);
+        acb_neg(bB, bB);
+        acb_root_ui(bB, bB, 3, prec);
+        _bending_plane(e, bh, bB, prec);
+        acb_add(F, F, e, prec);
+    }
+    acb_clear(four); acb_clear(e); acb_clear(bB); arb_clear(bh); arb_clear(k);
+}
+
+static void
+_planar_kernel_F(acb_t F, const capmob_time_point_t p, const acb_t s, slong prec)
+{
+    _plane_dmu(F, p, s, prec);
+}
+
+static void
+_planar_step_F(acb_t F, const capmob_time_point_t p, const acb_t s, slong prec)
+{
+    _plane_dmu(F, p, s, prec);
+    acb_div(F, F, s, prec);
+}
+
+static void
+_planar_integral_F(acb_t F, const capmob_time_point_t p, const acb_t s, slong prec)
+{
+    _plane_dmu(F, p, s, prec);
+    acb_div(F, F, s, prec);
+    acb_div(F, F, s, prec);
+}
+
+/* the bending plane against capmob's frequency domain (planar-self at real
+   betaB: the transcription above), then the time response of every
+   membrane against Talbot on these transforms: kernel, step and the MSD
+   (1 + (1/tau) L^-1[dmu/s^2]) */
+static void
+check_planar_models(void)
+{
+    capmob_time_point_t p;
+    capmob_point_t q;
+    capmob_tol_t tol;
+    capmob_info_t info;
+    acb_t v, w, bB;
+    arb_t r, f, tau, d, bh;
+    slong prec = 200;
+    int model, j, k;
+    const char *taus[3] = { "1/2", "3", "40" };
+    const int whats[3] = { CAPMOB_TIME_KERNEL, CAPMOB_TIME_STEP, CAPMOB_TIME_MSD };
+    const transform_t Fs[3] = { _planar_kernel_F, _planar_step_F, _planar_integral_F };
+    capmob_time_point_init(p); capmob_point_init(q); capmob_tol_init(tol); capmob_info_init(info);
+    acb_init(v); acb_init(w); acb_init(bB); arb_init(r); arb_init(f); arb_init(tau); arb_init(d); arb_init(bh);
+    capmob_tol_set_digits(tol, 30);
+    fmpq_set_si(q->b, 1, 10);
+    fmpq_set_si(q->h, 1, 5);
+    fmpq_one(q->C);
+    fmpq_set_si(q->betaB, 7, 5);
+    q->has_betaB = 1;
+    CHECK(capmob_eval(v, info, CAPMOB_PLANAR_SELF, q, tol) == CAPMOB_OK, "planar-self betaB=7/5: %s", info->reason);
+    arb_set_si(bh, 1);
+    arb_div_si(bh, bh, 2, prec);
+    acb_set_si(bB, 7);
+    acb_div_si(bB, bB, 5, prec);
+    _bending_plane(w, bh, bB, prec);
+    CHECK(acb_overlaps(v, w), "the bending plane at betaB = 7/5: capmob %s + i %s, written out here %s + i %s",
+          arb_get_str(acb_realref(v), 20, 0), arb_get_str(acb_imagref(v), 20, 0),
+          arb_get_str(acb_realref(w), 20, 0), arb_get_str(acb_imagref(w), 20, 0));
+    for (model = 0; model < 3; model++)
+        for (k = 0; k < 3; k++)
+            for (j = 0; j < 3; j++)
+            {
+                _tp(p, model, 10, taus[j]);
+                arb_set_fmpq(tau, p->tau, prec);
+                _talbot(f, Fs[k], p, tau, 36, prec);
+                if (whats[k] == CAPMOB_TIME_MSD)
+                {
+                    arb_div(f, f, tau, prec);
+                    arb_add_ui(f, f, 1, prec);
+                }
+                CHECK(capmob_time_planar(r, info, whats[k], p, tol) == CAPMOB_OK, "planar %s %s: %s",
+                      mname[model], capmob_time_quantity_name(whats[k]), info->reason);
+                arb_sub(d, r, f, prec);
+                CHECK(arf_cmpabs_2exp_si(arb_midref(d), -50) < 0, "%s plane %s at tau=%s: %s, Talbot %s",
+                      mname[model], capmob_time_quantity_name(whats[k]), taus[j], arb_get_str(r, 25, 0),
+                      arb_get_str(f, 25, 0));
+            }
+    /* the sphere's step (by Euler-Maclaurin) approaches the bending and the
+       shear-and-bending planes: the gap at tau = 1 falls by about 10 from
+       b = 1e-4 to 1e-5 */
+    for (model = CAPMOB_MODEL_BENDING; model <= CAPMOB_MODEL_BOTH; model++)
+    {
+        arb_t g4;
+        arb_init(g4);
+        for (j = 0; j < 2; j++)
+        {
+            _tp(p, model, j == 0 ? 10000 : 100000, "1");
+            CHECK(_time(r, CAPMOB_TIME_STEP, p, 20) == CAPMOB_OK
+                  && capmob_time_planar(f, info, CAPMOB_TIME_STEP, p, tol) == CAPMOB_OK,
+                  "%s step at b = 1e-%d", mname[model], 4 + j);
+            arb_sub(d, r, f, prec);
+            arb_abs(d, d);
+            if (j == 0)
+                arb_set(g4, d);
+        }
+        arb_div(d, g4, d, prec);
+        CHECK(arf_cmp_si(arb_midref(d), 5) > 0 && arf_cmp_si(arb_midref(d), 20) < 0,
+              "%s: the gap to the plane fell by %s from b = 1e-4 to 1e-5, not about 10", mname[model],
+              arb_get_str(d, 10, 0));
+        arb_clear(g4);
+    }
+    capmob_time_point_clear(p); capmob_point_clear(q); capmob_tol_clear(tol); capmob_info_clear(info);
+    acb_clear(v); acb_clear(w); acb_clear(bB); arb_clear(r); arb_clear(f); arb_clear(tau); arb_clear(d); arb_clear(bh);
+}
+
 static void
 check_planar(void)
 {
@@ -752,6 +955,7 @@ main(void)
         check_tail(model);
     }
     check_planar();
+    check_planar_models();
     check_physical();
     check_tail_pieces();
     check_q2();

@@ -20,7 +20,7 @@ int cmd_check(int argc, char **argv);
 int cmd_stability(int argc, char **argv);
 int cmd_planar_study(int argc, char **argv);
 /* planar-study --time LIST (cli/planar_time.c): 0, 1 (a plot failed), 2 (bad list) */
-int cli_planar_time(char *list, const fmpq_t bmin, const fmpq_t hob, slong digits, const char *png);
+int cli_planar_time(char *list, const fmpq_t bmin, const fmpq_t hob, slong digits, const int *model_on, const char *png);
 
 /* argv with --opt=value split in two and the short forms (-j, -q,
    --quiet, --output, -V) rewritten to the long ones, for run, merge,

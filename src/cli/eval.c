@@ -37,7 +37,7 @@ _eval_usage(FILE *f)
         "            self-msd-exponent  d log MSD / d log tau\n"
         "            self-spectrum  per mode 1..K (--modes K, default 10): relaxation rates and residues\n"
         "            planar-kernel, planar-step, planar-msd, planar-msd-exponent: the planar membrane's\n"
-        "                         (shear only; closed forms)\n"
+        "                         (shear: closed forms; bending: integrals over its continuum of rates)\n"
         "            keys b, h, C (default 1), EB (shear and bending) or model=bending, tau (>= 0 or inf)\n"
         "  Numbers are exact decimals (0.1 = 1/10) or rationals (2/3).\n"
         "  --method  how self, ur, utheta are summed: direct (the series, proved tail bound), fraction\n"

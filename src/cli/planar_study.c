@@ -135,8 +135,8 @@ _study_args(fmpq_t bmin, slong *digits, const char **png, int argc, char **argv)
                    "                           [--beta LIST] [--betaB LIST] [--plot FILE.png|.svg|.pdf]\n"
                    "  defaults: --b-min 1e-8 --digits 20 --h-over-b 2 --model all --beta 0.1,1,10 --betaB 0.1,1,10\n"
                    "  (--beta: shear and both, E_B = 1; --betaB: bending only; at most 6 values each)\n"
-                   "  --time LIST: in time instead: the shear membrane's step response at each tau of LIST\n"
-                   "  (0.1,1,10) against the plane's, b down to --b-min (default 1e-4; docs/planar-limit.md)\n"
+                   "  --time LIST: in time instead: each membrane's step response at each tau of LIST\n"
+                   "  (0.1,1,10) against the plane's, b down to --b-min (default 1e-6; docs/planar-limit.md)\n"
                    "  CSV on stdout; --plot also draws the study with gnuplot (exit 1 when it cannot)\n");
             return 1;
         }
@@ -283,10 +283,10 @@ cmd_planar_study(int argc, char **argv)
         return fmpq_clear(bmin), fmpq_clear(hob), r == 1 ? 0 : 2;
     if (time_list != NULL)
     {
-        /* the time domain: the direct sum's 1/b modes make 1e-4 the default end */
+        /* the time domain: Euler-Maclaurin near the plane; 1e-6 by default */
         if (!bmin_given)
-            fmpq_set_si(bmin, 1, 10000);
-        r = cli_planar_time(time_list, bmin, hob, digits, png);
+            fmpq_set_si(bmin, 1, 1000000);
+        r = cli_planar_time(time_list, bmin, hob, digits, model_on, png);
         fmpq_clear(bmin);
         fmpq_clear(hob);
         return r;

@@ -276,9 +276,9 @@ _ratio_at(acb_poly_t r, const em_t e, int k, const acb_t z, slong len, slong pre
 #define EM_BOX_PREC 64                              /* the precision of the bounds M_j */
 #define EM_FIRST_CUTS 2                             /* in the first pass: then a thinner rectangle */
 
-/* e_j on one ball (r and x distinct) */
-static void
-_ej_ball(acb_t r, const acb_t x, int j, slong prec)
+/* e_j on one ball (time.h) */
+void
+time_ej(acb_t r, const acb_t x, int j, slong prec)
 {
     mag_t m, t;
     mag_init(m); mag_init(t);
@@ -329,7 +329,7 @@ _ej(acb_poly_t r, const acb_poly_t x, int j, slong len, slong prec)
         acb_t v, w;
         acb_init(v); acb_init(w);
         acb_poly_get_coeff_acb(v, x, 0);
-        _ej_ball(w, v, j, prec);
+        time_ej(w, v, j, prec);
         acb_poly_set_acb(r, w);
         acb_clear(v); acb_clear(w);
         return;

@@ -381,76 +381,6 @@ capmob_time_eval(arb_t res, capmob_info_t info, int what, const capmob_time_poin
     return status;
 }
 
-/* The planar membrane with shear (docs/time-domain.md, "The planar limit"):
-   e^{s} E_4(s) is the Laplace transform of (1+u)^{-4}, so with
-   c = -(9/16)(b/h) the kernel is c (1+tau)^{-4}, the step
-   (c/3)(1 - (1+tau)^{-3}), and (1/tau) int_0^tau step =
-   (c/3)(1 - (1 - (1+tau)^{-2})/(2 tau)). */
-static void
-_planar_value(arb_t res, int what, const capmob_time_point_t p, slong prec)
-{
-    arb_t c, u, t, step, avg;
-    arb_init(c); arb_init(u); arb_init(t); arb_init(step); arb_init(avg);
-    arb_set_fmpq(c, p->b, prec);
-    arb_set_fmpq(t, p->h, prec);
-    arb_div(c, c, t, prec);
-    arb_mul_si(c, c, -9, prec);
-    arb_mul_2exp_si(c, c, -4);
-    if (p->tau_inf)
-    {
-        arb_zero(u);                                 /* 1/(1+tau) */
-        arb_div_ui(step, c, 3, prec);
-        arb_set(avg, step);
-    }
-    else
-    {
-        arb_set_fmpq(u, p->tau, prec);
-        arb_add_ui(u, u, 1, prec);
-        arb_inv(u, u, prec);
-        arb_pow_ui(t, u, 3, prec);
-        arb_sub_ui(step, t, 1, prec);
-        arb_neg(step, step);
-        arb_mul(step, step, c, prec);
-        arb_div_ui(step, step, 3, prec);
-        if (fmpq_is_zero(p->tau))
-            arb_zero(avg);
-        else
-        {
-            /* (1 - (1+tau)^{-2})/(2 tau) = (2 + tau)/(2 (1+tau)^2) */
-            arb_set_fmpq(t, p->tau, prec);
-            arb_add_ui(t, t, 2, prec);
-            arb_mul(t, t, u, prec);
-            arb_mul(t, t, u, prec);
-            arb_mul_2exp_si(t, t, -1);
-            arb_sub_ui(avg, t, 1, prec);
-            arb_neg(avg, avg);
-            arb_mul(avg, avg, c, prec);
-            arb_div_ui(avg, avg, 3, prec);
-        }
-    }
-    if (what == CAPMOB_TIME_KERNEL)
-    {
-        arb_pow_ui(t, u, 4, prec);
-        arb_mul(res, t, c, prec);
-    }
-    else if (what == CAPMOB_TIME_STEP)
-        arb_set(res, step);
-    else
-    {
-        arb_add_ui(avg, avg, 1, prec);
-        if (what == CAPMOB_TIME_MSD)
-            arb_set(res, avg);
-        else if (p->tau_inf || fmpq_is_zero(p->tau))
-            arb_one(res);
-        else
-        {
-            arb_add_ui(step, step, 1, prec);
-            arb_div(res, step, avg, prec);
-        }
-    }
-    arb_clear(c); arb_clear(u); arb_clear(t); arb_clear(step); arb_clear(avg);
-}
-
 int
 capmob_time_planar(arb_t res, capmob_info_t info, int what, const capmob_time_point_t p, const capmob_tol_t tol)
 {
@@ -464,14 +394,12 @@ capmob_time_planar(arb_t res, capmob_info_t info, int what, const capmob_time_po
         return snprintf(info->reason, sizeof(info->reason), "unknown time-domain quantity"), CAPMOB_ERR_INPUT;
     if (capmob_time_point_check(p, info->reason, sizeof(info->reason)) != CAPMOB_OK)
         return CAPMOB_ERR_INPUT;
-    if (p->model != CAPMOB_MODEL_SHEAR)
-        return snprintf(info->reason, sizeof(info->reason), "key 'model': the planar membrane's time response is "
-                        "available for shear only (bending's transform has a branch point: not yet)"),
-               CAPMOB_ERR_INPUT;
     acb_init(z);
-    for (prec = 64; prec <= 65536; prec *= 2)
+    /* from the tolerance's bits: the bending integrals cost with prec */
+    prec = (slong) (fmpq_sgn(tol->rel_tol) > 0 ? -_capmob_fmpq_log2(tol->rel_tol) : 64) + 16;
+    for (prec = FLINT_MAX(prec, 64); prec <= 65536; prec *= 2)
     {
-        _planar_value(res, what, p, prec + 32);
+        time_planar_value(res, what, p, prec + 32);
         info->prec = prec + 32;
         acb_set_arb(z, res);
         if (capmob_tol_met(z, tol, prec))

@@ -119,4 +119,14 @@ int time_stable_from(const time_modes_t M, slong N0, slong prec);
 int time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t tau, int tau_inf,
                 slong N0, slong X, const mag_t goal, slong prec);
 
+/* e_j(x) = sum_{k>=0} x^k/(k+j)! (e_0 = e^x, e_1 = (e^x - 1)/x, e_2 =
+   (e^x - 1 - x)/x^2), entire, on a ball: its series for |x| <= 4 (no
+   cancellation), else the closed forms (em.c); r and x distinct */
+void time_ej(acb_t r, const acb_t x, int j, slong prec);
+
+/* the planar membrane's kernel, step, MSD or exponent (CAPMOB_TIME_*) at the
+   point's tau, for shear (closed forms), bending (integrals over the
+   continuum of rates, Arb's rigorous integration) or both (planar.c) */
+void time_planar_value(arb_t res, int what, const capmob_time_point_t p, slong prec);
+
 #endif
