@@ -17,7 +17,7 @@ digits = 30
 ; before the kill)
 method = direct
 [grid]
-b = 1/1000, 1/2000
+b = 1/5000, 1/10000
 h_over_b = 2
 beta = log 1e-4 1e2 12
 INI

@@ -54,6 +54,31 @@ _check_self(slong n, int model, const capmob_point_t p, slong prec)
     }
     CHECK(ok, "self term: fast form and general solve, n = %ld", (long) n);
 
+    /* the exact-integer form (self_exact.c) where it applies: against the
+       solve, and at least as accurate (its only radius is x^{2n}'s and one
+       division's rounding) */
+    {
+        capmob_self_exact_t E;
+        acb_t X;
+        acb_init(X);
+        if (_capmob_self_exact_init(E, p))
+        {
+            ok = _capmob_self_exact_term(X, E, n, xn, prec) == CAPMOB_OK && acb_overlaps(X, G)
+                 && acb_rel_accuracy_bits(X) > MIN_BITS
+                 && acb_rel_accuracy_bits(X) >= acb_rel_accuracy_bits(G);  /* no cancellation of its own */
+            if (!ok)
+            {
+                printf("  exact: "); acb_printd(X, 20); printf("\n  solve: "); acb_printd(G, 20); printf("\n  ");
+                _print_case(n, model, p); printf("\n");
+            }
+            CHECK(ok, "self term: exact integers and general solve, n = %ld", (long) n);
+        }
+        else
+            CHECK(model >= 3 || p->over_pi, "the exact form declined a finite point, n = %ld", (long) n);
+        _capmob_self_exact_clear(E);
+        acb_clear(X);
+    }
+
     arb_sqr(t, xn, prec);
     acb_div_arb(g, g, t, prec);
     _capmob_series_reduced_term_table(F, &capmob_table_self, n, par, prec);

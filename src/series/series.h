@@ -10,6 +10,7 @@
 #define CAPMOB_SERIES_H
 
 #include "acb_poly.h"
+#include "flint/fmpz_poly.h"
 #include "acb_hypgeom.h"
 #include "modes/modes.h"
 
@@ -95,6 +96,11 @@ typedef capmob_series_tail_struct capmob_series_tail_t[1];
 void _capmob_series_tail_init(capmob_series_tail_t tail, const capmob_series_table_t *tab,
                               int weight_sqrt_nu, const mag_t prefactor,
                               const capmob_params_t par, slong prec);
+/* the same from NUM and DEN already built (any common positive scale: the
+   bound uses their ratio) */
+void _capmob_series_tail_init_polys(capmob_series_tail_t tail, const capmob_series_table_t *tab,
+                                    int weight_sqrt_nu, const mag_t prefactor, const capmob_params_t par,
+                                    const acb_poly_t num, const acb_poly_t den, slong prec);
 void _capmob_series_tail_clear(capmob_series_tail_t tail);
 void _capmob_series_tail_eval(mag_t bound, const capmob_series_tail_t tail, slong N);
 void _capmob_self_tail_init(capmob_series_tail_t tail, const capmob_params_t par, slong prec);
@@ -107,6 +113,27 @@ int _capmob_self_term_solve(acb_t g, slong n, const capmob_params_t par, const a
 void _capmob_self_term_coeffs(arb_ptr W, arb_ptr d, slong n, const capmob_params_t par, slong prec);
 void _capmob_self_term_fast(acb_t g, slong n, const capmob_params_t par, const acb_t a2,
                             const acb_t aab, const arb_t xn, slong prec);
+
+/* The self term from exact integers (self_exact.c): at a point of exact
+   rational inputs, g_n = x^{2n} NUM_S(n)/DEN_S(n) with Gaussian-integer
+   polynomials built once; ok = 0 where it does not apply (alpha or alphaB
+   infinite, a frequency in Hz, coefficients past CAPMOB_SELF_EXACT_MAX_BITS). */
+#define CAPMOB_SELF_EXACT_MAX_BITS 4096
+typedef struct
+{
+    int ok;
+    fmpz_poly_t num_re, num_im, den_re, den_im;
+    fmpz_t n;
+    fmpz v[7];                  /* scratch */
+}
+capmob_self_exact_struct;
+typedef capmob_self_exact_struct capmob_self_exact_t[1];
+
+int _capmob_self_exact_init(capmob_self_exact_t E, const capmob_point_t p);
+void _capmob_self_exact_clear(capmob_self_exact_t E);
+/* NUM_S and DEN_S as ball polynomials (for the tail bound) */
+void _capmob_self_exact_polys(acb_poly_t num, acb_poly_t den, const capmob_self_exact_struct *E, slong prec);
+int _capmob_self_exact_term(acb_t g, capmob_self_exact_t E, slong n, const arb_t xn, slong prec);
 
 /* Adds a tail bound to an enclosure (to the real part only for real parameters). */
 void _capmob_add_tail(acb_t z, const capmob_params_t par, const mag_t tail);

@@ -133,7 +133,7 @@ _more_terms(const mag_t bound, const mag_t thr, const capmob_point_t p, int j, s
    U = -sum ...); the tail's bound on |c| is exact for a rational constant */
 static void
 _tail_init(capmob_series_tail_t tail, arb_t c, const capmob_quantity_desc_t *d, const capmob_params_t par,
-           slong prec)
+           const capmob_self_exact_struct *E, slong prec)
 {
     mag_t m;
     mag_init(m);
@@ -145,7 +145,17 @@ _tail_init(capmob_series_tail_t tail, arb_t c, const capmob_quantity_desc_t *d, 
         mag_set_ui(m, FLINT_ABS(d->pre_num));
         mag_div_ui(m, m, d->pre_den);
     }
-    _capmob_series_tail_init(tail, d->table, d->weight == CAPMOB_WEIGHT_DP, m, par, prec);
+    if (E != NULL)
+    {
+        /* the exact polynomials (their common scale cancels in the bound) */
+        acb_poly_t num, den;
+        acb_poly_init(num); acb_poly_init(den);
+        _capmob_self_exact_polys(num, den, E, prec);
+        _capmob_series_tail_init_polys(tail, d->table, d->weight == CAPMOB_WEIGHT_DP, m, par, num, den, prec);
+        acb_poly_clear(num); acb_poly_clear(den);
+    }
+    else
+        _capmob_series_tail_init(tail, d->table, d->weight == CAPMOB_WEIGHT_DP, m, par, prec);
     mag_clear(m);
 }
 
@@ -177,7 +187,7 @@ capmob_series_sum(acb_t res, int quantity, const capmob_params_t par, slong N, s
         return CAPMOB_ERR_INPUT;
     acb_init(s); acb_init(g); arb_init(xn); arb_init(c); mag_init(bound);
     _legendre_init(&L, par->cos_theta);
-    _tail_init(tail, c, d, par, prec);
+    _tail_init(tail, c, d, par, NULL, prec);
     arb_one(xn);
     for (n = 1; n <= N && status == CAPMOB_OK; n++)
     {
@@ -238,6 +248,7 @@ _capmob_series_pass_multi(acb_ptr res, slong *terms, mag_ptr tail_used, const in
     slong n = 0, N, more;
     int status = CAPMOB_OK, k, done_all, both = (nq == 2), j;
     int exact_zero[2];
+    capmob_self_exact_t E;                       /* self: the terms from exact integers */
 
     if (nq < 1 || nq > 2 || capmob_quantity_desc(quantity[0]) == NULL
         || (both && !(quantity[0] == CAPMOB_UR && quantity[1] == CAPMOB_UTHETA)))
@@ -245,10 +256,12 @@ _capmob_series_pass_multi(acb_ptr res, slong *terms, mag_ptr tail_used, const in
     j = capmob_quantity_desc(quantity[0])->table->j;
     acb_init(z); arb_init(xn); mag_init(bound); mag_init(thr);
     _legendre_init(&L, par->cos_theta);
+    _capmob_self_exact_init(E, p);
+    E->ok = E->ok && nq == 1 && quantity[0] == CAPMOB_SELF;
     for (k = 0; k < nq; k++)
     {
         acb_init(s + k); acb_init(g + k); arb_init(c + k);
-        _tail_init(tail[k], c + k, capmob_quantity_desc(quantity[k]), par, prec);
+        _tail_init(tail[k], c + k, capmob_quantity_desc(quantity[k]), par, E->ok ? E : NULL, prec);
         /* U_theta at a pole: every dP_n/dtheta is an exact 0 */
         exact_zero[k] = quantity[k] == CAPMOB_UTHETA && par->theta_pole;
     }
@@ -263,6 +276,8 @@ _capmob_series_pass_multi(acb_ptr res, slong *terms, mag_ptr tail_used, const in
             arb_mul(xn, xn, par->x, prec);
             if (both)
                 status = _deformation_terms(g + 0, g + 1, n, par, xn, &L, prec);
+            else if (E->ok)
+                status = _capmob_self_exact_term(g + 0, E, n, xn, prec);
             else
                 status = _term(g + 0, quantity[0], n, par, xn, &L, prec);
             if (status != CAPMOB_OK)
@@ -306,6 +321,7 @@ _capmob_series_pass_multi(acb_ptr res, slong *terms, mag_ptr tail_used, const in
     }
 done:
     *terms = n;
+    _capmob_self_exact_clear(E);
     _legendre_clear(&L);
     for (k = 0; k < nq; k++)
     {

@@ -189,13 +189,8 @@ _capmob_series_tail_init(capmob_series_tail_t tail, const capmob_series_table_t 
 {
     acb_poly_t num, den;
     int top_a, top_b;
-    slong d;
 
     acb_poly_init(num); acb_poly_init(den);
-    acb_poly_init(tail->revN); acb_poly_init(tail->revD);
-    mag_init(tail->c); arb_init(tail->z);
-    arb_pow_ui(tail->z, par->x, tab->j, prec);
-
     top_a = _capmob_table_degree_alpha(tab->den, tab->den_len);
     top_b = _capmob_table_degree_alphaB(tab->den, tab->den_len);
     /* the limits need the numerator no higher in alpha (alphaB) than the denominator */
@@ -204,7 +199,23 @@ _capmob_series_tail_init(capmob_series_tail_t tail, const capmob_series_table_t 
         flint_abort();
     _capmob_table_poly(num, tab->num, tab->num_len, par, top_a, top_b, prec);
     _capmob_table_poly(den, tab->den, tab->den_len, par, top_a, top_b, prec);
-    acb_poly_shift_left(den, den, tab->k);    /* G = NUM / (n^k DEN) */
+    _capmob_series_tail_init_polys(tail, tab, weight_sqrt_nu, prefactor, par, num, den, prec);
+    acb_poly_clear(num); acb_poly_clear(den);
+}
+
+void
+_capmob_series_tail_init_polys(capmob_series_tail_t tail, const capmob_series_table_t *tab,
+                               int weight_sqrt_nu, const mag_t prefactor, const capmob_params_t par,
+                               const acb_poly_t num, const acb_poly_t den0, slong prec)
+{
+    acb_poly_t den;
+    slong d;
+
+    acb_poly_init(den);
+    acb_poly_init(tail->revN); acb_poly_init(tail->revD);
+    mag_init(tail->c); arb_init(tail->z);
+    arb_pow_ui(tail->z, par->x, tab->j, prec);
+    acb_poly_shift_left(den, den0, tab->k);   /* G = NUM / (n^k DEN) */
 
     d = acb_poly_degree(den);
     if (acb_poly_is_zero(num))
@@ -222,7 +233,7 @@ _capmob_series_tail_init(capmob_series_tail_t tail, const capmob_series_table_t 
     mag_set(tail->c, prefactor);
     tail->prec = prec;
 
-    acb_poly_clear(num); acb_poly_clear(den);
+    acb_poly_clear(den);
 }
 
 void

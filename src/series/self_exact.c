@@ -1,0 +1,242 @@
+/* The self term from exact integers (issue 17; docs/self-mobility.md,
+   "Exact terms").
+
+   At a point of exact rational inputs (finite alpha, alphaB; not the 1/pi of
+   a frequency in Hz) the generated table gives term n of the self series as
+   g_n = x^{2n} NUM(n)/DEN(n), NUM and DEN polynomials in n whose
+   coefficients are polynomials in alpha, alphaB, C, x with integer
+   coefficients.  With alpha = (ar + i ai)/qa, alphaB = (br + i bi)/qb,
+   C = c/qc, x = xn/qx (integers; ar, ai over a common qa), multiplying every
+   monomial alpha^j alphaB^k C^l x^m by qa^{da} qb^{db} qc^{dc} qx^{dx} (the
+   largest powers of the tables) scales NUM and DEN by the same integer S, so
+
+       g_n = x^{2n} NUM_S(n)/DEN_S(n),
+
+   NUM_S and DEN_S polynomials in n with Gaussian-integer coefficients, built
+   once per point.  A term is then two exact polynomial values (fmpz, no
+   rounding at all) and one ball division: the only radius is the division's
+   and x^{2n}'s rounding.  This replaces the ball Cramer coefficients of
+   self_term.c (about 65 ball operations a term) where it applies. */
+
+#include "series/series.h"
+
+/* (r, i) = (a + i b)(c + i d); r, i may alias a, b */
+static void
+_gmul(fmpz_t r, fmpz_t i, const fmpz_t a, const fmpz_t b, const fmpz_t c, const fmpz_t d)
+{
+    fmpz_t t, u;
+    fmpz_init(t); fmpz_init(u);
+    fmpz_mul(t, a, c);
+    fmpz_submul(t, b, d);
+    fmpz_mul(u, a, d);
+    fmpz_addmul(u, b, c);
+    fmpz_swap(r, t);
+    fmpz_swap(i, u);
+    fmpz_clear(t); fmpz_clear(u);
+}
+
+/* num + i num2 over den: a complex rational on the common denominator */
+static void
+_common(fmpz_t re, fmpz_t im, fmpz_t q, const fmpq_t a, const fmpq_t b)
+{
+    fmpz_lcm(q, fmpq_denref(a), fmpq_denref(b));
+    fmpz_divexact(re, q, fmpq_denref(a));
+    fmpz_mul(re, re, fmpq_numref(a));
+    fmpz_divexact(im, q, fmpq_denref(b));
+    fmpz_mul(im, im, fmpq_numref(b));
+}
+
+static int
+_max_field(const capmob_series_table_t *t, int f)
+{
+    slong i;
+    int d = 0;
+    for (i = 0; i < t->num_len; i++)
+        d = FLINT_MAX(d, f == 0 ? t->num[i].alpha : f == 1 ? t->num[i].alphaB : f == 2 ? t->num[i].C : t->num[i].x);
+    for (i = 0; i < t->den_len; i++)
+        d = FLINT_MAX(d, f == 0 ? t->den[i].alpha : f == 1 ? t->den[i].alphaB : f == 2 ? t->den[i].C : t->den[i].x);
+    return d;
+}
+
+#define EXACT_MAXPOW 8
+
+/* P_re + i P_im = the table's polynomial scaled by S: the coefficient of
+   n^i gathers coef A[alpha][alphaB] X[C][x] of its monomials */
+static void
+_scaled_poly(fmpz_poly_t re, fmpz_poly_t im, const capmob_monomial_t *tab, slong len,
+             fmpz A[EXACT_MAXPOW][EXACT_MAXPOW][2], fmpz X[EXACT_MAXPOW][EXACT_MAXPOW])
+{
+    fmpz_t t, c;
+    slong i;
+    fmpz_init(t); fmpz_init(c);
+    fmpz_poly_zero(re);
+    fmpz_poly_zero(im);
+    for (i = 0; i < len; i++)
+    {
+        const capmob_monomial_t *m = tab + i;
+        fmpz_mul_si(t, X[m->C] + m->x, m->coef);
+        fmpz_poly_get_coeff_fmpz(c, re, m->n);
+        fmpz_addmul(c, t, A[m->alpha][m->alphaB] + 0);
+        fmpz_poly_set_coeff_fmpz(re, m->n, c);
+        fmpz_poly_get_coeff_fmpz(c, im, m->n);
+        fmpz_addmul(c, t, A[m->alpha][m->alphaB] + 1);
+        fmpz_poly_set_coeff_fmpz(im, m->n, c);
+    }
+    fmpz_clear(t); fmpz_clear(c);
+}
+
+int
+_capmob_self_exact_init(capmob_self_exact_t E, const capmob_point_t p)
+{
+    const capmob_series_table_t *T = &capmob_table_self;
+    fmpz A[EXACT_MAXPOW][EXACT_MAXPOW][2], X[EXACT_MAXPOW][EXACT_MAXPOW];
+    fmpz_t ar, ai, qa, br, bi, qb, pr, pi, xn, qx, t;
+    fmpq_t x;
+    int da, db, dc, dx, j, k, l;
+    slong bits = 0;
+    fmpz_poly_init(E->num_re); fmpz_poly_init(E->num_im);
+    fmpz_poly_init(E->den_re); fmpz_poly_init(E->den_im);
+    fmpz_init(E->n);
+    for (j = 0; j < 7; j++)
+        fmpz_init(E->v + j);
+    E->ok = 0;
+    da = _max_field(T, 0); db = _max_field(T, 1); dc = _max_field(T, 2); dx = _max_field(T, 3);
+    if (p->alpha_inf || p->alphaB_inf || p->over_pi || da >= EXACT_MAXPOW || db >= EXACT_MAXPOW
+        || dc >= EXACT_MAXPOW || dx >= EXACT_MAXPOW)
+        return 0;
+    fmpz_init(ar); fmpz_init(ai); fmpz_init(qa); fmpz_init(br); fmpz_init(bi); fmpz_init(qb);
+    fmpz_init(pr); fmpz_init(pi); fmpz_init(xn); fmpz_init(qx); fmpz_init(t);
+    fmpq_init(x);
+    for (j = 0; j < EXACT_MAXPOW; j++)
+        for (k = 0; k < EXACT_MAXPOW; k++)
+            fmpz_init(A[j][k] + 0), fmpz_init(A[j][k] + 1), fmpz_init(X[j] + k);
+    _common(ar, ai, qa, p->alpha_re, p->alpha_im);
+    _common(br, bi, qb, p->alphaB_re, p->alphaB_im);
+    fmpq_add_si(x, p->h, 1);
+    fmpq_inv(x, x);                                  /* x = 1/(1+h) */
+    fmpz_set(xn, fmpq_numref(x));
+    fmpz_set(qx, fmpq_denref(x));
+    /* A[j][k] = (ar + i ai)^j qa^{da-j} (br + i bi)^k qb^{db-k} */
+    for (j = 0; j <= da; j++)
+        for (k = 0; k <= db; k++)
+        {
+            int s;
+            fmpz_one(pr);
+            fmpz_zero(pi);
+            for (s = 0; s < j; s++)
+                _gmul(pr, pi, pr, pi, ar, ai);
+            for (s = 0; s < k; s++)
+                _gmul(pr, pi, pr, pi, br, bi);
+            fmpz_pow_ui(t, qa, (ulong) (da - j));
+            fmpz_mul(pr, pr, t);
+            fmpz_mul(pi, pi, t);
+            fmpz_pow_ui(t, qb, (ulong) (db - k));
+            fmpz_mul(A[j][k] + 0, pr, t);
+            fmpz_mul(A[j][k] + 1, pi, t);
+        }
+    /* X[l][m] = c^l qc^{dc-l} xn^m qx^{dx-m} */
+    for (l = 0; l <= dc; l++)
+        for (k = 0; k <= dx; k++)
+        {
+            fmpz_pow_ui(pr, fmpq_numref(p->C), (ulong) l);
+            fmpz_pow_ui(t, fmpq_denref(p->C), (ulong) (dc - l));
+            fmpz_mul(pr, pr, t);
+            fmpz_pow_ui(t, xn, (ulong) k);
+            fmpz_mul(pr, pr, t);
+            fmpz_pow_ui(t, qx, (ulong) (dx - k));
+            fmpz_mul(X[l] + k, pr, t);
+        }
+    _scaled_poly(E->num_re, E->num_im, T->num, T->num_len, A, X);
+    _scaled_poly(E->den_re, E->den_im, T->den, T->den_len, A, X);
+    bits = FLINT_MAX(FLINT_ABS(fmpz_poly_max_bits(E->num_re)), FLINT_ABS(fmpz_poly_max_bits(E->num_im)));
+    bits = FLINT_MAX(bits, FLINT_ABS(fmpz_poly_max_bits(E->den_re)));
+    bits = FLINT_MAX(bits, FLINT_ABS(fmpz_poly_max_bits(E->den_im)));
+    /* past a few thousand bits the integers cost more than the balls */
+    E->ok = bits <= CAPMOB_SELF_EXACT_MAX_BITS
+            && !(fmpz_poly_is_zero(E->den_re) && fmpz_poly_is_zero(E->den_im));
+    for (j = 0; j < EXACT_MAXPOW; j++)
+        for (k = 0; k < EXACT_MAXPOW; k++)
+            fmpz_clear(A[j][k] + 0), fmpz_clear(A[j][k] + 1), fmpz_clear(X[j] + k);
+    fmpz_clear(ar); fmpz_clear(ai); fmpz_clear(qa); fmpz_clear(br); fmpz_clear(bi); fmpz_clear(qb);
+    fmpz_clear(pr); fmpz_clear(pi); fmpz_clear(xn); fmpz_clear(qx); fmpz_clear(t);
+    fmpq_clear(x);
+    return E->ok;
+}
+
+void
+_capmob_self_exact_clear(capmob_self_exact_t E)
+{
+    int j;
+    fmpz_poly_clear(E->num_re); fmpz_poly_clear(E->num_im);
+    fmpz_poly_clear(E->den_re); fmpz_poly_clear(E->den_im);
+    fmpz_clear(E->n);
+    for (j = 0; j < 7; j++)
+        fmpz_clear(E->v + j);
+}
+
+static void
+_to_acb_poly(acb_poly_t r, const fmpz_poly_t re, const fmpz_poly_t im, slong prec)
+{
+    slong i, len = FLINT_MAX(re->length, im->length);
+    acb_poly_fit_length(r, len);
+    for (i = 0; i < len; i++)
+    {
+        arb_zero(acb_realref(r->coeffs + i));
+        arb_zero(acb_imagref(r->coeffs + i));
+        if (i < re->length)
+            arb_set_round_fmpz(acb_realref(r->coeffs + i), re->coeffs + i, prec);
+        if (i < im->length)
+            arb_set_round_fmpz(acb_imagref(r->coeffs + i), im->coeffs + i, prec);
+    }
+    _acb_poly_set_length(r, len);
+    _acb_poly_normalise(r);
+}
+
+void
+_capmob_self_exact_polys(acb_poly_t num, acb_poly_t den, const capmob_self_exact_struct *E, slong prec)
+{
+    _to_acb_poly(num, E->num_re, E->num_im, prec);
+    _to_acb_poly(den, E->den_re, E->den_im, prec);
+}
+
+/* g_n = x^{2n} N/D = x^{2n} N conj(D)/|D|^2: the product and |D|^2 exactly
+   (fmpz), then two roundings, one inverse and three products of balls
+   (a complex ball division costs about twice that) */
+int
+_capmob_self_exact_term(acb_t g, capmob_self_exact_t E, slong n, const arb_t xn, slong prec)
+{
+    fmpz *v = E->v;
+    arb_t s;
+    if (n < 1 || n > CAPMOB_MAX_TERMS_LIMIT)
+    {
+        acb_indeterminate(g);
+        return CAPMOB_ERR_INPUT;
+    }
+    fmpz_set_si(E->n, n);
+    fmpz_poly_evaluate_fmpz(v + 0, E->num_re, E->n);
+    fmpz_poly_evaluate_fmpz(v + 1, E->num_im, E->n);
+    fmpz_poly_evaluate_fmpz(v + 2, E->den_re, E->n);
+    fmpz_poly_evaluate_fmpz(v + 3, E->den_im, E->n);
+    /* v4 + i v5 = (v0 + i v1)(v2 - i v3), v6 = v2^2 + v3^2 */
+    fmpz_mul(v + 4, v + 0, v + 2);
+    fmpz_addmul(v + 4, v + 1, v + 3);
+    fmpz_mul(v + 5, v + 1, v + 2);
+    fmpz_submul(v + 5, v + 0, v + 3);
+    fmpz_mul(v + 6, v + 2, v + 2);
+    fmpz_addmul(v + 6, v + 3, v + 3);
+    if (fmpz_is_zero(v + 6))
+    {
+        acb_indeterminate(g);
+        return CAPMOB_ERR_SINGULAR;                  /* DEN(n) = 0: the mode is singular */
+    }
+    arb_init(s);
+    arb_set_round_fmpz(s, v + 6, prec);
+    arb_inv(s, s, prec);
+    arb_mul(s, s, xn, prec);
+    arb_mul(s, s, xn, prec);                         /* x^{2n}/|D|^2 */
+    arb_set_round_fmpz(acb_realref(g), v + 4, prec);
+    arb_set_round_fmpz(acb_imagref(g), v + 5, prec);
+    acb_mul_arb(g, g, s, prec);
+    arb_clear(s);
+    return acb_is_finite(g) ? CAPMOB_OK : CAPMOB_ERR_SINGULAR;
+}
