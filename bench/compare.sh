@@ -6,9 +6,10 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 capmob=${1:-$here/../build/capmob}
-line=$("$capmob" bench | awk -F, '$2=="1/10" && $5=="0" && $6=="30"')
-terms=$(echo "$line" | cut -d, -f7)
-t_arb=$(echo "$line" | cut -d, -f9)
+# the first table: case,b,h,beta,EB,digits,method,terms,prec,median_seconds,runs
+line=$("$capmob" bench | awk -F, '$2=="1/10" && $5=="0" && $6=="30" && $7=="auto"')
+terms=$(echo "$line" | cut -d, -f8)
+t_arb=$(echo "$line" | cut -d, -f10)
 read -r _ t_mp < <(python3 "$here/mpmath_self.py" 1/10 1 "$terms" 7 | awk '{print $1, $NF}')
 echo "engine,terms,median_seconds"
 echo "capmob arb (30 digits, certified),$terms,$t_arb"
