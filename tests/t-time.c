@@ -918,6 +918,23 @@ check_em(void)
             }
     /* most of them must have been summed by Euler-Maclaurin, or this checks nothing */
     CHECK(em >= 24, "only %d of the b = 1/500 values used Euler-Maclaurin", em);
+    /* the direct sum of the exponent, whose radius is several times its
+       parts' tails: it once doubled the precision forever with the tail
+       below the threshold (max_prec 4000 here makes that a quick failure) */
+    {
+        capmob_tol_t tol;
+        capmob_info_t info;
+        capmob_tol_init(tol); capmob_info_init(info);
+        capmob_tol_set_digits(tol, 20);
+        tol->method = CAPMOB_METHOD_DIRECT;
+        tol->max_prec = 4000;
+        _tp(p, CAPMOB_MODEL_BENDING, 1000, "1");
+        CHECK(capmob_time_eval(r, info, CAPMOB_TIME_MSD_EXPONENT, p, tol) == CAPMOB_OK
+              && _time_method(d, &m1, CAPMOB_TIME_MSD_EXPONENT, p, 30, CAPMOB_METHOD_AUTO) == CAPMOB_OK
+              && arb_overlaps(r, d), "bending exponent b=1/1000, 20 digits direct: %s (%s)", arb_get_str(r, 25, 0),
+              info->reason);
+        capmob_tol_clear(tol); capmob_info_clear(info);
+    }
     for (model = 0; model < 3; model++)
     {
         check_talbot(model, 10000, "1");

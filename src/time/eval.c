@@ -292,7 +292,8 @@ capmob_time_eval(arb_t res, capmob_info_t info, int what, const capmob_time_poin
     mag_t tail, thr;
     acb_t z;
     mag_t goal;
-    slong N, prec, max_terms, max_prec, bad, N_first, prec_first;
+    slong N, prec, max_terms, max_prec, bad, N_first, prec_first, N_prev = -1;
+    mag_t rad_prev;                                  /* half the radius before a precision doubling */
     int status = CAPMOB_ERR_TOLERANCE, use_em;
     arb_indeterminate(res);
     info->terms = 0;
@@ -305,7 +306,7 @@ capmob_time_eval(arb_t res, capmob_info_t info, int what, const capmob_time_poin
     max_terms = tol->max_terms > 0 ? tol->max_terms : TIME_DEFAULT_MAX_TERMS;
     max_prec = tol->max_prec > 0 ? tol->max_prec : TIME_DEFAULT_MAX_PREC;
     time_modes_init(M);
-    mag_init(tail); mag_init(thr); acb_init(z); mag_init(goal);
+    mag_init(tail); mag_init(thr); acb_init(z); mag_init(goal); mag_init(rad_prev);
     _modes_from_point(M, p);
     N = _first_N(M, tol);
     prec = (slong) (fmpq_sgn(tol->rel_tol) > 0 ? -_capmob_fmpq_log2(tol->rel_tol) : 64) + 32
@@ -364,11 +365,23 @@ capmob_time_eval(arb_t res, capmob_info_t info, int what, const capmob_time_poin
                          "no decaying response (docs/time-domain.md)", (long) bad), status = CAPMOB_ERR_SINGULAR;
             break;
         }
+        /* the tail is what is too wide when it is more than a quarter of
+           the threshold (the exponent's radius is several times its parts'
+           tails), or when doubling the precision did not halve the radius */
         _capmob_tol_threshold(thr, z, tol, prec);
-        if (mag_is_inf(tail) || mag_cmp(tail, thr) > 0)
-            N = N + N / 2 + 16;                      /* the tail is what is too wide */
+        mag_mul_2exp_si(thr, thr, -2);
+        if (mag_is_inf(tail) || mag_cmp(tail, thr) > 0
+            || (N == N_prev && mag_cmp(arb_radref(res), rad_prev) > 0))
+        {
+            N_prev = -1;
+            N = N + N / 2 + 16;
+        }
         else if (2 * prec <= max_prec)
+        {
+            N_prev = N;
+            mag_mul_2exp_si(rad_prev, arb_radref(res), -1);
             prec *= 2;
+        }
         else
         {
             snprintf(info->reason, sizeof(info->reason),
@@ -377,7 +390,7 @@ capmob_time_eval(arb_t res, capmob_info_t info, int what, const capmob_time_poin
         }
     }
     time_modes_clear(M);
-    mag_clear(tail); mag_clear(thr); acb_clear(z); mag_clear(goal);
+    mag_clear(tail); mag_clear(thr); acb_clear(z); mag_clear(goal); mag_clear(rad_prev);
     return status;
 }
 
