@@ -149,6 +149,36 @@ _fixed_membrane(capmob_point_t p, int model)
         p->alphaB_inf = 1;
 }
 
+/* the exact form along n = 1, 2, ..., 300 (its forward differences, as the
+   direct sum calls it) against the fast form */
+static void
+_check_exact_run(const capmob_point_t p)
+{
+    capmob_params_t par;
+    capmob_self_exact_t E;
+    acb_t g, G;
+    arb_t xn;
+    slong n, prec = 128;
+    int ok = 1;
+    capmob_params_init(par);
+    acb_init(g); acb_init(G); arb_init(xn);
+    capmob_params_set_point(par, p, prec);
+    if (_capmob_self_exact_init(E, p))
+    {
+        arb_one(xn);
+        for (n = 1; n <= 300 && ok; n++)
+        {
+            arb_mul(xn, xn, par->x, prec);
+            ok = _capmob_self_exact_term(g, E, n, xn, prec) == CAPMOB_OK
+                 && _capmob_self_term(G, n, par, xn, prec) == CAPMOB_OK && acb_overlaps(g, G);
+        }
+        CHECK(ok, "the exact form along n: it parts from the fast form at n = %ld", (long) n - 1);
+    }
+    _capmob_self_exact_clear(E);
+    capmob_params_clear(par);
+    acb_clear(g); acb_clear(G); arb_clear(xn);
+}
+
 int
 main(void)
 {
@@ -169,6 +199,7 @@ main(void)
     for (model = 0; model < 5; model++)
     {
         _fixed_membrane(p, model);
+        _check_exact_run(p);
         for (i = 0; i < sizeof(fixed_n) / sizeof(fixed_n[0]); i++)
         {
             slong prec = 96 + 8 * FLINT_BIT_COUNT(fixed_n[i]);

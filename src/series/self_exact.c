@@ -19,6 +19,7 @@
    self_term.c (about 65 ball operations a term) where it applies. */
 
 #include "series/series.h"
+#include "flint/fmpz_vec.h"
 
 /* (r, i) = (a + i b)(c + i d); r, i may alias a, b */
 static void
@@ -99,6 +100,9 @@ _capmob_self_exact_init(capmob_self_exact_t E, const capmob_point_t p)
     fmpz_init(E->n);
     for (j = 0; j < 7; j++)
         fmpz_init(E->v + j);
+    for (j = 0; j < 4; j++)
+        E->fd[j] = NULL, E->deg[j] = -1;
+    E->at = 0;
     E->ok = 0;
     da = _max_field(T, 0); db = _max_field(T, 1); dc = _max_field(T, 2); dx = _max_field(T, 3);
     if (p->alpha_inf || p->alphaB_inf || p->over_pi || da >= EXACT_MAXPOW || db >= EXACT_MAXPOW
@@ -154,6 +158,12 @@ _capmob_self_exact_init(capmob_self_exact_t E, const capmob_point_t p)
     /* past a few thousand bits the integers cost more than the balls */
     E->ok = bits <= CAPMOB_SELF_EXACT_MAX_BITS
             && !(fmpz_poly_is_zero(E->den_re) && fmpz_poly_is_zero(E->den_im));
+    E->deg[0] = fmpz_poly_degree(E->num_re);
+    E->deg[1] = fmpz_poly_degree(E->num_im);
+    E->deg[2] = fmpz_poly_degree(E->den_re);
+    E->deg[3] = fmpz_poly_degree(E->den_im);
+    for (j = 0; j < 4; j++)
+        E->fd[j] = _fmpz_vec_init(FLINT_MAX(E->deg[j], 0) + 1);
     for (j = 0; j < EXACT_MAXPOW; j++)
         for (k = 0; k < EXACT_MAXPOW; k++)
             fmpz_clear(A[j][k] + 0), fmpz_clear(A[j][k] + 1), fmpz_clear(X[j] + k);
@@ -172,6 +182,9 @@ _capmob_self_exact_clear(capmob_self_exact_t E)
     fmpz_clear(E->n);
     for (j = 0; j < 7; j++)
         fmpz_clear(E->v + j);
+    for (j = 0; j < 4; j++)
+        if (E->fd[j] != NULL)
+            _fmpz_vec_clear(E->fd[j], FLINT_MAX(E->deg[j], 0) + 1);
 }
 
 static void
@@ -199,6 +212,36 @@ _capmob_self_exact_polys(acb_poly_t num, acb_poly_t den, const capmob_self_exact
     _to_acb_poly(den, E->den_re, E->den_im, prec);
 }
 
+/* v[0..3] = the four polynomials at n: by their forward differences when n
+   follows the last n (deg exact additions each), else by Horner at
+   n .. n + deg and differencing (P(m+1) = P(m) + Delta P(m), and each
+   Delta^k likewise, Delta^deg constant: exact integers, so no error) */
+static void
+_values(fmpz *v, capmob_self_exact_struct *E, slong n)
+{
+    const fmpz_poly_struct *P[4] = { E->num_re, E->num_im, E->den_re, E->den_im };
+    slong k, i, j;
+    if (E->at > 0 && n == E->at + 1)
+        for (k = 0; k < 4; k++)
+            for (i = 0; i < E->deg[k]; i++)
+                fmpz_add(E->fd[k] + i, E->fd[k] + i, E->fd[k] + i + 1);
+    else
+        for (k = 0; k < 4; k++)
+        {
+            for (i = 0; i <= E->deg[k]; i++)
+            {
+                fmpz_set_si(E->n, n + i);
+                fmpz_poly_evaluate_fmpz(E->fd[k] + i, P[k], E->n);
+            }
+            for (j = 1; j <= E->deg[k]; j++)
+                for (i = E->deg[k]; i >= j; i--)
+                    fmpz_sub(E->fd[k] + i, E->fd[k] + i, E->fd[k] + i - 1);
+        }
+    E->at = n;
+    for (k = 0; k < 4; k++)
+        fmpz_set(v + k, E->fd[k]);                   /* a zero polynomial's table is [0] */
+}
+
 /* g_n = x^{2n} N/D = x^{2n} N conj(D)/|D|^2: the product and |D|^2 exactly
    (fmpz), then two roundings, one inverse and three products of balls
    (a complex ball division costs about twice that) */
@@ -212,11 +255,7 @@ _capmob_self_exact_term(acb_t g, capmob_self_exact_t E, slong n, const arb_t xn,
         acb_indeterminate(g);
         return CAPMOB_ERR_INPUT;
     }
-    fmpz_set_si(E->n, n);
-    fmpz_poly_evaluate_fmpz(v + 0, E->num_re, E->n);
-    fmpz_poly_evaluate_fmpz(v + 1, E->num_im, E->n);
-    fmpz_poly_evaluate_fmpz(v + 2, E->den_re, E->n);
-    fmpz_poly_evaluate_fmpz(v + 3, E->den_im, E->n);
+    _values(v, E, n);
     /* v4 + i v5 = (v0 + i v1)(v2 - i v3), v6 = v2^2 + v3^2 */
     fmpz_mul(v + 4, v + 0, v + 2);
     fmpz_addmul(v + 4, v + 1, v + 3);

@@ -125,6 +125,10 @@ typedef struct
     fmpz_poly_t num_re, num_im, den_re, den_im;
     fmpz_t n;
     fmpz v[7];                  /* scratch */
+    /* the four polynomials' forward differences Delta^k P(at), k = 0..deg,
+       so that the next n costs deg additions (at = 0: none yet) */
+    fmpz *fd[4];
+    slong deg[4], at;
 }
 capmob_self_exact_struct;
 typedef capmob_self_exact_struct capmob_self_exact_t[1];
