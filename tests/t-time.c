@@ -655,6 +655,12 @@ check_planar_models(void)
                       mname[model], capmob_time_quantity_name(whats[k]), taus[j], arb_get_str(r, 25, 0),
                       arb_get_str(f, 25, 0));
             }
+    /* max_prec is honoured: 30 digits cannot be met at 64 bits */
+    _tp(p, CAPMOB_MODEL_BENDING, 10, "1");
+    tol->max_prec = 64;
+    CHECK(capmob_time_planar(r, info, CAPMOB_TIME_STEP, p, tol) == CAPMOB_ERR_TOLERANCE && arb_is_finite(r),
+          "the bending plane at max_prec 64 bits: %s", info->reason);
+    tol->max_prec = 0;
     /* the sphere's step (by Euler-Maclaurin) approaches the bending and the
        shear-and-bending planes: the gap at tau = 1 falls by about 10 from
        b = 1e-4 to 1e-5 */

@@ -1,5 +1,5 @@
 /* The self term from exact integers (issue 17; docs/self-mobility.md,
-   "Exact terms").
+   "The exact term").
 
    At a point of exact rational inputs (finite alpha, alphaB; not the 1/pi of
    a frequency in Hz) the generated table gives term n of the self series as
@@ -13,10 +13,11 @@
        g_n = x^{2n} NUM_S(n)/DEN_S(n),
 
    NUM_S and DEN_S polynomials in n with Gaussian-integer coefficients, built
-   once per point.  A term is then two exact polynomial values (fmpz, no
-   rounding at all) and one ball division: the only radius is the division's
-   and x^{2n}'s rounding.  This replaces the ball Cramer coefficients of
-   self_term.c (about 65 ball operations a term) where it applies. */
+   once per point.  A term is then exact integers (the polynomials' values by
+   forward differences, NUM_S conj(DEN_S) and |DEN_S|^2) and a few roundings:
+   its only radius is theirs and x^{2n}'s.  This replaces the ball Cramer
+   coefficients of self_term.c (about 65 ball operations a term) where it
+   applies. */
 
 #include "series/series.h"
 #include "flint/fmpz_vec.h"
@@ -87,7 +88,7 @@ _scaled_poly(fmpz_poly_t re, fmpz_poly_t im, const capmob_monomial_t *tab, slong
 }
 
 int
-_capmob_self_exact_init(capmob_self_exact_t E, const capmob_point_t p)
+_capmob_self_exact_init(capmob_self_exact_t E, const capmob_point_struct *p)
 {
     const capmob_series_table_t *T = &capmob_table_self;
     fmpz A[EXACT_MAXPOW][EXACT_MAXPOW][2], X[EXACT_MAXPOW][EXACT_MAXPOW];
@@ -105,7 +106,7 @@ _capmob_self_exact_init(capmob_self_exact_t E, const capmob_point_t p)
     E->at = 0;
     E->ok = 0;
     da = _max_field(T, 0); db = _max_field(T, 1); dc = _max_field(T, 2); dx = _max_field(T, 3);
-    if (p->alpha_inf || p->alphaB_inf || p->over_pi || da >= EXACT_MAXPOW || db >= EXACT_MAXPOW
+    if (p == NULL || p->alpha_inf || p->alphaB_inf || p->over_pi || da >= EXACT_MAXPOW || db >= EXACT_MAXPOW
         || dc >= EXACT_MAXPOW || dx >= EXACT_MAXPOW)
         return 0;
     fmpz_init(ar); fmpz_init(ai); fmpz_init(qa); fmpz_init(br); fmpz_init(bi); fmpz_init(qb);

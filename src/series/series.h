@@ -133,7 +133,8 @@ typedef struct
 capmob_self_exact_struct;
 typedef capmob_self_exact_struct capmob_self_exact_t[1];
 
-int _capmob_self_exact_init(capmob_self_exact_t E, const capmob_point_t p);
+/* E->ok, set up for the point p (p = NULL: not wanted, ok = 0); clear it either way */
+int _capmob_self_exact_init(capmob_self_exact_t E, const capmob_point_struct *p);
 void _capmob_self_exact_clear(capmob_self_exact_t E);
 /* NUM_S and DEN_S as ball polynomials (for the tail bound) */
 void _capmob_self_exact_polys(acb_poly_t num, acb_poly_t den, const capmob_self_exact_struct *E, slong prec);

@@ -256,8 +256,7 @@ _capmob_series_pass_multi(acb_ptr res, slong *terms, mag_ptr tail_used, const in
     j = capmob_quantity_desc(quantity[0])->table->j;
     acb_init(z); arb_init(xn); mag_init(bound); mag_init(thr);
     _legendre_init(&L, par->cos_theta);
-    _capmob_self_exact_init(E, p);
-    E->ok = E->ok && nq == 1 && quantity[0] == CAPMOB_SELF;
+    _capmob_self_exact_init(E, nq == 1 && quantity[0] == CAPMOB_SELF ? p : NULL);
     for (k = 0; k < nq; k++)
     {
         acb_init(s + k); acb_init(g + k); arb_init(c + k);

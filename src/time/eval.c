@@ -398,7 +398,7 @@ int
 capmob_time_planar(arb_t res, capmob_info_t info, int what, const capmob_time_point_t p, const capmob_tol_t tol)
 {
     acb_t z;
-    slong prec;
+    slong prec, max_prec;
     int status = CAPMOB_ERR_TOLERANCE;
     arb_indeterminate(res);
     info->terms = 0;
@@ -408,9 +408,11 @@ capmob_time_planar(arb_t res, capmob_info_t info, int what, const capmob_time_po
     if (capmob_time_point_check(p, info->reason, sizeof(info->reason)) != CAPMOB_OK)
         return CAPMOB_ERR_INPUT;
     acb_init(z);
-    /* from the tolerance's bits: the bending integrals cost with prec */
+    /* from the tolerance's bits (the bending integrals cost with prec), up
+       to max_prec */
+    max_prec = tol->max_prec > 0 ? tol->max_prec : 65536;
     prec = (slong) (fmpq_sgn(tol->rel_tol) > 0 ? -_capmob_fmpq_log2(tol->rel_tol) : 64) + 16;
-    for (prec = FLINT_MAX(prec, 64); prec <= 65536; prec *= 2)
+    for (prec = FLINT_MIN(FLINT_MAX(prec, 64), max_prec); prec <= max_prec; prec *= 2)
     {
         time_planar_value(res, what, p, prec + 32);
         info->prec = prec + 32;
@@ -422,7 +424,8 @@ capmob_time_planar(arb_t res, capmob_info_t info, int what, const capmob_time_po
         }
     }
     if (status != CAPMOB_OK)
-        snprintf(info->reason, sizeof(info->reason), "the tolerance is not met at 65536 bits");
+        snprintf(info->reason, sizeof(info->reason), "the tolerance is not met at %ld bits (max_prec)",
+                 (long) max_prec);
     mag_zero(info->tail);
     acb_clear(z);
     return status;
