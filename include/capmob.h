@@ -293,12 +293,15 @@ void capmob_free(void *ptr);
 /* How self, ur and utheta are summed: the direct series with a
    proved tail bound (docs/tail-bound.md), or the first terms and the rest in
    closed form by partial fractions and Lerch transcendents
-   (docs/fraction-sum.md), whose cost does not grow as xi -> 1.  AUTO takes the
-   direct sum when it needs fewer than CAPMOB_FRACTION_THRESHOLD terms (a fifth
-   of that for ur at theta = 0, pi, five times that for ur and utheta
-   elsewhere, where the closed form integrates once per pole), else the closed
-   form, and falls back to the direct sum if the closed form cannot be
-   certified.  Other quantities have closed forms anyway. */
+   (docs/fraction-sum.md), whose cost does not grow as xi -> 1.  AUTO takes,
+   for self, the direct sum when it is predicted to cost less than half the
+   closed form at the working precision (about 950 terms at 30 digits, 32,000
+   at 1000); for ur and utheta when it needs fewer than
+   CAPMOB_FRACTION_THRESHOLD terms at 30 digits (a fifth of that at
+   theta = 0, pi, five times that elsewhere, where the closed form integrates
+   once per pole; growing like (bits/100)^0.7); else the closed form, and
+   falls back to the direct sum if the closed form cannot be certified.
+   Other quantities have closed forms anyway. */
 enum { CAPMOB_METHOD_AUTO = 0, CAPMOB_METHOD_DIRECT = 1, CAPMOB_METHOD_FRACTION = 2,
        CAPMOB_METHOD_EULER_MACLAURIN = 3 };  /* the last: time domain near the plane */
 #define CAPMOB_FRACTION_THRESHOLD 1000
@@ -315,7 +318,7 @@ typedef struct
 {
     fmpq_t rel_tol, abs_tol;    /* radius <= max(abs_tol, rel_tol |z|) */
     slong max_terms;            /* 0: default; at most CAPMOB_MAX_TERMS_LIMIT */
-    slong max_prec;             /* 0: default */
+    slong max_prec;             /* 0: default (capmob_tol_max_prec) */
     slong start_prec;           /* 0: chosen from the tolerance */
     int method;                 /* self: CAPMOB_METHOD_AUTO, _DIRECT or _FRACTION */
 }
@@ -325,6 +328,10 @@ typedef capmob_tol_struct capmob_tol_t[1];
 void capmob_tol_init(capmob_tol_t tol);   /* 30 digits */
 void capmob_tol_clear(capmob_tol_t tol);
 void capmob_tol_set_digits(capmob_tol_t tol, slong digits);
+/* The working precision an adaptive evaluation may go up to: max_prec when
+   set, else 65536 bits or four times the relative tolerance's bits,
+   whichever is more (10,000 digits need 33,220 bits before any guard). */
+slong capmob_tol_max_prec(const capmob_tol_t tol);
 
 /* What an evaluation did. */
 typedef struct

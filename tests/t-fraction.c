@@ -312,6 +312,20 @@ main(void)
     CHECKP(info->method == CAPMOB_METHOD_DIRECT, p, "auto kept the dear closed form (prec %ld)", (long) info->prec);
     p->has_theta = 0;
 
+    /* auto by predicted cost (docs/fraction-sum.md, "Where the method
+       applies"): at 1000 digits, b = 1/30 (17,990 direct terms, 80 ms
+       against the closed form's 0.3 s) takes the direct sum, which the fixed
+       threshold of (bits/100)^0.7 thousand terms had not; b = 1/300 (175,000
+       terms) the closed form; the two methods overlap at b = 1/30 */
+    set_model(p, 30, 0);
+    CHECKP(eval_method(z, info, p, CAPMOB_METHOD_AUTO, 1000) == CAPMOB_OK, p, "b = 1/30, 1000 digits");
+    CHECKP(info->method == CAPMOB_METHOD_DIRECT, p, "auto took the dearer closed form at b = 1/30, 1000 digits");
+    CHECKP(eval_method(w, info, p, CAPMOB_METHOD_FRACTION, 1000) == CAPMOB_OK, p, "the closed form, 1000 digits");
+    CHECKP(acb_overlaps(z, w), p, "direct and closed form at 1000 digits");
+    set_model(p, 300, 0);
+    CHECKP(eval_method(z, info, p, CAPMOB_METHOD_AUTO, 1000) == CAPMOB_OK, p, "b = 1/300, 1000 digits");
+    CHECKP(info->method == CAPMOB_METHOD_FRACTION, p, "auto took the dearer direct sum at b = 1/300, 1000 digits");
+
     capmob_point_clear(p); capmob_params_clear(par);
     acb_clear(z); acb_clear(w); arb_clear(r); capmob_info_clear(info);
     fmpq_clear(one);

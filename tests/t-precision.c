@@ -54,6 +54,37 @@ main(void)
         CHECKP(acb_contains(lo, z[3]) || !acb_is_finite(lo), p, "the 64-digit value lies in the N = 60 ball");
     }
 
+    /* the precision limit: 65536 bits, or four times the tolerance's bits
+       (10,000 digits need 33,220 before any guard, and a doubling of the
+       first pass had been past the old fixed limit) */
+    capmob_tol_set_digits(tol, 30);
+    CHECK(capmob_tol_max_prec(tol) == 65536, "default max_prec at 30 digits: %ld", (long) capmob_tol_max_prec(tol));
+    capmob_tol_set_digits(tol, 20000);
+    CHECK(capmob_tol_max_prec(tol) >= 4 * 66438 && capmob_tol_max_prec(tol) <= 4 * 66440,
+          "default max_prec at 20,000 digits: %ld", (long) capmob_tol_max_prec(tol));
+    tol->max_prec = 300;
+    CHECK(capmob_tol_max_prec(tol) == 300, "max_prec set: %ld", (long) capmob_tol_max_prec(tol));
+    /* and the last pass runs at the limit itself: 30 digits from 64 bits
+       with the limit at 100 (a doubling would be past it) end at 100 bits,
+       refused; the old rule had stopped at 64 */
+    capmob_tol_set_digits(tol, 30);
+    tol->start_prec = 64;
+    tol->max_prec = 100;
+    fmpq_set_si(p->b, 1, 10);
+    fmpq_set_si(p->h, 1, 5);
+    fmpq_one(p->C);
+    p->alpha_inf = p->alphaB_inf = 0;
+    fmpq_zero(p->alpha_re);
+    fmpq_set_si(p->alpha_im, -1, 1);
+    fmpq_zero(p->alphaB_re);
+    fmpq_zero(p->alphaB_im);
+    tol->method = CAPMOB_METHOD_DIRECT;
+    CHECK(capmob_eval(z[0], info, CAPMOB_SELF, p, tol) == CAPMOB_ERR_TOLERANCE, "30 digits within 100 bits");
+    CHECK(info->prec == 100, "the last pass ran at %ld bits, not at the limit 100", (long) info->prec);
+    tol->max_prec = 0;
+    tol->start_prec = 0;
+    tol->method = CAPMOB_METHOD_AUTO;
+
     for (k = 0; k < 4; k++)
         acb_clear(z[k]);
     acb_clear(lo); acb_clear(hi);

@@ -42,9 +42,9 @@ _eval_usage(FILE *f)
         "  Numbers are exact decimals (0.1 = 1/10) or rationals (2/3).\n"
         "  --method  how self, ur, utheta are summed: direct (the series, proved tail bound), fraction\n"
         "            (a few terms, the rest in closed form; cost independent of 1/(1-xi)),\n"
-        "            auto (default: fraction past %d direct terms for self; ur, utheta: docs/fraction-sum.md)\n"
-        "  Prints one CSV header row and one row; exit 0 only when the tolerance is met.\n",
-        CAPMOB_FRACTION_THRESHOLD);
+        "            auto (default: the one predicted cheaper, the closed form unless the direct sum costs\n"
+        "            under half; self at 30 digits: fraction past about 950 terms; docs/fraction-sum.md)\n"
+        "  Prints one CSV header row and one row; exit 0 only when the tolerance is met.\n");
 }
 
 /* ",mid,rad" of a ball to f */

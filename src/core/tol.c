@@ -1,5 +1,6 @@
 /* Tolerances, and what an evaluation reports about itself. */
 
+#include <math.h>
 #include "core/core.h"
 
 void
@@ -30,6 +31,22 @@ capmob_tol_set_digits(capmob_tol_t tol, slong digits)
     fmpq_one(tol->rel_tol);
     fmpq_div_fmpz(tol->rel_tol, tol->rel_tol, t);
     fmpz_clear(t);
+}
+
+#define TOL_DEFAULT_MAX_PREC 65536
+
+slong
+capmob_tol_max_prec(const capmob_tol_t tol)
+{
+    double bits = 0;
+    if (tol->max_prec > 0)
+        return tol->max_prec;
+    if (fmpq_sgn(tol->rel_tol) > 0 && fmpq_cmp_ui(tol->rel_tol, 1) < 0)
+        bits = -_capmob_fmpq_log2(tol->rel_tol);
+    /* a tolerance past 2^-2^60 is not representable as a precision anyway */
+    if (!(bits < 1e15))
+        bits = 1e15;
+    return FLINT_MAX(TOL_DEFAULT_MAX_PREC, 4 * (slong) ceil(bits));
 }
 
 void

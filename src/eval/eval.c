@@ -11,7 +11,6 @@
 #include "eval/eval.h"
 
 #define DEFAULT_MAX_TERMS 50000000
-#define DEFAULT_MAX_PREC 65536
 
 /* the bits the tolerance asks for, from the fraction itself (a double is 0
    below 1e-308: 1000 digits had started at 77 bits and doubled 6-8 times) */
@@ -100,18 +99,53 @@ _shear_extreme(const capmob_point_t p)
     return r;
 }
 
-/* The direct terms past which auto takes the closed form, at this
-   tolerance: CAPMOB_FRACTION_THRESHOLD up to about 30 digits, then growing
-   like (bits/100)^0.7, because the closed form's cost grows faster with the
-   precision than a term's.  Measured at b = 1/10, h = 2b (the direct sum
-   needs 1935 terms at 300 digits, 6362 at 1000): the direct sum took 20 ms
-   and 0.30 s, the closed form 146 ms and 1.8 s; at b = 1/100 and 300 digits
-   (17936 terms) the closed form wins, 68 ms against 219 ms. */
+/* The direct terms past which auto takes the closed form for ur and
+   utheta, at this tolerance: CAPMOB_FRACTION_THRESHOLD up to about 30
+   digits, then growing like (bits/100)^0.7, because the closed form's cost
+   grows faster with the precision than a term's (their terms are the
+   general solve's, not self's exact ones). */
 static double
 _fraction_threshold(const capmob_tol_t tol)
 {
     double bits = (double) _start_prec(tol);
     return CAPMOB_FRACTION_THRESHOLD * (bits > 100 ? pow(bits / 100, 0.7) : 1.0);
+}
+
+/* The predicted costs of self at p bits, in microseconds of the
+   development machine (only their ratio matters): one exact direct term,
+   and the closed form.  Fitted to warm medians (docs/report.md, "Choosing
+   the method") at b = 1/30, 1/100, 1/300, h = 2b, beta = 1, 30 to 3000
+   digits: a term costs about 1.2 us at 124 bits, 1.5 at 357, 1.7 at 1021,
+   4.8 at 3346 and 18 at 9990 (the rounded products of a few p-bit
+   numbers), the closed form 2.2-3.4 ms, 4.8-14 ms, 20-27 ms, 0.26-0.32 s and
+   3.4-4.2 s (a few Lerch transcendents, whose own sums grow with p). */
+static double
+_self_direct_term_cost(double p)
+{
+    return 1.1 + 1.0e-3 * p + 0.7e-7 * p * p;
+}
+
+static double
+_self_fraction_cost(double p)
+{
+    return 2000 + 3000 * pow(p / 357, 2.1);
+}
+
+/* auto for self: the direct sum when it is predicted at least twice as
+   cheap as the closed form.  The factor 2: the closed form's radius sits at
+   the working precision, the direct sum's at the tolerance (a switch to the
+   direct sum near the break-even had widened golden radii up to 1e5 times
+   for a gain below 2), and the prediction is good to about that near the
+   break-even.  The switch is then at about 950 terms at 30 digits (the
+   former fixed threshold was 1000), 1,700 at 100, 6,700 at 300, 32,000 at
+   1000, 91,000 at 3000 and 183,000 at 10,000 digits, where the threshold of
+   (bits/100)^0.7 thousand terms had taken the closed form at b = 1/10 (more
+   than 24 s, then refused at the precision limit, against 6.5 s). */
+static int
+_self_fraction_cheaper(const capmob_point_t p, const capmob_tol_t tol)
+{
+    double bits = (double) _start_prec(tol);
+    return 2 * _direct_terms_guess(p, tol, 2) * _self_direct_term_cost(bits) > _self_fraction_cost(bits);
 }
 
 /* Whether a self evaluation takes the closed form (docs/fraction-sum.md). */
@@ -134,7 +168,7 @@ _use_fraction(const capmob_point_t p, const capmob_tol_t tol, int quantity)
        self terms: at the poles the closed form pays off five times sooner;
        elsewhere it integrates once per pole (20-300 ms), five times later */
     if (quantity == CAPMOB_SELF)
-        return _direct_terms_guess(p, tol, j) > _fraction_threshold(tol);
+        return _self_fraction_cheaper(p, tol);
     return _direct_terms_guess(p, tol, j) > (_at_pole(p) ? _fraction_threshold(tol) / 5
                                              : 5 * _fraction_threshold(tol));
 }
@@ -306,7 +340,7 @@ _eval_next(eval_state_t *E, int *status, capmob_info_t info, const capmob_point_
                         "the series needs more than %ld terms (max_terms) for this tolerance: "
                         "xi = 1/(1+h) is too close to 1 (h = %g); loosen the tolerance or raise --max-terms",
                         (long) E->max_terms, fmpq_get_d(p->h)), 0;
-    if (2 * E->prec > E->max_prec || (E->fraction && *status == CAPMOB_DECLINED && E->prec >= 8 * E->start_prec))
+    if (E->prec >= E->max_prec || (E->fraction && *status == CAPMOB_DECLINED && E->prec >= 8 * E->start_prec))
     {
         /* the closed form failing at 8 times the starting precision will not
            be rescued by more: say so (auto has fallen back already where the
@@ -328,7 +362,9 @@ _eval_next(eval_state_t *E, int *status, capmob_info_t info, const capmob_point_
         }
         return 0;
     }
-    E->prec = _next_prec(E->prec, res, tol, *status);
+    /* the last pass at max_prec itself: 10,000 digits start at 33,243
+       bits and need a few hundred more, where a doubling is past the limit */
+    E->prec = FLINT_MIN(_next_prec(E->prec, res, tol, *status), E->max_prec);
     return 1;
 }
 
@@ -355,7 +391,7 @@ capmob_eval(acb_t res, capmob_info_t info, int quantity, const capmob_point_t p,
     E.fell_back = 0;
     E.prec = E.start_prec = _start_prec(tol) + (quantity == CAPMOB_UR || quantity == CAPMOB_UTHETA ? UR_GUARD : 0);
     E.max_terms = tol->max_terms > 0 ? tol->max_terms : DEFAULT_MAX_TERMS;
-    E.max_prec = tol->max_prec > 0 ? tol->max_prec : DEFAULT_MAX_PREC;
+    E.max_prec = capmob_tol_max_prec(tol);
     if (E.series && !E.fraction && _direct_out_of_reach(info, p, tol, E.j, E.max_terms))
         return CAPMOB_ERR_TOLERANCE;
 
@@ -398,7 +434,7 @@ capmob_eval_deformation(acb_t ur, acb_t ut, capmob_info_t info, const capmob_poi
     mag_struct tails[2];
     slong prec = _start_prec(tol) + UR_GUARD;
     slong max_terms = tol->max_terms > 0 ? tol->max_terms : DEFAULT_MAX_TERMS;
-    slong max_prec = tol->max_prec > 0 ? tol->max_prec : DEFAULT_MAX_PREC;
+    slong max_prec = capmob_tol_max_prec(tol);
     int status;
 
     info->terms = 0;
@@ -443,7 +479,7 @@ capmob_eval_deformation(acb_t ur, acb_t ut, capmob_info_t info, const capmob_poi
         mag_max(info->tail, tails + 0, tails + 1);
         if (status == CAPMOB_OK && capmob_tol_met(res + 0, tol, prec) && capmob_tol_met(res + 1, tol, prec))
             break;
-        if (status == CAPMOB_ERR_TOLERANCE || 2 * prec > max_prec)
+        if (status == CAPMOB_ERR_TOLERANCE || prec >= max_prec)
         {
             snprintf(info->reason, sizeof(info->reason), "%s",
                      status == CAPMOB_ERR_TOLERANCE
@@ -455,6 +491,7 @@ capmob_eval_deformation(acb_t ur, acb_t ut, capmob_info_t info, const capmob_poi
             break;
         }
         prec = FLINT_MAX(_next_prec(prec, res + 0, tol, status), _next_prec(prec, res + 1, tol, status));
+        prec = FLINT_MIN(prec, max_prec);
     }
     acb_swap(ur, res + 0);
     acb_swap(ut, res + 1);

@@ -11,7 +11,6 @@
 /* a direct sum of more modes than this is refused unless max_terms says
    otherwise (about 30 us a mode: a minute) */
 #define TIME_DEFAULT_MAX_TERMS 2000000
-#define TIME_DEFAULT_MAX_PREC 65536
 /* past this many modes the sum is taken by Euler-Maclaurin (em.c) */
 #define TIME_EM_MIN_TERMS 4096
 
@@ -304,7 +303,7 @@ capmob_time_eval(arb_t res, capmob_info_t info, int what, const capmob_time_poin
     if (capmob_time_point_check(p, info->reason, sizeof(info->reason)) != CAPMOB_OK)
         return CAPMOB_ERR_INPUT;
     max_terms = tol->max_terms > 0 ? tol->max_terms : TIME_DEFAULT_MAX_TERMS;
-    max_prec = tol->max_prec > 0 ? tol->max_prec : TIME_DEFAULT_MAX_PREC;
+    max_prec = capmob_tol_max_prec(tol);
     time_modes_init(M);
     mag_init(tail); mag_init(thr); acb_init(z); mag_init(goal); mag_init(rad_prev);
     _modes_from_point(M, p);
@@ -376,11 +375,11 @@ capmob_time_eval(arb_t res, capmob_info_t info, int what, const capmob_time_poin
             N_prev = -1;
             N = N + N / 2 + 16;
         }
-        else if (2 * prec <= max_prec)
+        else if (prec < max_prec)
         {
             N_prev = N;
             mag_mul_2exp_si(rad_prev, arb_radref(res), -1);
-            prec *= 2;
+            prec = FLINT_MIN(2 * prec, max_prec);   /* the last pass at max_prec itself */
         }
         else
         {
@@ -410,7 +409,7 @@ capmob_time_planar(arb_t res, capmob_info_t info, int what, const capmob_time_po
     acb_init(z);
     /* from the tolerance's bits (the bending integrals cost with prec), up
        to max_prec */
-    max_prec = tol->max_prec > 0 ? tol->max_prec : 65536;
+    max_prec = capmob_tol_max_prec(tol);
     prec = (slong) (fmpq_sgn(tol->rel_tol) > 0 ? -_capmob_fmpq_log2(tol->rel_tol) : 64) + 16;
     for (prec = FLINT_MIN(FLINT_MAX(prec, 64), max_prec); prec <= max_prec; prec *= 2)
     {
