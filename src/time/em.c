@@ -34,6 +34,8 @@
 
 enum { EM_S = 0, EM_P, EM_A, EM_B, EM_W, EM_C, EM_RATIOS };
 
+#define EM_BOX_PREC 64                              /* the precision of the bounds M_j */
+
 /* the summand's data: deg 2 (Q = q2 s^2 + q1 s + q0, P = p1 s + p0) or 1
    (Q = q1 s + q0, P = p0: the common factor s of a bending-only membrane
    divided out), as in time_mode_t but polynomials in n */
@@ -52,9 +54,23 @@ typedef struct
     slong shift[EM_RATIOS];
     /* num and den again as real polynomials: Horner at the real nodes */
     arb_poly_struct anum[EM_RATIOS], aden[EM_RATIOS];
+    slong maxlen;               /* the longest of them */
+    /* the powers 1/z^i (i < rmaxlen) of the last box z: a box evaluation
+       takes five ratios at the same z (a cache, written through const) */
+    struct em_box_cache *box;
+    slong rmaxlen;
+    slong lastK;                /* the boxes a side of the last M_j chosen */
     arb_t logy, tau;
 }
 em_struct;
+
+struct em_box_cache
+{
+    acb_t z;
+    acb_ptr w, zp;              /* 1/z^i, i < rmaxlen, and z^i, i < rmaxlen */
+    slong prec;
+    int valid;
+};
 typedef em_struct em_t[1];
 
 /* num/den = a/b reduced, as balls */
@@ -139,6 +155,19 @@ _em_init(em_t e, const time_modes_t M, int what, const arb_t tau, int tau_inf, s
             _real_part(e->aden + k, e->den + k);
         }
     }
+    for (k = 0, e->maxlen = 1, e->rmaxlen = 1; k < EM_RATIOS; k++)
+    {
+        /* the powers at a node serve the ratios _em_real takes: one pole's
+           step takes C, not A (_f_linear_real) */
+        if (!(e->deg == 1 && what == TIME_STEP && k == EM_A))
+            e->maxlen = FLINT_MAX(e->maxlen, FLINT_MAX(e->anum[k].length, e->aden[k].length));
+        e->rmaxlen = FLINT_MAX(e->rmaxlen, FLINT_MAX(e->rnum[k].length, e->rden[k].length));
+    }
+    e->box = flint_malloc(sizeof(struct em_box_cache));
+    acb_init(e->box->z);
+    e->box->w = _acb_vec_init(e->rmaxlen);
+    e->box->zp = _acb_vec_init(e->rmaxlen);
+    e->box->valid = 0;
     arb_set_fmpq(e->logy, M->y, prec);
     arb_log(e->logy, e->logy, prec);
     arb_set(e->tau, tau);
@@ -155,6 +184,10 @@ _em_clear(em_t e)
         acb_poly_clear(e->num + k), acb_poly_clear(e->den + k),
         acb_poly_clear(e->rnum + k), acb_poly_clear(e->rden + k),
         arb_poly_clear(e->anum + k), arb_poly_clear(e->aden + k);
+    acb_clear(e->box->z);
+    _acb_vec_clear(e->box->w, e->rmaxlen);
+    _acb_vec_clear(e->box->zp, e->rmaxlen);
+    flint_free(e->box);
     arb_clear(e->logy); arb_clear(e->tau);
 }
 
@@ -203,59 +236,78 @@ _poly_at(acb_poly_t r, const acb_poly_t f, const acb_t z, slong len, slong prec)
    with the reversed polynomials: their values are their leading
    coefficients up to O(root/z), however wide z is, where the centred form
    needs z's radius small beside |z| for the denominator to exclude 0 */
+/* f at the powers wp[0..] of w: one dot product */
+static void
+_acb_poly_dot(acb_t r, const acb_poly_t f, acb_srcptr wp, slong prec)
+{
+    if (f->length == 0)
+        acb_zero(r);
+    else
+        acb_dot(r, f->coeffs, 0, f->coeffs + 1, 1, wp + 1, 1, f->length - 1, prec);
+}
+
 static void
 _ratio_box(acb_t r, const em_t e, int k, const acb_t z, slong prec)
 {
+    struct em_box_cache *c = e->box;
     acb_t w, d;
     acb_init(w); acb_init(d);
-    acb_inv(w, z, prec);
-    acb_poly_evaluate(r, e->rnum + k, w, prec);
-    acb_poly_evaluate(d, e->rden + k, w, prec);
+    if (!c->valid || c->prec != prec || !acb_equal(c->z, z))
+    {
+        acb_inv(w, z, prec);
+        _acb_vec_set_powers(c->w, w, e->rmaxlen, prec);
+        _acb_vec_set_powers(c->zp, z, e->rmaxlen, prec);
+        acb_set(c->z, z);
+        c->prec = prec;
+        c->valid = 1;
+    }
+    _acb_poly_dot(r, e->rnum + k, c->w, prec);
+    _acb_poly_dot(d, e->rden + k, c->w, prec);
     acb_div(r, r, d, prec);
     if (e->shift[k] > 0)
-        acb_pow_ui(w, z, (ulong) e->shift[k], prec);   /* 1/z of a wide box may hold 0 */
+        acb_set(w, c->zp + e->shift[k]);             /* 1/z of a wide box may hold 0 */
+    else if (-e->shift[k] < e->rmaxlen)
+        acb_set(w, c->w - e->shift[k]);             /* 1/z^{-shift} */
     else
-        acb_pow_ui(w, w, (ulong) -e->shift[k], prec);
+        acb_pow_ui(w, c->w + 1, (ulong) -e->shift[k], prec);
     acb_mul(r, r, w, prec);
     acb_clear(w); acb_clear(d);
 }
 
-/* r(u) = ratio k at z + u to O(u^len) */
+/* ratio k at one ball z: in 1/z on a wide box (_ratio_box), Horner in
+   real arithmetic at a real point, in complex arithmetic elsewhere */
+static void
+_ratio_one(acb_t r, const em_t e, int k, const acb_t z, slong prec)
+{
+    if (mag_cmp_2exp_si(arb_radref(acb_realref(z)), -prec / 2) >= 0
+        || mag_cmp_2exp_si(arb_radref(acb_imagref(z)), -prec / 2) >= 0)
+        _ratio_box(r, e, k, z, prec);
+    else if (arb_is_zero(acb_imagref(z)))
+    {
+        arb_t t;
+        arb_init(t);
+        arb_poly_evaluate(acb_realref(r), e->anum + k, acb_realref(z), prec);
+        arb_poly_evaluate(t, e->aden + k, acb_realref(z), prec);
+        arb_div(acb_realref(r), acb_realref(r), t, prec);
+        arb_zero(acb_imagref(r));
+        arb_clear(t);
+    }
+    else
+    {
+        acb_t t;
+        acb_init(t);
+        acb_poly_evaluate(r, e->num + k, z, prec);
+        acb_poly_evaluate(t, e->den + k, z, prec);
+        acb_div(r, r, t, prec);
+        acb_clear(t);
+    }
+}
+
+/* r(u) = ratio k at z + u to O(u^len), len >= 2 (the ends) */
 static void
 _ratio_at(acb_poly_t r, const em_t e, int k, const acb_t z, slong len, slong prec)
 {
     acb_poly_t d;
-    if (len == 1)
-    {
-        acb_poly_fit_length(r, 1);
-        _acb_poly_set_length(r, 1);
-        if (mag_cmp_2exp_si(arb_radref(acb_realref(z)), -prec / 2) >= 0
-            || mag_cmp_2exp_si(arb_radref(acb_imagref(z)), -prec / 2) >= 0)
-            _ratio_box(r->coeffs, e, k, z, prec);
-        else if (arb_is_zero(acb_imagref(z)))
-        {
-            /* a real point (a node): Horner in real arithmetic */
-            arb_ptr v = acb_realref(r->coeffs);
-            arb_t t;
-            arb_init(t);
-            arb_poly_evaluate(v, e->anum + k, acb_realref(z), prec);
-            arb_poly_evaluate(t, e->aden + k, acb_realref(z), prec);
-            arb_div(v, v, t, prec);
-            arb_zero(acb_imagref(r->coeffs));
-            arb_clear(t);
-        }
-        else
-        {
-            acb_t t;
-            acb_init(t);
-            acb_poly_evaluate(r->coeffs, e->num + k, z, prec);
-            acb_poly_evaluate(t, e->den + k, z, prec);
-            acb_div(r->coeffs, r->coeffs, t, prec);
-            acb_clear(t);
-        }
-        _acb_poly_normalise(r);
-        return;
-    }
     acb_poly_init(d);
     _poly_at(r, e->num + k, z, len, prec);
     _poly_at(d, e->den + k, z, len, prec);
@@ -273,7 +325,8 @@ _ratio_at(acb_poly_t r, const em_t e, int k, const acb_t z, slong len, slong pre
 
 #define EM_MAX_EVALS 8000                           /* then the direct sum is cheaper */
 #define EM_MAX_DEPTH 6                              /* box subdivisions in _max_on */
-#define EM_BOX_PREC 64                              /* the precision of the bounds M_j */
+
+
 #define EM_FIRST_CUTS 2                             /* in the first pass: then a thinner rectangle */
 
 /* e_j on one ball (time.h) */
@@ -319,21 +372,10 @@ time_ej(acb_t r, const acb_t x, int j, slong prec)
     mag_clear(m); mag_clear(t);
 }
 
-/* e_j of a power series x: the closed forms, except for one ball (len 1);
-   at a point the bits lost to e^x - 1 at a small x are bits, not radius */
+/* e_j of a power series x (len >= 2: the ends; one ball takes time_ej) */
 static void
 _ej(acb_poly_t r, const acb_poly_t x, int j, slong len, slong prec)
 {
-    if (len == 1)
-    {
-        acb_t v, w;
-        acb_init(v); acb_init(w);
-        acb_poly_get_coeff_acb(v, x, 0);
-        time_ej(w, v, j, prec);
-        acb_poly_set_acb(r, w);
-        acb_clear(v); acb_clear(w);
-        return;
-    }
     acb_poly_exp_series(r, x, len, prec);
     if (j == 0)
         return;
@@ -439,7 +481,7 @@ _f_quad(acb_poly_t f, const em_t e, const acb_t z, slong len, slong prec)
     acb_poly_t sg, pi, A, B, w, x1, x2, dm, dj;
     acb_t c, d, tj;
     mag_t R, m;
-    int j = e->what == TIME_KERNEL ? 0 : e->what == TIME_STEP ? 1 : 2, small = 0;
+    int j = e->what == TIME_KERNEL ? 0 : e->what == TIME_STEP ? 1 : 2;
     acb_poly_init(sg); acb_poly_init(pi); acb_poly_init(A); acb_poly_init(B); acb_poly_init(w);
     acb_poly_init(x1); acb_poly_init(x2); acb_poly_init(dm); acb_poly_init(dj);
     acb_init(c); acb_init(d); acb_init(tj); mag_init(R); mag_init(m);
@@ -457,24 +499,6 @@ _f_quad(acb_poly_t f, const em_t e, const acb_t z, slong len, slong prec)
     _ratio_at(pi, e, EM_P, z, len, prec);
     _scal(pi, pi, e->tau, prec);
     _scal(pi, pi, e->tau, prec);
-    if (len == 1)
-    {
-        /* R = |s| + sqrt|p| bounds |x1|, |x2| */
-        acb_get_mag(R, sg->coeffs);
-        acb_get_mag(m, pi->coeffs);
-        mag_sqrt(m, m);
-        mag_add(R, R, m);
-        small = mag_cmp_2exp_si(R, 2) <= 0;
-        if (small)
-        {
-            acb_poly_fit_length(dm, 1);
-            acb_poly_fit_length(dj, 1);
-            _d_sym(dm->coeffs, dj->coeffs, sg->coeffs, pi->coeffs, R, j, prec);
-            _acb_poly_set_length(dm, 1);
-            _acb_poly_set_length(dj, 1);
-        }
-    }
-    if (!small)
     {
         /* x1 = s (1 + sqrt(w))/2, w = D/q1^2 = (x1 - x2)^2/s^2, the root of
            real part >= 0 or, for w left of the imaginary axis, i sqrt(-w):
@@ -545,6 +569,94 @@ _f_linear(acb_poly_t f, const em_t e, const acb_t z, slong len, slong prec)
     acb_clear(tj);
 }
 
+/* f_z(tau) at one ball z (a box, or a point off the real axis), in
+   scalars: _f_quad's and _f_linear's formulas at len 1, and for two small
+   poles (R = |s| + sqrt|p| <= 4, R bounding |x1|, |x2|) the symmetric
+   series _d_sym, which keeps a box about small poles narrow */
+static void
+_f_one(acb_t f, const em_t e, const acb_t z, slong prec)
+{
+    acb_t sg, pi, w, x1, x2, dm, dj, t, E2;
+    mag_t R, m;
+    int j = e->what == TIME_KERNEL ? 0 : e->what == TIME_STEP ? 1 : 2, i;
+    acb_init(sg); acb_init(pi); acb_init(w); acb_init(x1); acb_init(x2);
+    acb_init(dm); acb_init(dj); acb_init(t); acb_init(E2);
+    mag_init(R); mag_init(m);
+    acb_zero(f);
+    if (e->tau_inf)
+    {
+        if (e->what == TIME_STEP)
+            _ratio_one(f, e, EM_C, z, prec);         /* step(inf) = p0/q0 */
+        goto cleanup;
+    }
+    _ratio_one(sg, e, EM_S, z, prec);
+    acb_mul_arb(sg, sg, e->tau, prec);
+    acb_neg(sg, sg);
+    if (e->deg == 1)
+    {
+        /* one pole s1 = -q0/q1: f_j = (p0/q1) tau^j e_j(s1 tau) */
+        time_ej(f, sg, j, prec);
+        _ratio_one(t, e, EM_A, z, prec);
+        acb_mul(f, f, t, prec);
+        goto powers;
+    }
+    _ratio_one(pi, e, EM_P, z, prec);
+    acb_mul_arb(pi, pi, e->tau, prec);
+    acb_mul_arb(pi, pi, e->tau, prec);
+    acb_get_mag(R, sg);
+    acb_get_mag(m, pi);
+    mag_sqrt(m, m);
+    mag_add(R, R, m);
+    if (mag_cmp_2exp_si(R, 2) <= 0)
+        _d_sym(dm, dj, sg, pi, R, j, prec);
+    else
+    {
+        /* x1 = s (1 + sqrt w)/2 with the root as in _f_quad, x2 = p/x1 */
+        _ratio_one(w, e, EM_W, z, prec);
+        if (arf_sgn(arb_midref(acb_realref(w))) < 0)
+        {
+            acb_neg(w, w);
+            acb_sqrt(w, w, prec);
+            acb_mul_onei(w, w);
+        }
+        else
+            acb_sqrt(w, w, prec);
+        acb_add_ui(w, w, 1, prec);
+        acb_mul(x1, sg, w, prec);
+        acb_mul_2exp_si(x1, x1, -1);
+        acb_div(x2, pi, x1, prec);
+        /* _d_poles: d_0 = e^{x2} e_1(x1 - x2), d_{-1} = e^{x2} + x1 d_0,
+           d_i = (d_{i-1} - e_i(x2))/x1 */
+        acb_sub(t, x1, x2, prec);
+        time_ej(dj, t, 1, prec);
+        acb_exp(E2, x2, prec);
+        acb_mul(dj, dj, E2, prec);
+        acb_mul(dm, x1, dj, prec);
+        acb_add(dm, dm, E2, prec);
+        for (i = 1; i <= j; i++)
+        {
+            acb_swap(dm, dj);
+            time_ej(t, x2, i, prec);
+            acb_sub(dj, dm, t, prec);
+            acb_div(dj, dj, x1, prec);
+        }
+    }
+    /* tau (p0/q2) d_j + (p1/q2) d_{j-1} */
+    _ratio_one(t, e, EM_B, z, prec);
+    acb_mul(dj, dj, t, prec);
+    acb_mul_arb(dj, dj, e->tau, prec);
+    _ratio_one(t, e, EM_A, z, prec);
+    acb_mul(dm, dm, t, prec);
+    acb_add(f, dj, dm, prec);
+powers:
+    for (i = 0; i < j; i++)
+        acb_mul_arb(f, f, e->tau, prec);             /* tau^j */
+cleanup:
+    acb_clear(sg); acb_clear(pi); acb_clear(w); acb_clear(x1); acb_clear(x2);
+    acb_clear(dm); acb_clear(dj); acb_clear(t); acb_clear(E2);
+    mag_clear(R); mag_clear(m);
+}
+
 /* F(z + u) = y^{z+u} f_{z+u}(tau) to O(u^len) in F[0..len-1]; 1 when every
    coefficient is finite */
 static int
@@ -554,6 +666,17 @@ _em_series(acb_ptr F, em_t e, const acb_t z, slong len, slong prec)
     slong k;
     int ok = 1;
     e->evals++;
+    if (len == 1)
+    {
+        acb_t Z;
+        acb_init(Z);
+        _f_one(F, e, z, prec);
+        acb_mul_arb(Z, z, e->logy, prec);
+        acb_exp(Z, Z, prec);
+        acb_mul(F, F, Z, prec);
+        acb_clear(Z);
+        return acb_is_finite(F);
+    }
     acb_poly_init(f); acb_poly_init(Y);
     if (e->deg == 2)
         _f_quad(f, e, z, len, prec);
@@ -571,6 +694,276 @@ _em_series(acb_ptr F, em_t e, const acb_t z, slong len, slong prec)
     }
     acb_poly_clear(f); acb_poly_clear(Y);
     return ok;
+}
+
+/* At a real point (a Gauss-Legendre node) the same in real arithmetic,
+   where it can be: every ratio and, for two real poles, every pole is real,
+   and a complex product costs three or four real ones.  0 when the poles
+   are not proved real (a complex pair, or a discriminant whose sign the
+   ball leaves open): the caller then takes _em_series. */
+
+/* ratio k at the real point z, from its powers zp[0..]: one dot product a
+   polynomial (one rounding each, where Horner rounds twice a step) */
+static void
+_poly_dot(arb_t r, const arb_poly_t f, arb_srcptr zp, slong prec)
+{
+    if (f->length == 0)
+        arb_zero(r);
+    else
+        arb_dot(r, f->coeffs, 0, f->coeffs + 1, 1, zp + 1, 1, f->length - 1, prec);
+}
+
+static void
+_ratio_real(arb_t r, const em_t e, int k, arb_srcptr zp, slong prec)
+{
+    arb_t t;
+    arb_init(t);
+    _poly_dot(r, e->anum + k, zp, prec);
+    _poly_dot(t, e->aden + k, zp, prec);
+    arb_div(r, r, t, prec);
+    arb_clear(t);
+}
+
+/* e_j(x) at a real point: the series below |x| = 1/16, where the closed
+   forms would lose bits to e^x - 1 - x (the rest after the term u_K is at
+   most 2 |u_K|, as in time_ej: K >= 2|x|); above it the closed forms lose
+   at most 5 bits (|x| >= 1/16: e^x - 1 - x >= x^2/2 against |e^x - 1| <= 2|x|) */
+static void
+_ej_real(arb_t r, const arb_t x, int j, slong prec)
+{
+    if (j == 0)
+        arb_exp(r, x, prec);
+    else if (arf_cmpabs_2exp_si(arb_midref(x), -4) < 0 && mag_cmp_2exp_si(arb_radref(x), -4) < 0)
+    {
+        arb_t u;
+        mag_t t;
+        slong k;
+        arb_init(u); mag_init(t);
+        arb_one(u);
+        if (j == 2)
+            arb_mul_2exp_si(u, u, -1);               /* 1/j! */
+        arb_zero(r);
+        for (k = 0; ; k++)
+        {
+            arb_get_mag(t, u);
+            if (k >= 2 && mag_cmp_2exp_si(t, -prec - 4) < 0)
+                break;
+            arb_add(r, r, u, prec);                  /* x^k/(k+j)! */
+            arb_mul(u, u, x, prec);
+            arb_div_ui(u, u, (ulong) (k + j + 1), prec);
+        }
+        mag_mul_2exp_si(t, t, 1);
+        arb_add_error_mag(r, t);
+        arb_clear(u); mag_clear(t);
+    }
+    else
+    {
+        arb_t t;
+        arb_init(t);
+        arb_expm1(t, x, prec);
+        if (j == 2)
+            arb_sub(t, t, x, prec);
+        arb_div(r, t, x, prec);
+        if (j == 2)
+            arb_div(r, r, x, prec);
+        arb_clear(t);
+    }
+}
+
+/* _d_sym for real s, p (the same series, the same bound) */
+static void
+_d_sym_real(arb_t dm, arb_t dj, const arb_t s, const arb_t p, const mag_t R, int j, slong prec)
+{
+    arb_t h0, h1, t, f[2];
+    mag_t b, Rm;
+    arb_struct *d[2];
+    slong m, i, k;
+    arb_init(h0); arb_init(h1); arb_init(t); arb_init(f[0]); arb_init(f[1]);
+    mag_init(b); mag_init(Rm);
+    d[0] = dm; d[1] = dj;
+    for (k = 0; k < 2; k++)
+    {
+        i = j - 1 + k;
+        arb_one(f[k]);
+        for (m = 2; m <= i + 1; m++)
+            arb_div_ui(f[k], f[k], (ulong) m, prec);
+        arb_zero(d[k]);
+    }
+    arb_zero(h0);
+    arb_one(h1);
+    mag_one(Rm);
+    for (m = 0; ; m++)
+    {
+        arb_get_mag(b, f[0]);
+        mag_mul(b, b, Rm);
+        mag_mul_ui(b, b, (ulong) (m + 1));
+        if (m >= 16 && mag_cmp_2exp_si(b, -prec - 4) < 0)
+            break;
+        for (k = 0; k < 2; k++)
+            arb_addmul(d[k], h1, f[k], prec);
+        arb_swap(f[0], f[1]);
+        arb_div_ui(f[1], f[0], (ulong) (m + 2 + j), prec);
+        arb_mul(t, h1, s, prec);
+        arb_submul(t, h0, p, prec);
+        arb_swap(h0, h1);
+        arb_swap(h1, t);
+        mag_mul(Rm, Rm, R);
+    }
+    mag_mul_2exp_si(b, b, 1);
+    arb_add_error_mag(dm, b);
+    arb_add_error_mag(dj, b);
+    arb_clear(h0); arb_clear(h1); arb_clear(t); arb_clear(f[0]); arb_clear(f[1]);
+    mag_clear(b); mag_clear(Rm);
+}
+
+/* _f_quad at a real point, for real poles (0 otherwise) */
+static int
+_f_quad_real(arb_t f, const em_t e, arb_srcptr z, slong prec)
+{
+    arb_t sg, pi, w, x1, x2, dm, dj, t, E2;
+    mag_t R, m;
+    int j = e->what == TIME_KERNEL ? 0 : e->what == TIME_STEP ? 1 : 2, i, ok = 1, real;
+    arb_init(sg); arb_init(pi); arb_init(w); arb_init(x1); arb_init(x2);
+    arb_init(dm); arb_init(dj); arb_init(t); arb_init(E2);
+    mag_init(R); mag_init(m);
+    arb_zero(f);
+    if (e->tau_inf)
+    {
+        if (e->what == TIME_STEP)
+            _ratio_real(f, e, EM_C, z, prec);
+        goto cleanup;
+    }
+    _ratio_real(sg, e, EM_S, z, prec);
+    arb_mul(sg, sg, e->tau, prec);
+    arb_neg(sg, sg);
+    _ratio_real(pi, e, EM_P, z, prec);
+    arb_mul(pi, pi, e->tau, prec);
+    arb_mul(pi, pi, e->tau, prec);
+    /* the poles when real: x1 = s (1 + sqrt w)/2, the larger, x2 = p/x1 */
+    _ratio_real(w, e, EM_W, z, prec);
+    real = arb_is_nonnegative(w);
+    if (real)
+    {
+        arb_sqrt(w, w, prec);
+        arb_add_ui(w, w, 1, prec);
+        arb_mul(x1, sg, w, prec);
+        arb_mul_2exp_si(x1, x1, -1);
+        arb_div(x2, pi, x1, prec);
+    }
+    /* the symmetric series for small poles (R = |s| + sqrt|p| <= 4), unless
+       they are real and |x1| >= 1/16: at a point the closed forms then lose
+       at most 5 bits a division by x1 (d_{i-1} - e_i(x2) is about
+       x1/(i+1)!), and cost a quarter of the series' 40-odd steps */
+    arb_get_mag(R, sg);
+    arb_get_mag(m, pi);
+    mag_sqrt(m, m);
+    mag_add(R, R, m);
+    if (mag_cmp_2exp_si(R, 2) <= 0 && !(real && arf_cmpabs_2exp_si(arb_midref(x1), -4) >= 0
+                                         && mag_cmp_2exp_si(arb_radref(x1), -6) < 0))
+        _d_sym_real(dm, dj, sg, pi, R, j, prec);
+    else if (!real)
+    {
+        ok = 0;                                      /* a complex pair, or not proved real */
+        goto cleanup;
+    }
+    else
+    {
+        /* d_0 = e^{x2} e_1(x1 - x2), d_{-1} = e^{x2} + x1 d_0,
+           d_i = (d_{i-1} - e_i(x2))/x1 (_d_poles) */
+        arb_sub(t, x1, x2, prec);
+        _ej_real(dj, t, 1, prec);
+        arb_exp(E2, x2, prec);
+        arb_mul(dj, dj, E2, prec);
+        arb_mul(dm, x1, dj, prec);
+        arb_add(dm, dm, E2, prec);
+        for (i = 1; i <= j; i++)
+        {
+            arb_swap(dm, dj);
+            _ej_real(t, x2, i, prec);
+            arb_sub(dj, dm, t, prec);
+            arb_div(dj, dj, x1, prec);
+        }
+    }
+    /* tau^j (tau (p0/q2) d_j + (p1/q2) d_{j-1}) */
+    _ratio_real(t, e, EM_B, z, prec);
+    arb_mul(dj, dj, t, prec);
+    arb_mul(dj, dj, e->tau, prec);
+    _ratio_real(t, e, EM_A, z, prec);
+    arb_mul(dm, dm, t, prec);
+    arb_add(f, dj, dm, prec);
+    for (i = 0; i < j; i++)
+        arb_mul(f, f, e->tau, prec);
+cleanup:
+    arb_clear(sg); arb_clear(pi); arb_clear(w); arb_clear(x1); arb_clear(x2);
+    arb_clear(dm); arb_clear(dj); arb_clear(t); arb_clear(E2);
+    mag_clear(R); mag_clear(m);
+    return ok;
+}
+
+/* _f_linear at a real point */
+static void
+_f_linear_real(arb_t f, const em_t e, arb_srcptr z, slong prec)
+{
+    arb_t x, A;
+    int j = e->what == TIME_KERNEL ? 0 : e->what == TIME_STEP ? 1 : 2, i;
+    arb_init(x); arb_init(A);
+    arb_zero(f);
+    if (e->tau_inf)
+    {
+        if (e->what == TIME_STEP)
+            _ratio_real(f, e, EM_C, z, prec);
+    }
+    else
+    {
+        _ratio_real(x, e, EM_S, z, prec);
+        arb_neg(x, x);
+        arb_mul(x, x, e->tau, prec);
+        if (j == 1)
+        {
+            /* the step: (p0/q1) tau e_1(x) = (p0/q0) (1 - e^x), x = s1 tau
+               (as q1/q0 = -1/s1): the ratio p0/q0 has the lower degrees
+               (6/4 against 10/5 at b = 1e-6) and e_1's division goes; at
+               a real node q0 != 0 (the pole is proved, or the ball is not
+               finite and _em_series takes over) */
+            arb_expm1(f, x, prec);
+            arb_neg(f, f);
+            _ratio_real(A, e, EM_C, z, prec);
+            arb_mul(f, f, A, prec);
+        }
+        else
+        {
+            _ej_real(f, x, j, prec);
+            _ratio_real(A, e, EM_A, z, prec);
+            arb_mul(f, f, A, prec);
+            for (i = 0; i < j; i++)
+                arb_mul(f, f, e->tau, prec);
+        }
+    }
+    arb_clear(x); arb_clear(A);
+}
+
+/* F(z) at a real point z: 1 when done and finite, 0 to take _em_series */
+static int
+_em_real(arb_t F, em_t e, const arb_t z, slong prec)
+{
+    arb_t Y;
+    arb_ptr zp = _arb_vec_init(e->maxlen);
+    int ok = 1;
+    _arb_vec_set_powers(zp, z, e->maxlen, prec);
+    if (e->deg == 2)
+        ok = _f_quad_real(F, e, zp, prec);
+    else
+        _f_linear_real(F, e, zp, prec);
+    _arb_vec_clear(zp, e->maxlen);
+    if (!ok)
+        return 0;
+    e->evals++;
+    arb_init(Y);
+    arb_mul(Y, z, e->logy, prec);
+    arb_exp(Y, Y, prec);
+    arb_mul(F, F, Y, prec);
+    arb_clear(Y);
+    return arb_is_finite(F);
 }
 
 /* the box of centre (re, im) and radii (rr, ri), all given as halves:
@@ -677,20 +1070,22 @@ _max_on(mag_t M, em_t e, const acb_t z, int depth, slong prec)
     else if (depth < EM_MAX_DEPTH)
     {
         /* the quarters (halves of a segment): centres at +-r/2, radii r/2 */
+        int sr;
         mag_mul_2exp_si(rr, arb_radref(acb_realref(z)), -1);
         mag_mul_2exp_si(ri, arb_radref(acb_imagref(z)), -1);
-        parts = mag_is_zero(ri) ? 2 : 4;
+        sr = !mag_is_zero(rr);                       /* cut along Re */
+        parts = (1 + sr) * (1 + !mag_is_zero(ri));
         ok = 1;
         for (k = 0; k < parts && ok; k++)
         {
             acb_get_mid(w, z);
             arb_zero(d);
             arf_set_mag(arb_midref(d), rr);
-            if (k & 1)
+            if (sr && (k & 1))
                 arb_neg(d, d);
             arb_add(acb_realref(w), acb_realref(w), d, prec);
             arf_set_mag(arb_midref(d), ri);
-            if (k & 2)
+            if ((k >> sr) & 1)
                 arb_neg(d, d);
             arb_add(acb_imagref(w), acb_imagref(w), d, prec);
             arb_add_error_mag(acb_realref(w), rr);
@@ -868,7 +1263,10 @@ _gauss(acb_t Iv, em_t e, slong a, slong b, const mag_t Mj, arb_srcptr xk, arb_sr
         acb_zero(z);
         arb_mul(acb_realref(z), xk + k, l, prec);
         arb_add(acb_realref(z), acb_realref(z), c, prec);
-        ok = _em_series(v, e, z, 1, prec);
+        if (!_em_real(acb_realref(v), e, acb_realref(z), prec))
+            ok = _em_series(v, e, z, 1, prec);
+        else
+            arb_zero(acb_imagref(v));
         acb_addmul_arb(Iv, v, wk + k, prec);
     }
     acb_mul_arb(Iv, Iv, l, prec);
@@ -893,7 +1291,7 @@ _gauss_nodes(const mag_t Mj, const slong *x, const slong *rho, slong j, const ma
     mag_t t;
     slong n;
     mag_init(t);
-    for (n = 8; n <= prec; n += 8)
+    for (n = 8; n <= prec; n += 4)
     {
         _pow13(t, n);                                /* the sub-pieces' (b - a + 1)/4 add up */
         mag_mul(t, t, Mj);
@@ -912,27 +1310,61 @@ _subs(const slong *x, const slong *rho, slong j)
     return (L + 2 * rho[j] - 1) / (2 * rho[j]);      /* lengths floor or ceil of L/ns <= 2 rho_j */
 }
 
-/* An n-point Gauss-Legendre rule on [-1, 1] (Arb's nodes and weights,
-   balls); the pieces share them by n */
+/* An n-point Gauss-Legendre rule on [-1, 1] at prec bits (Arb's nodes and
+   weights, balls).  The rules are kept between calls, per thread, like
+   Arb's own Gauss-Legendre nodes: their roots cost as much as the whole
+   integral (at b = 1e-6, 41 M of 180 M instructions for bending), and a
+   table or a sweep asks for the same few again and again.  They are freed
+   by flint_cleanup() in each thread (registered on first use). */
 typedef struct
 {
-    slong n;
+    slong n, prec;
     arb_ptr x, w;
 }
 gl_rule_struct;
 
-/* the rule of n points from rules[0..*nr-1], computed and added if absent
-   (the roots come in pairs +-x: half of them are computed) */
+#define EM_RULES 32                                 /* kept per thread */
+
+static FLINT_TLS_PREFIX gl_rule_struct _em_rules[EM_RULES];
+static FLINT_TLS_PREFIX slong _em_nrules = 0, _em_next = 0;
+static FLINT_TLS_PREFIX int _em_registered = 0;
+
+static void
+_em_rules_clear(void)
+{
+    slong i;
+    for (i = 0; i < _em_nrules; i++)
+        _arb_vec_clear(_em_rules[i].x, _em_rules[i].n), _arb_vec_clear(_em_rules[i].w, _em_rules[i].n);
+    _em_nrules = _em_next = 0;
+    _em_registered = 0;
+}
+
+/* the rule of n points at prec, computed if absent (the roots come in
+   pairs +-x: half of them are computed); valid until the next call */
 static const gl_rule_struct *
-_rule(gl_rule_struct *rules, slong *nr, slong n, slong prec)
+_rule(slong n, slong prec)
 {
     slong i, k;
     gl_rule_struct *g;
-    for (i = 0; i < *nr; i++)
-        if (rules[i].n == n)
-            return rules + i;
-    g = rules + (*nr)++;
+    for (i = 0; i < _em_nrules; i++)
+        if (_em_rules[i].n == n && _em_rules[i].prec == prec)
+            return _em_rules + i;
+    if (!_em_registered)
+    {
+        flint_register_cleanup_function(_em_rules_clear);
+        _em_registered = 1;
+    }
+    if (_em_nrules < EM_RULES)
+        g = _em_rules + _em_nrules++;
+    else
+    {
+        g = _em_rules + _em_next;                     /* the oldest */
+        _em_next = (_em_next + 1) % EM_RULES;
+        _arb_vec_clear(g->x, g->n);
+        _arb_vec_clear(g->w, g->n);
+    }
     g->n = n;
+    g->prec = prec;
     g->x = _arb_vec_init(n);
     g->w = _arb_vec_init(n);
     for (k = 0; k < (n + 1) / 2; k++)
@@ -984,6 +1416,143 @@ _fits(const mag_t Mj, const slong *x, const slong *rho, slong j, const mag_t pg,
     return ok;
 }
 
+/* M_j and rho_j for piece j, by their cost: the nodes they ask for (sub-
+   pieces times nodes, _piece_nodes) plus two a box evaluated (a box costs
+   about two nodes).  One box over the rectangle of margin x_j/2, x_j/4,
+   x_j/8 (one evaluation each; thinner while the nodes drop), then 4 boxes
+   a side at the best two margins when that may pay (one box can give 1e63
+   where |F| is below 1; off the axis bending's e^{c n^3 tau} is real
+   growth, which only a thinner rectangle avoids), and, when nothing fits,
+   16 boxes a side, thinning down to x_j/EM_MIN_RHO.  *level: 0 after one or
+   4 boxes a side, 1 after 16 (the refinements start from it).  0 when no
+   rectangle gives a bound that _fits. */
+#define EM_BOX_COST 2                                /* a box in nodes */
+#define EM_ONE_BOX_ENOUGH 40                         /* nodes that need no search */
+
+static slong
+_piece_nodes(const mag_t Mj, const slong *x, const slong *rho, slong j, const mag_t pg, slong prec)
+{
+    slong n = _gauss_nodes(Mj, x, rho, j, pg, prec);
+    return n > 0 ? n * _subs(x, rho, j) : WORD_MAX / 4;
+}
+
+/* the bound of K boxes a side (K = 1: one box) at margin r, and its cost
+   in nodes, WORD_MAX / 4 when it does not fit */
+static slong
+_try_bound(mag_t u, em_t e, const slong *x, slong *rho, slong j, slong r, slong K, const mag_t pg, slong prec)
+{
+    slong keep = rho[j], c = WORD_MAX / 4;
+    rho[j] = r;
+    if (_rect_bound(u, e, x[j], x[j + 1], r, K, K == 1 ? -1 : EM_FIRST_CUTS, prec) && _fits(u, x, rho, j, pg, prec))
+        c = _piece_nodes(u, x, rho, j, pg, prec);
+    rho[j] = keep;
+    return c;
+}
+
+/* the sub-pieces of piece j at margin r (as _subs) */
+static slong
+_subs_at(const slong *x, slong j, slong r)
+{
+    return (x[j + 1] - x[j] + 2 * r - 1) / (2 * r);
+}
+
+#define EM_NONE (WORD_MAX / 4)                       /* a cost: nothing fits */
+
+/* the search of one piece: the best candidate so far and those tried */
+typedef struct
+{
+    slong best, rbest, K;
+    slong tried[24][2];
+    int ntried;
+}
+em_search_t;
+
+/* the candidate (r, K) into the best so far, by cost (once each) */
+static void
+_consider(mag_t Mj, em_search_t *S, em_t e, const slong *x, slong *rho, slong j, slong r, slong K,
+          const mag_t pg, slong prec)
+{
+    mag_t u;
+    slong c;
+    int i;
+    if (r <= 0 || r < x[j] / EM_MIN_RHO)
+        return;
+    for (i = 0; i < S->ntried; i++)
+        if (S->tried[i][0] == r && S->tried[i][1] == K)
+            return;
+    if (S->ntried < 24)
+        S->tried[S->ntried][0] = r, S->tried[S->ntried][1] = K, S->ntried++;
+    mag_init(u);
+    c = _try_bound(u, e, x, rho, j, r, K, pg, prec);
+    /* a finer bound must repay its 6K + 1 evaluations (3 sides of K boxes,
+       and the cuts) */
+    if (c < S->best && (S->best == EM_NONE || K <= S->K || c + (6 * K + 1) * EM_BOX_COST < S->best))
+        S->best = c, S->rbest = r, S->K = K, mag_set(Mj, u);
+    mag_clear(u);
+}
+
+static int
+_cheap(slong best, const slong *x, slong j, slong r)
+{
+    return best <= EM_ONE_BOX_ENOUGH * _subs_at(x, j, r);
+}
+
+/* hr, hK: the margin x_{j-1}/hr and the boxes a side of the piece before
+   (0: none).  The pieces change slowly: where it needed a thin margin or
+   finer boxes (the growth off the axis grows with n), so will this one,
+   most likely, and the search starts there */
+static int
+_choose_bound(mag_t Mj, int *level, em_t e, const slong *x, slong *rho, slong j, const mag_t pg, slong hr,
+              slong hK, slong prec)
+{
+    em_search_t S;
+    slong q;
+    S.best = EM_NONE, S.rbest = 0, S.K = 1, S.ntried = 0;
+    rho[j] = x[j] / 2;
+    _consider(Mj, &S, e, x, rho, j, x[j] / 2, 1, pg, prec);
+    if (hr > 2 || hK > 1)
+    {
+        /* the piece before's margin and boxes, then thinner with its boxes */
+        if (!_cheap(S.best, x, j, x[j] / 2) && hK > 1)
+            _consider(Mj, &S, e, x, rho, j, x[j] / hr, 1, pg, prec);
+        for (q = 0; q < 3 && (S.best == EM_NONE || (!_cheap(S.best, x, j, S.rbest) && hK > S.K && q == 0)); q++)
+            _consider(Mj, &S, e, x, rho, j, x[j] / (hr << q), hK, pg, prec);
+        if (S.best != EM_NONE && _cheap(S.best, x, j, S.rbest))
+            goto done;
+    }
+    /* one box, thinner while nothing fits or that pays */
+    for (q = 1; q < 3 && !_cheap(S.best, x, j, S.rbest > 0 ? S.rbest : x[j] / 2); q++)
+    {
+        slong b0 = S.best;
+        _consider(Mj, &S, e, x, rho, j, x[j] >> (q + 1), 1, pg, prec);
+        if (b0 != EM_NONE && S.best == b0)
+            break;                                   /* thinner no longer pays */
+    }
+    /* 4 boxes a side, where 13 evaluations may pay: at x_j/2 and at the
+       best margin; when nothing fits, at x_j/2, x_j/4, x_j/8 until one does */
+    if (S.best == EM_NONE)
+        for (q = 0; q < 3 && S.best == EM_NONE; q++)
+            _consider(Mj, &S, e, x, rho, j, x[j] >> (q + 1), 4, pg, prec);
+    else if (!_cheap(S.best, x, j, S.rbest))
+    {
+        slong r0 = S.rbest;
+        _consider(Mj, &S, e, x, rho, j, x[j] / 2, 4, pg, prec);
+        _consider(Mj, &S, e, x, rho, j, r0, 4, pg, prec);
+    }
+    /* nothing fits: 16 a side, from the piece before's margin, then
+       thinning from x_j/2 */
+    if (S.best == EM_NONE && hr > 2)
+        _consider(Mj, &S, e, x, rho, j, x[j] / hr, 16, pg, prec);
+    for (q = 0; S.best == EM_NONE && (x[j] >> (q + 1)) > 0 && (x[j] >> (q + 1)) >= x[j] / EM_MIN_RHO; q++)
+        _consider(Mj, &S, e, x, rho, j, x[j] >> (q + 1), 16, pg, prec);
+done:
+    *level = S.K == 16;
+    e->lastK = S.K;
+    if (S.rbest > 0)
+        rho[j] = S.rbest;
+    return S.best != EM_NONE && S.rbest > 0;
+}
+
 int
 time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t tau, int tau_inf,
             slong N0, slong X, const mag_t goal, slong prec)
@@ -993,14 +1562,12 @@ time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t
     mag_struct Mj[EM_MAX_PIECES];
     int level[EM_MAX_PIECES];                        /* 0: one box; 1: 16 boxes a side, then
                                                         refined to 16 << (level + 1) */
-    slong rho[EM_MAX_PIECES], rr;
+    slong rho[EM_MAX_PIECES], rr, hK;
     mag_t u;
     mag_t R, pg, t;
     acb_ptr Fa = NULL, Fb = NULL;
     acb_t a, b, Iv, S;
     arb_t B;
-    gl_rule_struct rules[EM_MAX_PIECES];
-    slong nrules = 0;
     int ok = 1;
     *evals = 0;
     arb_indeterminate(res);
@@ -1017,24 +1584,18 @@ time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t
     acb_init(a); acb_init(b); acb_init(Iv); acb_init(S); arb_init(B);
     for (j = 0; j < J; j++)
         mag_init(Mj + j), level[j] = 0;
-    /* M_j and rho_j: the rectangle of margin x_j/2 first, one box holding
-       it, then its boundary in boxes; where |F| grows too fast off the axis
-       (the bending rates grow like n^3) or the boxes stay not finite, a
-       thinner one, down to x_j/256 (_fits); then, while the remainder is too
-       large, the pieces with the larger shares get finer boxes or a thinner
-       rectangle */
+    /* M_j and rho_j: the rectangle of margin x_j/2 in one box first; then,
+       from the margin the piece before ended with (the pieces change
+       slowly), one box, 4 boxes a side, 16 boxes a side (_first_bound);
+       where |F| grows too fast off the axis (the bending rates grow like
+       n^3) or the boxes stay not finite, a thinner one, down to x_j/256
+       (_fits); then, while the remainder is too large, the pieces with the
+       larger shares get finer boxes or a thinner rectangle */
     mag_div_ui(pg, goal, (ulong) (8 * J));
-    for (j = 0; j < J && ok; j++)
+    for (j = 0, hK = 1; j < J && ok; j++)
     {
-        for (rho[j] = x[j] / 2, ok = 0; !ok && rho[j] >= x[j] / EM_MIN_RHO && rho[j] > 0; rho[j] /= 2)
-        {
-            level[j] = 0;
-            ok = (_rect_bound(Mj + j, e, x[j], x[j + 1], rho[j], 1, -1, prec) && _fits(Mj + j, x, rho, j, pg, prec))
-                 || (level[j] = 1, _rect_bound(Mj + j, e, x[j], x[j + 1], rho[j], 16, EM_FIRST_CUTS, prec)
-                                   && _fits(Mj + j, x, rho, j, pg, prec));
-            if (ok)
-                break;
-        }
+        ok = _choose_bound(Mj + j, level + j, e, x, rho, j, pg, j > 0 ? x[j - 1] / rho[j - 1] : 0, hK, prec);
+        hK = e->lastK;
     }
     for (round = 0; ok && round <= EM_MAX_ROUNDS; round++)
     {
@@ -1084,7 +1645,7 @@ time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t
     for (j = 0; j < J && ok; j++)
     {
         slong q, ns = _subs(x, rho, j), lo = x[j], hi;
-        const gl_rule_struct *g = _rule(rules, &nrules, _gauss_nodes(Mj + j, x, rho, j, pg, prec), prec);
+        const gl_rule_struct *g = _rule(_gauss_nodes(Mj + j, x, rho, j, pg, prec), prec);
         for (q = 0; q < ns && ok; q++, lo = hi)
         {
             hi = x[j] + ((q + 1) * (x[j + 1] - x[j])) / ns;
@@ -1122,8 +1683,6 @@ cleanup:
     *evals = e->evals;
     if (Fa != NULL)
         _acb_vec_clear(Fa, 2 * m), _acb_vec_clear(Fb, 2 * m);
-    for (k = 0; k < nrules; k++)
-        _arb_vec_clear(rules[k].x, rules[k].n), _arb_vec_clear(rules[k].w, rules[k].n);
     for (j = 0; j < J; j++)
         mag_clear(Mj + j);
     _em_clear(e);

@@ -314,6 +314,15 @@ capmob_time_eval(arb_t res, capmob_info_t info, int what, const capmob_time_poin
     N_first = N;
     prec_first = prec;
     use_em = N > TIME_EM_MIN_TERMS && tol->method != CAPMOB_METHOD_DIRECT;
+    if (use_em)
+    {
+        /* Euler-Maclaurin rounds over a few thousand evaluations, not N
+           terms: 28 guard bits, which keep 30 digits at 128 bits (two limbs,
+           where 151 were three: a third less a multiplication); its radius
+           then stays 100-250 times inside the tolerance at b = 1e-6 */
+        prec = (slong) (fmpq_sgn(tol->rel_tol) > 0 ? -_capmob_fmpq_log2(tol->rel_tol) : 64) + 28;
+        prec = FLINT_MAX(prec, 64);
+    }
     for (;;)
     {
         slong N0 = 0, X = 0, evals = 0;
@@ -377,9 +386,22 @@ capmob_time_eval(arb_t res, capmob_info_t info, int what, const capmob_time_poin
         }
         else if (prec < max_prec)
         {
+            /* Euler-Maclaurin aims at 2^{24-prec} of the sum's scale: a
+               value far below the scale (a kernel decayed at tau = 10)
+               misses by the bits between them, and the bits missed plus 16
+               (at most a doubling) are what the next pass needs; the
+               direct sum doubles */
+            slong next = 2 * prec;
+            if (use_em && arb_is_finite(res) && !mag_is_zero(thr))
+            {
+                double miss = mag_get_d_log2_approx(arb_radref(res)) - mag_get_d_log2_approx(thr) - 2;
+                if (miss > 0 && miss < prec)
+                    next = prec + (slong) miss + 16;
+            }
+            next = FLINT_MIN(FLINT_MIN(next, 2 * prec), max_prec);   /* the last pass at max_prec itself */
             N_prev = N;
-            mag_mul_2exp_si(rad_prev, arb_radref(res), -1);
-            prec = FLINT_MIN(2 * prec, max_prec);   /* the last pass at max_prec itself */
+            mag_mul_2exp_si(rad_prev, arb_radref(res), -(next - prec) / 2);
+            prec = next;
         }
         else
         {
