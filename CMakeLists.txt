@@ -153,7 +153,7 @@ include(cmake/embed-style.cmake)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS tools/figure-style.gp)
 
 set(CAPMOB_IO  src/io/alloc.c src/io/ball.c src/io/manifest.c src/io/csv.c src/io/scene.c src/io/output.c)
-set(CAPMOB_CLI src/cli/main.c src/cli/args.c src/cli/eval.c src/cli/sweep.c src/cli/bench.c src/cli/terms.c
+set(CAPMOB_CLI src/cli/main.c src/cli/args.c src/cli/eval.c src/cli/sweep.c src/cli/bench.c src/cli/bench_near.c src/cli/terms.c
                src/cli/peaks.c src/cli/verify.c src/cli/run.c src/cli/merge.c src/cli/pool.c src/cli/check.c src/cli/stability.c
                src/cli/planar_study.c src/cli/planar_time.c src/cli/report.c)
 add_executable(capmob_cli ${CAPMOB_IO} ${CAPMOB_CLI})

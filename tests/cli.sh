@@ -269,6 +269,22 @@ refuse "missing key 'T_K'" eval self-msd $phys_t
 refuse "key 'T_K' is not used by self-step" eval self-step $phys_t T_K=300
 refuse "key 'tau' is a reduced input" eval self-step $phys_t tau=1
 refuse "missing key 't'" eval self-step a=5e-6 b=5e-7 h=1e-6 eta=1e-3 kS=5e-6
+# capmob bench --near-plane: the sample's table (each quantity and "all" at
+# 30 and 100 digits; the points are drawn from a fixed seed, so the same
+# command lines come back) and the slowest points as eval commands that run
+"$capmob" bench --near-plane --points 4 --seed 3 >"$out" 2>"$err" \
+    && grep -q '^near the plane, seed 3, 4 points' "$out" && grep -q '^all,30,4,' "$out" && grep -q '^all,100,4,' "$out" \
+    && ok || bad "bench --near-plane: $(cat "$out" "$err")"
+first=$(grep -m1 ',capmob eval ' "$out" | cut -d, -f3)
+"$capmob" bench --near-plane --points 4 --seed 3 2>/dev/null | grep -q -F -- "$first" && ok \
+    || bad "bench --near-plane is not reproducible: $first"
+set -f                                       # theta=k/1000*pi is no glob
+# shellcheck disable=SC2086
+set -- ${first#capmob }
+set +f
+"$capmob" "$@" >"$out" 2>"$err" && [ "$(wc -l <"$out")" -eq 2 ] && ok || bad "the slowest point does not run: $first: $(cat "$err")"
+refuse "--points takes a count" bench --near-plane --points 0
+refuse "unknown option '--near'" bench --near
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

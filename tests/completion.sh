@@ -29,6 +29,7 @@ want --betaB capmob planar-study --betaB
 want bending capmob planar-study --model be
 want self-msd capmob eval self-m
 want tau= capmob eval self-step b=0.1 ta
+want --near-plane capmob bench --ne
 if [ -f "$build/capmob.1" ]; then
     grep -q '^\.TH CAPMOB' "$build/capmob.1" && grep -q 'verify' "$build/capmob.1" && ok || bad "the man page: $(head -5 "$build/capmob.1")"
 else

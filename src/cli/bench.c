@@ -436,6 +436,9 @@ cmd_bench(int argc, char **argv)
         { "1/10", "1", "1", 30, A, 201 },
         { "1/10", "1", NULL, 15, A, 201 },
         { "1/10", "1", NULL, 100, A, 51 },
+        { "1/10", "1", NULL, 1000, A, 7 },           /* high precision (issue 17, target 2) */
+        { "1/10", "1", NULL, 3000, A, 3 },
+        { "1/10", "1", NULL, 10000, A, 1 },
         { "1/10", "1", NULL, 30, F, 51 },
         { "1/100", "1", NULL, 30, D, 21 },
         { "1/100", "1", NULL, 30, F, 51 },
@@ -446,14 +449,57 @@ cmd_bench(int argc, char **argv)
         { "1/100000000", "1", NULL, 30, F, 21 },
     };
     size_t i, ncases = sizeof(cases) / sizeof(cases[0]);
-    int quick = argc > 2 && !strcmp(argv[2], "--quick");
+    int quick = 0, near = 0, points = 200, a, bad = 0;
+    unsigned long long seed = 1;
 
-    if (argc > 2 && !quick)
+    for (a = 2; a < argc && !bad; a++)
     {
-        fprintf(strcmp(argv[2], "--help") ? stderr : stdout,
+        char *end;
+        if (!strcmp(argv[a], "--quick"))
+            quick = 1;
+        else if (!strcmp(argv[a], "--near-plane"))
+            near = 1;
+        else if ((!strcmp(argv[a], "--points") || !strcmp(argv[a], "--seed")) && a + 1 < argc)
+        {
+            unsigned long long v = strtoull(argv[a + 1], &end, 10);
+            if (*end != '\0' || argv[a + 1][0] == '-' || end == argv[a + 1]
+                || (!strcmp(argv[a], "--points") && (v < 1 || v > 100000)))
+            {
+                fprintf(stderr, "capmob bench: %s takes %s, not '%s'\n", argv[a],
+                        !strcmp(argv[a], "--points") ? "a count from 1 to 100000" : "a non-negative integer",
+                        argv[a + 1]);
+                return 2;
+            }
+            if (!strcmp(argv[a], "--points"))
+                points = (int) v;
+            else
+                seed = v;
+            a++;
+        }
+        else
+            bad = 1;
+    }
+    if (bad)
+    {
+        int help = !strcmp(argv[a - 1], "--help");
+        fprintf(help ? stdout : stderr,
                 "usage: capmob bench [--quick]\n"
-                "  median compute time of 'self' at h = 2b over repeated runs, one core\n");
-        return strcmp(argv[2], "--help") ? 2 : 0;
+                "       capmob bench --near-plane [--points N] [--seed S] [--quick]\n"
+                "  median compute time of 'self' at h = 2b over repeated runs, one core;\n"
+                "  --near-plane: one evaluation each of a fixed-seed random sample of N points\n"
+                "  (default 200, seed 1; --quick: 12) near the planar membrane, self, ur and utheta,\n"
+                "  every membrane, 30 and 100 digits: p50, p90, p99, max, and the slowest points\n"
+                "  as the capmob eval commands that reproduce them (docs/report.md)\n");
+        if (!help)
+            fprintf(stderr, "capmob bench: unknown option '%s'\n", argv[a - 1]);
+        return help ? 0 : 2;
+    }
+    if (near)
+    {
+        int refused = cli_bench_near_plane(quick && points == 200 ? 12 : points, (uint64_t) seed, 10);
+        if (refused > 0)
+            fprintf(stderr, "capmob bench --near-plane: %d evaluations refused (listed)\n", refused);
+        return 0;
     }
     printf("case,b,h,beta,EB,digits,method,terms,prec,median_seconds,runs\n");
     for (i = 0; i < ncases; i++)
@@ -461,6 +507,8 @@ cmd_bench(int argc, char **argv)
         double med;
         slong terms, prec;
         int reps = quick ? 3 : cases[i].reps;
+        if (quick && cases[i].digits > 1000)
+            continue;                                /* seconds each */
         if (_bench_point(cases[i].b, cases[i].beta, cases[i].EB, cases[i].digits, cases[i].method,
                          reps, &med, &terms, &prec) != CAPMOB_OK)
         {

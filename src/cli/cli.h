@@ -5,6 +5,7 @@
 #ifndef CAPMOB_CLI_H
 #define CAPMOB_CLI_H
 
+#include <stdint.h>
 #include "capmob.h"
 #include "text/text.h"
 
@@ -31,6 +32,8 @@ void cli_free_args(int argc, char **argv);
 
 /* monotonic wall time in seconds */
 double cli_now(void);
+/* capmob bench --near-plane (bench_near.c): the refused count */
+int cli_bench_near_plane(int points, uint64_t seed, int worst);
 
 
 int cmd_eval(int argc, char **argv);

@@ -21,7 +21,7 @@ _usage(FILE *f)
         "  terms key=value ... | --paper term counts: the paper's estimate, the proved bound, the truth\n"
         "  peaks key=value ... | --table certified maxima of Im dmu/mu0 over beta (Fig. 3)\n"
         "  verify REFERENCE CANDIDATE    check another implementation against a certified table\n"
-        "  bench [--quick]               median compute time per point\n"
+        "  bench [--quick|--near-plane]  median compute time per point; a sample near the plane\n"
         "  report [--plot FILE]          error against run time: engines, methods, b = 1e-1..1e-6\n"
         "  version                       versions of capmob and of the libraries it uses\n"
         "\n"
