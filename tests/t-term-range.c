@@ -63,7 +63,10 @@ _check_self(slong n, int model, const capmob_point_t p, slong prec)
         acb_init(X);
         if (_capmob_self_exact_init(E, p))
         {
-            ok = _capmob_self_exact_term(X, E, n, xn, prec) == CAPMOB_OK && acb_overlaps(X, G)
+            arb_t x2n;
+            arb_init(x2n);
+            arb_sqr(x2n, xn, prec);
+            ok = _capmob_self_exact_term(X, E, n, x2n, prec) == CAPMOB_OK && acb_overlaps(X, G)
                  && acb_rel_accuracy_bits(X) > MIN_BITS
                  && acb_rel_accuracy_bits(X) >= acb_rel_accuracy_bits(G);  /* no cancellation of its own */
             if (!ok)
@@ -72,6 +75,7 @@ _check_self(slong n, int model, const capmob_point_t p, slong prec)
                 _print_case(n, model, p); printf("\n");
             }
             CHECK(ok, "self term: exact integers and general solve, n = %ld", (long) n);
+            arb_clear(x2n);
         }
         else
             CHECK(model >= 3 || p->over_pi, "the exact form declined a finite point, n = %ld", (long) n);
@@ -157,26 +161,28 @@ _check_exact_run(const capmob_point_t p)
     capmob_params_t par;
     capmob_self_exact_t E;
     acb_t g, G;
-    arb_t xn;
+    arb_t xn, x2n;
     slong n, prec = 128;
     int ok = 1;
     capmob_params_init(par);
-    acb_init(g); acb_init(G); arb_init(xn);
+    acb_init(g); acb_init(G); arb_init(xn); arb_init(x2n);
     capmob_params_set_point(par, p, prec);
     if (_capmob_self_exact_init(E, p))
     {
         arb_one(xn);
+        arb_one(x2n);
         for (n = 1; n <= 300 && ok; n++)
         {
             arb_mul(xn, xn, par->x, prec);
-            ok = _capmob_self_exact_term(g, E, n, xn, prec) == CAPMOB_OK
+            arb_mul(x2n, x2n, par->y, prec);         /* as the sum keeps it */
+            ok = _capmob_self_exact_term(g, E, n, x2n, prec) == CAPMOB_OK
                  && _capmob_self_term(G, n, par, xn, prec) == CAPMOB_OK && acb_overlaps(g, G);
         }
         CHECK(ok, "the exact form along n: it parts from the fast form at n = %ld", (long) n - 1);
     }
     _capmob_self_exact_clear(E);
     capmob_params_clear(par);
-    acb_clear(g); acb_clear(G); arb_clear(xn);
+    acb_clear(g); acb_clear(G); arb_clear(xn); arb_clear(x2n);
 }
 
 int

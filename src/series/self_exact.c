@@ -244,10 +244,13 @@ _values(fmpz *v, capmob_self_exact_struct *E, slong n)
 }
 
 /* g_n = x^{2n} N/D = x^{2n} N conj(D)/|D|^2: the product and |D|^2 exactly
-   (fmpz), then two roundings, one inverse and three products of balls
-   (a complex ball division costs about twice that) */
+   (fmpz), then x^{2n} divided by the integer |D|^2 and multiplied by the
+   integers Re, Im N conj(D), one rounding each (arb_div_fmpz, arb_mul_fmpz:
+   no integer is rounded to a ball first; a complex ball division costs
+   about four times that).  x2n is x^{2n}, kept by the caller as a running
+   product of x^2 */
 int
-_capmob_self_exact_term(acb_t g, capmob_self_exact_t E, slong n, const arb_t xn, slong prec)
+_capmob_self_exact_term(acb_t g, capmob_self_exact_t E, slong n, const arb_t x2n, slong prec)
 {
     fmpz *v = E->v;
     arb_t s;
@@ -270,13 +273,9 @@ _capmob_self_exact_term(acb_t g, capmob_self_exact_t E, slong n, const arb_t xn,
         return CAPMOB_ERR_SINGULAR;                  /* DEN(n) = 0: the mode is singular */
     }
     arb_init(s);
-    arb_set_round_fmpz(s, v + 6, prec);
-    arb_inv(s, s, prec);
-    arb_mul(s, s, xn, prec);
-    arb_mul(s, s, xn, prec);                         /* x^{2n}/|D|^2 */
-    arb_set_round_fmpz(acb_realref(g), v + 4, prec);
-    arb_set_round_fmpz(acb_imagref(g), v + 5, prec);
-    acb_mul_arb(g, g, s, prec);
+    arb_div_fmpz(s, x2n, v + 6, prec);              /* x^{2n}/|D|^2 */
+    arb_mul_fmpz(acb_realref(g), s, v + 4, prec);
+    arb_mul_fmpz(acb_imagref(g), s, v + 5, prec);
     arb_clear(s);
     return acb_is_finite(g) ? CAPMOB_OK : CAPMOB_ERR_SINGULAR;
 }

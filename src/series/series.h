@@ -138,7 +138,8 @@ int _capmob_self_exact_init(capmob_self_exact_t E, const capmob_point_struct *p)
 void _capmob_self_exact_clear(capmob_self_exact_t E);
 /* NUM_S and DEN_S as ball polynomials (for the tail bound) */
 void _capmob_self_exact_polys(acb_poly_t num, acb_poly_t den, const capmob_self_exact_struct *E, slong prec);
-int _capmob_self_exact_term(acb_t g, capmob_self_exact_t E, slong n, const arb_t xn, slong prec);
+/* the term n, from x2n = x^{2n} */
+int _capmob_self_exact_term(acb_t g, capmob_self_exact_t E, slong n, const arb_t x2n, slong prec);
 
 /* Adds a tail bound to an enclosure (to the real part only for real parameters). */
 void _capmob_add_tail(acb_t z, const capmob_params_t par, const mag_t tail);

@@ -272,7 +272,8 @@ _capmob_series_pass_multi(acb_ptr res, slong *terms, mag_ptr tail_used, const in
         for (; n < N; )
         {
             n++;
-            arb_mul(xn, xn, par->x, prec);
+            /* x^n, or for self's exact terms x^{2n} (one product either way) */
+            arb_mul(xn, xn, E->ok ? par->y : par->x, prec);
             if (both)
                 status = _deformation_terms(g + 0, g + 1, n, par, xn, &L, prec);
             else if (E->ok)
