@@ -284,6 +284,8 @@ set -- ${first#capmob }
 set +f
 "$capmob" "$@" >"$out" 2>"$err" && [ "$(wc -l <"$out")" -eq 2 ] && ok || bad "the slowest point does not run: $first: $(cat "$err")"
 refuse "--points takes a count" bench --near-plane --points 0
+refuse "--points takes a count" bench --near-plane --points
+refuse "go with --near-plane" bench --points 5
 refuse "unknown option '--near'" bench --near
 
 echo "$pass passed, $fail failed"

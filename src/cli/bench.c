@@ -449,7 +449,7 @@ cmd_bench(int argc, char **argv)
         { "1/100000000", "1", NULL, 30, F, 21 },
     };
     size_t i, ncases = sizeof(cases) / sizeof(cases[0]);
-    int quick = 0, near = 0, points = 200, a, bad = 0;
+    int quick = 0, near = 0, points = 0, a, bad = 0;
     unsigned long long seed = 1;
 
     for (a = 2; a < argc && !bad; a++)
@@ -459,15 +459,15 @@ cmd_bench(int argc, char **argv)
             quick = 1;
         else if (!strcmp(argv[a], "--near-plane"))
             near = 1;
-        else if ((!strcmp(argv[a], "--points") || !strcmp(argv[a], "--seed")) && a + 1 < argc)
+        else if (!strcmp(argv[a], "--points") || !strcmp(argv[a], "--seed"))
         {
-            unsigned long long v = strtoull(argv[a + 1], &end, 10);
-            if (*end != '\0' || argv[a + 1][0] == '-' || end == argv[a + 1]
+            unsigned long long v = a + 1 < argc ? strtoull(argv[a + 1], &end, 10) : 0;
+            if (a + 1 == argc || *end != '\0' || argv[a + 1][0] == '-' || end == argv[a + 1]
                 || (!strcmp(argv[a], "--points") && (v < 1 || v > 100000)))
             {
                 fprintf(stderr, "capmob bench: %s takes %s, not '%s'\n", argv[a],
                         !strcmp(argv[a], "--points") ? "a count from 1 to 100000" : "a non-negative integer",
-                        argv[a + 1]);
+                        a + 1 < argc ? argv[a + 1] : "nothing");
                 return 2;
             }
             if (!strcmp(argv[a], "--points"))
@@ -494,9 +494,14 @@ cmd_bench(int argc, char **argv)
             fprintf(stderr, "capmob bench: unknown option '%s'\n", argv[a - 1]);
         return help ? 0 : 2;
     }
+    if (!near && (points > 0 || seed != 1))
+    {
+        fprintf(stderr, "capmob bench: --points and --seed go with --near-plane\n");
+        return 2;
+    }
     if (near)
     {
-        int refused = cli_bench_near_plane(quick && points == 200 ? 12 : points, (uint64_t) seed, 10);
+        int refused = cli_bench_near_plane(points > 0 ? points : quick ? 12 : 200, (uint64_t) seed, 10);
         if (refused > 0)
             fprintf(stderr, "capmob bench --near-plane: %d evaluations refused (listed)\n", refused);
         return 0;

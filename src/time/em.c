@@ -59,7 +59,7 @@ typedef struct
        takes five ratios at the same z (a cache, written through const) */
     struct em_box_cache *box;
     slong rmaxlen;
-    slong lastK;                /* the boxes a side of the last M_j chosen */
+    arb_ptr zp;                 /* scratch for the maxlen powers of a node (_em_real) */
     arb_t logy, tau;
 }
 em_struct;
@@ -163,6 +163,7 @@ _em_init(em_t e, const time_modes_t M, int what, const arb_t tau, int tau_inf, s
             e->maxlen = FLINT_MAX(e->maxlen, FLINT_MAX(e->anum[k].length, e->aden[k].length));
         e->rmaxlen = FLINT_MAX(e->rmaxlen, FLINT_MAX(e->rnum[k].length, e->rden[k].length));
     }
+    e->zp = _arb_vec_init(e->maxlen);
     e->box = flint_malloc(sizeof(struct em_box_cache));
     acb_init(e->box->z);
     e->box->w = _acb_vec_init(e->rmaxlen);
@@ -184,6 +185,7 @@ _em_clear(em_t e)
         acb_poly_clear(e->num + k), acb_poly_clear(e->den + k),
         acb_poly_clear(e->rnum + k), acb_poly_clear(e->rden + k),
         arb_poly_clear(e->anum + k), arb_poly_clear(e->aden + k);
+    _arb_vec_clear(e->zp, e->maxlen);
     acb_clear(e->box->z);
     _acb_vec_clear(e->box->w, e->rmaxlen);
     _acb_vec_clear(e->box->zp, e->rmaxlen);
@@ -325,8 +327,6 @@ _ratio_at(acb_poly_t r, const em_t e, int k, const acb_t z, slong len, slong pre
 
 #define EM_MAX_EVALS 8000                           /* then the direct sum is cheaper */
 #define EM_MAX_DEPTH 6                              /* box subdivisions in _max_on */
-
-
 #define EM_FIRST_CUTS 2                             /* in the first pass: then a thinner rectangle */
 
 /* e_j on one ball (time.h) */
@@ -947,14 +947,12 @@ static int
 _em_real(arb_t F, em_t e, const arb_t z, slong prec)
 {
     arb_t Y;
-    arb_ptr zp = _arb_vec_init(e->maxlen);
     int ok = 1;
-    _arb_vec_set_powers(zp, z, e->maxlen, prec);
+    _arb_vec_set_powers(e->zp, z, e->maxlen, prec);
     if (e->deg == 2)
-        ok = _f_quad_real(F, e, zp, prec);
+        ok = _f_quad_real(F, e, e->zp, prec);
     else
-        _f_linear_real(F, e, zp, prec);
-    _arb_vec_clear(zp, e->maxlen);
+        _f_linear_real(F, e, e->zp, prec);
     if (!ok)
         return 0;
     e->evals++;
@@ -1303,11 +1301,17 @@ _gauss_nodes(const mag_t Mj, const slong *x, const slong *rho, slong j, const ma
     return n <= prec ? n : 0;
 }
 
+/* the sub-pieces of piece j at margin r: lengths floor or ceil of L/ns <= 2r */
+static slong
+_subs_at(const slong *x, slong j, slong r)
+{
+    return (x[j + 1] - x[j] + 2 * r - 1) / (2 * r);
+}
+
 static slong
 _subs(const slong *x, const slong *rho, slong j)
 {
-    slong L = x[j + 1] - x[j];
-    return (L + 2 * rho[j] - 1) / (2 * rho[j]);      /* lengths floor or ceil of L/ns <= 2 rho_j */
+    return _subs_at(x, j, rho[j]);
 }
 
 /* An n-point Gauss-Legendre rule on [-1, 1] at prec bits (Arb's nodes and
@@ -1416,32 +1420,25 @@ _fits(const mag_t Mj, const slong *x, const slong *rho, slong j, const mag_t pg,
     return ok;
 }
 
-/* M_j and rho_j for piece j, by their cost: the nodes they ask for (sub-
-   pieces times nodes, _piece_nodes) plus two a box evaluated (a box costs
-   about two nodes).  One box over the rectangle of margin x_j/2, x_j/4,
-   x_j/8 (one evaluation each; thinner while the nodes drop), then 4 boxes
-   a side at the best two margins when that may pay (one box can give 1e63
-   where |F| is below 1; off the axis bending's e^{c n^3 tau} is real
-   growth, which only a thinner rectangle avoids), and, when nothing fits,
-   16 boxes a side, thinning down to x_j/EM_MIN_RHO.  *level: 0 after one or
-   4 boxes a side, 1 after 16 (the refinements start from it).  0 when no
-   rectangle gives a bound that _fits. */
-#define EM_BOX_COST 2                                /* a box in nodes */
-#define EM_ONE_BOX_ENOUGH 40                         /* nodes that need no search */
+/* The bound M_j: its cost is the nodes it asks for (sub-pieces times
+   nodes) plus EM_BOX_COST a box evaluated for it (a box costs about two
+   nodes); EM_NONE when it does not fit */
+#define EM_BOX_COST 2
+#define EM_ONE_BOX_ENOUGH 40                         /* nodes a sub-piece that need no search */
+#define EM_NONE (WORD_MAX / 4)
 
 static slong
 _piece_nodes(const mag_t Mj, const slong *x, const slong *rho, slong j, const mag_t pg, slong prec)
 {
     slong n = _gauss_nodes(Mj, x, rho, j, pg, prec);
-    return n > 0 ? n * _subs(x, rho, j) : WORD_MAX / 4;
+    return n > 0 ? n * _subs(x, rho, j) : EM_NONE;
 }
 
-/* the bound of K boxes a side (K = 1: one box) at margin r, and its cost
-   in nodes, WORD_MAX / 4 when it does not fit */
+/* the bound of K boxes a side (K = 1: one box) at margin r, and its cost */
 static slong
 _try_bound(mag_t u, em_t e, const slong *x, slong *rho, slong j, slong r, slong K, const mag_t pg, slong prec)
 {
-    slong keep = rho[j], c = WORD_MAX / 4;
+    slong keep = rho[j], c = EM_NONE;
     rho[j] = r;
     if (_rect_bound(u, e, x[j], x[j + 1], r, K, K == 1 ? -1 : EM_FIRST_CUTS, prec) && _fits(u, x, rho, j, pg, prec))
         c = _piece_nodes(u, x, rho, j, pg, prec);
@@ -1449,14 +1446,6 @@ _try_bound(mag_t u, em_t e, const slong *x, slong *rho, slong j, slong r, slong 
     return c;
 }
 
-/* the sub-pieces of piece j at margin r (as _subs) */
-static slong
-_subs_at(const slong *x, slong j, slong r)
-{
-    return (x[j + 1] - x[j] + 2 * r - 1) / (2 * r);
-}
-
-#define EM_NONE (WORD_MAX / 4)                       /* a cost: nothing fits */
 
 /* the search of one piece: the best candidate so far and those tried */
 typedef struct
@@ -1491,18 +1480,28 @@ _consider(mag_t Mj, em_search_t *S, em_t e, const slong *x, slong *rho, slong j,
     mag_clear(u);
 }
 
+/* a cost low enough to stop searching, for a bound at margin r */
 static int
 _cheap(slong best, const slong *x, slong j, slong r)
 {
-    return best <= EM_ONE_BOX_ENOUGH * _subs_at(x, j, r);
+    return best != EM_NONE && r > 0 && best <= EM_ONE_BOX_ENOUGH * _subs_at(x, j, r);
 }
 
-/* hr, hK: the margin x_{j-1}/hr and the boxes a side of the piece before
-   (0: none).  The pieces change slowly: where it needed a thin margin or
-   finer boxes (the growth off the axis grows with n), so will this one,
-   most likely, and the search starts there */
+/* M_j and rho_j for piece j, by cost, and *K the boxes a side it took (1:
+   one box over the rectangle; 0 when no rectangle gives a bound that
+   _fits).  hr, hK: the margin x_{j-1}/hr and the boxes of the piece before
+   (hr 0: none).  The pieces change slowly: where the piece before needed a
+   thin margin or finer boxes (the growth off the axis grows with n), so
+   will this one, most likely, and the search starts there.  Otherwise: one
+   box at x_j/2, x_j/4, x_j/8 while that pays; 4 boxes a side at x_j/2 and
+   at the best margin where 13 evaluations may pay (one box can give 1e63
+   where |F| is below 1; off the axis bending's e^{c n^3 tau} is real
+   growth, which only a thinner rectangle avoids); and, when nothing fits,
+   16 a side, thinning down to x_j/EM_MIN_RHO.  Which candidate is taken
+   changes the cost, never the proof: M_j is always the bound of the
+   rectangle of the rho_j returned with it. */
 static int
-_choose_bound(mag_t Mj, int *level, em_t e, const slong *x, slong *rho, slong j, const mag_t pg, slong hr,
+_choose_bound(mag_t Mj, slong *K, em_t e, const slong *x, slong *rho, slong j, const mag_t pg, slong hr,
               slong hK, slong prec)
 {
     em_search_t S;
@@ -1546,8 +1545,7 @@ _choose_bound(mag_t Mj, int *level, em_t e, const slong *x, slong *rho, slong j,
     for (q = 0; S.best == EM_NONE && (x[j] >> (q + 1)) > 0 && (x[j] >> (q + 1)) >= x[j] / EM_MIN_RHO; q++)
         _consider(Mj, &S, e, x, rho, j, x[j] >> (q + 1), 16, pg, prec);
 done:
-    *level = S.K == 16;
-    e->lastK = S.K;
+    *K = S.best != EM_NONE ? S.K : 0;
     if (S.rbest > 0)
         rho[j] = S.rbest;
     return S.best != EM_NONE && S.rbest > 0;
@@ -1560,9 +1558,9 @@ time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t
     em_t e;
     slong x[EM_MAX_PIECES + 1], J = 0, j, m = 0, k, round;
     mag_struct Mj[EM_MAX_PIECES];
-    int level[EM_MAX_PIECES];                        /* 0: one box; 1: 16 boxes a side, then
+    int level[EM_MAX_PIECES];                        /* 0: one box or 4 a side; 1: 16 a side;
                                                         refined to 16 << (level + 1) */
-    slong rho[EM_MAX_PIECES], rr, hK;
+    slong rho[EM_MAX_PIECES], rr, K;
     mag_t u;
     mag_t R, pg, t;
     acb_ptr Fa = NULL, Fb = NULL;
@@ -1584,18 +1582,14 @@ time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t
     acb_init(a); acb_init(b); acb_init(Iv); acb_init(S); arb_init(B);
     for (j = 0; j < J; j++)
         mag_init(Mj + j), level[j] = 0;
-    /* M_j and rho_j: the rectangle of margin x_j/2 in one box first; then,
-       from the margin the piece before ended with (the pieces change
-       slowly), one box, 4 boxes a side, 16 boxes a side (_first_bound);
-       where |F| grows too fast off the axis (the bending rates grow like
-       n^3) or the boxes stay not finite, a thinner one, down to x_j/256
-       (_fits); then, while the remainder is too large, the pieces with the
-       larger shares get finer boxes or a thinner rectangle */
+    /* M_j and rho_j by cost (_choose_bound), each piece's search from the
+       one before's; then, while the remainder is too large, the pieces with
+       the larger shares get finer boxes or a thinner rectangle */
     mag_div_ui(pg, goal, (ulong) (8 * J));
-    for (j = 0, hK = 1; j < J && ok; j++)
+    for (j = 0, K = 1; j < J && ok; j++)
     {
-        ok = _choose_bound(Mj + j, level + j, e, x, rho, j, pg, j > 0 ? x[j - 1] / rho[j - 1] : 0, hK, prec);
-        hK = e->lastK;
+        ok = _choose_bound(Mj + j, &K, e, x, rho, j, pg, j > 0 ? x[j - 1] / rho[j - 1] : 0, K, prec);
+        level[j] = K == 16;
     }
     for (round = 0; ok && round <= EM_MAX_ROUNDS; round++)
     {

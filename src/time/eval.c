@@ -291,7 +291,7 @@ capmob_time_eval(arb_t res, capmob_info_t info, int what, const capmob_time_poin
     mag_t tail, thr;
     acb_t z;
     mag_t goal;
-    slong N, prec, max_terms, max_prec, bad, N_first, prec_first, N_prev = -1;
+    slong N, prec, max_terms, max_prec, bad, N_first, prec_first, N_prev = -1, tol_bits;
     mag_t rad_prev;                                  /* half the radius before a precision doubling */
     int status = CAPMOB_ERR_TOLERANCE, use_em;
     arb_indeterminate(res);
@@ -308,21 +308,19 @@ capmob_time_eval(arb_t res, capmob_info_t info, int what, const capmob_time_poin
     mag_init(tail); mag_init(thr); acb_init(z); mag_init(goal); mag_init(rad_prev);
     _modes_from_point(M, p);
     N = _first_N(M, tol);
-    prec = (slong) (fmpq_sgn(tol->rel_tol) > 0 ? -_capmob_fmpq_log2(tol->rel_tol) : 64) + 32
-           + (slong) log2((double) FLINT_MIN(N, max_terms) + 1);
-    prec = FLINT_MAX(prec, 64);
+    /* the tolerance's bits, plus the guard of the method: the direct sum
+       32 + log2 N (its rounding grows with the N terms); Euler-Maclaurin
+       rounds over a few thousand evaluations, not N terms, and takes 28,
+       which keep 30 digits within 128 bits (two limbs, where 151 were
+       three: a third less a multiplication), its radius 100-250 times
+       inside the tolerance at b = 1e-6 */
+    tol_bits = fmpq_sgn(tol->rel_tol) > 0 ? (slong) -_capmob_fmpq_log2(tol->rel_tol) : 64;
+    prec = FLINT_MAX(64, tol_bits + 32 + (slong) log2((double) FLINT_MIN(N, max_terms) + 1));
     N_first = N;
     prec_first = prec;
     use_em = N > TIME_EM_MIN_TERMS && tol->method != CAPMOB_METHOD_DIRECT;
     if (use_em)
-    {
-        /* Euler-Maclaurin rounds over a few thousand evaluations, not N
-           terms: 28 guard bits, which keep 30 digits at 128 bits (two limbs,
-           where 151 were three: a third less a multiplication); its radius
-           then stays 100-250 times inside the tolerance at b = 1e-6 */
-        prec = (slong) (fmpq_sgn(tol->rel_tol) > 0 ? -_capmob_fmpq_log2(tol->rel_tol) : 64) + 28;
-        prec = FLINT_MAX(prec, 64);
-    }
+        prec = FLINT_MAX(64, tol_bits + 28);
     for (;;)
     {
         slong N0 = 0, X = 0, evals = 0;
