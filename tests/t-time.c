@@ -964,6 +964,65 @@ check_em(void)
     arb_clear(r); arb_clear(d); arb_clear(r40);
 }
 
+/* 12. the fast pole's split (docs/time-domain.md, "The fast pole"): at
+   b = 1e-6, h = 2b, shear with bending, F = F_slow + F_fast at real and
+   complex n past the split (an identity between two formulas: F's divided
+   differences over both poles, F_slow's over the slow one and T_j), and the
+   bound phi of |F_fast| on a real segment above |F_fast| at its points */
+static void
+check_split(void)
+{
+    const slong pts[4][2] = { { 5000000, 0 }, { 6000000, 1000000 }, { 12000000, 2500000 }, { 30000000, 4000000 } };
+    const char *taus[3] = { "1", "1/10", "7" };
+    time_modes_t M;
+    fmpq_t C, a0, c0, h, tq;
+    acb_t z, F, Fs, Ff, Fp, t;
+    arb_t tau;
+    mag_t phi, m;
+    int what, k, i, q;
+    time_modes_init(M);
+    fmpq_init(C); fmpq_init(a0); fmpq_init(c0); fmpq_init(h); fmpq_init(tq);
+    acb_init(z); acb_init(F); acb_init(Fs); acb_init(Ff); acb_init(Fp); acb_init(t);
+    arb_init(tau); mag_init(phi); mag_init(m);
+    fmpq_one(C);
+    fmpq_set_si(h, 2, 1000000);
+    fmpq_set_si(a0, 8, 1000000);                     /* 4 B h, B = 2/(1+C) = 1 */
+    fmpq_mul(c0, h, h);
+    fmpq_mul(c0, c0, h);
+    fmpq_mul_2exp(c0, c0, 2);                        /* 6 B E_B h^3 = 4 h^3 at E_B = 2/3 */
+    time_modes_set(M, C, a0, c0, h);
+    for (what = 0; what < 3; what++)
+        for (q = 0; q < 3; q++)
+        {
+            capmob_parse_rational(tq, taus[q], NULL, 0);
+            arb_set_fmpq(tau, tq, 256);
+            for (k = 0; k < 4; k++)
+            {
+                acb_set_si_si(z, pts[k][0], pts[k][1]);
+                CHECK(time_em_parts(F, Fs, Ff, phi, M, what, tau, z, pts[k][0], 2 * pts[k][0], 256),
+                      "split what=%d tau=%s at %ld + %ld i: not finite", what, taus[q], (long) pts[k][0],
+                      (long) pts[k][1]);
+                acb_add(t, Fs, Ff, 256);
+                CHECK(acb_overlaps(t, F), "split what=%d tau=%s at %ld + %ld i: F_slow + F_fast %s, F %s (real parts)", what,
+                      taus[q], (long) pts[k][0], (long) pts[k][1], arb_get_str(acb_realref(t), 20, 0), arb_get_str(acb_realref(F), 20, 0));
+                /* phi bounds |F_fast| at real points of [A, 2A] */
+                for (i = 0; i <= 4; i++)
+                {
+                    acb_set_si(z, pts[k][0] + i * pts[k][0] / 4);
+                    CHECK(time_em_parts(Fp, Fs, Ff, m, M, what, tau, z, pts[k][0], 2 * pts[k][0], 256),
+                          "split what=%d: not finite at a real point", what);
+                    acb_get_mag(m, Ff);
+                    CHECK(mag_cmp(m, phi) <= 0, "split what=%d tau=%s: |F_fast(%ld)| = %.3e above phi = %.3e",
+                          what, taus[q], (long) (pts[k][0] + i * pts[k][0] / 4), mag_get_d(m), mag_get_d(phi));
+                }
+            }
+        }
+    time_modes_clear(M);
+    fmpq_clear(C); fmpq_clear(a0); fmpq_clear(c0); fmpq_clear(h); fmpq_clear(tq);
+    acb_clear(z); acb_clear(F); acb_clear(Fs); acb_clear(Ff); acb_clear(Fp); acb_clear(t);
+    arb_clear(tau); mag_clear(phi); mag_clear(m);
+}
+
 int
 main(void)
 {
@@ -983,5 +1042,6 @@ main(void)
     check_tail_pieces();
     check_q2();
     check_em();
+    check_split();
     return test_finish();
 }

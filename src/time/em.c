@@ -18,7 +18,13 @@
    of a doubling partition, rho_j = x_j/2 or thinner (Cauchy's estimate
    |F^{(2m)}| <= (2m)! M_j/rho_j^{2m}, the maximum taken on the rectangle's
    boundary), and the integral by Gauss-Legendre on each piece with the error
-   bound that the same M_j gives on the Bernstein ellipses inside it. */
+   bound that the same M_j gives on the Bernstein ellipses inside it.
+
+   With shear and bending, past the n where the fast pole's e^{x1} is below
+   the tolerance, the boxes bound F_slow = F - F_fast instead (F_fast the
+   fast pole's exponential term, whose growth off the axis would need
+   thousands of boxes), and the sum, the nodes and the ends pay the proved
+   bounds of |F_fast| in their radius (docs/time-domain.md, "The fast pole"). */
 
 #include <math.h>
 #include "time/time.h"
@@ -32,7 +38,9 @@
 #include "arb_poly.h"
 #endif
 
-enum { EM_S = 0, EM_P, EM_A, EM_B, EM_W, EM_C, EM_RATIOS };
+enum { EM_S = 0, EM_P, EM_A, EM_B, EM_W, EM_C,
+       EM_R, EM_V, EM_U, EM_AL, EM_BE,              /* F_slow's, on boxes (_f_slow) */
+       EM_RATIOS };
 
 #define EM_BOX_PREC 64                              /* the precision of the bounds M_j */
 
@@ -42,6 +50,7 @@ enum { EM_S = 0, EM_P, EM_A, EM_B, EM_W, EM_C, EM_RATIOS };
 typedef struct
 {
     int deg, what, tau_inf;
+    int slow;                   /* boxes bound F_slow, F without the fast pole's e^{x1} */
     slong evals;                /* evaluations at a point or ball */
     /* the ratios the formulas use, each reduced exactly by its gcd (fewer
        small roots: a ball about n widens less), numerator and denominator;
@@ -52,6 +61,12 @@ typedef struct
        1/n, and deg num - deg den: for wide boxes (_ratio_box) */
     acb_poly_struct rnum[EM_RATIOS], rden[EM_RATIOS];
     slong shift[EM_RATIOS];
+    /* the reversed ones' real coefficients (a box's powers of 1/z are
+       complex, the coefficients real: two real dot products, not one complex) */
+    arb_poly_struct arnum[EM_RATIOS], arden[EM_RATIOS];
+    /* dsame[k]: the first ratio with ratio k's denominator (q2 serves four
+       of them, q1 five), whose value an evaluation computes once */
+    int dsame[EM_RATIOS];
     /* num and den again as real polynomials: Horner at the real nodes */
     arb_poly_struct anum[EM_RATIOS], aden[EM_RATIOS];
     slong maxlen;               /* the longest of them */
@@ -60,6 +75,8 @@ typedef struct
     struct em_box_cache *box;
     slong rmaxlen;
     arb_ptr zp;                 /* scratch for the maxlen powers of a node (_em_real) */
+    arb_struct nden[EM_RATIOS]; /* the denominators at the node of zp, */
+    int nhave;                  /* those computed (bits by ratio) */
     arb_t logy, tau;
 }
 em_struct;
@@ -68,6 +85,8 @@ struct em_box_cache
 {
     acb_t z;
     acb_ptr w, zp;              /* 1/z^i, i < rmaxlen, and z^i, i < rmaxlen */
+    acb_struct den[EM_RATIOS];  /* the reversed denominators at z, */
+    int have;                   /* those computed (bits by ratio) */
     slong prec;
     int valid;
 };
@@ -116,7 +135,8 @@ _em_init(em_t e, const time_modes_t M, int what, const arb_t tau, int tau_inf, s
     for (k = 0; k < EM_RATIOS; k++)
         acb_poly_init(e->num + k), acb_poly_init(e->den + k),
         acb_poly_init(e->rnum + k), acb_poly_init(e->rden + k), e->shift[k] = 0,
-        arb_poly_init(e->anum + k), arb_poly_init(e->aden + k);
+        arb_poly_init(e->anum + k), arb_poly_init(e->aden + k),
+        arb_poly_init(e->arnum + k), arb_poly_init(e->arden + k);
     arb_init(e->logy); arb_init(e->tau);
     e->deg = fmpq_poly_is_zero(M->q[0]) && fmpq_poly_is_zero(M->p[0]) ? 1 : 2;
     if (e->deg == 2)
@@ -134,6 +154,13 @@ _em_init(em_t e, const time_modes_t M, int what, const arb_t tau, int tau_inf, s
         _ratio_set(e->num + EM_B, e->den + EM_B, M->p[0], M->q[2], prec);
         _ratio_set(e->num + EM_W, e->den + EM_W, D, t, prec);
         _ratio_set(e->num + EM_C, e->den + EM_C, M->p[0], M->q[0], prec);
+        /* F_slow's: q0/q1, q2/q1, q0 q2/q1^2, p0/q1, p1/q1 */
+        _ratio_set(e->num + EM_R, e->den + EM_R, M->q[0], M->q[1], prec);
+        _ratio_set(e->num + EM_V, e->den + EM_V, M->q[2], M->q[1], prec);
+        fmpq_poly_mul(D, M->q[0], M->q[2]);
+        _ratio_set(e->num + EM_U, e->den + EM_U, D, t, prec);
+        _ratio_set(e->num + EM_AL, e->den + EM_AL, M->p[0], M->q[1], prec);
+        _ratio_set(e->num + EM_BE, e->den + EM_BE, M->p[1], M->q[1], prec);
         fmpq_poly_clear(D); fmpq_poly_clear(t);
     }
     else
@@ -151,15 +178,19 @@ _em_init(em_t e, const time_modes_t M, int what, const arb_t tau, int tau_inf, s
             _reverse(e->rnum + k, e->num + k);
             _reverse(e->rden + k, e->den + k);
             e->shift[k] = dn - dd;
-            _real_part(e->anum + k, e->num + k);
-            _real_part(e->aden + k, e->den + k);
+            _real_part(e->anum + k, e->num + k), _real_part(e->aden + k, e->den + k);
+            _real_part(e->arnum + k, e->rnum + k);
+            _real_part(e->arden + k, e->rden + k);
         }
     }
+    for (k = 0; k < EM_RATIOS; k++)
+        for (e->dsame[k] = 0; e->dsame[k] < k && !arb_poly_equal(e->aden + e->dsame[k], e->aden + k); e->dsame[k]++)
+            ;
     for (k = 0, e->maxlen = 1, e->rmaxlen = 1; k < EM_RATIOS; k++)
     {
         /* the powers at a node serve the ratios _em_real takes: one pole's
            step takes C, not A (_f_linear_real) */
-        if (!(e->deg == 1 && what == TIME_STEP && k == EM_A))
+        if (!(e->deg == 1 && what == TIME_STEP && k == EM_A) && k < EM_R)
             e->maxlen = FLINT_MAX(e->maxlen, FLINT_MAX(e->anum[k].length, e->aden[k].length));
         e->rmaxlen = FLINT_MAX(e->rmaxlen, FLINT_MAX(e->rnum[k].length, e->rden[k].length));
     }
@@ -169,11 +200,15 @@ _em_init(em_t e, const time_modes_t M, int what, const arb_t tau, int tau_inf, s
     e->box->w = _acb_vec_init(e->rmaxlen);
     e->box->zp = _acb_vec_init(e->rmaxlen);
     e->box->valid = 0;
+    for (k = 0; k < EM_RATIOS; k++)
+        arb_init(e->nden + k), acb_init(e->box->den + k);
+    e->nhave = 0;
     arb_set_fmpq(e->logy, M->y, prec);
     arb_log(e->logy, e->logy, prec);
     arb_set(e->tau, tau);
     e->what = what;
     e->tau_inf = tau_inf;
+    e->slow = 0;
     e->evals = 0;
 }
 
@@ -184,7 +219,9 @@ _em_clear(em_t e)
     for (k = 0; k < EM_RATIOS; k++)
         acb_poly_clear(e->num + k), acb_poly_clear(e->den + k),
         acb_poly_clear(e->rnum + k), acb_poly_clear(e->rden + k),
-        arb_poly_clear(e->anum + k), arb_poly_clear(e->aden + k);
+        arb_poly_clear(e->anum + k), arb_poly_clear(e->aden + k),
+        arb_poly_clear(e->arnum + k), arb_poly_clear(e->arden + k),
+        arb_clear(e->nden + k), acb_clear(e->box->den + k);
     _arb_vec_clear(e->zp, e->maxlen);
     acb_clear(e->box->z);
     _acb_vec_clear(e->box->w, e->rmaxlen);
@@ -238,14 +275,18 @@ _poly_at(acb_poly_t r, const acb_poly_t f, const acb_t z, slong len, slong prec)
    with the reversed polynomials: their values are their leading
    coefficients up to O(root/z), however wide z is, where the centred form
    needs z's radius small beside |z| for the denominator to exclude 0 */
-/* f at the powers wp[0..] of w: one dot product */
+/* the real polynomial f at the complex powers wp[0..] of w: a real dot
+   product for each part */
 static void
-_acb_poly_dot(acb_t r, const acb_poly_t f, acb_srcptr wp, slong prec)
+_acb_poly_dot(acb_t r, const arb_poly_t f, acb_srcptr wp, slong prec)
 {
     if (f->length == 0)
         acb_zero(r);
     else
-        acb_dot(r, f->coeffs, 0, f->coeffs + 1, 1, wp + 1, 1, f->length - 1, prec);
+    {
+        arb_dot(acb_realref(r), f->coeffs, 0, f->coeffs + 1, 1, acb_realref(wp + 1), 2, f->length - 1, prec);
+        arb_dot(acb_imagref(r), NULL, 0, f->coeffs + 1, 1, acb_imagref(wp + 1), 2, f->length - 1, prec);
+    }
 }
 
 static void
@@ -262,10 +303,15 @@ _ratio_box(acb_t r, const em_t e, int k, const acb_t z, slong prec)
         acb_set(c->z, z);
         c->prec = prec;
         c->valid = 1;
+        c->have = 0;
     }
-    _acb_poly_dot(r, e->rnum + k, c->w, prec);
-    _acb_poly_dot(d, e->rden + k, c->w, prec);
-    acb_div(r, r, d, prec);
+    _acb_poly_dot(r, e->arnum + k, c->w, prec);
+    if (!(c->have >> e->dsame[k] & 1))
+    {
+        _acb_poly_dot(c->den + e->dsame[k], e->arden + k, c->w, prec);
+        c->have |= 1 << e->dsame[k];
+    }
+    acb_div(r, r, c->den + e->dsame[k], prec);
     if (e->shift[k] > 0)
         acb_set(w, c->zp + e->shift[k]);             /* 1/z of a wide box may hold 0 */
     else if (-e->shift[k] < e->rmaxlen)
@@ -573,6 +619,154 @@ _f_linear(acb_poly_t f, const em_t e, const acb_t z, slong len, slong prec)
    scalars: _f_quad's and _f_linear's formulas at len 1, and for two small
    poles (R = |s| + sqrt|p| <= 4, R bounding |x1|, |x2|) the symmetric
    series _d_sym, which keeps a box about small poles narrow */
+/* T_i(x1) + e_i(x2), i >= -1: T_i(x) = sum_{k<i} x^{k-i}/k! from v1 = 1/x1,
+   e_{-1}(x) = x e^x */
+static void
+_slow_term(acb_t d, const acb_t v1, const acb_t x2, int i, slong prec)
+{
+    acb_t t;
+    acb_init(t);
+    if (i < 0)
+    {
+        acb_exp(d, x2, prec);
+        acb_mul(d, d, x2, prec);
+    }
+    else
+        time_ej(d, x2, i, prec);
+    if (i >= 1)
+        acb_add(d, d, v1, prec);
+    if (i == 2)
+    {
+        acb_sqr(t, v1, prec);
+        acb_add(d, d, t, prec);
+    }
+    acb_clear(t);
+}
+
+/* Past the modes where the fast pole's e^{x1} has died out, the summand is
+   split, F = F_slow + F_fast, F_fast the fast pole's exponential term
+   (docs/time-domain.md, "The fast pole"):
+     d_i = [x1, x2] e_i = d_i^slow + e^{x1} x1^{-i}/(x1 - x2),
+     d_i^slow = -(T_i(x1) + e_i(x2))/(x1 - x2),  T_i(x) = sum_{k<i} x^{k-i}/k!,
+   and e_{-1}(x) = x e^x.  On a box the poles come from the ratios
+   u = q0 q2/q1^2, V = q2/q1, r = q0/q1 (all moderate where s = x1 + x2
+   grows like n^3 and a wide box encloses s badly): with c = sqrt(1 - 4u),
+     1/x1 = -2V/(tau (1 + c)),  x2 = -2 r tau/(1 + c),  x1 - x2 = -c tau/V.
+   0 unless |u| <= 1/8 and V avoids (-inf, 0] on the box: the conditions
+   under which F_slow is analytic on a rectangle whose boundary they hold on */
+static int
+_slow_poles(acb_t c, acb_t v1, acb_t x2, const em_t e, const acb_t z, slong prec)
+{
+    acb_t t;
+    mag_t m;
+    int ok;
+    acb_init(t); mag_init(m);
+    _ratio_one(t, e, EM_U, z, prec);
+    acb_get_mag(m, t);
+    _ratio_one(v1, e, EM_V, z, prec);                /* V = q2/q1 */
+    ok = mag_cmp_2exp_si(m, -3) <= 0
+         && (arb_is_positive(acb_realref(v1)) || !arb_contains_zero(acb_imagref(v1)));
+    if (ok)
+    {
+        acb_mul_2exp_si(t, t, 2);
+        acb_sub_ui(c, t, 1, prec);
+        acb_neg(c, c);
+        acb_sqrt(c, c, prec);                        /* Re(1 - 4u) >= 1/2: the principal root */
+        acb_add_ui(t, c, 1, prec);
+        acb_inv(t, t, prec);
+        acb_mul_2exp_si(t, t, 1);                    /* 2/(1 + c) */
+        acb_mul(v1, v1, t, prec);
+        acb_div_arb(v1, v1, e->tau, prec);
+        acb_neg(v1, v1);
+        _ratio_one(x2, e, EM_R, z, prec);
+        acb_mul(x2, x2, t, prec);
+        acb_mul_arb(x2, x2, e->tau, prec);
+        acb_neg(x2, x2);
+    }
+    acb_clear(t); mag_clear(m);
+    return ok;
+}
+
+/* f_slow on a box: with d_i^slow = (V/(c tau)) (T_i + e_i(x2)),
+     f_slow = (tau^{j-1}/c) [tau (p0/q1) (T_j + e_j) + (p1/q1) (T_{j-1} + e_{j-1})];
+   not finite when _slow_poles refuses the box */
+static void
+_f_slow(acb_t f, const em_t e, const acb_t z, int j, slong prec)
+{
+    acb_t c, v1, x2, t, a;
+    int i;
+    acb_init(c); acb_init(v1); acb_init(x2); acb_init(t); acb_init(a);
+    if (!_slow_poles(c, v1, x2, e, z, prec))
+        acb_indeterminate(f);
+    else
+    {
+        _slow_term(t, v1, x2, j, prec);
+        _ratio_one(a, e, EM_AL, z, prec);
+        acb_mul(f, t, a, prec);
+        acb_mul_arb(f, f, e->tau, prec);
+        _slow_term(t, v1, x2, j - 1, prec);
+        _ratio_one(a, e, EM_BE, z, prec);
+        acb_addmul(f, t, a, prec);
+        acb_div(f, f, c, prec);
+        for (i = 0; i < j; i++)
+            acb_mul_arb(f, f, e->tau, prec);
+        acb_div_arb(f, f, e->tau, prec);
+    }
+    acb_clear(c); acb_clear(v1); acb_clear(x2); acb_clear(t); acb_clear(a);
+}
+
+/* F_fast = y^z f_fast on the box z,
+     f_fast = tau^j e^{x1} x1^{-j} (tau p0/q2 + (p1/q2) x1)/(x1 - x2)
+            = -(tau^{j-1}/c) e^{x1} x1^{-j} (tau p0/q1 + (p1/q1) x1);
+   0 when _slow_poles refuses the box or the value is not finite */
+static int
+_f_fast(acb_t t, const em_t e, const acb_t z, slong prec)
+{
+    acb_t c, v1, x2, x1, a;
+    int j = e->what == TIME_KERNEL ? 0 : e->what == TIME_STEP ? 1 : 2, i, ok;
+    acb_init(c); acb_init(v1); acb_init(x2); acb_init(x1); acb_init(a);
+    ok = _slow_poles(c, v1, x2, e, z, prec);
+    if (ok)
+    {
+        acb_inv(x1, v1, prec);
+        _ratio_one(a, e, EM_AL, z, prec);
+        acb_mul_arb(t, a, e->tau, prec);
+        _ratio_one(a, e, EM_BE, z, prec);
+        acb_addmul(t, a, x1, prec);                  /* tau p0/q1 + (p1/q1) x1 */
+        for (i = 0; i < j; i++)
+            acb_mul(t, t, v1, prec);
+        acb_exp(a, x1, prec);
+        acb_mul(t, t, a, prec);
+        acb_div(t, t, c, prec);
+        acb_neg(t, t);
+        for (i = 1; i < j; i++)
+            acb_mul_arb(t, t, e->tau, prec);
+        if (j == 0)
+            acb_div_arb(t, t, e->tau, prec);
+        acb_mul_arb(a, z, e->logy, prec);            /* y^z */
+        acb_exp(a, a, prec);
+        acb_mul(t, t, a, prec);
+        ok = acb_is_finite(t);
+    }
+    acb_clear(c); acb_clear(v1); acb_clear(x2); acb_clear(x1); acb_clear(a);
+    return ok;
+}
+
+/* r >= |F_fast| on the box z (one evaluation); 0 when not finite */
+static int
+_fast_mag(mag_t r, em_t e, const acb_t z, slong prec)
+{
+    acb_t t;
+    int ok;
+    acb_init(t);
+    e->evals++;
+    ok = _f_fast(t, e, z, prec);
+    if (ok)
+        acb_get_mag(r, t);
+    acb_clear(t);
+    return ok;
+}
+
 static void
 _f_one(acb_t f, const em_t e, const acb_t z, slong prec)
 {
@@ -587,6 +781,11 @@ _f_one(acb_t f, const em_t e, const acb_t z, slong prec)
     {
         if (e->what == TIME_STEP)
             _ratio_one(f, e, EM_C, z, prec);         /* step(inf) = p0/q0 */
+        goto cleanup;
+    }
+    if (e->slow && e->deg == 2)
+    {
+        _f_slow(f, e, z, j, prec);
         goto cleanup;
     }
     _ratio_one(sg, e, EM_S, z, prec);
@@ -716,12 +915,15 @@ _poly_dot(arb_t r, const arb_poly_t f, arb_srcptr zp, slong prec)
 static void
 _ratio_real(arb_t r, const em_t e, int k, arb_srcptr zp, slong prec)
 {
-    arb_t t;
-    arb_init(t);
+    em_struct *w = (em_struct *) e;                  /* the denominators' cache */
+    int d = e->dsame[k];
     _poly_dot(r, e->anum + k, zp, prec);
-    _poly_dot(t, e->aden + k, zp, prec);
-    arb_div(r, r, t, prec);
-    arb_clear(t);
+    if (!(w->nhave >> d & 1))
+    {
+        _poly_dot(w->nden + d, e->aden + k, zp, prec);
+        w->nhave |= 1 << d;
+    }
+    arb_div(r, r, w->nden + d, prec);
 }
 
 /* e_j(x) at a real point: the series below |x| = 1/16, where the closed
@@ -949,6 +1151,7 @@ _em_real(arb_t F, em_t e, const arb_t z, slong prec)
     arb_t Y;
     int ok = 1;
     _arb_vec_set_powers(e->zp, z, e->maxlen, prec);
+    e->nhave = 0;
     if (e->deg == 2)
         ok = _f_quad_real(F, e, e->zp, prec);
     else
@@ -1061,7 +1264,7 @@ _max_on(mag_t M, em_t e, const acb_t z, int depth, slong prec)
     acb_init(v); acb_init(w); mag_init(t); mag_init(rr); mag_init(ri); arb_init(d);
     ok = _em_series(v, e, z, 1, prec);
     acb_get_mag(t, v);
-    if (!ok && e->deg == 2 && !e->tau_inf)
+    if (!ok && e->deg == 2 && !e->tau_inf && !e->slow)
         ok = _quad_mag(t, e, z, prec);               /* cruder, but without the divisions */
     if (ok)
         mag_max(M, M, t);
@@ -1220,6 +1423,7 @@ _remainder(mag_t R, const mag_struct *Mj, const slong *x, const slong *rho, slon
 
 #define EM_MAX_PIECES 64
 #define EM_MIN_RHO 256                              /* rho_j >= x_j/256 */
+#define EM_FAST_DEPTH 8                            /* halvings of a segment in _fast_on */
 #define EM_MAX_ROUNDS 3                             /* refinements of the M_j */
 
 /* The integral over [a, b] by Gauss-Legendre with the n nodes and weights
@@ -1551,16 +1755,158 @@ done:
     return S.best != EM_NONE && S.rbest > 0;
 }
 
+/* r = max(r, a bound of |F_fast| on the real segment [A, B]), halved
+   while not finite: it holds at every real point of it */
+static int
+_fast_on(mag_t r, em_t e, slong A, slong B, int depth)
+{
+    acb_t z;
+    mag_t t;
+    int ok;
+    acb_init(z); mag_init(t);
+    arb_set_si(acb_realref(z), A + B);
+    arb_mul_2exp_si(acb_realref(z), acb_realref(z), -1);
+    mag_set_ui(arb_radref(acb_realref(z)), (ulong) (B - A));
+    mag_mul_2exp_si(arb_radref(acb_realref(z)), arb_radref(acb_realref(z)), -1);
+    ok = _fast_mag(t, e, z, EM_BOX_PREC);
+    if (ok)
+        mag_max(r, r, t);
+    else if (depth < EM_FAST_DEPTH && B - A >= 2)
+        ok = _fast_on(r, e, A, A + (B - A) / 2, depth + 1) && _fast_on(r, e, A + (B - A) / 2, B, depth + 1);
+    acb_clear(z); mag_clear(t);
+    return ok;
+}
+
+/* r >= |F_fast| on the square of half-side 1 about the integer n, which
+   holds the disc of radius 1: Cauchy's estimate bounds each Taylor
+   coefficient of F_fast at n by r */
+static int
+_fast_disc(mag_t r, em_t e, slong n)
+{
+    acb_t z;
+    int ok;
+    acb_init(z);
+    acb_set_si(z, n);
+    mag_one(arb_radref(acb_realref(z)));
+    mag_one(arb_radref(acb_imagref(z)));
+    ok = _fast_mag(r, e, z, EM_BOX_PREC);
+    acb_clear(z);
+    return ok;
+}
+
+/* The first piece ks from which F_slow may be summed: the smallest for
+   which the fast pole's parts from x_ks on stay below goal/64, with phi_j
+   >= |F_fast| on piece j and dsc_j the disc bound at x_j (j >= ks; dsc_J
+   at X); any later piece start qualifies too.
+   It counts the sum of F_fast and its share of the nodes, 2 (x_{j+1} -
+   x_j) + 1 a piece, and 2^20 Md for the ends (their Bernoulli factors,
+   added exactly by _fast_ends); J when no piece qualifies or the summand
+   has one pole.  A choice of cost, not of proof: every part is added to
+   the radius whatever ks is. */
+static slong
+_choose_split(mag_struct *phi, mag_struct *dsc, em_t e, const slong *x, slong J, const mag_t goal)
+{
+    mag_t cum, t, lim;
+    slong j, ks = J;
+    if (e->deg != 2 || e->tau_inf || J < 2)
+        return J;
+    mag_init(cum); mag_init(t); mag_init(lim);
+    mag_mul_2exp_si(lim, goal, -6);
+    if (_fast_disc(dsc + J, e, x[J]))
+        for (j = J - 1; j >= 1; j--)
+        {
+            mag_zero(phi + j);
+            if (!_fast_on(phi + j, e, x[j], x[j + 1], 0))
+                break;
+            mag_mul_ui(t, phi + j, (ulong) (2 * (x[j + 1] - x[j]) + 1));
+            mag_add(cum, cum, t);
+            if (!_fast_disc(dsc + j, e, x[j]))
+                break;
+            mag_add(t, dsc + j, dsc + J);
+            mag_mul_2exp_si(t, t, 20);
+            mag_add(t, t, cum);
+            if (mag_cmp(t, lim) > 0)
+                break;
+            ks = j;
+        }
+    mag_clear(cum); mag_clear(t); mag_clear(lim);
+    return ks;
+}
+
+/* M_j, rho_j and the levels of every piece by cost (_choose_bound), each
+   piece's search from the one before's.  F_slow is bounded instead from
+   the first piece that _choose_split allows whose piece before needed more
+   than one box (where the fast pole's growth off the axis sets in:
+   elsewhere F's one box is the cheaper, and F_slow's checks need finer
+   boxes), its search afresh; the split is looked for there, once.  *ks
+   becomes that piece, or J; nosplit: F throughout */
+static int
+_bounds(mag_struct *Mj, slong *rho, int *level, slong *ks, mag_struct *phi, mag_struct *dsc, em_t e,
+        const slong *x, slong J, int nosplit, const mag_t goal, const mag_t pg, slong prec)
+{
+    slong j, K = 1, allowed = nosplit ? J : -1;
+    int ok = 1;
+    *ks = J;
+    for (j = 0; j < J && ok; j++)
+    {
+        if (*ks == J && K > 1 && allowed < 0)
+            allowed = _choose_split(phi, dsc, e, x, J, goal);
+        if (*ks == J && K > 1 && allowed >= 0 && j >= allowed && allowed < J)
+            *ks = j, K = 1;
+        e->slow = j >= *ks;
+        ok = _choose_bound(Mj + j, &K, e, x, rho, j, pg, j > 0 && j != *ks ? x[j - 1] / rho[j - 1] : 0, K, prec);
+        level[j] = K == 16;
+    }
+    e->slow = 0;
+    return ok;
+}
+
+/* The ends with the split at x_ks: the Taylor coefficients of F_slow at X
+   are those of F within dsc_J (Cauchy on the disc of radius 1), and the two
+   sums meet at x_ks, where S gains
+     (F - F_slow)(x_ks)/2 + sum_k B_2k/(2k) (c_F - c_slow)_{2k-1}(x_ks)
+       + sum_{n = x_ks + 1}^{X} F_fast(n),
+   at most dsc_ks (1/2 + sum_k |B_2k|/(2k)) + sum_j (x_{j+1} - x_j + 1) phi_j */
+static void
+_fast_ends(acb_t S, acb_ptr Fb, const mag_struct *dsc, const mag_struct *phi, const slong *x, slong J,
+           slong ks, slong m, slong prec)
+{
+    arb_t B;
+    mag_t t, c;
+    slong k;
+    arb_init(B); mag_init(t); mag_init(c);
+    for (k = 0; k < 2 * m; k++)
+        acb_add_error_mag(Fb + k, dsc + J);
+    mag_one(c);
+    mag_mul_2exp_si(c, c, -1);
+    for (k = 1; k <= m; k++)
+    {
+        arb_bernoulli_ui(B, (ulong) (2 * k), prec);
+        arb_div_ui(B, B, (ulong) (2 * k), prec);
+        arb_get_mag(t, B);
+        mag_add(c, c, t);
+    }
+    mag_mul(c, c, dsc + ks);
+    for (k = ks; k < J; k++)
+    {
+        mag_mul_ui(t, phi + k, (ulong) (x[k + 1] - x[k] + 1));
+        mag_add(c, c, t);
+    }
+    acb_add_error_mag(S, c);
+    arb_clear(B); mag_clear(t); mag_clear(c);
+}
+
 int
 time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t tau, int tau_inf,
             slong N0, slong X, const mag_t goal, slong prec)
 {
     em_t e;
     slong x[EM_MAX_PIECES + 1], J = 0, j, m = 0, k, round;
-    mag_struct Mj[EM_MAX_PIECES];
+    mag_struct Mj[EM_MAX_PIECES], phi[EM_MAX_PIECES], dsc[EM_MAX_PIECES + 1];
+    slong ks;                                        /* F_slow from piece ks on (ks = J: none) */
     int level[EM_MAX_PIECES];                        /* 0: one box or 4 a side; 1: 16 a side;
                                                         refined to 16 << (level + 1) */
-    slong rho[EM_MAX_PIECES], rr, K;
+    slong rho[EM_MAX_PIECES], rr;
     mag_t u;
     mag_t R, pg, t;
     acb_ptr Fa = NULL, Fb = NULL;
@@ -1581,16 +1927,16 @@ time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t
     mag_init(R); mag_init(pg); mag_init(t);
     acb_init(a); acb_init(b); acb_init(Iv); acb_init(S); arb_init(B);
     for (j = 0; j < J; j++)
-        mag_init(Mj + j), level[j] = 0;
+        mag_init(Mj + j), mag_init(phi + j), level[j] = 0;
+    for (j = 0; j <= J; j++)
+        mag_init(dsc + j);
     /* M_j and rho_j by cost (_choose_bound), each piece's search from the
        one before's; then, while the remainder is too large, the pieces with
        the larger shares get finer boxes or a thinner rectangle */
     mag_div_ui(pg, goal, (ulong) (8 * J));
-    for (j = 0, K = 1; j < J && ok; j++)
-    {
-        ok = _choose_bound(Mj + j, &K, e, x, rho, j, pg, j > 0 ? x[j - 1] / rho[j - 1] : 0, K, prec);
-        level[j] = K == 16;
-    }
+    ok = _bounds(Mj, rho, level, &ks, phi, dsc, e, x, J, 0, goal, pg, prec);
+    if (!ok && ks < J)                               /* F_slow did not fit: F throughout */
+        ok = _bounds(Mj, rho, level, &ks, phi, dsc, e, x, J, 1, goal, pg, prec);
     for (round = 0; ok && round <= EM_MAX_ROUNDS; round++)
     {
         /* m aims at goal/64: the ends are cheap, and the remainder is part
@@ -1602,6 +1948,7 @@ time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t
             break;
         for (j = 0; j < J && e->evals < EM_MAX_EVALS; j++)
         {
+            e->slow = j >= ks;
             _remainder(t, Mj + j, x + j, rho + j, 1, m);
             if (mag_cmp(t, pg) <= 0 && _gauss_nodes(Mj + j, x, rho, j, pg, prec) > 0)
                 continue;
@@ -1628,6 +1975,7 @@ time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t
             mag_clear(u);
         }
     }
+    e->slow = 0;
     ok = ok && m > 0 && mag_cmp(R, goal) <= 0 && e->evals < EM_MAX_EVALS;
     for (j = 0; j < J && ok; j++)
         ok = _gauss_nodes(Mj + j, x, rho, j, pg, prec) > 0;
@@ -1644,6 +1992,11 @@ time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t
         {
             hi = x[j] + ((q + 1) * (x[j + 1] - x[j])) / ns;
             ok = hi - lo <= 2 * rho[j] && _gauss(Iv, e, lo, hi, Mj + j, g->x, g->w, g->n, prec);
+            if (j >= ks)
+            {
+                mag_mul_ui(t, phi + j, (ulong) (hi - lo));   /* the nodes give F = F_slow + F_fast */
+                acb_add_error_mag(Iv, t);
+            }
             acb_add(S, S, Iv, prec);
         }
     }
@@ -1653,6 +2006,8 @@ time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t
     acb_set_si(a, x[0]);
     acb_set_si(b, x[J]);
     ok = ok && _em_series(Fa, e, a, 2 * m, prec) && _em_series(Fb, e, b, 2 * m, prec);
+    if (ok && ks < J)
+        _fast_ends(S, Fb, dsc, phi, x, J, ks, m, prec);
     if (ok)
     {
         acb_add(Iv, Fa, Fb, prec);
@@ -1678,7 +2033,9 @@ cleanup:
     if (Fa != NULL)
         _acb_vec_clear(Fa, 2 * m), _acb_vec_clear(Fb, 2 * m);
     for (j = 0; j < J; j++)
-        mag_clear(Mj + j);
+        mag_clear(Mj + j), mag_clear(phi + j);
+    for (j = 0; j <= J; j++)
+        mag_clear(dsc + j);
     _em_clear(e);
     mag_clear(R); mag_clear(pg); mag_clear(t);
     acb_clear(a); acb_clear(b); acb_clear(Iv); acb_clear(S); arb_clear(B);
@@ -1740,5 +2097,26 @@ time_stable_from(const time_modes_t M, slong N0, slong prec)
             arb_poly_clear(f);
         }
     }
+    return ok;
+}
+
+/* for tests (tests/t-time.c): F, F_slow and F_fast at the point or box z,
+   and phi >= |F_fast| on the real segment [A, B] as the split bounds it;
+   1 when all are finite */
+int
+time_em_parts(acb_t F, acb_t Fs, acb_t Ff, mag_t phi, const time_modes_t M, int what, const arb_t tau,
+              const acb_t z, slong A, slong B, slong prec)
+{
+    em_t e;
+    int ok;
+    _em_init(e, M, what, tau, 0, prec);
+    ok = e->deg == 2 && _em_series(F, e, z, 1, prec);
+    e->slow = 1;
+    if (ok)
+        ok = _em_series(Fs, e, z, 1, prec) && _f_fast(Ff, e, z, prec);
+    e->slow = 0;
+    mag_zero(phi);
+    ok = ok && _fast_on(phi, e, A, B, 0);
+    _em_clear(e);
     return ok;
 }

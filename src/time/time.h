@@ -122,6 +122,11 @@ int time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const a
 /* e_j(x) = sum_{k>=0} x^k/(k+j)! (e_0 = e^x, e_1 = (e^x - 1)/x, e_2 =
    (e^x - 1 - x)/x^2), entire, on a ball: its series for |x| <= 4 (no
    cancellation), else the closed forms (em.c); r and x distinct */
+/* for tests: the summand F at z and its parts F_slow, F_fast past the
+   fast pole (docs/time-domain.md, "The fast pole"), and phi >= |F_fast| on
+   the real segment [A, B]; 1 when all are finite */
+int time_em_parts(acb_t F, acb_t Fs, acb_t Ff, mag_t phi, const time_modes_t M, int what, const arb_t tau,
+                  const acb_t z, slong A, slong B, slong prec);
 void time_ej(acb_t r, const acb_t x, int j, slong prec);
 
 /* the planar membrane's kernel, step, MSD or exponent (CAPMOB_TIME_*) at the
