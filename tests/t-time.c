@@ -1023,6 +1023,73 @@ check_split(void)
     arb_clear(tau); mag_clear(phi); mag_clear(m);
 }
 
+/* 13. the stability of the modes past N0 (docs/time-domain.md): with q2
+   and q0 of the membrane and q1 replaced, q1 = (n + 1)^3 is proved to share
+   q2's sign past N0 = 63 (by the exact shift), (n - 500)^2 + 1 too (its
+   shift has sign changes: by the intervals), and (n - 1000)(n^2 + 1),
+   -(n + 1), (n - 100)(n - 200) (positive at 63) and n - 63 (0 at 63)
+   are refused */
+static void
+check_stable(void)
+{
+    time_modes_t M;
+    fmpq_t C, a0, c0, h;
+    fmpq_poly_t q1;
+    int k, want[6] = { 1, 1, 0, 0, 0, 0 };
+    time_modes_init(M);
+    fmpq_init(C); fmpq_init(a0); fmpq_init(c0); fmpq_init(h); fmpq_poly_init(q1);
+    fmpq_one(C);
+    fmpq_set_si(h, 1, 5);
+    fmpq_set_si(a0, 4, 5);                           /* 4 B h, B = 1 */
+    fmpq_set_si(c0, 1, 1000);
+    time_modes_set(M, C, a0, c0, h);
+    CHECK(time_stable_from(M, 63, 128), "the membrane's own modes past 63 are not proved stable");
+    for (k = 0; k < 6; k++)
+    {
+        fmpq_poly_zero(q1);
+        if (k == 0)
+        {
+            fmpq_poly_set_coeff_si(q1, 0, 1);
+            fmpq_poly_set_coeff_si(q1, 1, 1);
+            fmpq_poly_pow(q1, q1, 3);                /* (n + 1)^3 */
+        }
+        else if (k == 1)
+        {
+            fmpq_poly_set_coeff_si(q1, 0, 250001);
+            fmpq_poly_set_coeff_si(q1, 1, -1000);
+            fmpq_poly_set_coeff_si(q1, 2, 1);        /* (n - 500)^2 + 1 */
+        }
+        else if (k == 2)
+        {
+            fmpq_poly_set_coeff_si(q1, 0, -1000);
+            fmpq_poly_set_coeff_si(q1, 1, 1);
+            fmpq_poly_set_coeff_si(q1, 2, -1000);
+            fmpq_poly_set_coeff_si(q1, 3, 1);        /* (n - 1000)(n^2 + 1) */
+        }
+        else if (k == 3)
+        {
+            fmpq_poly_set_coeff_si(q1, 0, -1);
+            fmpq_poly_set_coeff_si(q1, 1, -1);       /* -(n + 1) */
+        }
+        else if (k == 5)
+        {
+            fmpq_poly_set_coeff_si(q1, 0, -63);
+            fmpq_poly_set_coeff_si(q1, 1, 1);        /* n - 63: 0 at N0 itself */
+        }
+        else
+        {
+            fmpq_poly_set_coeff_si(q1, 0, 20000);
+            fmpq_poly_set_coeff_si(q1, 1, -300);
+            fmpq_poly_set_coeff_si(q1, 2, 1);        /* (n - 100)(n - 200): positive at 63 */
+        }
+        fmpq_poly_set(M->q[1], q1);
+        CHECK(time_stable_from(M, 63, 128) == want[k], "q1 number %d: stability past 63 %s", k,
+              want[k] ? "not proved" : "proved");
+    }
+    time_modes_clear(M);
+    fmpq_clear(C); fmpq_clear(a0); fmpq_clear(c0); fmpq_clear(h); fmpq_poly_clear(q1);
+}
+
 int
 main(void)
 {
@@ -1043,5 +1110,6 @@ main(void)
     check_q2();
     check_em();
     check_split();
+    check_stable();
     return test_finish();
 }

@@ -28,6 +28,7 @@
 
 #include <math.h>
 #include "time/time.h"
+#include "flint/fmpz_poly.h"
 #if CAPMOB_FLINT3
 #include "flint/acb_poly.h"
 #include "flint/arb_hypgeom.h"
@@ -375,6 +376,25 @@ _ratio_at(acb_poly_t r, const em_t e, int k, const acb_t z, slong len, slong pre
 #define EM_MAX_DEPTH 6                              /* box subdivisions in _max_on */
 #define EM_FIRST_CUTS 2                             /* in the first pass: then a thinner rectangle */
 
+/* the first m >= 1 with m + 1 >= c R (at most 16: R <= 4 here): from
+   there on the series below shrink at least by half a term */
+static slong
+_series_start(const mag_t R, ulong c)
+{
+    mag_t t;
+    slong m;
+    mag_init(t);
+    for (m = 1; m < 16; m++)
+    {
+        mag_set_ui_lower(t, (ulong) (m + 1));
+        mag_div_ui(t, t, c);
+        if (mag_cmp(R, t) < 0)
+            break;
+    }
+    mag_clear(t);
+    return m;
+}
+
 /* e_j on one ball (time.h) */
 void
 time_ej(acb_t r, const acb_t x, int j, slong prec)
@@ -385,7 +405,7 @@ time_ej(acb_t r, const acb_t x, int j, slong prec)
     if (mag_cmp_2exp_si(m, 2) <= 0)
     {
         acb_t u;
-        slong k;
+        slong k, k0 = _series_start(m, 2);          /* |x|/(k+1) <= 1/2 from k0 on */
         acb_init(u);
         acb_one(u);
         for (k = 2; k <= j; k++)
@@ -394,7 +414,7 @@ time_ej(acb_t r, const acb_t x, int j, slong prec)
         for (k = 0; ; k++)
         {
             acb_get_mag(t, u);
-            if (k >= 8 && mag_cmp_2exp_si(t, -prec - 4) < 0)
+            if (k >= k0 && mag_cmp_2exp_si(t, -prec - 4) < 0)
                 break;
             acb_add(r, r, u, prec);                  /* x^k/(k+j)! */
             acb_mul(u, u, x, prec);
@@ -471,7 +491,7 @@ _d_sym(acb_t dm, acb_t dj, const acb_t s, const acb_t p, const mag_t R, int j, s
     arb_t f[2];                                      /* 1/(m+1+i)! for i = j-1, j */
     mag_t b, Rm;
     acb_struct *d[2];
-    slong m, i, k;
+    slong m, m0, i, k;
     acb_init(h0); acb_init(h1); acb_init(t); arb_init(f[0]); arb_init(f[1]);
     mag_init(b); mag_init(Rm);
     d[0] = dm; d[1] = dj;
@@ -486,13 +506,14 @@ _d_sym(acb_t dm, acb_t dj, const acb_t s, const acb_t p, const mag_t R, int j, s
     acb_zero(h0);
     acb_one(h1);                                     /* h_{-1} = 0, h_0 = 1 */
     mag_one(Rm);
+    m0 = _series_start(R, 4);                       /* 2R/(m+1) <= 1/2 from m0 on */
     for (m = 0; ; m++)
     {
         /* the bound (m+1) R^m/(m+1+i)! of term m, for the larger i = j-1 */
         arb_get_mag(b, f[0]);
         mag_mul(b, b, Rm);
         mag_mul_ui(b, b, (ulong) (m + 1));
-        if (m >= 16 && mag_cmp_2exp_si(b, -prec - 4) < 0)
+        if (m >= m0 && mag_cmp_2exp_si(b, -prec - 4) < 0)
             break;
         for (k = 0; k < 2; k++)
             acb_addmul_arb(d[k], h1, f[k], prec);
@@ -979,7 +1000,7 @@ _d_sym_real(arb_t dm, arb_t dj, const arb_t s, const arb_t p, const mag_t R, int
     arb_t h0, h1, t, f[2];
     mag_t b, Rm;
     arb_struct *d[2];
-    slong m, i, k;
+    slong m, m0, i, k;
     arb_init(h0); arb_init(h1); arb_init(t); arb_init(f[0]); arb_init(f[1]);
     mag_init(b); mag_init(Rm);
     d[0] = dm; d[1] = dj;
@@ -994,12 +1015,13 @@ _d_sym_real(arb_t dm, arb_t dj, const arb_t s, const arb_t p, const mag_t R, int
     arb_zero(h0);
     arb_one(h1);
     mag_one(Rm);
+    m0 = _series_start(R, 4);                       /* 2R/(m+1) <= 1/2 from m0 on */
     for (m = 0; ; m++)
     {
         arb_get_mag(b, f[0]);
         mag_mul(b, b, Rm);
         mag_mul_ui(b, b, (ulong) (m + 1));
-        if (m >= 16 && mag_cmp_2exp_si(b, -prec - 4) < 0)
+        if (m >= m0 && mag_cmp_2exp_si(b, -prec - 4) < 0)
             break;
         for (k = 0; k < 2; k++)
             arb_addmul(d[k], h1, f[k], prec);
@@ -1427,27 +1449,50 @@ _remainder(mag_t R, const mag_struct *Mj, const slong *x, const slong *rho, slon
 #define EM_MAX_ROUNDS 3                             /* refinements of the M_j */
 
 /* The integral over [a, b] by Gauss-Legendre with the n nodes and weights
-   (xk, wk) of [-1, 1]: with l = (b - a)/2 <= rho, F is analytic with
-   |F| <= Mj on piece j's rectangle, which holds the Bernstein ellipse E_r of
-   [a, b] for r = 2 + sqrt 3 (semi-axes l (r + 1/r)/2 = 2l <= l + rho and
-   l (r - 1/r)/2 = sqrt(3) l <= 7 rho/4), so the error is at most
-   (64/15) Mj r^{-2n}/(r^2 - 1) l <= (16/45) Mj l 13^{-n} (r^2 = 7 + 4 sqrt 3;
-   Trefethen, Approximation Theory and Approximation Practice, Thm 19.3). */
-/* t >= 13^{-n} */
+   (xk, wk) of [-1, 1]: with l = (b - a)/2 <= rho and t = rho/l >= 1, F is
+   analytic with |F| <= Mj on piece j's rectangle, which holds the
+   Bernstein ellipse E_r of [a, b] for r = 1 + t + sqrt(t^2 + 2t) (semi-axes
+   l (r + 1/r)/2 = l + rho and l (r - 1/r)/2 = sqrt(rho^2 + 2 l rho) <=
+   7 rho/4), so the error is at most (64/15) Mj r^{-2n}/(r^2 - 1) l
+   (Trefethen, Approximation Theory and Approximation Practice, Thm 19.3).
+   t = 1 gives r = 2 + sqrt 3 (r^2 > 13); a sub-piece shorter than 2 rho, or
+   a wider margin, gives more (t = 2: r^2 > 33). */
+/* L <= r^2 and L1 <= r^2 - 1 for a sub-piece of length len at margin rho */
 static void
-_pow13(mag_t t, slong n)
+_gl_rate(mag_t L, mag_t L1, slong rho, slong len)
+{
+    arb_t t, q;
+    arb_init(t); arb_init(q);
+    arb_set_si(t, 2 * rho);
+    arb_div_si(t, t, len, EM_BOX_PREC);              /* t = rho/l */
+    arb_add_ui(q, t, 2, EM_BOX_PREC);
+    arb_mul(q, q, t, EM_BOX_PREC);
+    arb_sqrt(q, q, EM_BOX_PREC);
+    arb_add(q, q, t, EM_BOX_PREC);
+    arb_add_ui(q, q, 1, EM_BOX_PREC);                /* r */
+    arb_sqr(q, q, EM_BOX_PREC);
+    arb_get_mag_lower(L, q);
+    arb_sub_ui(q, q, 1, EM_BOX_PREC);
+    arb_get_mag_lower(L1, q);
+    arb_clear(t); arb_clear(q);
+}
+
+/* err >= (64/15) r^{-2n}/(r^2 - 1) (len/2) = (32/15) len/(r^{2n} (r^2 - 1)) */
+static void
+_gl_err(mag_t err, slong n, const mag_t L, const mag_t L1, slong len)
 {
     mag_t u;
     mag_init(u);
-    mag_set_ui_lower(u, 13);
-    mag_pow_ui_lower(u, u, (ulong) n);
-    mag_one(t);
-    mag_div(t, t, u);
+    mag_pow_ui_lower(u, L, (ulong) n);
+    mag_mul_lower(u, u, L1);
+    mag_set_ui(err, (ulong) (32 * len));
+    mag_div_ui(err, err, 15);
+    mag_div(err, err, u);
     mag_clear(u);
 }
 
 static int
-_gauss(acb_t Iv, em_t e, slong a, slong b, const mag_t Mj, arb_srcptr xk, arb_srcptr wk, slong n, slong prec)
+_gauss(acb_t Iv, em_t e, slong a, slong b, slong rho, const mag_t Mj, arb_srcptr xk, arb_srcptr wk, slong n, slong prec)
 {
     acb_t z, v;
     arb_t c, l;
@@ -1472,12 +1517,15 @@ _gauss(acb_t Iv, em_t e, slong a, slong b, const mag_t Mj, arb_srcptr xk, arb_sr
         acb_addmul_arb(Iv, v, wk + k, prec);
     }
     acb_mul_arb(Iv, Iv, l, prec);
-    /* (16/45) Mj l 13^{-n} <= Mj (b - a + 1) 13^{-n}/4 */
-    _pow13(err, n);
-    mag_mul(err, err, Mj);
-    mag_mul_ui(err, err, (ulong) (b - a + 1));
-    mag_mul_2exp_si(err, err, -2);
-    acb_add_error_mag(Iv, err);
+    {
+        mag_t L, L1;
+        mag_init(L); mag_init(L1);
+        _gl_rate(L, L1, rho, b - a);
+        _gl_err(err, n, L, L1, b - a);
+        mag_mul(err, err, Mj);
+        acb_add_error_mag(Iv, err);
+        mag_clear(L); mag_clear(L1);
+    }
     acb_clear(z); acb_clear(v); arb_clear(c); arb_clear(l); mag_clear(err);
     return ok && acb_is_finite(Iv);
 }
@@ -1490,18 +1538,18 @@ static slong _subs(const slong *x, const slong *rho, slong j);
 static slong
 _gauss_nodes(const mag_t Mj, const slong *x, const slong *rho, slong j, const mag_t pg, slong prec)
 {
-    mag_t t;
-    slong n;
-    mag_init(t);
+    mag_t t, L, L1;
+    slong n, ns = _subs(x, rho, j), len = (x[j + 1] - x[j] + ns - 1) / ns;
+    mag_init(t); mag_init(L); mag_init(L1);
+    _gl_rate(L, L1, rho[j], len);                    /* the longest sub-piece's, */
     for (n = 8; n <= prec; n += 4)
     {
-        _pow13(t, n);                                /* the sub-pieces' (b - a + 1)/4 add up */
+        _gl_err(t, n, L, L1, x[j + 1] - x[j] + ns);  /* over all of them */
         mag_mul(t, t, Mj);
-        mag_mul_ui(t, t, (ulong) (x[j + 1] - x[j] + _subs(x, rho, j)));
         if (mag_cmp(t, pg) <= 0)
             break;
     }
-    mag_clear(t);
+    mag_clear(t); mag_clear(L); mag_clear(L1);
     return n <= prec ? n : 0;
 }
 
@@ -1991,7 +2039,7 @@ time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t
         for (q = 0; q < ns && ok; q++, lo = hi)
         {
             hi = x[j] + ((q + 1) * (x[j + 1] - x[j])) / ns;
-            ok = hi - lo <= 2 * rho[j] && _gauss(Iv, e, lo, hi, Mj + j, g->x, g->w, g->n, prec);
+            ok = hi - lo <= 2 * rho[j] && _gauss(Iv, e, lo, hi, rho[j], Mj + j, g->x, g->w, g->n, prec);
             if (j >= ks)
             {
                 mag_mul_ui(t, phi + j, (ulong) (hi - lo));   /* the nodes give F = F_slow + F_fast */
@@ -2075,16 +2123,42 @@ _sign_prove(const arb_poly_t f, int sg, slong A, slong B, int depth, slong prec)
     return _sign_prove(f, sg, A, m, depth + 1, prec) && _sign_prove(f, sg, m + 1, B, depth + 1, prec);
 }
 
+/* the sign of f on every real n >= N0 when the exact shift proves it, else
+   0: the numerator of f(N0 + t) (f = num/den, den > 0), its nonzero
+   coefficients of one sign and its constant term f(N0) den not 0 (Descartes:
+   no sign change, no positive root; and sg g(t) >= sg g(0) > 0 for t >= 0) */
+static int
+_sign_shift(const fmpq_poly_t f, slong N0)
+{
+    fmpz_poly_t g;
+    fmpz_t c;
+    slong i;
+    int sg;
+    fmpz_poly_init(g); fmpz_init(c);
+    fmpq_poly_get_numerator(g, f);
+    fmpz_set_si(c, N0);
+    fmpz_poly_taylor_shift(g, g, c);
+    sg = g->length > 0 ? fmpz_sgn(g->coeffs) : 0;
+    for (i = 1; i < g->length && sg != 0; i++)
+        if (fmpz_sgn(g->coeffs + i) == -sg)
+            sg = 0;
+    fmpz_poly_clear(g); fmpz_clear(c);
+    return sg;
+}
+
 int
 time_stable_from(const time_modes_t M, slong N0, slong prec)
 {
-    int k, sg = time_poly_sign_from(M->q[2], N0 - 1, prec), ok = sg != 0;
+    int k, sg = _sign_shift(M->q[2], N0), ok;
+    if (sg == 0)
+        sg = time_poly_sign_from(M->q[2], N0 - 1, prec);
+    ok = sg != 0;
     for (k = 0; k < 2 && ok; k++)
     {
         arb_poly_t f;
         slong Nd = N0 - 1;
-        if (fmpq_poly_is_zero(M->q[k]))
-            continue;                                /* the factor s of bending only */
+        if (fmpq_poly_is_zero(M->q[k]) || _sign_shift(M->q[k], N0) == sg)
+            continue;                                /* the factor s of bending only, or proved */
         /* where the leading term takes over, then the intervals below it */
         while (Nd < CAPMOB_MAX_TERMS_LIMIT && time_poly_sign_from(M->q[k], Nd, prec) != sg)
             Nd = 2 * Nd + 1;
