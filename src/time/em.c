@@ -827,7 +827,10 @@ _f_one(acb_t f, const em_t e, const acb_t z, slong prec)
     acb_get_mag(m, pi);
     mag_sqrt(m, m);
     mag_add(R, R, m);
-    if (mag_cmp_2exp_si(R, 2) <= 0)
+    /* the series for R <= 1; above, |x1| >= max(|s|/2, sqrt|p|) >= R/3 >
+       1/3, and a division by x1 loses at most log2(3 (i+1)) <= 3 bits, where
+       the series would take up to 40 complex steps (a third of a box) */
+    if (mag_cmp_2exp_si(R, 0) <= 0)
         _d_sym(dm, dj, sg, pi, R, j, prec);
     else
     {
@@ -947,16 +950,18 @@ _ratio_real(arb_t r, const em_t e, int k, arb_srcptr zp, slong prec)
     arb_div(r, r, w->nden + d, prec);
 }
 
-/* e_j(x) at a real point: the series below |x| = 1/16, where the closed
-   forms would lose bits to e^x - 1 - x (the rest after the term u_K is at
-   most 2 |u_K|, as in time_ej: K >= 2|x|); above it the closed forms lose
-   at most 5 bits (|x| >= 1/16: e^x - 1 - x >= x^2/2 against |e^x - 1| <= 2|x|) */
+/* e_j(x) at a real point: e_1 = expm1(x)/x everywhere (arb_expm1 keeps its
+   relative accuracy at small x: no cancellation, and a third of the
+   series' cost); e_2 is its series below |x| = 1/16, where the closed form
+   would lose bits to e^x - 1 - x (the rest after the term u_K is at most
+   2 |u_K|: |x| < 1/16), and the closed form above, which loses at most 5
+   bits (|x| >= 1/16: e^x - 1 - x >= x^2/2 against |e^x - 1| <= 2|x|) */
 static void
 _ej_real(arb_t r, const arb_t x, int j, slong prec)
 {
     if (j == 0)
         arb_exp(r, x, prec);
-    else if (arf_cmpabs_2exp_si(arb_midref(x), -4) < 0 && mag_cmp_2exp_si(arb_radref(x), -4) < 0)
+    else if (j == 2 && arf_cmpabs_2exp_si(arb_midref(x), -4) < 0 && mag_cmp_2exp_si(arb_radref(x), -4) < 0)
     {
         arb_t u;
         mag_t t;
@@ -1075,15 +1080,19 @@ _f_quad_real(arb_t f, const em_t e, arb_srcptr z, slong prec)
         arb_div(x2, pi, x1, prec);
     }
     /* the symmetric series for small poles (R = |s| + sqrt|p| <= 4), unless
-       they are real and |x1| >= 1/16: at a point the closed forms then lose
-       at most 5 bits a division by x1 (d_{i-1} - e_i(x2) is about
-       x1/(i+1)!), and cost a quarter of the series' 40-odd steps */
+       they are real and the closed forms lose at most 12 bits: they divide
+       j times by x1, each time losing log2((i+1)/|x1|) bits (d_{i-1} -
+       e_i(x2) is about x1/(i+1)!), none for the kernel, 12 at most for the
+       step from |x1| >= 2^-11, 2 x 6 for the integral from 1/16; 12 of the
+       28 guard bits, the goal being 24 below them; and they cost a quarter
+       of the series' steps */
     arb_get_mag(R, sg);
     arb_get_mag(m, pi);
     mag_sqrt(m, m);
     mag_add(R, R, m);
-    if (mag_cmp_2exp_si(R, 2) <= 0 && !(real && arf_cmpabs_2exp_si(arb_midref(x1), -4) >= 0
-                                         && mag_cmp_2exp_si(arb_radref(x1), -6) < 0))
+    if (mag_cmp_2exp_si(R, 2) <= 0
+        && !(real && mag_cmp_2exp_si(arb_radref(x1), -6) < 0
+             && (j == 0 || arf_cmpabs_2exp_si(arb_midref(x1), j == 1 ? -11 : -4) >= 0)))
         _d_sym_real(dm, dj, sg, pi, R, j, prec);
     else if (!real)
     {
