@@ -1856,17 +1856,19 @@ _fast_disc(mag_t r, em_t e, slong n)
    >= |F_fast| on piece j and dsc_j the disc bound at x_j (j >= ks; dsc_J
    at X); any later piece start qualifies too.
    It counts the sum of F_fast and its share of the nodes, 2 (x_{j+1} -
-   x_j) + 1 a piece, and 2^20 Md for the ends (their Bernoulli factors,
-   added exactly by _fast_ends); J when no piece qualifies or the summand
-   has one pole.  A choice of cost, not of proof: every part is added to
-   the radius whatever ks is. */
+   x_j) + 1 a piece, and 2^20 dsc for the ends (their Bernoulli factors,
+   added exactly by _fast_ends); J when no piece qualifies, the summand has
+   one pole, or no pole grows faster than n (s = -(q1/q2) tau of degree
+   < 2: shear's, whose growth off the axis F's boxes bear; the split cost
+   it up to 25 % more evaluations).  A choice of cost, not of proof: every
+   part is added to the radius whatever ks is. */
 static slong
 _choose_split(mag_struct *phi, mag_struct *dsc, em_t e, const slong *x, slong J, const mag_t goal)
 {
     mag_t cum, t, lim;
     slong j, ks = J;
-    if (e->deg != 2 || e->tau_inf || J < 2)
-        return J;
+    if (e->deg != 2 || e->tau_inf || J < 2 || e->shift[EM_S] < 2)
+        return J;                                    /* no pole growing faster than n */
     mag_init(cum); mag_init(t); mag_init(lim);
     mag_mul_2exp_si(lim, goal, -6);
     if (_fast_disc(dsc + J, e, x[J]))
