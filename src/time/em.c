@@ -376,22 +376,23 @@ _ratio_at(acb_poly_t r, const em_t e, int k, const acb_t z, slong len, slong pre
 #define EM_MAX_DEPTH 6                              /* box subdivisions in _max_on */
 #define EM_FIRST_CUTS 2                             /* in the first pass: then a thinner rectangle */
 
-/* the first m >= 1 with m + 1 >= c R (at most 16: R <= 4 here): from
-   there on the series below shrink at least by half a term */
+/* the first m >= 1 with m + 1 > c R (at most 16: R <= 4 here): from
+   there on the series below shrink at least by half a term.  c R is
+   rounded up and m + 1 is exact, so the comparison proves it */
 static slong
 _series_start(const mag_t R, ulong c)
 {
-    mag_t t;
+    mag_t t, n;
     slong m;
-    mag_init(t);
+    mag_init(t); mag_init(n);
+    mag_mul_ui(t, R, c);
     for (m = 1; m < 16; m++)
     {
-        mag_set_ui_lower(t, (ulong) (m + 1));
-        mag_div_ui(t, t, c);
-        if (mag_cmp(R, t) < 0)
+        mag_set_ui(n, (ulong) (m + 1));
+        if (mag_cmp(t, n) < 0)
             break;
     }
-    mag_clear(t);
+    mag_clear(t); mag_clear(n);
     return m;
 }
 
@@ -936,18 +937,19 @@ _poly_dot(arb_t r, const arb_poly_t f, arb_srcptr zp, slong prec)
         arb_dot(r, f->coeffs, 0, f->coeffs + 1, 1, zp + 1, 1, f->length - 1, prec);
 }
 
+/* ratio k at the node whose powers are e->zp, a denominator shared by
+   several ratios computed once (e->nhave, which _em_real clears) */
 static void
-_ratio_real(arb_t r, const em_t e, int k, arb_srcptr zp, slong prec)
+_ratio_real(arb_t r, em_t e, int k, slong prec)
 {
-    em_struct *w = (em_struct *) e;                  /* the denominators' cache */
     int d = e->dsame[k];
-    _poly_dot(r, e->anum + k, zp, prec);
-    if (!(w->nhave >> d & 1))
+    _poly_dot(r, e->anum + k, e->zp, prec);
+    if (!(e->nhave >> d & 1))
     {
-        _poly_dot(w->nden + d, e->aden + k, zp, prec);
-        w->nhave |= 1 << d;
+        _poly_dot(e->nden + d, e->aden + k, e->zp, prec);
+        e->nhave |= 1 << d;
     }
-    arb_div(r, r, w->nden + d, prec);
+    arb_div(r, r, e->nden + d, prec);
 }
 
 /* e_j(x) at a real point: e_1 = expm1(x)/x everywhere (arb_expm1 keeps its
@@ -1047,7 +1049,7 @@ _d_sym_real(arb_t dm, arb_t dj, const arb_t s, const arb_t p, const mag_t R, int
 
 /* _f_quad at a real point, for real poles (0 otherwise) */
 static int
-_f_quad_real(arb_t f, const em_t e, arb_srcptr z, slong prec)
+_f_quad_real(arb_t f, em_t e, slong prec)
 {
     arb_t sg, pi, w, x1, x2, dm, dj, t, E2;
     mag_t R, m;
@@ -1059,17 +1061,17 @@ _f_quad_real(arb_t f, const em_t e, arb_srcptr z, slong prec)
     if (e->tau_inf)
     {
         if (e->what == TIME_STEP)
-            _ratio_real(f, e, EM_C, z, prec);
+            _ratio_real(f, e, EM_C, prec);
         goto cleanup;
     }
-    _ratio_real(sg, e, EM_S, z, prec);
+    _ratio_real(sg, e, EM_S, prec);
     arb_mul(sg, sg, e->tau, prec);
     arb_neg(sg, sg);
-    _ratio_real(pi, e, EM_P, z, prec);
+    _ratio_real(pi, e, EM_P, prec);
     arb_mul(pi, pi, e->tau, prec);
     arb_mul(pi, pi, e->tau, prec);
     /* the poles when real: x1 = s (1 + sqrt w)/2, the larger, x2 = p/x1 */
-    _ratio_real(w, e, EM_W, z, prec);
+    _ratio_real(w, e, EM_W, prec);
     real = arb_is_nonnegative(w);
     if (real)
     {
@@ -1118,10 +1120,10 @@ _f_quad_real(arb_t f, const em_t e, arb_srcptr z, slong prec)
         }
     }
     /* tau^j (tau (p0/q2) d_j + (p1/q2) d_{j-1}) */
-    _ratio_real(t, e, EM_B, z, prec);
+    _ratio_real(t, e, EM_B, prec);
     arb_mul(dj, dj, t, prec);
     arb_mul(dj, dj, e->tau, prec);
-    _ratio_real(t, e, EM_A, z, prec);
+    _ratio_real(t, e, EM_A, prec);
     arb_mul(dm, dm, t, prec);
     arb_add(f, dj, dm, prec);
     for (i = 0; i < j; i++)
@@ -1135,7 +1137,7 @@ cleanup:
 
 /* _f_linear at a real point */
 static void
-_f_linear_real(arb_t f, const em_t e, arb_srcptr z, slong prec)
+_f_linear_real(arb_t f, em_t e, slong prec)
 {
     arb_t x, A;
     int j = e->what == TIME_KERNEL ? 0 : e->what == TIME_STEP ? 1 : 2, i;
@@ -1144,11 +1146,11 @@ _f_linear_real(arb_t f, const em_t e, arb_srcptr z, slong prec)
     if (e->tau_inf)
     {
         if (e->what == TIME_STEP)
-            _ratio_real(f, e, EM_C, z, prec);
+            _ratio_real(f, e, EM_C, prec);
     }
     else
     {
-        _ratio_real(x, e, EM_S, z, prec);
+        _ratio_real(x, e, EM_S, prec);
         arb_neg(x, x);
         arb_mul(x, x, e->tau, prec);
         if (j == 1)
@@ -1160,13 +1162,13 @@ _f_linear_real(arb_t f, const em_t e, arb_srcptr z, slong prec)
                finite and _em_series takes over) */
             arb_expm1(f, x, prec);
             arb_neg(f, f);
-            _ratio_real(A, e, EM_C, z, prec);
+            _ratio_real(A, e, EM_C, prec);
             arb_mul(f, f, A, prec);
         }
         else
         {
             _ej_real(f, x, j, prec);
-            _ratio_real(A, e, EM_A, z, prec);
+            _ratio_real(A, e, EM_A, prec);
             arb_mul(f, f, A, prec);
             for (i = 0; i < j; i++)
                 arb_mul(f, f, e->tau, prec);
@@ -1184,9 +1186,9 @@ _em_real(arb_t F, em_t e, const arb_t z, slong prec)
     _arb_vec_set_powers(e->zp, z, e->maxlen, prec);
     e->nhave = 0;
     if (e->deg == 2)
-        ok = _f_quad_real(F, e, e->zp, prec);
+        ok = _f_quad_real(F, e, prec);
     else
-        _f_linear_real(F, e, e->zp, prec);
+        _f_linear_real(F, e, prec);
     if (!ok)
         return 0;
     e->evals++;
