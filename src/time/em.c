@@ -74,7 +74,7 @@ typedef struct
     /* the powers 1/z^i (i < rmaxlen) of the last box z: a box evaluation
        takes five ratios at the same z (a cache, written through const) */
     struct em_box_cache *box;
-    slong rmaxlen;
+    slong rmaxlen, zmaxlen;     /* and 1 + the largest shift (z^shift) */
     arb_ptr zp;                 /* scratch for the maxlen powers of a node (_em_real) */
     arb_struct nden[EM_RATIOS]; /* the denominators at the node of zp, */
     int nhave;                  /* those computed (bits by ratio) */
@@ -85,7 +85,7 @@ em_struct;
 struct em_box_cache
 {
     acb_t z;
-    acb_ptr w, zp;              /* 1/z^i, i < rmaxlen, and z^i, i < rmaxlen */
+    acb_ptr w, zp;              /* 1/z^i, i < rmaxlen, and z^i, i < zmaxlen */
     acb_struct den[EM_RATIOS];  /* the reversed denominators at z, */
     int have;                   /* those computed (bits by ratio) */
     slong prec;
@@ -195,6 +195,9 @@ _em_init(em_t e, const time_modes_t M, int what, const arb_t tau, int tau_inf, s
             e->maxlen = FLINT_MAX(e->maxlen, FLINT_MAX(e->anum[k].length, e->aden[k].length));
         e->rmaxlen = FLINT_MAX(e->rmaxlen, FLINT_MAX(e->rnum[k].length, e->rden[k].length));
     }
+    for (k = 0, e->zmaxlen = 1; k < EM_RATIOS; k++)
+        e->zmaxlen = FLINT_MAX(e->zmaxlen, e->shift[k] + 1);
+    e->zmaxlen = FLINT_MIN(e->zmaxlen, e->rmaxlen);   /* shift < length of num */
     e->zp = _arb_vec_init(e->maxlen);
     e->box = flint_malloc(sizeof(struct em_box_cache));
     acb_init(e->box->z);
@@ -300,7 +303,7 @@ _ratio_box(acb_t r, const em_t e, int k, const acb_t z, slong prec)
     {
         acb_inv(w, z, prec);
         _acb_vec_set_powers(c->w, w, e->rmaxlen, prec);
-        _acb_vec_set_powers(c->zp, z, e->rmaxlen, prec);
+        _acb_vec_set_powers(c->zp, z, e->zmaxlen, prec);
         acb_set(c->z, z);
         c->prec = prec;
         c->valid = 1;
@@ -883,6 +886,139 @@ cleanup:
 
 /* F(z + u) = y^{z+u} f_{z+u}(tau) to O(u^len) in F[0..len-1]; 1 when every
    coefficient is finite */
+/* The ends in real arithmetic: at the real integer points N0 and X the
+   series of _f_quad and _f_linear have real coefficients when the poles
+   are real there (w >= 0), and real power series cost a third of complex
+   ones (at b = 1e-6, 9.6 M of 103 M instructions went to the two ends).
+   The same formulas, step for step; 0 (take the complex ones) when the
+   poles are not proved real. */
+
+/* r(u) = ratio k at the real point z + u to O(u^len) */
+static void
+_ratio_at_real(arb_poly_t r, const em_t e, int k, const arb_t z, slong len, slong prec)
+{
+    arb_poly_t d;
+    arb_poly_init(d);
+    arb_poly_taylor_shift(r, e->anum + k, z, prec);
+    arb_poly_truncate(r, len);
+    arb_poly_taylor_shift(d, e->aden + k, z, prec);
+    arb_poly_truncate(d, len);
+    arb_poly_div_series(r, r, d, len, prec);
+    arb_poly_clear(d);
+}
+
+/* _ej for a real series */
+static void
+_ej_rser(arb_poly_t r, const arb_poly_t x, int j, slong len, slong prec)
+{
+    arb_poly_exp_series(r, x, len, prec);
+    if (j == 0)
+        return;
+    arb_poly_add_si(r, r, -1, prec);
+    if (j == 2)
+        arb_poly_sub(r, r, x, prec);
+    arb_poly_div_series(r, r, x, len, prec);
+    if (j == 2)
+        arb_poly_div_series(r, r, x, len, prec);
+}
+
+/* _f_quad (two poles) or _f_linear (one) at a real point, real poles */
+static int
+_f_series_real(arb_poly_t f, const em_t e, const arb_t z, slong len, slong prec)
+{
+    arb_poly_t sg, pi, w, x1, x2, dm, dj, t, E2;
+    arb_t tj;
+    int j = e->what == TIME_KERNEL ? 0 : e->what == TIME_STEP ? 1 : 2, i, ok = 1;
+    arb_poly_init(sg); arb_poly_init(pi); arb_poly_init(w); arb_poly_init(x1); arb_poly_init(x2);
+    arb_poly_init(dm); arb_poly_init(dj); arb_poly_init(t); arb_poly_init(E2);
+    arb_init(tj);
+    arb_poly_zero(f);
+    if (e->tau_inf)
+    {
+        if (e->what == TIME_STEP)
+            _ratio_at_real(f, e, EM_C, z, len, prec);    /* step(inf) = p0/q0 */
+        goto cleanup;
+    }
+    _ratio_at_real(sg, e, EM_S, z, len, prec);
+    arb_poly_scalar_mul(sg, sg, e->tau, prec);
+    arb_poly_neg(sg, sg);
+    if (e->deg == 1)
+    {
+        _ej_rser(f, sg, j, len, prec);                   /* (p0/q1) tau^j e_j(s1 tau) */
+        _ratio_at_real(t, e, EM_A, z, len, prec);
+        arb_poly_mullow(f, f, t, len, prec);
+        goto powers;
+    }
+    _ratio_at_real(pi, e, EM_P, z, len, prec);
+    arb_poly_scalar_mul(pi, pi, e->tau, prec);
+    arb_poly_scalar_mul(pi, pi, e->tau, prec);
+    _ratio_at_real(w, e, EM_W, z, len, prec);
+    ok = w->length > 0 && arb_is_positive(w->coeffs);    /* real poles, distinct */
+    if (!ok)
+        goto cleanup;
+    arb_poly_sqrt_series(w, w, len, prec);
+    arb_poly_add_si(w, w, 1, prec);
+    arb_poly_mullow(x1, sg, w, len, prec);
+    arb_poly_scalar_mul_2exp_si(x1, x1, -1);
+    arb_poly_div_series(x2, pi, x1, len, prec);
+    /* _d_poles */
+    arb_poly_sub(t, x1, x2, prec);
+    _ej_rser(dj, t, 1, len, prec);
+    _ej_rser(E2, x2, 0, len, prec);
+    arb_poly_mullow(dj, dj, E2, len, prec);              /* d_0 */
+    arb_poly_mullow(dm, x1, dj, len, prec);
+    arb_poly_add(dm, dm, E2, prec);                      /* d_{-1} */
+    for (i = 1; i <= j; i++)
+    {
+        arb_poly_swap(dm, dj);
+        _ej_rser(t, x2, i, len, prec);
+        arb_poly_sub(dj, dm, t, prec);
+        arb_poly_div_series(dj, dj, x1, len, prec);
+    }
+    _ratio_at_real(pi, e, EM_A, z, len, prec);
+    _ratio_at_real(w, e, EM_B, z, len, prec);
+    arb_poly_mullow(dj, dj, w, len, prec);
+    arb_poly_scalar_mul(dj, dj, e->tau, prec);
+    arb_poly_mullow(dm, dm, pi, len, prec);
+    arb_poly_add(f, dj, dm, prec);
+powers:
+    arb_pow_ui(tj, e->tau, (ulong) j, prec);
+    arb_poly_scalar_mul(f, f, tj, prec);
+cleanup:
+    arb_poly_clear(sg); arb_poly_clear(pi); arb_poly_clear(w); arb_poly_clear(x1); arb_poly_clear(x2);
+    arb_poly_clear(dm); arb_poly_clear(dj); arb_poly_clear(t); arb_poly_clear(E2);
+    arb_clear(tj);
+    return ok;
+}
+
+/* F's Taylor coefficients at a real point in real arithmetic, 0 when the
+   poles are not proved real there */
+static int
+_em_series_real(acb_ptr F, em_t e, const arb_t z, slong len, slong prec)
+{
+    arb_poly_t f, Y;
+    slong k;
+    int ok;
+    arb_poly_init(f); arb_poly_init(Y);
+    ok = _f_series_real(f, e, z, len, prec);
+    if (ok)
+    {
+        arb_poly_set_coeff_arb(Y, 0, z);
+        arb_poly_set_coeff_si(Y, 1, 1);
+        arb_poly_scalar_mul(Y, Y, e->logy, prec);       /* (z + u) log y */
+        arb_poly_exp_series(Y, Y, len, prec);
+        arb_poly_mullow(f, f, Y, len, prec);
+        for (k = 0; k < len; k++)
+        {
+            arb_poly_get_coeff_arb(acb_realref(F + k), f, k);
+            arb_zero(acb_imagref(F + k));
+            ok = ok && arb_is_finite(acb_realref(F + k));
+        }
+    }
+    arb_poly_clear(f); arb_poly_clear(Y);
+    return ok;
+}
+
 static int
 _em_series(acb_ptr F, em_t e, const acb_t z, slong len, slong prec)
 {
@@ -901,6 +1037,9 @@ _em_series(acb_ptr F, em_t e, const acb_t z, slong len, slong prec)
         acb_clear(Z);
         return acb_is_finite(F);
     }
+    if (arb_is_zero(acb_imagref(z)) && arb_is_exact(acb_realref(z))
+        && _em_series_real(F, e, acb_realref(z), len, prec))
+        return 1;
     acb_poly_init(f); acb_poly_init(Y);
     if (e->deg == 2)
         _f_quad(f, e, z, len, prec);
@@ -1000,6 +1139,24 @@ _ej_real(arb_t r, const arb_t x, int j, slong prec)
     }
 }
 
+/* _ej_real for i = 1, 2 given M = expm1(x): M/x, and (M - x)/x^2 where
+   _ej_real takes the closed form (|x| >= 1/16) */
+static void
+_ej_real_expm1(arb_t r, const arb_t x, const arb_t M, int i, slong prec)
+{
+    if (i == 2 && arf_cmpabs_2exp_si(arb_midref(x), -4) < 0 && mag_cmp_2exp_si(arb_radref(x), -4) < 0)
+        _ej_real(r, x, i, prec);
+    else
+    {
+        if (i == 2)
+        {
+            arb_sub(r, M, x, prec);
+            arb_div(r, r, x, prec);
+        }
+        arb_div(r, i == 2 ? r : M, x, prec);
+    }
+}
+
 /* _d_sym for real s, p (the same series, the same bound) */
 static void
 _d_sym_real(arb_t dm, arb_t dj, const arb_t s, const arb_t p, const mag_t R, int j, slong prec)
@@ -1051,11 +1208,11 @@ _d_sym_real(arb_t dm, arb_t dj, const arb_t s, const arb_t p, const mag_t R, int
 static int
 _f_quad_real(arb_t f, em_t e, slong prec)
 {
-    arb_t sg, pi, w, x1, x2, dm, dj, t, E2;
+    arb_t sg, pi, w, x1, x2, dm, dj, t, E2, M2;
     mag_t R, m;
     int j = e->what == TIME_KERNEL ? 0 : e->what == TIME_STEP ? 1 : 2, i, ok = 1, real;
     arb_init(sg); arb_init(pi); arb_init(w); arb_init(x1); arb_init(x2);
-    arb_init(dm); arb_init(dj); arb_init(t); arb_init(E2);
+    arb_init(dm); arb_init(dj); arb_init(t); arb_init(E2); arb_init(M2);
     mag_init(R); mag_init(m);
     arb_zero(f);
     if (e->tau_inf)
@@ -1105,16 +1262,29 @@ _f_quad_real(arb_t f, em_t e, slong prec)
     {
         /* d_0 = e^{x2} e_1(x1 - x2), d_{-1} = e^{x2} + x1 d_0,
            d_i = (d_{i-1} - e_i(x2))/x1 (_d_poles) */
+        /* where x2 > -1 (most nodes: |x2| < 1 up to n ~ 1/(2b)), e^{x2} =
+           1 + expm1(x2), which loses at most 2 bits (e^{x2} > 1/e), and
+           e_i(x2) come from the same expm1: one exponential a node fewer */
+        int share = j >= 1 && arf_cmp_si(arb_midref(x2), -1) > 0;
         arb_sub(t, x1, x2, prec);
         _ej_real(dj, t, 1, prec);
-        arb_exp(E2, x2, prec);
+        if (share)
+        {
+            arb_expm1(M2, x2, prec);
+            arb_add_ui(E2, M2, 1, prec);
+        }
+        else
+            arb_exp(E2, x2, prec);
         arb_mul(dj, dj, E2, prec);
         arb_mul(dm, x1, dj, prec);
         arb_add(dm, dm, E2, prec);
         for (i = 1; i <= j; i++)
         {
             arb_swap(dm, dj);
-            _ej_real(t, x2, i, prec);
+            if (share)
+                _ej_real_expm1(t, x2, M2, i, prec);
+            else
+                _ej_real(t, x2, i, prec);
             arb_sub(dj, dm, t, prec);
             arb_div(dj, dj, x1, prec);
         }
@@ -1130,7 +1300,7 @@ _f_quad_real(arb_t f, em_t e, slong prec)
         arb_mul(f, f, e->tau, prec);
 cleanup:
     arb_clear(sg); arb_clear(pi); arb_clear(w); arb_clear(x1); arb_clear(x2);
-    arb_clear(dm); arb_clear(dj); arb_clear(t); arb_clear(E2);
+    arb_clear(dm); arb_clear(dj); arb_clear(t); arb_clear(E2); arb_clear(M2);
     mag_clear(R); mag_clear(m);
     return ok;
 }
@@ -1727,8 +1897,8 @@ _consider(mag_t Mj, em_search_t *S, em_t e, const slong *x, slong *rho, slong j,
     mag_t u;
     slong c;
     int i;
-    if (r <= 0 || r < x[j] / EM_MIN_RHO)
-        return;
+    if (r <= 0 || r < x[j] / EM_MIN_RHO || (K == 1 && e->slow))
+        return;                                      /* F_slow's checks fail on one wide box */
     for (i = 0; i < S->ntried; i++)
         if (S->tried[i][0] == r && S->tried[i][1] == K)
             return;
@@ -1799,7 +1969,8 @@ _choose_bound(mag_t Mj, slong *K, em_t e, const slong *x, slong *rho, slong j, c
     {
         slong r0 = S.rbest;
         _consider(Mj, &S, e, x, rho, j, x[j] / 2, 4, pg, prec);
-        _consider(Mj, &S, e, x, rho, j, r0, 4, pg, prec);
+        if (!_cheap(S.best, x, j, S.rbest))
+            _consider(Mj, &S, e, x, rho, j, r0, 4, pg, prec);
     }
     /* nothing fits: 16 a side, from the piece before's margin, then
        thinning from x_j/2 */
@@ -1894,6 +2065,86 @@ _choose_split(mag_struct *phi, mag_struct *dsc, em_t e, const slong *x, slong J,
     return ks;
 }
 
+/* the fast pole x1 at the real point n, upper bound of it (0 when the
+   poles are not proved real there) */
+static int
+_fast_pole_real(arf_t up, em_t e, slong n, slong prec)
+{
+    arb_t z, sg, w;
+    int ok;
+    arb_init(z); arb_init(sg); arb_init(w);
+    arb_set_si(z, n);
+    _arb_vec_set_powers(e->zp, z, e->maxlen, prec);
+    e->nhave = 0;
+    _ratio_real(sg, e, EM_S, prec);
+    arb_mul(sg, sg, e->tau, prec);
+    arb_neg(sg, sg);
+    _ratio_real(w, e, EM_W, prec);
+    ok = arb_is_nonnegative(w);
+    if (ok)
+    {
+        arb_sqrt(w, w, prec);
+        arb_add_ui(w, w, 1, prec);
+        arb_mul(sg, sg, w, prec);
+        arb_mul_2exp_si(sg, sg, -1);                 /* x1 */
+        arb_get_ubound_arf(up, sg, prec);
+    }
+    e->nhave = 0;
+    arb_clear(z); arb_clear(sg); arb_clear(w);
+    return ok && arf_is_finite(up);
+}
+
+/* With a pole growing faster than n (bending's n^3 with shear), one more
+   piece start, near where that pole's e^{x1} falls below goal 2^-96 on the
+   real axis (by bisection to x_j/64, taking x1 as decreasing there): from
+   there on F_slow may be summed (_choose_split, whose bounds leave about
+   2^-47 of the goal to |F_fast| along a piece), and the piece whose
+   rectangle meets the fast pole's growth off the axis, where the boxes
+   bound e^{x1} by e^{hundreds}, is the short one before it: at b = 1e-6,
+   [2.06e6, 4.13e6] had taken 232 nodes at M = 2e98; [2.06e6, 2.52e6] and
+   [2.52e6, 4.13e6] take 64 and 48.  A choice of cost, not of proof: the
+   pieces still tile [N0, X].  J grows by one, or not at all when the point
+   is within x_j/8 of a piece end. */
+static slong
+_insert_fast_break(slong *x, slong J, em_t e, const mag_t goal)
+{
+    arf_t up, lim;
+    arb_t t;
+    slong j, lo, hi, mid, k;
+    if (e->deg != 2 || e->tau_inf || e->shift[EM_S] < 2 || J + 1 > EM_MAX_PIECES)
+        return J;
+    arf_init(up); arf_init(lim); arb_init(t);
+    arf_set_mag(lim, goal);
+    arb_set_arf(t, lim);
+    arb_log(t, t, EM_BOX_PREC);
+    arb_sub_ui(t, t, 67, EM_BOX_PREC);               /* ln(goal 2^-96) > ln goal - 67 */
+    arb_get_lbound_arf(lim, t, EM_BOX_PREC);
+    for (j = 0; j < J; j++)
+        if (_fast_pole_real(up, e, x[j + 1], EM_BOX_PREC) && arf_cmp(up, lim) < 0)
+            break;
+    if (j < J && j > 0)
+    {
+        lo = x[j], hi = x[j + 1];
+        while (hi - lo > lo / 64)
+        {
+            mid = lo + (hi - lo) / 2;
+            if (_fast_pole_real(up, e, mid, EM_BOX_PREC) && arf_cmp(up, lim) < 0)
+                hi = mid;
+            else
+                lo = mid;
+        }
+        if (hi - x[j] > x[j] / 8 && x[j + 1] - hi > x[j] / 8)
+        {
+            for (k = J; k > j; k--)
+                x[k + 1] = x[k];
+            x[j + 1] = hi;
+            J++;
+        }
+    }
+    arf_clear(up); arf_clear(lim); arb_clear(t);
+    return J;
+}
+
 /* M_j, rho_j and the levels of every piece by cost (_choose_bound), each
    piece's search from the one before's.  F_slow is bounded instead from
    the first piece that _choose_split allows whose piece before needed more
@@ -1985,6 +2236,7 @@ time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t
         x[J + 1] = x[J] > X / 2 ? X : 2 * x[J];
     }
     _em_init(e, M, what, tau, tau_inf, prec);
+    J = _insert_fast_break(x, J, e, goal);
     mag_init(R); mag_init(pg); mag_init(t);
     acb_init(a); acb_init(b); acb_init(Iv); acb_init(S); arb_init(B);
     for (j = 0; j < J; j++)
