@@ -959,6 +959,23 @@ check_em(void)
               && _time_method(r40, &m2, CAPMOB_TIME_STEP, p, 40, CAPMOB_METHOD_AUTO) == CAPMOB_OK
               && arb_contains(r, r40), "%s step b=1e-6: 20 digits %s, 40 digits %s", mname[model],
               arb_get_str(r, 25, 0), arb_get_str(r40, 45, 0));
+        /* the ends of the tau range at b = 1e-6, 30 digits: the step at
+           tau = 1e-3 (shear with bending's second pass once met its fast
+           pole's disc bound times the Bernoulli factors, 1e35 at m = 31)
+           and the MSD at tau = 1e3 (its integral 17 times its goal was
+           refused, and the direct sum refused 4e7 modes).  Overlap, not
+           containment: a second pass can leave the 30 digits narrower */
+        for (t = 0; t < 2; t++)
+        {
+            int w = t == 0 ? CAPMOB_TIME_STEP : CAPMOB_TIME_MSD;
+            _tp(p, model, 1000000, t == 0 ? "1/1000" : "1000");
+            CHECK(_time_method(r, &m1, w, p, 30, CAPMOB_METHOD_AUTO) == CAPMOB_OK
+                  && m1 == CAPMOB_METHOD_EULER_MACLAURIN
+                  && _time_method(r40, &m2, w, p, 40, CAPMOB_METHOD_AUTO) == CAPMOB_OK
+                  && arb_overlaps(r, r40), "%s %s tau=%s b=1e-6: 30 digits %s, 40 digits %s", mname[model],
+                  capmob_time_quantity_name(w), t == 0 ? "1/1000" : "1000", arb_get_str(r, 50, ARB_STR_MORE),
+                  arb_get_str(r40, 45, 0));
+        }
     }
     capmob_time_point_clear(p);
     arb_clear(r); arb_clear(d); arb_clear(r40);

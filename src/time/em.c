@@ -2007,9 +2007,15 @@ _fast_on(mag_t r, em_t e, slong A, slong B, int depth)
     return ok;
 }
 
-/* r >= |F_fast| on the square of half-side 1 about the integer n, which
-   holds the disc of radius 1: Cauchy's estimate bounds each Taylor
-   coefficient of F_fast at n by r */
+/* r >= |F_fast| on the square of half-side EM_FAST_R about the integer n,
+   which holds the disc of that radius: Cauchy's estimate bounds the Taylor
+   coefficient k of F_fast at n by r/EM_FAST_R^k.  (Radius 1 gave r itself
+   for every k, and the ends' Bernoulli factors |B_2k|/(2k), 1e35 at
+   m = 31, then made a result at tau = 1e-3 and 254 bits 1e4 times wider
+   than its goal; at radius 64 their sum with 64^{1-2k} is below 1 for
+   every m <= 200, and e^{x1} hardly changes over 64 modes out of 1e6.) */
+#define EM_FAST_R 64
+
 static int
 _fast_disc(mag_t r, em_t e, slong n)
 {
@@ -2017,8 +2023,8 @@ _fast_disc(mag_t r, em_t e, slong n)
     int ok;
     acb_init(z);
     acb_set_si(z, n);
-    mag_one(arb_radref(acb_realref(z)));
-    mag_one(arb_radref(acb_imagref(z)));
+    mag_set_ui(arb_radref(acb_realref(z)), EM_FAST_R);
+    mag_set_ui(arb_radref(acb_imagref(z)), EM_FAST_R);
     ok = _fast_mag(r, e, z, EM_BOX_PREC);
     acb_clear(z);
     return ok;
@@ -2173,22 +2179,27 @@ _bounds(mag_struct *Mj, slong *rho, int *level, slong *ks, mag_struct *phi, mag_
     return ok;
 }
 
-/* The ends with the split at x_ks: the Taylor coefficients of F_slow at X
-   are those of F within dsc_J (Cauchy on the disc of radius 1), and the two
-   sums meet at x_ks, where S gains
+/* The ends with the split at x_ks: the Taylor coefficient k of F_slow at
+   X is F's within dsc_J/R^k (Cauchy on the disc of radius R = EM_FAST_R),
+   and the two sums meet at x_ks, where S gains
      (F - F_slow)(x_ks)/2 + sum_k B_2k/(2k) (c_F - c_slow)_{2k-1}(x_ks)
        + sum_{n = x_ks + 1}^{X} F_fast(n),
-   at most dsc_ks (1/2 + sum_k |B_2k|/(2k)) + sum_j (x_{j+1} - x_j + 1) phi_j */
+   at most dsc_ks (1/2 + sum_k |B_2k|/(2k) R^{1-2k})
+   + sum_j (x_{j+1} - x_j + 1) phi_j */
 static void
 _fast_ends(acb_t S, acb_ptr Fb, const mag_struct *dsc, const mag_struct *phi, const slong *x, slong J,
            slong ks, slong m, slong prec)
 {
     arb_t B;
-    mag_t t, c;
+    mag_t t, c, w;
     slong k;
-    arb_init(B); mag_init(t); mag_init(c);
+    arb_init(B); mag_init(t); mag_init(c); mag_init(w);
+    mag_set(w, dsc + J);
     for (k = 0; k < 2 * m; k++)
-        acb_add_error_mag(Fb + k, dsc + J);
+    {
+        acb_add_error_mag(Fb + k, w);
+        mag_div_ui(w, w, EM_FAST_R);                 /* dsc_J/R^k */
+    }
     mag_one(c);
     mag_mul_2exp_si(c, c, -1);
     for (k = 1; k <= m; k++)
@@ -2196,6 +2207,9 @@ _fast_ends(acb_t S, acb_ptr Fb, const mag_struct *dsc, const mag_struct *phi, co
         arb_bernoulli_ui(B, (ulong) (2 * k), prec);
         arb_div_ui(B, B, (ulong) (2 * k), prec);
         arb_get_mag(t, B);
+        mag_set_ui_lower(w, EM_FAST_R);
+        mag_pow_ui_lower(w, w, (ulong) (2 * k - 1));
+        mag_div(t, t, w);                            /* |B_2k|/(2k) R^{1-2k} */
         mag_add(c, c, t);
     }
     mag_mul(c, c, dsc + ks);
@@ -2205,7 +2219,7 @@ _fast_ends(acb_t S, acb_ptr Fb, const mag_struct *dsc, const mag_struct *phi, co
         mag_add(c, c, t);
     }
     acb_add_error_mag(S, c);
-    arb_clear(B); mag_clear(t); mag_clear(c);
+    arb_clear(B); mag_clear(t); mag_clear(c); mag_clear(w);
 }
 
 int
@@ -2337,9 +2351,12 @@ time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t
         /* F is real on the real axis: the real part, with the remainder */
         arb_set(res, acb_realref(S));
         arb_add_error_mag(res, R);
-        /* ends or nodes that lost too much precision: not worth a pass */
-        mag_mul_ui(t, goal, 16);
-        ok = mag_cmp(arb_radref(res), t) <= 0;
+        /* A result wider than its goal (nodes or ends that lost bits: at
+           b = 1e-6, tau = 1e3 the integral's pieces are 3e7 and lost 19
+           bits, 17 times the goal) is still proved: it is returned, and
+           the caller's next pass takes the bits it missed.  Refusing it
+           sent the caller to the direct sum, which at b = 1e-6 needs 4e7
+           modes and refused in turn. */
     }
 cleanup:
     *evals = e->evals;
