@@ -1040,6 +1040,102 @@ check_split(void)
     arb_clear(tau); mag_clear(phi); mag_clear(m);
 }
 
+/* 12b. both poles dead (docs/time-domain.md, "Both poles dead"): at
+   b = 1e-6, h = 2b, tau = 1000, where both poles are far left of 0, F and
+   F_none (the rational part, both exponentials dropped) must differ by at
+   most the Hermite-Genocchi bound of F_exp at real and complex n, that
+   bound must be tiny there (or the check would say nothing), and the
+   segment bound phi must hold at five points of its segment; for shear
+   with bending (two poles) and bending alone (one) */
+static void
+check_none(void)
+{
+    const slong pts[4][2] = { { 2000000, 0 }, { 3000000, 400000 }, { 10000000, 2000000 }, { 30000000, 0 } };
+    time_modes_t M;
+    fmpq_t C, a0, c0, h;
+    acb_t z, F, Fn, Fp, d;
+    arb_t tau;
+    mag_t phi, bz, m;
+    int what, k, i, model;
+    time_modes_init(M);
+    fmpq_init(C); fmpq_init(a0); fmpq_init(c0); fmpq_init(h);
+    acb_init(z); acb_init(F); acb_init(Fn); acb_init(Fp); acb_init(d);
+    arb_init(tau); mag_init(phi); mag_init(bz); mag_init(m);
+    fmpq_one(C);
+    fmpq_set_si(h, 2, 1000000);
+    arb_set_si(tau, 1000);
+    for (model = 0; model < 2; model++)
+    {
+        fmpq_mul(c0, h, h);
+        fmpq_mul(c0, c0, h);
+        if (model == 0)
+        {
+            fmpq_set_si(a0, 8, 1000000);             /* 4 B h, B = 1 */
+            fmpq_mul_2exp(c0, c0, 2);                /* 6 B E_B h^3 at E_B = 2/3 */
+        }
+        else
+        {
+            fmpq_zero(a0);                           /* bending alone: 32 h^3 */
+            fmpq_mul_2exp(c0, c0, 5);
+        }
+        time_modes_set(M, C, a0, c0, h);
+        for (what = 0; what < 3; what++)
+            for (k = 0; k < 4; k++)
+            {
+                acb_set_si_si(z, pts[k][0], pts[k][1]);
+                CHECK(time_em_parts_none(F, Fn, bz, phi, M, what, tau, z, pts[k][0], 2 * pts[k][0], 256),
+                      "none model=%d what=%d at %ld + %ld i: not finite", model, what, (long) pts[k][0],
+                      (long) pts[k][1]);
+                acb_set(d, Fn);
+                acb_add_error_mag(d, bz);
+                CHECK(acb_overlaps(F, d) && mag_cmp_2exp_si(bz, -100) < 0,
+                      "none model=%d what=%d at %ld + %ld i: F = %s, F_none = %s, bound 2^%.1f", model, what,
+                      (long) pts[k][0], (long) pts[k][1], arb_get_str(acb_realref(F), 30, 0),
+                      arb_get_str(acb_realref(Fn), 30, 0), mag_get_d_log2_approx(bz));
+                for (i = 0; i <= 4; i++)
+                {
+                    acb_set_si(z, pts[k][0] + i * pts[k][0] / 4);
+                    CHECK(time_em_parts_none(Fp, Fn, bz, m, M, what, tau, z, pts[k][0], 2 * pts[k][0], 256),
+                          "none model=%d what=%d: not finite at a real point", model, what);
+                    acb_set(d, Fn);
+                    acb_add_error_mag(d, phi);
+                    CHECK(acb_overlaps(Fp, d), "none model=%d what=%d: F(%ld) = %s, F_none + phi %s", model, what,
+                          (long) (pts[k][0] + i * pts[k][0] / 4), arb_get_str(acb_realref(Fp), 30, 0),
+                          arb_get_str(acb_realref(d), 30, 0));
+                }
+            }
+    }
+    /* shear with bending at tau = 1, n = 6e6..1.2e7: the bending pole is
+       dead (x1 < -1900) but the shear pole is not (x2 ~ -24..-48), so
+       F_exp is seen: F and F_none apart, and within the bound */
+    {
+        const slong q[3][2] = { { 6000000, 0 }, { 6000000, 1000000 }, { 12000000, 0 } };
+        fmpq_set_si(a0, 8, 1000000);
+        fmpq_mul(c0, h, h);
+        fmpq_mul(c0, c0, h);
+        fmpq_mul_2exp(c0, c0, 2);
+        time_modes_set(M, C, a0, c0, h);
+        arb_one(tau);
+        for (what = 0; what < 3; what++)
+            for (k = 0; k < 3; k++)
+            {
+                acb_set_si_si(z, q[k][0], q[k][1]);
+                CHECK(time_em_parts_none(F, Fn, bz, phi, M, what, tau, z, q[k][0], 2 * q[k][0], 256),
+                      "none tau=1 what=%d at %ld + %ld i: not finite", what, (long) q[k][0], (long) q[k][1]);
+                acb_set(d, Fn);
+                acb_add_error_mag(d, bz);
+                CHECK(!acb_overlaps(F, Fn) && acb_overlaps(F, d),
+                      "none tau=1 what=%d at %ld + %ld i: F = %s, F_none = %s, bound 2^%.1f", what,
+                      (long) q[k][0], (long) q[k][1], arb_get_str(acb_realref(F), 30, 0),
+                      arb_get_str(acb_realref(Fn), 30, 0), mag_get_d_log2_approx(bz));
+            }
+    }
+    time_modes_clear(M);
+    fmpq_clear(C); fmpq_clear(a0); fmpq_clear(c0); fmpq_clear(h);
+    acb_clear(z); acb_clear(F); acb_clear(Fn); acb_clear(Fp); acb_clear(d);
+    arb_clear(tau); mag_clear(phi); mag_clear(bz); mag_clear(m);
+}
+
 /* 13. the stability of the modes past N0 (docs/time-domain.md): with q2
    and q0 of the membrane and q1 replaced, q1 = (n + 1)^3 is proved to share
    q2's sign past N0 = 63 (by the exact shift), (n - 500)^2 + 1 too (its
@@ -1126,6 +1222,7 @@ main(void)
     check_tail_pieces();
     check_q2();
     check_em();
+    check_none();
     check_split();
     check_stable();
     return test_finish();

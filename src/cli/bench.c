@@ -18,21 +18,24 @@ _cmp(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-/* The time domain near the plane (issue 19): the step response at tau = 1,
-   30 digits, for each membrane at b = 1/10 (the direct sum) down to 1e-6
-   (Euler-Maclaurin past 4096 modes), median over runs in one process, and
-   the ratio to b = 1/10 of the same membrane in the same run. */
+/* The time domain near the plane (issue 19): the step response at tau =
+   1e-3, 1 and 1e3, 30 digits, for each membrane at b = 1/10 (the direct
+   sum) down to 1e-6 (Euler-Maclaurin past 4096 modes), median over runs in
+   one process, and the ratio to b = 1/10 of the same membrane and tau in
+   the same run. */
 static void
 _bench_time(int quick)
 {
     static const char *bs[] = { "1/10", "1/1000", "1/10000", "1/1000000" };
     static const char *mname[] = { "shear", "bending", "both" };
     static const char *meth[] = { "auto", "direct", "fraction", "euler-maclaurin" };
-    int model, i, r, reps = quick ? 3 : 15;
+    static const char *taus[] = { "1/1000", "1", "1000" };
+    int model, i, r, k, reps = quick ? 3 : 15;
     double base = 0;
-    printf("\ntime domain, self-step at tau = 1, 30 digits: model,b,h,method,terms,prec,median_seconds,"
+    printf("\ntime domain, self-step, 30 digits: model,tau,b,h,method,terms,prec,median_seconds,"
            "ratio_to_b_1/10,runs\n");
     for (model = 0; model < 3; model++)
+        for (k = 0; k < 3; k++)
         for (i = 0; i < 4; i++)
         {
             capmob_time_point_t p;
@@ -44,6 +47,7 @@ _bench_time(int quick)
             capmob_time_point_init(p); capmob_tol_init(tol); capmob_info_init(info); arb_init(v);
             fmpq_set_str(p->b, bs[i], 10);
             fmpq_mul_ui(p->h, p->b, 2);
+            fmpq_set_str(p->tau, taus[k], 10);
             p->model = model == 0 ? CAPMOB_MODEL_SHEAR : model == 1 ? CAPMOB_MODEL_BENDING : CAPMOB_MODEL_BOTH;
             if (model == 2)
                 fmpq_set_si(p->EB, 2, 3);
@@ -55,14 +59,14 @@ _bench_time(int quick)
                 t[r] = cli_now() - t0;
             }
             if (status != CAPMOB_OK)
-                printf("%s,%s,2b,failed: %s\n", mname[model], bs[i], info->reason);
+                printf("%s,%s,%s,2b,failed: %s\n", mname[model], taus[k], bs[i], info->reason);
             else
             {
                 qsort(t, reps, sizeof(double), _cmp);
                 med = t[reps / 2];
                 if (i == 0)
                     base = med;
-                printf("%s,%s,2b,%s,%ld,%ld,%.3e,%.1f,%d\n", mname[model], bs[i],
+                printf("%s,%s,%s,2b,%s,%ld,%ld,%.3e,%.1f,%d\n", mname[model], taus[k], bs[i],
                        info->method >= 0 && info->method < 4 ? meth[info->method] : "?", (long) info->terms,
                        (long) info->prec, med, med / base, reps);
             }

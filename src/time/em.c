@@ -24,7 +24,10 @@
    the tolerance, the boxes bound F_slow = F - F_fast instead (F_fast the
    fast pole's exponential term, whose growth off the axis would need
    thousands of boxes), and the sum, the nodes and the ends pay the proved
-   bounds of |F_fast| in their radius (docs/time-domain.md, "The fast pole"). */
+   bounds of |F_fast| in their radius (docs/time-domain.md, "The fast pole").
+   Where both poles are far left of 0 (large tau) the boxes may bound the
+   rational F_none instead, F without either pole's exponential, with the
+   bounds of |F - F_none| paid alike ("Both poles dead"). */
 
 #include <math.h>
 #include "time/time.h"
@@ -41,6 +44,7 @@
 
 enum { EM_S = 0, EM_P, EM_A, EM_B, EM_W, EM_C,
        EM_R, EM_V, EM_U, EM_AL, EM_BE,              /* F_slow's, on boxes (_f_slow) */
+       EM_N1, EM_N2,                                /* F_none's, on boxes (_f_none) */
        EM_RATIOS };
 
 #define EM_BOX_PREC 64                              /* the precision of the bounds M_j */
@@ -51,7 +55,10 @@ enum { EM_S = 0, EM_P, EM_A, EM_B, EM_W, EM_C,
 typedef struct
 {
     int deg, what, tau_inf;
-    int slow;                   /* boxes bound F_slow, F without the fast pole's e^{x1} */
+    int slow;                   /* boxes bound F (0), F_slow (1: without the fast pole's
+                                   e^{x1}) or F_none (2: without either pole's e^x) */
+    int split;                  /* the split taken past ks (1 or 2), and the one */
+    int fast;                   /* _fast_mag bounds: F - F_slow (1) or F - F_none (2) */
     slong evals;                /* evaluations at a point or ball */
     /* the ratios the formulas use, each reduced exactly by its gcd (fewer
        small roots: a ball about n widens less), numerator and denominator;
@@ -162,6 +169,11 @@ _em_init(em_t e, const time_modes_t M, int what, const arb_t tau, int tau_inf, s
         _ratio_set(e->num + EM_U, e->den + EM_U, D, t, prec);
         _ratio_set(e->num + EM_AL, e->den + EM_AL, M->p[0], M->q[1], prec);
         _ratio_set(e->num + EM_BE, e->den + EM_BE, M->p[1], M->q[1], prec);
+        /* F_none's: p0 q1/q0^2 and p1/q0 (with p0/q0, EM_C) */
+        fmpq_poly_mul(D, M->p[0], M->q[1]);
+        fmpq_poly_mul(t, M->q[0], M->q[0]);
+        _ratio_set(e->num + EM_N1, e->den + EM_N1, D, t, prec);
+        _ratio_set(e->num + EM_N2, e->den + EM_N2, M->p[1], M->q[0], prec);
         fmpq_poly_clear(D); fmpq_poly_clear(t);
     }
     else
@@ -170,6 +182,14 @@ _em_init(em_t e, const time_modes_t M, int what, const arb_t tau, int tau_inf, s
         _ratio_set(e->num + EM_S, e->den + EM_S, M->q[1], M->q[2], prec);
         _ratio_set(e->num + EM_A, e->den + EM_A, M->p[1], M->q[2], prec);
         _ratio_set(e->num + EM_C, e->den + EM_C, M->p[1], M->q[1], prec);
+        {
+            fmpq_poly_t D, t;                         /* F_none's p0 q1/q0^2, shifted alike */
+            fmpq_poly_init(D); fmpq_poly_init(t);
+            fmpq_poly_mul(D, M->p[1], M->q[2]);
+            fmpq_poly_mul(t, M->q[1], M->q[1]);
+            _ratio_set(e->num + EM_N1, e->den + EM_N1, D, t, prec);
+            fmpq_poly_clear(D); fmpq_poly_clear(t);
+        }
     }
     for (k = 0; k < EM_RATIOS; k++)
     {
@@ -213,6 +233,8 @@ _em_init(em_t e, const time_modes_t M, int what, const arb_t tau, int tau_inf, s
     e->what = what;
     e->tau_inf = tau_inf;
     e->slow = 0;
+    e->split = 1;
+    e->fast = 1;
     e->evals = 0;
 }
 
@@ -777,7 +799,184 @@ _f_fast(acb_t t, const em_t e, const acb_t z, slong prec)
     return ok;
 }
 
-/* r >= |F_fast| on the box z (one evaluation); 0 when not finite */
+/* x1 = s (1 + sqrt w)/2 on a ball, w = D/q1^2 (destroyed), the root of
+   real part >= 0 or, for w left of the imaginary axis, i sqrt(-w): the
+   principal root's cut stays away from the ball either way (near it both
+   roots serve: the pair is the same) */
+static void
+_larger_pole(acb_t x1, const acb_t s, acb_t w, slong prec)
+{
+    if (arf_sgn(arb_midref(acb_realref(w))) < 0)
+    {
+        acb_neg(w, w);
+        acb_sqrt(w, w, prec);
+        acb_mul_onei(w, w);
+    }
+    else
+        acb_sqrt(w, w, prec);
+    acb_add_ui(w, w, 1, prec);
+    acb_mul(x1, s, w, prec);
+    acb_mul_2exp_si(x1, x1, -1);
+}
+
+/* Both poles dead (docs/time-domain.md, "Both poles dead"): with
+   e_i(x) = e^x x^{-i} - T_i(x), d_i = D_i + [x1, x2](-T_i), D_i =
+   [x1, x2](e^x x^{-i}), and [x1, x2](-T_i) = 0, 0, 1/p, s/p^2 + 1/p for
+   i = -1, 0, 1, 2 (s = x1 + x2, p = x1 x2).  So F = F_none + F_exp with
+     f_none = 0 (kernel), p0/q0 (step), tau p0/q0 + p1/q0 - p0 q1/q0^2 (integral),
+   rational in n (one pole: the same without p1), and F_exp = y^n tau^j
+   [tau (p0/q2) D_j + (p1/q2) D_{j-1}] (one pole: y^n (p0/q1) tau^j e^x x^{-j}).
+   1 when the box passes the check under which F_none is analytic on a
+   rectangle whose boundary boxes pass it: q0/q2 (one pole: q0/q1, EM_S)
+   off (-inf, 0], so that by the argument principle q0 has no zero inside
+   (q2 has none), and the denominators of p0/q0, p0 q1/q0^2, p1/q0 divide
+   q0 or q0^2 */
+static int
+_none_check(const em_t e, const acb_t z, slong prec)
+{
+    acb_t t;
+    int ok;
+    acb_init(t);
+    _ratio_one(t, e, e->deg == 2 ? EM_P : EM_S, z, prec);
+    ok = arb_is_positive(acb_realref(t)) || !arb_contains_zero(acb_imagref(t));
+    acb_clear(t);
+    return ok;
+}
+
+static void
+_f_none(acb_t f, const em_t e, const acb_t z, int j, slong prec)
+{
+    acb_t t;
+    acb_init(t);
+    acb_zero(f);
+    if (!_none_check(e, z, prec))
+        acb_indeterminate(f);
+    else if (j >= 1)
+    {
+        _ratio_one(f, e, EM_C, z, prec);             /* p0/q0 */
+        if (j == 2)
+        {
+            acb_mul_arb(f, f, e->tau, prec);
+            _ratio_one(t, e, EM_N1, z, prec);
+            acb_sub(f, f, t, prec);
+            if (e->deg == 2)
+            {
+                _ratio_one(t, e, EM_N2, z, prec);
+                acb_add(f, f, t, prec);
+            }
+        }
+    }
+    acb_clear(t);
+}
+
+/* r >= |F_exp| on the ball z, by Hermite-Genocchi, D_i = int_0^1
+   g_i'(x2 + v (x1 - x2)) dv with g_i(x) = e^x x^{-i}:
+   |g_i'(x)| = |e^x x^{-i} (1 - i/x)| <= e^rho L^{-i} (1 + i/L) (i >= 0),
+   |g_{-1}'(x)| = |e^x (1 + x)| <= e^rho (1 + U) on the segment, with
+   rho >= Re of both poles (< 0), L = -rho <= |x| and U >= |x| there (any
+   labelling of the poles: the pair is the same).  0 unless rho < 0 and
+   the box passes _none_check (then F_exp = F - F_none is analytic on it). */
+static int
+_exp_mag(mag_t r, const em_t e, const acb_t z, slong prec)
+{
+    acb_t s, p, w, x1, x2, a;
+    arb_t u;
+    arf_t rho;
+    mag_t L, U, h0, h1, t, E;
+    int j = e->what == TIME_KERNEL ? 0 : e->what == TIME_STEP ? 1 : 2, i, ok;
+    acb_init(s); acb_init(p); acb_init(w); acb_init(x1); acb_init(x2); acb_init(a);
+    arb_init(u); arf_init(rho);
+    mag_init(L); mag_init(U); mag_init(h0); mag_init(h1); mag_init(t); mag_init(E);
+    ok = !e->tau_inf && _none_check(e, z, prec);
+    if (!ok)
+        goto cleanup;
+    _ratio_one(s, e, EM_S, z, prec);
+    acb_mul_arb(s, s, e->tau, prec);
+    acb_neg(s, s);                                   /* one pole: x = -(q0/q1) tau */
+    if (e->deg == 2)
+    {
+        _ratio_one(p, e, EM_P, z, prec);
+        acb_mul_arb(p, p, e->tau, prec);
+        acb_mul_arb(p, p, e->tau, prec);
+        _ratio_one(w, e, EM_W, z, prec);             /* the poles s (1 +- sqrt w)/2 */
+        _larger_pole(x1, s, w, prec);
+        if (acb_contains_zero(x1))
+            acb_sub(x2, s, x1, prec);
+        else
+            acb_div(x2, p, x1, prec);                /* without s - x1's cancellation */
+    }
+    else
+        acb_set(x1, s), acb_set(x2, s);
+    arb_set(u, acb_realref(x1));
+    arb_union(u, u, acb_realref(x2), prec);
+    arb_get_ubound_arf(rho, u, prec);
+    ok = arf_sgn(rho) < 0 && arf_is_finite(rho);
+    if (!ok)
+        goto cleanup;
+    arf_get_mag_lower(L, rho);                       /* |rho| */
+    acb_get_mag(U, x1);
+    acb_get_mag(t, x2);
+    mag_max(U, U, t);
+    arb_set_arf(u, rho);
+    arb_exp(u, u, prec);
+    arb_get_mag(E, u);                               /* e^rho */
+    /* h(i) for i = j and j - 1 */
+    for (i = j - 1; i <= j; i++)
+    {
+        mag_struct *h = i == j ? h1 : h0;
+        if (i < 0)
+            mag_add_ui(h, U, 1);
+        else
+        {
+            mag_one(h);
+            if (i > 0)
+            {
+                mag_set_ui(t, (ulong) i);
+                mag_div(t, t, L);                    /* i/L, rounded up */
+                mag_add_ui(h, t, 1);
+                mag_one(t);
+                mag_div(t, t, L);
+                mag_pow_ui(t, t, (ulong) i);         /* L^{-i} */
+                mag_mul(h, h, t);
+            }
+        }
+    }
+    if (e->deg == 2)
+    {
+        _ratio_one(a, e, EM_B, z, prec);             /* tau |p0/q2| h(j) + |p1/q2| h(j-1) */
+        acb_get_mag(t, a);
+        mag_mul(t, t, h1);
+        arb_get_mag(L, e->tau);
+        mag_mul(r, t, L);
+        _ratio_one(a, e, EM_A, z, prec);
+        acb_get_mag(t, a);
+        mag_mul(t, t, h0);
+        mag_add(r, r, t);
+    }
+    else
+    {
+        _ratio_one(a, e, EM_A, z, prec);             /* |p0/q1| h(j) */
+        acb_get_mag(r, a);
+        mag_mul(r, r, h1);
+    }
+    mag_mul(r, r, E);
+    arb_get_mag(t, e->tau);
+    for (i = 0; i < j; i++)
+        mag_mul(r, r, t);
+    acb_mul_arb(a, z, e->logy, prec);                /* |y^z| */
+    acb_exp(a, a, prec);
+    acb_get_mag(t, a);
+    mag_mul(r, r, t);
+    ok = mag_is_finite(r);
+cleanup:
+    acb_clear(s); acb_clear(p); acb_clear(w); acb_clear(x1); acb_clear(x2); acb_clear(a);
+    arb_clear(u); arf_clear(rho);
+    mag_clear(L); mag_clear(U); mag_clear(h0); mag_clear(h1); mag_clear(t); mag_clear(E);
+    return ok;
+}
+
+/* r >= |F - F_slow| (e->fast 1) or |F - F_none| (2) on the box z (one
+   evaluation); 0 when not finite */
 static int
 _fast_mag(mag_t r, em_t e, const acb_t z, slong prec)
 {
@@ -785,9 +984,14 @@ _fast_mag(mag_t r, em_t e, const acb_t z, slong prec)
     int ok;
     acb_init(t);
     e->evals++;
-    ok = _f_fast(t, e, z, prec);
-    if (ok)
-        acb_get_mag(r, t);
+    if (e->fast == 2)
+        ok = _exp_mag(r, e, z, prec);
+    else
+    {
+        ok = _f_fast(t, e, z, prec);
+        if (ok)
+            acb_get_mag(r, t);
+    }
     acb_clear(t);
     return ok;
 }
@@ -808,9 +1012,14 @@ _f_one(acb_t f, const em_t e, const acb_t z, slong prec)
             _ratio_one(f, e, EM_C, z, prec);         /* step(inf) = p0/q0 */
         goto cleanup;
     }
-    if (e->slow && e->deg == 2)
+    if (e->slow == 1 && e->deg == 2)
     {
         _f_slow(f, e, z, j, prec);
+        goto cleanup;
+    }
+    if (e->slow == 2)
+    {
+        _f_none(f, e, z, j, prec);
         goto cleanup;
     }
     _ratio_one(sg, e, EM_S, z, prec);
@@ -840,17 +1049,7 @@ _f_one(acb_t f, const em_t e, const acb_t z, slong prec)
     {
         /* x1 = s (1 + sqrt w)/2 with the root as in _f_quad, x2 = p/x1 */
         _ratio_one(w, e, EM_W, z, prec);
-        if (arf_sgn(arb_midref(acb_realref(w))) < 0)
-        {
-            acb_neg(w, w);
-            acb_sqrt(w, w, prec);
-            acb_mul_onei(w, w);
-        }
-        else
-            acb_sqrt(w, w, prec);
-        acb_add_ui(w, w, 1, prec);
-        acb_mul(x1, sg, w, prec);
-        acb_mul_2exp_si(x1, x1, -1);
+        _larger_pole(x1, sg, w, prec);
         acb_div(x2, pi, x1, prec);
         /* _d_poles: d_0 = e^{x2} e_1(x1 - x2), d_{-1} = e^{x2} + x1 d_0,
            d_i = (d_{i-1} - e_i(x2))/x1 */
@@ -1627,6 +1826,7 @@ _remainder(mag_t R, const mag_struct *Mj, const slong *x, const slong *rho, slon
 #define EM_MAX_PIECES 64
 #define EM_MIN_RHO 256                              /* rho_j >= x_j/256 */
 #define EM_FAST_DEPTH 8                            /* halvings of a segment in _fast_on */
+#define EM_FAST_WANT 4                             /* of them, for a tighter bound */
 #define EM_MAX_ROUNDS 3                             /* refinements of the M_j */
 
 /* The integral over [a, b] by Gauss-Legendre with the n nodes and weights
@@ -1897,7 +2097,7 @@ _consider(mag_t Mj, em_search_t *S, em_t e, const slong *x, slong *rho, slong j,
     mag_t u;
     slong c;
     int i;
-    if (r <= 0 || r < x[j] / EM_MIN_RHO || (K == 1 && e->slow))
+    if (r <= 0 || r < x[j] / EM_MIN_RHO || (K == 1 && e->slow == 1))
         return;                                      /* F_slow's checks fail on one wide box */
     for (i = 0; i < S->ntried; i++)
         if (S->tried[i][0] == r && S->tried[i][1] == K)
@@ -1988,33 +2188,51 @@ done:
 /* r = max(r, a bound of |F_fast| on the real segment [A, B]), halved
    while not finite: it holds at every real point of it */
 static int
-_fast_on(mag_t r, em_t e, slong A, slong B, int depth)
+_fast_on(mag_t r, em_t e, slong A, slong B, int depth, const mag_t want)
 {
     acb_t z;
-    mag_t t;
-    int ok;
-    acb_init(z); mag_init(t);
+    mag_t t, h;
+    int ok, split;
+    acb_init(z); mag_init(t); mag_init(h);
     arb_set_si(acb_realref(z), A + B);
     arb_mul_2exp_si(acb_realref(z), acb_realref(z), -1);
     mag_set_ui(arb_radref(acb_realref(z)), (ulong) (B - A));
     mag_mul_2exp_si(arb_radref(acb_realref(z)), arb_radref(acb_realref(z)), -1);
     ok = _fast_mag(t, e, z, EM_BOX_PREC);
+    /* halved while not finite, or (up to EM_FAST_WANT halvings) above want:
+       the halves' bounds hold on the segment too, and the smaller is kept */
+    split = B - A >= 2 && (ok ? want != NULL && depth < EM_FAST_WANT && mag_cmp(t, want) > 0
+                                : depth < EM_FAST_DEPTH);
+    if (split && _fast_on(h, e, A, A + (B - A) / 2, depth + 1, want)
+        && _fast_on(h, e, A + (B - A) / 2, B, depth + 1, want))
+    {
+        if (ok)
+            mag_min(t, t, h);
+        else
+            mag_set(t, h), ok = 1;
+    }
     if (ok)
         mag_max(r, r, t);
-    else if (depth < EM_FAST_DEPTH && B - A >= 2)
-        ok = _fast_on(r, e, A, A + (B - A) / 2, depth + 1) && _fast_on(r, e, A + (B - A) / 2, B, depth + 1);
-    acb_clear(z); mag_clear(t);
+    acb_clear(z); mag_clear(t); mag_clear(h);
     return ok;
 }
 
-/* r >= |F_fast| on the square of half-side EM_FAST_R about the integer n,
-   which holds the disc of that radius: Cauchy's estimate bounds the Taylor
-   coefficient k of F_fast at n by r/EM_FAST_R^k.  (Radius 1 gave r itself
-   for every k, and the ends' Bernoulli factors |B_2k|/(2k), 1e35 at
+/* r >= |F_fast| on the square of half-side R = _fast_r(n) about the
+   integer n, which holds the disc of that radius: Cauchy's estimate bounds
+   the Taylor coefficient k of F_fast at n by r/R^k.  (Radius 1 gave r
+   itself for every k, and the ends' Bernoulli factors |B_2k|/(2k), 1e35 at
    m = 31, then made a result at tau = 1e-3 and 254 bits 1e4 times wider
    than its goal; at radius 64 their sum with 64^{1-2k} is below 1 for
-   every m <= 200, and e^{x1} hardly changes over 64 modes out of 1e6.) */
+   every m <= 200, and e^{x1} hardly changes over 64 modes out of 1e6.
+   R <= n/4 keeps the square at |z| >= 3n/4, away from q2's zeros, which
+   lie below N0/2 (time_em_sum).) */
 #define EM_FAST_R 64
+
+static slong
+_fast_r(slong n)
+{
+    return FLINT_MAX(1, FLINT_MIN(EM_FAST_R, n / 4));
+}
 
 static int
 _fast_disc(mag_t r, em_t e, slong n)
@@ -2023,11 +2241,29 @@ _fast_disc(mag_t r, em_t e, slong n)
     int ok;
     acb_init(z);
     acb_set_si(z, n);
-    mag_set_ui(arb_radref(acb_realref(z)), EM_FAST_R);
-    mag_set_ui(arb_radref(acb_imagref(z)), EM_FAST_R);
+    mag_set_ui(arb_radref(acb_realref(z)), (ulong) _fast_r(n));
+    mag_set_ui(arb_radref(acb_imagref(z)), (ulong) _fast_r(n));
     ok = _fast_mag(r, e, z, EM_BOX_PREC);
     acb_clear(z);
     return ok;
+}
+
+/* 0 when piece j cannot qualify for F_none: the bound of its segment is
+   at least F_exp's at its left end, where the poles are the least
+   negative (one evaluation) */
+static int
+_none_quick(em_t e, const slong *x, slong j, const mag_t lim)
+{
+    acb_t z;
+    mag_t t;
+    int q;
+    acb_init(z); mag_init(t);
+    acb_set_si(z, x[j]);
+    q = _fast_mag(t, e, z, EM_BOX_PREC);
+    mag_mul_ui(t, t, (ulong) (2 * (x[j + 1] - x[j]) + 1));
+    q = q && mag_cmp(t, lim) <= 0;
+    acb_clear(z); mag_clear(t);
+    return q;
 }
 
 /* The first piece ks from which F_slow may be summed: the smallest for
@@ -2042,19 +2278,31 @@ _fast_disc(mag_t r, em_t e, slong n)
    it up to 25 % more evaluations).  A choice of cost, not of proof: every
    part is added to the radius whatever ks is. */
 static slong
-_choose_split(mag_struct *phi, mag_struct *dsc, em_t e, const slong *x, slong J, const mag_t goal)
+_choose_split(mag_struct *phi, mag_struct *dsc, em_t e, const slong *x, slong J, const mag_t goal, int mode,
+              slong before)
 {
-    mag_t cum, t, lim;
+    mag_t cum, t, lim, want;
     slong j, ks = J;
-    if (e->deg != 2 || e->tau_inf || J < 2 || e->shift[EM_S] < 2)
-        return J;                                    /* no pole growing faster than n */
-    mag_init(cum); mag_init(t); mag_init(lim);
+    if (e->tau_inf || J < 2 || (mode == 1 && (e->deg != 2 || e->shift[EM_S] < 2)))
+        return J;                                    /* F_slow: no pole growing faster than n */
+    e->fast = mode;
+    mag_init(cum); mag_init(t); mag_init(lim); mag_init(want);
     mag_mul_2exp_si(lim, goal, -6);
+    if (mode == 2 && before > 1 && before <= J && !_none_quick(e, x, before - 1, lim))
+        before = -1;                                 /* cannot start before piece `before` */
+    if (before < 0)
+        goto done;
     if (_fast_disc(dsc + J, e, x[J]))
         for (j = J - 1; j >= 1; j--)
         {
             mag_zero(phi + j);
-            if (!_fast_on(phi + j, e, x[j], x[j + 1], 0))
+            /* a share of the limit, for the halvings of _fast_on (F_none's
+               bound of a wide segment is loose: both poles' enclosures
+               widen with it; F_slow's did not gain from them) */
+            mag_div_ui(want, lim, (ulong) (2 * (2 * (x[j + 1] - x[j]) + 1)) * J);
+            if (mode == 2 && !_none_quick(e, x, j, lim))
+                break;
+            if (!_fast_on(phi + j, e, x[j], x[j + 1], 0, mode == 2 ? want : NULL))
                 break;
             mag_mul_ui(t, phi + j, (ulong) (2 * (x[j + 1] - x[j]) + 1));
             mag_add(cum, cum, t);
@@ -2067,7 +2315,9 @@ _choose_split(mag_struct *phi, mag_struct *dsc, em_t e, const slong *x, slong J,
                 break;
             ks = j;
         }
-    mag_clear(cum); mag_clear(t); mag_clear(lim);
+done:
+    mag_clear(cum); mag_clear(t); mag_clear(lim); mag_clear(want);
+    e->fast = 1;
     return ks;
 }
 
@@ -2152,9 +2402,9 @@ _insert_fast_break(slong *x, slong J, em_t e, const mag_t goal)
 }
 
 /* M_j, rho_j and the levels of every piece by cost (_choose_bound), each
-   piece's search from the one before's.  F_slow is bounded instead from
-   the first piece that _choose_split allows whose piece before needed more
-   than one box (where the fast pole's growth off the axis sets in:
+   piece's search from the one before's.  F_slow or F_none (the split that
+   _choose_split allows first, e->split) is bounded instead from the first
+   piece that it allows whose piece before needed more than one box (where the fast pole's growth off the axis sets in:
    elsewhere F's one box is the cheaper, and F_slow's checks need finer
    boxes), its search afresh; the split is looked for there, once.  *ks
    becomes that piece, or J; nosplit: F throughout */
@@ -2168,10 +2418,31 @@ _bounds(mag_struct *Mj, slong *rho, int *level, slong *ks, mag_struct *phi, mag_
     for (j = 0; j < J && ok; j++)
     {
         if (*ks == J && K > 1 && allowed < 0)
-            allowed = _choose_split(phi, dsc, e, x, J, goal);
+        {
+            /* F_slow's split or F_none's, whichever may start first */
+            mag_struct phi2[EM_MAX_PIECES], dsc2[EM_MAX_PIECES + 1];
+            slong a2, k;
+            for (k = 0; k < J; k++)
+                mag_init(phi2 + k), mag_init(dsc2 + k);
+            mag_init(dsc2 + J);
+            allowed = _choose_split(phi, dsc, e, x, J, goal, 1, J);
+            a2 = _choose_split(phi2, dsc2, e, x, J, goal, 2, allowed);
+            e->split = 1;
+            if (a2 < allowed)
+            {
+                allowed = a2, e->split = 2;
+                for (k = 0; k <= J; k++)
+                    mag_swap(dsc + k, dsc2 + k);
+                for (k = 0; k < J; k++)
+                    mag_swap(phi + k, phi2 + k);
+            }
+            for (k = 0; k < J; k++)
+                mag_clear(phi2 + k), mag_clear(dsc2 + k);
+            mag_clear(dsc2 + J);
+        }
         if (*ks == J && K > 1 && allowed >= 0 && j >= allowed && allowed < J)
             *ks = j, K = 1;
-        e->slow = j >= *ks;
+        e->slow = j >= *ks ? e->split : 0;
         ok = _choose_bound(Mj + j, &K, e, x, rho, j, pg, j > 0 && j != *ks ? x[j - 1] / rho[j - 1] : 0, K, prec);
         level[j] = K == 16;
     }
@@ -2180,11 +2451,11 @@ _bounds(mag_struct *Mj, slong *rho, int *level, slong *ks, mag_struct *phi, mag_
 }
 
 /* The ends with the split at x_ks: the Taylor coefficient k of F_slow at
-   X is F's within dsc_J/R^k (Cauchy on the disc of radius R = EM_FAST_R),
-   and the two sums meet at x_ks, where S gains
+   X is F's within dsc_J/R_J^k (Cauchy on the disc of radius R_J =
+   _fast_r(X)), and the two sums meet at x_ks, where S gains
      (F - F_slow)(x_ks)/2 + sum_k B_2k/(2k) (c_F - c_slow)_{2k-1}(x_ks)
        + sum_{n = x_ks + 1}^{X} F_fast(n),
-   at most dsc_ks (1/2 + sum_k |B_2k|/(2k) R^{1-2k})
+   at most dsc_ks (1/2 + sum_k |B_2k|/(2k) R_ks^{1-2k})
    + sum_j (x_{j+1} - x_j + 1) phi_j */
 static void
 _fast_ends(acb_t S, acb_ptr Fb, const mag_struct *dsc, const mag_struct *phi, const slong *x, slong J,
@@ -2198,7 +2469,7 @@ _fast_ends(acb_t S, acb_ptr Fb, const mag_struct *dsc, const mag_struct *phi, co
     for (k = 0; k < 2 * m; k++)
     {
         acb_add_error_mag(Fb + k, w);
-        mag_div_ui(w, w, EM_FAST_R);                 /* dsc_J/R^k */
+        mag_div_ui(w, w, (ulong) _fast_r(x[J]));     /* dsc_J/R_J^k */
     }
     mag_one(c);
     mag_mul_2exp_si(c, c, -1);
@@ -2207,9 +2478,9 @@ _fast_ends(acb_t S, acb_ptr Fb, const mag_struct *dsc, const mag_struct *phi, co
         arb_bernoulli_ui(B, (ulong) (2 * k), prec);
         arb_div_ui(B, B, (ulong) (2 * k), prec);
         arb_get_mag(t, B);
-        mag_set_ui_lower(w, EM_FAST_R);
+        mag_set_ui_lower(w, (ulong) _fast_r(x[ks]));
         mag_pow_ui_lower(w, w, (ulong) (2 * k - 1));
-        mag_div(t, t, w);                            /* |B_2k|/(2k) R^{1-2k} */
+        mag_div(t, t, w);                            /* |B_2k|/(2k) R_ks^{1-2k} */
         mag_add(c, c, t);
     }
     mag_mul(c, c, dsc + ks);
@@ -2275,7 +2546,7 @@ time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t
             break;
         for (j = 0; j < J && e->evals < EM_MAX_EVALS; j++)
         {
-            e->slow = j >= ks;
+            e->slow = j >= ks ? e->split : 0;
             _remainder(t, Mj + j, x + j, rho + j, 1, m);
             if (mag_cmp(t, pg) <= 0 && _gauss_nodes(Mj + j, x, rho, j, pg, prec) > 0)
                 continue;
@@ -2472,7 +2743,26 @@ time_em_parts(acb_t F, acb_t Fs, acb_t Ff, mag_t phi, const time_modes_t M, int 
         ok = _em_series(Fs, e, z, 1, prec) && _f_fast(Ff, e, z, prec);
     e->slow = 0;
     mag_zero(phi);
-    ok = ok && _fast_on(phi, e, A, B, 0);
+    ok = ok && _fast_on(phi, e, A, B, 0, NULL);
+    _em_clear(e);
+    return ok;
+}
+
+int
+time_em_parts_none(acb_t F, acb_t Fn, mag_t bz, mag_t phi, const time_modes_t M, int what,
+                   const arb_t tau, const acb_t z, slong A, slong B, slong prec)
+{
+    em_t e;
+    int ok;
+    _em_init(e, M, what, tau, 0, prec);
+    ok = _em_series(F, e, z, 1, prec);
+    e->slow = 2;
+    ok = ok && _em_series(Fn, e, z, 1, prec);
+    e->slow = 0;
+    e->fast = 2;
+    ok = ok && _fast_mag(bz, e, z, EM_BOX_PREC);
+    mag_zero(phi);
+    ok = ok && _fast_on(phi, e, A, B, 0, NULL);
     _em_clear(e);
     return ok;
 }

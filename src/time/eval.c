@@ -392,9 +392,13 @@ capmob_time_eval(arb_t res, capmob_info_t info, int what, const capmob_time_poin
             slong next = 2 * prec;
             if (use_em && arb_is_finite(res) && !mag_is_zero(thr))
             {
+                /* a miss at or below 0 is a radius just above the
+                   threshold (the log2 are approximate): 16 bits, not a
+                   doubling (shear with bending at b = 1e-6, tau = 1e-3
+                   missed by 1.3 times and took 254 bits where 143 do) */
                 double miss = mag_get_d_log2_approx(arb_radref(res)) - mag_get_d_log2_approx(thr) - 2;
-                if (miss > 0 && miss < prec)
-                    next = prec + (slong) miss + 16;
+                if (miss < prec)
+                    next = prec + (slong) FLINT_MAX(miss, 0) + 16;
             }
             next = FLINT_MIN(FLINT_MIN(next, 2 * prec), max_prec);   /* the last pass at max_prec itself */
             N_prev = N;

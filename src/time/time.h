@@ -127,6 +127,12 @@ int time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const a
    the real segment [A, B]; 1 when all are finite */
 int time_em_parts(acb_t F, acb_t Fs, acb_t Ff, mag_t phi, const time_modes_t M, int what, const arb_t tau,
                   const acb_t z, slong A, slong B, slong prec);
+/* for tests: F and F_none at z (both poles' exponentials dropped,
+   docs/time-domain.md, "Both poles dead"), bz >= |F - F_none| on the ball
+   z and phi >= |F - F_none| on the real segment [A, B]; 1 when all are
+   finite */
+int time_em_parts_none(acb_t F, acb_t Fn, mag_t bz, mag_t phi, const time_modes_t M, int what,
+                       const arb_t tau, const acb_t z, slong A, slong B, slong prec);
 void time_ej(acb_t r, const acb_t x, int j, slong prec);
 
 /* the planar membrane's kernel, step, MSD or exponent (CAPMOB_TIME_*) at the
