@@ -68,23 +68,31 @@ static void
 _scaled_poly(fmpz_poly_t re, fmpz_poly_t im, const capmob_monomial_t *tab, slong len,
              fmpz A[EXACT_MAXPOW][EXACT_MAXPOW][2], fmpz X[EXACT_MAXPOW][EXACT_MAXPOW])
 {
-    fmpz_t t, c;
-    slong i;
-    fmpz_init(t); fmpz_init(c);
+    fmpz_t t;
+    slong i, d = -1;
+    fmpz_init(t);
+    for (i = 0; i < len; i++)
+        d = FLINT_MAX(d, tab[i].n);
+    /* the coefficients summed in place (getting and setting each one per
+       monomial copied it twice: half of the point's set-up) */
     fmpz_poly_zero(re);
     fmpz_poly_zero(im);
+    fmpz_poly_fit_length(re, d + 1);
+    fmpz_poly_fit_length(im, d + 1);
+    _fmpz_vec_zero(re->coeffs, d + 1);
+    _fmpz_vec_zero(im->coeffs, d + 1);
     for (i = 0; i < len; i++)
     {
         const capmob_monomial_t *m = tab + i;
         fmpz_mul_si(t, X[m->C] + m->x, m->coef);
-        fmpz_poly_get_coeff_fmpz(c, re, m->n);
-        fmpz_addmul(c, t, A[m->alpha][m->alphaB] + 0);
-        fmpz_poly_set_coeff_fmpz(re, m->n, c);
-        fmpz_poly_get_coeff_fmpz(c, im, m->n);
-        fmpz_addmul(c, t, A[m->alpha][m->alphaB] + 1);
-        fmpz_poly_set_coeff_fmpz(im, m->n, c);
+        fmpz_addmul(re->coeffs + m->n, t, A[m->alpha][m->alphaB] + 0);
+        fmpz_addmul(im->coeffs + m->n, t, A[m->alpha][m->alphaB] + 1);
     }
-    fmpz_clear(t); fmpz_clear(c);
+    _fmpz_poly_set_length(re, d + 1);
+    _fmpz_poly_set_length(im, d + 1);
+    _fmpz_poly_normalise(re);
+    _fmpz_poly_normalise(im);
+    fmpz_clear(t);
 }
 
 int
