@@ -963,11 +963,13 @@ check_em(void)
            tau = 1e-3 (shear with bending's second pass once met its fast
            pole's disc bound times the Bernoulli factors, 1e35 at m = 31)
            and the MSD at tau = 1e3 (its integral 17 times its goal was
-           refused, and the direct sum refused 4e7 modes).  Overlap, not
-           containment: a second pass can leave the 30 digits narrower */
-        for (t = 0; t < 2; t++)
+           refused, and the direct sum refused 4e7 modes), and the step at
+           tau = 1e3 (shear with bending's chain: F, F_slow, F_none).
+           Overlap, not containment: a second pass can leave the 30 digits
+           narrower */
+        for (t = 0; t < 3; t++)
         {
-            int w = t == 0 ? CAPMOB_TIME_STEP : CAPMOB_TIME_MSD;
+            int w = t == 1 ? CAPMOB_TIME_MSD : CAPMOB_TIME_STEP;
             _tp(p, model, 1000000, t == 0 ? "1/1000" : "1000");
             CHECK(_time_method(r, &m1, w, p, 30, CAPMOB_METHOD_AUTO) == CAPMOB_OK
                   && m1 == CAPMOB_METHOD_EULER_MACLAURIN
@@ -1136,6 +1138,90 @@ check_none(void)
     arb_clear(tau); mag_clear(phi); mag_clear(bz); mag_clear(m);
 }
 
+/* 12c. the pieces of an Euler-Maclaurin sum against their own bounds: at
+   b = 1e-6, h = 2b, for shear with bending at tau = 1e3 (the chain F,
+   F_slow, F_none) and tau = 1 (F, F_slow), and bending alone at tau = 1e3
+   (F, F_none), at five real points of every piece the summand its boxes
+   bound must lie within M_j, and F within phi_j of it: a piece given the
+   wrong summand fails here, where the sum's value (F at the nodes and the
+   ends) would not show it */
+static void
+check_pieces(void)
+{
+    const char *taus[3] = { "1000", "1", "1000" };
+    time_modes_t M;
+    time_em_pieces_t P;
+    fmpq_t C, a0, c0, h, tq;
+    acb_t z, F, G, Fs, Ff, d;
+    arb_t tau, res;
+    mag_t goal, phi, bz, m;
+    slong j, i, n;
+    int c, what, modes[3] = { 0, 0, 0 };
+    time_modes_init(M);
+    time_em_pieces_init(&P);
+    fmpq_init(C); fmpq_init(a0); fmpq_init(c0); fmpq_init(h); fmpq_init(tq);
+    acb_init(z); acb_init(F); acb_init(G); acb_init(Fs); acb_init(Ff); acb_init(d);
+    arb_init(tau); arb_init(res);
+    mag_init(goal); mag_init(phi); mag_init(bz); mag_init(m);
+    fmpq_one(C);
+    fmpq_set_si(h, 2, 1000000);
+    mag_set_ui(goal, 1333334);                       /* 2^-103 4/(3b): 30 digits' goal */
+    mag_mul_2exp_si(goal, goal, -103);
+    for (c = 0; c < 3; c++)
+    {
+        fmpq_mul(c0, h, h);
+        fmpq_mul(c0, c0, h);
+        if (c < 2)
+            fmpq_set_si(a0, 8, 1000000), fmpq_mul_2exp(c0, c0, 2);   /* both, E_B = 2/3 */
+        else
+            fmpq_zero(a0), fmpq_mul_2exp(c0, c0, 5);                 /* bending: 32 h^3 */
+        time_modes_set(M, C, a0, c0, h);
+        capmob_parse_rational(tq, taus[c], NULL, 0);
+        arb_set_fmpq(tau, tq, 256);
+        for (what = 1; what <= 2; what++)
+        {
+            CHECK(time_em_sum_pieces(res, &P, M, what, tau, 63, 37311434, goal, 127),
+                  "pieces case %d what=%d: the sum failed", c, what);
+            for (j = 0; j < P.J; j++)
+            {
+                modes[P.mode[j]]++;
+                for (i = 0; i <= 4; i++)
+                {
+                    n = P.x[j] + i * (P.x[j + 1] - P.x[j]) / 4;
+                    acb_set_si(z, n);
+                    CHECK(time_em_parts_none(F, G, bz, phi, M, what, tau, z, n, n + 1, 256)
+                          || P.mode[j] != 2, "pieces case %d: F_none not finite at %ld", c, (long) n);
+                    if (P.mode[j] == 0)
+                        acb_set(G, F);
+                    else if (P.mode[j] == 1)
+                    {
+                        CHECK(time_em_parts(F, Fs, Ff, phi, M, what, tau, z, n, n + 1, 256),
+                              "pieces case %d: F_slow not finite at %ld", c, (long) n);
+                        acb_set(G, Fs);
+                    }
+                    acb_get_mag_lower(m, G);
+                    acb_set(d, G);
+                    acb_add_error_mag(d, P.phi + j);
+                    CHECK(mag_cmp(m, P.M + j) <= 0 && acb_overlaps(F, d),
+                          "pieces case %d what=%d piece %ld [%ld, %ld] mode %d at %ld: F = %s, summand %s, M %.3e, phi 2^%.0f",
+                          c, what, (long) j, (long) P.x[j], (long) P.x[j + 1], P.mode[j], (long) n,
+                          arb_get_str(acb_realref(F), 20, 0), arb_get_str(acb_realref(G), 20, 0),
+                          mag_get_d(P.M + j), mag_get_d_log2_approx(P.phi + j));
+                }
+            }
+        }
+    }
+    /* every summand must have been met, or this checks less than it says */
+    CHECK(modes[0] > 0 && modes[1] > 0 && modes[2] > 0, "pieces: modes met %d, %d, %d", modes[0], modes[1],
+          modes[2]);
+    time_modes_clear(M);
+    time_em_pieces_clear(&P);
+    fmpq_clear(C); fmpq_clear(a0); fmpq_clear(c0); fmpq_clear(h); fmpq_clear(tq);
+    acb_clear(z); acb_clear(F); acb_clear(G); acb_clear(Fs); acb_clear(Ff); acb_clear(d);
+    arb_clear(tau); arb_clear(res);
+    mag_clear(goal); mag_clear(phi); mag_clear(bz); mag_clear(m);
+}
+
 /* 13. the stability of the modes past N0 (docs/time-domain.md): with q2
    and q0 of the membrane and q1 replaced, q1 = (n + 1)^3 is proved to share
    q2's sign past N0 = 63 (by the exact shift), (n - 500)^2 + 1 too (its
@@ -1223,6 +1309,7 @@ main(void)
     check_q2();
     check_em();
     check_none();
+    check_pieces();
     check_split();
     check_stable();
     return test_finish();

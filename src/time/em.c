@@ -59,6 +59,8 @@ typedef struct
                                    e^{x1}) or F_none (2: without either pole's e^x) */
     int split;                  /* the split taken past ks (1 or 2), and the one */
     int fast;                   /* _fast_mag bounds: F - F_slow (1) or F - F_none (2) */
+    slong ks2;                  /* a chain: F_slow from ks, F_none from ks2 (> J: none) */
+    mag_struct *dsc2;           /* and F_none's disc bounds there (ks2 and J) */
     slong evals;                /* evaluations at a point or ball */
     /* the ratios the formulas use, each reduced exactly by its gcd (fewer
        small roots: a ball about n widens less), numerator and denominator;
@@ -235,6 +237,8 @@ _em_init(em_t e, const time_modes_t M, int what, const arb_t tau, int tau_inf, s
     e->slow = 0;
     e->split = 1;
     e->fast = 1;
+    e->ks2 = WORD_MAX;
+    e->dsc2 = NULL;
     e->evals = 0;
 }
 
@@ -1823,7 +1827,7 @@ _remainder(mag_t R, const mag_struct *Mj, const slong *x, const slong *rho, slon
     mag_clear(t); mag_clear(L); mag_clear(f);
 }
 
-#define EM_MAX_PIECES 64
+#define EM_MAX_PIECES 64                            /* time_em_pieces_t holds as many */
 #define EM_MIN_RHO 256                              /* rho_j >= x_j/256 */
 #define EM_FAST_DEPTH 8                            /* halvings of a segment in _fast_on */
 #define EM_FAST_WANT 4                             /* of them, for a tighter bound */
@@ -2279,7 +2283,7 @@ _none_quick(em_t e, const slong *x, slong j, const mag_t lim)
    part is added to the radius whatever ks is. */
 static slong
 _choose_split(mag_struct *phi, mag_struct *dsc, em_t e, const slong *x, slong J, const mag_t goal, int mode,
-              slong before)
+              slong before, slong top)
 {
     mag_t cum, t, lim, want;
     slong j, ks = J;
@@ -2292,8 +2296,9 @@ _choose_split(mag_struct *phi, mag_struct *dsc, em_t e, const slong *x, slong J,
         before = -1;                                 /* cannot start before piece `before` */
     if (before < 0)
         goto done;
-    if (_fast_disc(dsc + J, e, x[J]))
-        for (j = J - 1; j >= 1; j--)
+    ks = top;
+    if (top >= 2 && _fast_disc(dsc + top, e, x[top]))
+        for (j = top - 1; j >= 1; j--)
         {
             mag_zero(phi + j);
             /* a share of the limit, for the halvings of _fast_on (F_none's
@@ -2308,7 +2313,7 @@ _choose_split(mag_struct *phi, mag_struct *dsc, em_t e, const slong *x, slong J,
             mag_add(cum, cum, t);
             if (!_fast_disc(dsc + j, e, x[j]))
                 break;
-            mag_add(t, dsc + j, dsc + J);
+            mag_add(t, dsc + j, dsc + top);
             mag_mul_2exp_si(t, t, 20);
             mag_add(t, t, cum);
             if (mag_cmp(t, lim) > 0)
@@ -2318,7 +2323,7 @@ _choose_split(mag_struct *phi, mag_struct *dsc, em_t e, const slong *x, slong J,
 done:
     mag_clear(cum); mag_clear(t); mag_clear(lim); mag_clear(want);
     e->fast = 1;
-    return ks;
+    return ks == top ? J : ks;
 }
 
 /* the fast pole x1 at the real point n, upper bound of it (0 when the
@@ -2401,6 +2406,72 @@ _insert_fast_break(slong *x, slong J, em_t e, const mag_t goal)
     return J;
 }
 
+/* the summand piece j's boxes bound: F (0), F_slow (1) or F_none (2) */
+static int
+_piece_mode(const em_t e, slong j, slong ks)
+{
+    return j < ks ? 0 : j >= e->ks2 ? 2 : e->split;
+}
+
+/* F_none from ks2 on, no F_slow stretch: its disc bounds into dsc */
+static void
+_chain_drop(mag_struct *phi, mag_struct *dsc, em_t e, slong J)
+{
+    slong k;
+    for (k = e->ks2; k <= J; k++)
+        mag_set(dsc + k, e->dsc2 + k);
+    (void) phi;                                      /* phi past ks2 is F_none's already */
+    e->split = 2;
+    e->ks2 = WORD_MAX;
+}
+
+/* F_slow's split or F_none's, whichever may start first, or a chain of
+   both (F_slow from its start up to F_none's, F_none on): the piece it
+   allows (J: none), e->split and e->ks2, phi (each piece's own), dsc (the
+   first split's disc bounds) and e->dsc2 (F_none's, in a chain).  The
+   chain serves where the dominant pole dies first and the other later
+   (shear with bending at tau = 1e3: the shear pole from n ~ 2e4, the
+   bending pole from n ~ 2.6e5), so that neither split alone starts early */
+static slong
+_split_candidates(mag_struct *phi, mag_struct *dsc, em_t e, const slong *x, slong J, const mag_t goal)
+{
+    mag_struct phi2[EM_MAX_PIECES], phi1[EM_MAX_PIECES], dsc1[EM_MAX_PIECES + 1];
+    slong a1, a2, c1, k;
+    for (k = 0; k < J; k++)
+        mag_init(phi2 + k), mag_init(phi1 + k), mag_init(dsc1 + k);
+    mag_init(dsc1 + J);
+    e->ks2 = WORD_MAX;
+    a1 = _choose_split(phi, dsc, e, x, J, goal, 1, J, J);
+    a2 = _choose_split(phi2, e->dsc2, e, x, J, goal, 2, a1, J);
+    e->split = 1;
+    if (a2 < a1)
+    {
+        c1 = _choose_split(phi1, dsc1, e, x, J, goal, 1, J, a2);
+        for (k = a2; k < J; k++)
+            mag_swap(phi + k, phi2 + k);
+        if (c1 < a2)
+        {
+            e->ks2 = a2;                             /* the chain */
+            for (k = c1; k < a2; k++)
+                mag_swap(phi + k, phi1 + k);
+            for (k = 0; k <= J; k++)
+                mag_set(dsc + k, dsc1 + k);
+            a1 = c1;
+        }
+        else
+        {
+            e->split = 2;
+            for (k = 0; k <= J; k++)
+                mag_set(dsc + k, e->dsc2 + k);
+            a1 = a2;
+        }
+    }
+    for (k = 0; k < J; k++)
+        mag_clear(phi2 + k), mag_clear(phi1 + k), mag_clear(dsc1 + k);
+    mag_clear(dsc1 + J);
+    return a1;
+}
+
 /* M_j, rho_j and the levels of every piece by cost (_choose_bound), each
    piece's search from the one before's.  F_slow or F_none (the split that
    _choose_split allows first, e->split) is bounded instead from the first
@@ -2415,35 +2486,23 @@ _bounds(mag_struct *Mj, slong *rho, int *level, slong *ks, mag_struct *phi, mag_
     slong j, K = 1, allowed = nosplit ? J : -1;
     int ok = 1;
     *ks = J;
+    e->ks2 = WORD_MAX;
+    e->split = 1;
     for (j = 0; j < J && ok; j++)
     {
         if (*ks == J && K > 1 && allowed < 0)
+            allowed = _split_candidates(phi, dsc, e, x, J, goal);
+        if (*ks == J && allowed >= 0 && j >= allowed && allowed < J && (K > 1 || e->ks2 <= J))
         {
-            /* F_slow's split or F_none's, whichever may start first */
-            mag_struct phi2[EM_MAX_PIECES], dsc2[EM_MAX_PIECES + 1];
-            slong a2, k;
-            for (k = 0; k < J; k++)
-                mag_init(phi2 + k), mag_init(dsc2 + k);
-            mag_init(dsc2 + J);
-            allowed = _choose_split(phi, dsc, e, x, J, goal, 1, J);
-            a2 = _choose_split(phi2, dsc2, e, x, J, goal, 2, allowed);
-            e->split = 1;
-            if (a2 < allowed)
-            {
-                allowed = a2, e->split = 2;
-                for (k = 0; k <= J; k++)
-                    mag_swap(dsc + k, dsc2 + k);
-                for (k = 0; k < J; k++)
-                    mag_swap(phi + k, phi2 + k);
-            }
-            for (k = 0; k < J; k++)
-                mag_clear(phi2 + k), mag_clear(dsc2 + k);
-            mag_clear(dsc2 + J);
-        }
-        if (*ks == J && K > 1 && allowed >= 0 && j >= allowed && allowed < J)
             *ks = j, K = 1;
-        e->slow = j >= *ks ? e->split : 0;
-        ok = _choose_bound(Mj + j, &K, e, x, rho, j, pg, j > 0 && j != *ks ? x[j - 1] / rho[j - 1] : 0, K, prec);
+            if (j >= e->ks2)
+                _chain_drop(phi, dsc, e, J);         /* F_slow's stretch came too late */
+        }
+        if (j == e->ks2)
+            K = 1;                                   /* F_none's search afresh */
+        e->slow = _piece_mode(e, j, *ks);
+        ok = _choose_bound(Mj + j, &K, e, x, rho, j, pg,
+                           j > 0 && j != *ks && j != e->ks2 ? x[j - 1] / rho[j - 1] : 0, K, prec);
         level[j] = K == 16;
     }
     e->slow = 0;
@@ -2458,19 +2517,12 @@ _bounds(mag_struct *Mj, slong *rho, int *level, slong *ks, mag_struct *phi, mag_
    at most dsc_ks (1/2 + sum_k |B_2k|/(2k) R_ks^{1-2k})
    + sum_j (x_{j+1} - x_j + 1) phi_j */
 static void
-_fast_ends(acb_t S, acb_ptr Fb, const mag_struct *dsc, const mag_struct *phi, const slong *x, slong J,
-           slong ks, slong m, slong prec)
+_bernoulli_factor(mag_t c, slong R, slong m, slong prec)
 {
     arb_t B;
-    mag_t t, c, w;
+    mag_t t, w;
     slong k;
-    arb_init(B); mag_init(t); mag_init(c); mag_init(w);
-    mag_set(w, dsc + J);
-    for (k = 0; k < 2 * m; k++)
-    {
-        acb_add_error_mag(Fb + k, w);
-        mag_div_ui(w, w, (ulong) _fast_r(x[J]));     /* dsc_J/R_J^k */
-    }
+    arb_init(B); mag_init(t); mag_init(w);
     mag_one(c);
     mag_mul_2exp_si(c, c, -1);
     for (k = 1; k <= m; k++)
@@ -2478,28 +2530,90 @@ _fast_ends(acb_t S, acb_ptr Fb, const mag_struct *dsc, const mag_struct *phi, co
         arb_bernoulli_ui(B, (ulong) (2 * k), prec);
         arb_div_ui(B, B, (ulong) (2 * k), prec);
         arb_get_mag(t, B);
-        mag_set_ui_lower(w, (ulong) _fast_r(x[ks]));
+        mag_set_ui_lower(w, (ulong) R);
         mag_pow_ui_lower(w, w, (ulong) (2 * k - 1));
-        mag_div(t, t, w);                            /* |B_2k|/(2k) R_ks^{1-2k} */
+        mag_div(t, t, w);                            /* |B_2k|/(2k) R^{1-2k} */
         mag_add(c, c, t);
     }
-    mag_mul(c, c, dsc + ks);
+    arb_clear(B); mag_clear(t); mag_clear(w);
+}
+
+static void
+_fast_ends(acb_t S, acb_ptr Fb, const mag_struct *dsc, const mag_struct *phi, const em_t e, const slong *x,
+           slong J, slong ks, slong m, slong prec)
+{
+    mag_t t, c, w;
+    slong k;
+    int chain = e->ks2 > ks && e->ks2 < J;
+    mag_init(t); mag_init(c); mag_init(w);
+    mag_set(w, chain ? e->dsc2 + J : dsc + J);
+    for (k = 0; k < 2 * m; k++)
+    {
+        acb_add_error_mag(Fb + k, w);
+        mag_div_ui(w, w, (ulong) _fast_r(x[J]));     /* dsc_J/R_J^k */
+    }
+    _bernoulli_factor(t, _fast_r(x[ks]), m, prec);
+    mag_mul(c, t, dsc + ks);
+    if (chain)
+    {
+        /* F_slow meets F_none at x_ks2: (F_slow - F_none) = (F - F_none) -
+           (F - F_slow), within the sum of both disc bounds */
+        _bernoulli_factor(t, _fast_r(x[e->ks2]), m, prec);
+        mag_add(w, dsc + e->ks2, e->dsc2 + e->ks2);
+        mag_addmul(c, t, w);
+    }
     for (k = ks; k < J; k++)
     {
         mag_mul_ui(t, phi + k, (ulong) (x[k + 1] - x[k] + 1));
         mag_add(c, c, t);
     }
     acb_add_error_mag(S, c);
-    arb_clear(B); mag_clear(t); mag_clear(c); mag_clear(w);
+    mag_clear(t); mag_clear(c); mag_clear(w);
 }
+
+static int _em_sum(arb_t res, slong *evals, time_em_pieces_t *out, const time_modes_t M, int what,
+                   const arb_t tau, int tau_inf, slong N0, slong X, const mag_t goal, slong prec);
 
 int
 time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t tau, int tau_inf,
             slong N0, slong X, const mag_t goal, slong prec)
 {
+    return _em_sum(res, evals, NULL, M, what, tau, tau_inf, N0, X, goal, prec);
+}
+
+void
+time_em_pieces_init(time_em_pieces_t *P)
+{
+    int j;
+    P->J = 0;
+    for (j = 0; j < EM_MAX_PIECES; j++)
+        mag_init(P->M + j), mag_init(P->phi + j);
+}
+
+void
+time_em_pieces_clear(time_em_pieces_t *P)
+{
+    int j;
+    for (j = 0; j < EM_MAX_PIECES; j++)
+        mag_clear(P->M + j), mag_clear(P->phi + j);
+}
+
+int
+time_em_sum_pieces(arb_t res, time_em_pieces_t *out, const time_modes_t M, int what, const arb_t tau,
+                   slong N0, slong X, const mag_t goal, slong prec)
+{
+    slong evals;
+    return _em_sum(res, &evals, out, M, what, tau, 0, N0, X, goal, prec);
+}
+
+/* time_em_sum; out (tests) receives the pieces, their summands and bounds */
+static int
+_em_sum(arb_t res, slong *evals, time_em_pieces_t *out, const time_modes_t M, int what, const arb_t tau,
+        int tau_inf, slong N0, slong X, const mag_t goal, slong prec)
+{
     em_t e;
     slong x[EM_MAX_PIECES + 1], J = 0, j, m = 0, k, round;
-    mag_struct Mj[EM_MAX_PIECES], phi[EM_MAX_PIECES], dsc[EM_MAX_PIECES + 1];
+    mag_struct Mj[EM_MAX_PIECES], phi[EM_MAX_PIECES], dsc[EM_MAX_PIECES + 1], dsc2[EM_MAX_PIECES + 1];
     slong ks;                                        /* F_slow from piece ks on (ks = J: none) */
     int level[EM_MAX_PIECES];                        /* 0: one box or 4 a side; 1: 16 a side;
                                                         refined to 16 << (level + 1) */
@@ -2527,7 +2641,8 @@ time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t
     for (j = 0; j < J; j++)
         mag_init(Mj + j), mag_init(phi + j), level[j] = 0;
     for (j = 0; j <= J; j++)
-        mag_init(dsc + j);
+        mag_init(dsc + j), mag_init(dsc2 + j);
+    e->dsc2 = dsc2;
     /* M_j and rho_j by cost (_choose_bound), each piece's search from the
        one before's; then, while the remainder is too large, the pieces with
        the larger shares get finer boxes or a thinner rectangle */
@@ -2546,7 +2661,7 @@ time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t
             break;
         for (j = 0; j < J && e->evals < EM_MAX_EVALS; j++)
         {
-            e->slow = j >= ks ? e->split : 0;
+            e->slow = _piece_mode(e, j, ks);
             _remainder(t, Mj + j, x + j, rho + j, 1, m);
             if (mag_cmp(t, pg) <= 0 && _gauss_nodes(Mj + j, x, rho, j, pg, prec) > 0)
                 continue;
@@ -2579,6 +2694,21 @@ time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t
         ok = _gauss_nodes(Mj + j, x, rho, j, pg, prec) > 0;
     if (!ok)
         goto cleanup;
+    if (out != NULL)
+    {
+        out->J = J;
+        for (j = 0; j < J; j++)
+        {
+            out->x[j] = x[j];
+            out->mode[j] = _piece_mode(e, j, ks);
+            mag_set(out->M + j, Mj + j);
+            if (j >= ks)
+                mag_set(out->phi + j, phi + j);
+            else
+                mag_zero(out->phi + j);
+        }
+        out->x[J] = x[J];
+    }
     /* the integral: piece j in sub-pieces of length <= 2 rho_j, each with
        piece j's node count (pieces whose M_j is crude need more) */
     acb_zero(S);
@@ -2605,7 +2735,7 @@ time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const arb_t
     acb_set_si(b, x[J]);
     ok = ok && _em_series(Fa, e, a, 2 * m, prec) && _em_series(Fb, e, b, 2 * m, prec);
     if (ok && ks < J)
-        _fast_ends(S, Fb, dsc, phi, x, J, ks, m, prec);
+        _fast_ends(S, Fb, dsc, phi, e, x, J, ks, m, prec);
     if (ok)
     {
         acb_add(Iv, Fa, Fb, prec);
@@ -2636,7 +2766,7 @@ cleanup:
     for (j = 0; j < J; j++)
         mag_clear(Mj + j), mag_clear(phi + j);
     for (j = 0; j <= J; j++)
-        mag_clear(dsc + j);
+        mag_clear(dsc + j), mag_clear(dsc2 + j);
     _em_clear(e);
     mag_clear(R); mag_clear(pg); mag_clear(t);
     acb_clear(a); acb_clear(b); acb_clear(Iv); acb_clear(S); arb_clear(B);

@@ -127,6 +127,20 @@ int time_em_sum(arb_t res, slong *evals, const time_modes_t M, int what, const a
    the real segment [A, B]; 1 when all are finite */
 int time_em_parts(acb_t F, acb_t Fs, acb_t Ff, mag_t phi, const time_modes_t M, int what, const arb_t tau,
                   const acb_t z, slong A, slong B, slong prec);
+/* for tests: time_em_sum's pieces [x_j, x_{j+1}], the summand each one's
+   boxes bound (mode 0: F, 1: F_slow, 2: F_none), that bound M_j and phi_j
+   >= |F - summand| on the piece (64 pieces at most; init/clear the mags) */
+typedef struct
+{
+    slong J, x[65];
+    int mode[64];
+    mag_struct M[64], phi[64];
+}
+time_em_pieces_t;
+void time_em_pieces_init(time_em_pieces_t *P);
+void time_em_pieces_clear(time_em_pieces_t *P);
+int time_em_sum_pieces(arb_t res, time_em_pieces_t *out, const time_modes_t M, int what, const arb_t tau,
+                       slong N0, slong X, const mag_t goal, slong prec);
 /* for tests: F and F_none at z (both poles' exponentials dropped,
    docs/time-domain.md, "Both poles dead"), bz >= |F - F_none| on the ball
    z and phi >= |F - F_none| on the real segment [A, B]; 1 when all are
