@@ -834,17 +834,12 @@ _larger_pole(acb_t x1, const acb_t s, acb_t w, slong prec)
    rectangle whose boundary boxes pass it: q0/q2 (one pole: q0/q1, EM_S)
    off (-inf, 0], so that by the argument principle q0 has no zero inside
    (q2 has none), and the denominators of p0/q0, p0 q1/q0^2, p1/q0 divide
-   q0 or q0^2 */
+   q0 or q0^2; t becomes that ratio on the box */
 static int
-_none_check(const em_t e, const acb_t z, slong prec)
+_none_check(acb_t t, const em_t e, const acb_t z, slong prec)
 {
-    acb_t t;
-    int ok;
-    acb_init(t);
     _ratio_one(t, e, e->deg == 2 ? EM_P : EM_S, z, prec);
-    ok = arb_is_positive(acb_realref(t)) || !arb_contains_zero(acb_imagref(t));
-    acb_clear(t);
-    return ok;
+    return arb_is_positive(acb_realref(t)) || !arb_contains_zero(acb_imagref(t));
 }
 
 static void
@@ -853,7 +848,7 @@ _f_none(acb_t f, const em_t e, const acb_t z, int j, slong prec)
     acb_t t;
     acb_init(t);
     acb_zero(f);
-    if (!_none_check(e, z, prec))
+    if (!_none_check(t, e, z, prec))
         acb_indeterminate(f);
     else if (j >= 1)
     {
@@ -891,15 +886,18 @@ _exp_mag(mag_t r, const em_t e, const acb_t z, slong prec)
     acb_init(s); acb_init(p); acb_init(w); acb_init(x1); acb_init(x2); acb_init(a);
     arb_init(u); arf_init(rho);
     mag_init(L); mag_init(U); mag_init(h0); mag_init(h1); mag_init(t); mag_init(E);
-    ok = !e->tau_inf && _none_check(e, z, prec);
+    /* the check's ratio is q0/q2 (two poles) or q0/q1 (one), taken once */
+    ok = !e->tau_inf && _none_check(p, e, z, prec);
     if (!ok)
         goto cleanup;
-    _ratio_one(s, e, EM_S, z, prec);
+    if (e->deg == 2)
+        _ratio_one(s, e, EM_S, z, prec);
+    else
+        acb_set(s, p);
     acb_mul_arb(s, s, e->tau, prec);
     acb_neg(s, s);                                   /* one pole: x = -(q0/q1) tau */
     if (e->deg == 2)
     {
-        _ratio_one(p, e, EM_P, z, prec);
         acb_mul_arb(p, p, e->tau, prec);
         acb_mul_arb(p, p, e->tau, prec);
         _ratio_one(w, e, EM_W, z, prec);             /* the poles s (1 +- sqrt w)/2 */
@@ -1827,7 +1825,7 @@ _remainder(mag_t R, const mag_struct *Mj, const slong *x, const slong *rho, slon
     mag_clear(t); mag_clear(L); mag_clear(f);
 }
 
-#define EM_MAX_PIECES 64                            /* time_em_pieces_t holds as many */
+#define EM_MAX_PIECES TIME_EM_MAX_PIECES            /* time_em_pieces_t holds as many */
 #define EM_MIN_RHO 256                              /* rho_j >= x_j/256 */
 #define EM_FAST_DEPTH 8                            /* halvings of a segment in _fast_on */
 #define EM_FAST_WANT 4                             /* of them, for a tighter bound */
@@ -2415,12 +2413,11 @@ _piece_mode(const em_t e, slong j, slong ks)
 
 /* F_none from ks2 on, no F_slow stretch: its disc bounds into dsc */
 static void
-_chain_drop(mag_struct *phi, mag_struct *dsc, em_t e, slong J)
+_chain_drop(mag_struct *dsc, em_t e, slong J)
 {
     slong k;
-    for (k = e->ks2; k <= J; k++)
+    for (k = e->ks2; k <= J; k++)                    /* (phi past ks2 is F_none's already) */
         mag_set(dsc + k, e->dsc2 + k);
-    (void) phi;                                      /* phi past ks2 is F_none's already */
     e->split = 2;
     e->ks2 = WORD_MAX;
 }
@@ -2496,7 +2493,7 @@ _bounds(mag_struct *Mj, slong *rho, int *level, slong *ks, mag_struct *phi, mag_
         {
             *ks = j, K = 1;
             if (j >= e->ks2)
-                _chain_drop(phi, dsc, e, J);         /* F_slow's stretch came too late */
+                _chain_drop(dsc, e, J);         /* F_slow's stretch came too late */
         }
         if (j == e->ks2)
             K = 1;                                   /* F_none's search afresh */

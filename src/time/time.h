@@ -130,11 +130,12 @@ int time_em_parts(acb_t F, acb_t Fs, acb_t Ff, mag_t phi, const time_modes_t M, 
 /* for tests: time_em_sum's pieces [x_j, x_{j+1}], the summand each one's
    boxes bound (mode 0: F, 1: F_slow, 2: F_none), that bound M_j and phi_j
    >= |F - summand| on the piece (64 pieces at most; init/clear the mags) */
+#define TIME_EM_MAX_PIECES 64    /* the pieces of one sum at most (em.c) */
 typedef struct
 {
-    slong J, x[65];
-    int mode[64];
-    mag_struct M[64], phi[64];
+    slong J, x[TIME_EM_MAX_PIECES + 1];
+    int mode[TIME_EM_MAX_PIECES];
+    mag_struct M[TIME_EM_MAX_PIECES], phi[TIME_EM_MAX_PIECES];
 }
 time_em_pieces_t;
 void time_em_pieces_init(time_em_pieces_t *P);
