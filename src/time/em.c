@@ -67,23 +67,19 @@ typedef struct
        two poles: q1/q2, q0/q2, p1/q2, p0/q2, D/q1^2 (D = q1^2 - 4 q2 q0),
        p0/q0; one pole: q0/q1, p0/q1, -, -, -, p0/q0 */
     acb_poly_struct num[EM_RATIOS], den[EM_RATIOS];
-    /* the same reversed, n^-deg num(n) and n^-deg den(n) as polynomials in
-       1/n, and deg num - deg den: for wide boxes (_ratio_box) */
-    acb_poly_struct rnum[EM_RATIOS], rden[EM_RATIOS];
-    slong shift[EM_RATIOS];
-    /* the reversed ones' real coefficients (a box's powers of 1/z are
-       complex, the coefficients real: two real dot products, not one complex) */
-    arb_poly_struct arnum[EM_RATIOS], arden[EM_RATIOS];
+    slong shift[EM_RATIOS];     /* deg num - deg den */
     /* dsame[k]: the first ratio with ratio k's denominator (q2 serves four
        of them, q1 five), whose value an evaluation computes once */
     int dsame[EM_RATIOS];
-    /* num and den again as real polynomials: Horner at the real nodes */
+    /* num and den again as real polynomials: Horner at the real nodes, and
+       on a box (_ratio_box) their dominant parts, from real coefficients and
+       complex powers (two real dot products, not one complex) */
     arb_poly_struct anum[EM_RATIOS], aden[EM_RATIOS];
     slong maxlen;               /* the longest of them */
-    /* the powers 1/z^i (i < rmaxlen) of the last box z: a box evaluation
+    /* the powers z^i and 1/z^i (i < blen) of the last box z: a box evaluation
        takes five ratios at the same z (a cache, written through const) */
     struct em_box_cache *box;
-    slong rmaxlen, zmaxlen;     /* and 1 + the largest shift (z^shift) */
+    slong blen;                 /* the longest num or den */
     arb_ptr zp;                 /* scratch for the maxlen powers of a node (_em_real) */
     arb_struct nden[EM_RATIOS]; /* the denominators at the node of zp, */
     int nhave;                  /* those computed (bits by ratio) */
@@ -94,9 +90,10 @@ em_struct;
 struct em_box_cache
 {
     acb_t z;
-    acb_ptr w, zp;              /* 1/z^i, i < rmaxlen, and z^i, i < zmaxlen */
-    acb_struct den[EM_RATIOS];  /* the reversed denominators at z, */
+    acb_ptr w, zp;              /* 1/z^i and z^i, i < blen */
+    acb_struct den[EM_RATIOS];  /* the denominators' dominant parts at z (_laurent), */
     int have;                   /* those computed (bits by ratio) */
+    double lz;                  /* log2 |mid z| */
     slong prec;
     int valid;
 };
@@ -114,16 +111,6 @@ _ratio_set(acb_poly_t num, acb_poly_t den, const fmpq_poly_t a, const fmpq_poly_
     acb_poly_set_fmpq_poly(num, u, prec);
     acb_poly_set_fmpq_poly(den, v, prec);
     fmpq_poly_clear(g); fmpq_poly_clear(u); fmpq_poly_clear(v);
-}
-
-/* r = x^deg f(1/x) */
-static void
-_reverse(acb_poly_t r, const acb_poly_t f)
-{
-    slong d = acb_poly_degree(f), i;
-    acb_poly_zero(r);
-    for (i = 0; i <= d; i++)
-        acb_poly_set_coeff_acb(r, d - i, f->coeffs + i);
 }
 
 /* r = the real parts of f's coefficients (f has real coefficients) */
@@ -144,9 +131,8 @@ _em_init(em_t e, const time_modes_t M, int what, const arb_t tau, int tau_inf, s
     int k;
     for (k = 0; k < EM_RATIOS; k++)
         acb_poly_init(e->num + k), acb_poly_init(e->den + k),
-        acb_poly_init(e->rnum + k), acb_poly_init(e->rden + k), e->shift[k] = 0,
-        arb_poly_init(e->anum + k), arb_poly_init(e->aden + k),
-        arb_poly_init(e->arnum + k), arb_poly_init(e->arden + k);
+        e->shift[k] = 0,
+        arb_poly_init(e->anum + k), arb_poly_init(e->aden + k);
     arb_init(e->logy); arb_init(e->tau);
     e->deg = fmpq_poly_is_zero(M->q[0]) && fmpq_poly_is_zero(M->p[0]) ? 1 : 2;
     if (e->deg == 2)
@@ -198,33 +184,26 @@ _em_init(em_t e, const time_modes_t M, int what, const arb_t tau, int tau_inf, s
         slong dn = acb_poly_degree(e->num + k), dd = acb_poly_degree(e->den + k);
         if (dn >= 0 && dd >= 0)
         {
-            _reverse(e->rnum + k, e->num + k);
-            _reverse(e->rden + k, e->den + k);
             e->shift[k] = dn - dd;
             _real_part(e->anum + k, e->num + k), _real_part(e->aden + k, e->den + k);
-            _real_part(e->arnum + k, e->rnum + k);
-            _real_part(e->arden + k, e->rden + k);
         }
     }
     for (k = 0; k < EM_RATIOS; k++)
         for (e->dsame[k] = 0; e->dsame[k] < k && !arb_poly_equal(e->aden + e->dsame[k], e->aden + k); e->dsame[k]++)
             ;
-    for (k = 0, e->maxlen = 1, e->rmaxlen = 1; k < EM_RATIOS; k++)
+    for (k = 0, e->maxlen = 1, e->blen = 1; k < EM_RATIOS; k++)
     {
         /* the powers at a node serve the ratios _em_real takes: one pole's
            step takes C, not A (_f_linear_real) */
         if (!(e->deg == 1 && what == TIME_STEP && k == EM_A) && k < EM_R)
             e->maxlen = FLINT_MAX(e->maxlen, FLINT_MAX(e->anum[k].length, e->aden[k].length));
-        e->rmaxlen = FLINT_MAX(e->rmaxlen, FLINT_MAX(e->rnum[k].length, e->rden[k].length));
+        e->blen = FLINT_MAX(e->blen, FLINT_MAX(e->anum[k].length, e->aden[k].length));
     }
-    for (k = 0, e->zmaxlen = 1; k < EM_RATIOS; k++)
-        e->zmaxlen = FLINT_MAX(e->zmaxlen, e->shift[k] + 1);
-    e->zmaxlen = FLINT_MIN(e->zmaxlen, e->rmaxlen);   /* shift < length of num */
     e->zp = _arb_vec_init(e->maxlen);
     e->box = flint_malloc(sizeof(struct em_box_cache));
     acb_init(e->box->z);
-    e->box->w = _acb_vec_init(e->rmaxlen);
-    e->box->zp = _acb_vec_init(e->rmaxlen);
+    e->box->w = _acb_vec_init(e->blen);
+    e->box->zp = _acb_vec_init(e->blen);
     e->box->valid = 0;
     for (k = 0; k < EM_RATIOS; k++)
         arb_init(e->nden + k), acb_init(e->box->den + k);
@@ -248,14 +227,12 @@ _em_clear(em_t e)
     int k;
     for (k = 0; k < EM_RATIOS; k++)
         acb_poly_clear(e->num + k), acb_poly_clear(e->den + k),
-        acb_poly_clear(e->rnum + k), acb_poly_clear(e->rden + k),
         arb_poly_clear(e->anum + k), arb_poly_clear(e->aden + k),
-        arb_poly_clear(e->arnum + k), arb_poly_clear(e->arden + k),
         arb_clear(e->nden + k), acb_clear(e->box->den + k);
     _arb_vec_clear(e->zp, e->maxlen);
     acb_clear(e->box->z);
-    _acb_vec_clear(e->box->w, e->rmaxlen);
-    _acb_vec_clear(e->box->zp, e->rmaxlen);
+    _acb_vec_clear(e->box->w, e->blen);
+    _acb_vec_clear(e->box->zp, e->blen);
     flint_free(e->box);
     arb_clear(e->logy); arb_clear(e->tau);
 }
@@ -301,55 +278,93 @@ _poly_at(acb_poly_t r, const acb_poly_t f, const acb_t z, slong len, slong prec)
     acb_clear(c); acb_clear(d);
 }
 
-/* ratio k on a wide ball z (excluding 0), as z^shift num~(1/z)/den~(1/z)
-   with the reversed polynomials: their values are their leading
-   coefficients up to O(root/z), however wide z is, where the centred form
-   needs z's radius small beside |z| for the denominator to exclude 0 */
-/* the real polynomial f at the complex powers wp[0..] of w: a real dot
-   product for each part */
-static void
-_acb_poly_dot(acb_t r, const arb_poly_t f, acb_srcptr wp, slong prec)
+/* the index of f's dominant term at |z| = 2^lz: the largest
+   log2 |f_i| + i lz, by exponents (within a factor 2: only the choice of
+   form rests on it, never the enclosure) */
+static slong
+_dominant(const arb_poly_t f, double lz)
 {
-    if (f->length == 0)
-        acb_zero(r);
-    else
+    slong i, a = 0;
+    double best = -HUGE_VAL, v;
+    for (i = 0; i < f->length; i++)
     {
-        arb_dot(acb_realref(r), f->coeffs, 0, f->coeffs + 1, 1, acb_realref(wp + 1), 2, f->length - 1, prec);
-        arb_dot(acb_imagref(r), NULL, 0, f->coeffs + 1, 1, acb_imagref(wp + 1), 2, f->length - 1, prec);
+        if (arb_is_zero(f->coeffs + i))
+            continue;
+        v = (double) arf_abs_bound_lt_2exp_si(arb_midref(f->coeffs + i)) + i * lz;
+        if (v > best)
+            best = v, a = i;
     }
+    return a;
 }
 
+/* r = z^-a f(z) = f_a + sum_{i>a} f_i z^{i-a} + sum_{i<a} f_i (1/z)^{a-i},
+   from the box's powers zp (of z) and w (of 1/z) */
+static void
+_laurent(acb_t r, const arb_poly_t f, slong a, const struct em_box_cache *c, slong prec)
+{
+    arb_t t;
+    slong d = f->length - 1;
+    acb_zero(r);
+    if (d < 0)
+        return;
+    arb_init(t);
+    arb_dot(acb_realref(r), f->coeffs + a, 0, f->coeffs + a + 1, 1, acb_realref(c->zp + 1), 2, d - a, prec);
+    arb_dot(acb_imagref(r), NULL, 0, f->coeffs + a + 1, 1, acb_imagref(c->zp + 1), 2, d - a, prec);
+    if (a > 0)
+    {
+        /* f_{a-1}, ..., f_0 against 1/z, ..., 1/z^a: stride -1 */
+        arb_dot(t, acb_realref(r), 0, f->coeffs + a - 1, -1, acb_realref(c->w + 1), 2, a, prec);
+        arb_swap(t, acb_realref(r));
+        arb_dot(t, acb_imagref(r), 0, f->coeffs + a - 1, -1, acb_imagref(c->w + 1), 2, a, prec);
+        arb_swap(t, acb_imagref(r));
+    }
+    arb_clear(t);
+}
+
+/* ratio k on a wide ball z (excluding 0), as z^{a - b} (z^-a num(z))/(z^-b den(z))
+   with a, b the indices of the dominant terms of num and den at |z|: each
+   Laurent polynomial is its dominant coefficient up to O(r/|z|) for the
+   roots r below |z| and O(|z|/r) for those above, however wide z is.  The
+   reversed form (a, b the degrees) alone widened s = -(q1/q2) tau on a box
+   of half-width 3e3 about 1.5e4 + 7e3 i to 160 where it varies by 12
+   (b = 1e-6: roots near 1 and near 1/b) and bounded e^{x2} by e^{200}; the
+   centred form needs z's radius small beside |z| for the denominator to
+   exclude 0 */
 static void
 _ratio_box(acb_t r, const em_t e, int k, const acb_t z, slong prec)
 {
     struct em_box_cache *c = e->box;
-    acb_t w, d;
-    acb_init(w); acb_init(d);
+    acb_t w;
+    slong a, b;
+    acb_init(w);
     if (!c->valid || c->prec != prec || !acb_equal(c->z, z))
     {
         acb_inv(w, z, prec);
-        _acb_vec_set_powers(c->w, w, e->rmaxlen, prec);
-        _acb_vec_set_powers(c->zp, z, e->zmaxlen, prec);
+        _acb_vec_set_powers(c->w, w, e->blen, prec);
+        _acb_vec_set_powers(c->zp, z, e->blen, prec);
         acb_set(c->z, z);
+        c->lz = 0.5 * log2(arf_get_d(arb_midref(acb_realref(z)), ARF_RND_NEAR)
+                           * arf_get_d(arb_midref(acb_realref(z)), ARF_RND_NEAR)
+                           + arf_get_d(arb_midref(acb_imagref(z)), ARF_RND_NEAR)
+                           * arf_get_d(arb_midref(acb_imagref(z)), ARF_RND_NEAR));
         c->prec = prec;
         c->valid = 1;
         c->have = 0;
     }
-    _acb_poly_dot(r, e->arnum + k, c->w, prec);
+    a = _dominant(e->anum + k, c->lz);
+    b = _dominant(e->aden + k, c->lz);
+    _laurent(r, e->anum + k, a, c, prec);
     if (!(c->have >> e->dsame[k] & 1))
     {
-        _acb_poly_dot(c->den + e->dsame[k], e->arden + k, c->w, prec);
+        _laurent(c->den + e->dsame[k], e->aden + k, b, c, prec);
         c->have |= 1 << e->dsame[k];
     }
     acb_div(r, r, c->den + e->dsame[k], prec);
-    if (e->shift[k] > 0)
-        acb_set(w, c->zp + e->shift[k]);             /* 1/z of a wide box may hold 0 */
-    else if (-e->shift[k] < e->rmaxlen)
-        acb_set(w, c->w - e->shift[k]);             /* 1/z^{-shift} */
-    else
-        acb_pow_ui(w, c->w + 1, (ulong) -e->shift[k], prec);
-    acb_mul(r, r, w, prec);
-    acb_clear(w); acb_clear(d);
+    if (a > b)
+        acb_mul(r, r, c->zp + (a - b), prec);        /* 1/z of a wide box may hold 0 */
+    else if (a < b)
+        acb_mul(r, r, c->w + (b - a), prec);
+    acb_clear(w);
 }
 
 /* ratio k at one ball z: in 1/z on a wide box (_ratio_box), Horner in
