@@ -12,7 +12,9 @@
       value as tau -> inf; the exponent is 1 at both ends and below 1 between;
    5. every certified ball at 30 digits contains the 60-digit one;
    11. near the plane, Euler-Maclaurin against the direct sum, Talbot, and
-       itself at twice the digits. */
+       itself at twice the digits;
+   12. the zero exclusion behind its rectangles against polynomials with a
+       root placed inside. */
 
 #include <string.h>
 #include "testlib.h"
@@ -1145,6 +1147,96 @@ check_none(void)
    bound must lie within M_j, and F within phi_j of it: a piece given the
    wrong summand fails here, where the sum's value (F at the nodes and the
    ends) would not show it */
+/* the boundary of [X0, X1] x [-H, H] (its upper half: f is real), K
+   boxes a side as em.c's rectangles, each through time_em_no_zero with the
+   index a: 1 when every box passes */
+static int
+_boundary_passes(const fmpq_poly_t f, slong a, slong X0, slong X1, slong H, slong K)
+{
+    acb_t z;
+    slong k;
+    int side, ok = 1;
+    acb_init(z);
+    for (k = 0; k < K && ok; k++)
+    {
+        arb_set_si(acb_realref(z), 2 * k + 1);
+        arb_mul_si(acb_realref(z), acb_realref(z), X1 - X0, 64);
+        arb_div_si(acb_realref(z), acb_realref(z), 2 * K, 64);
+        arb_add_si(acb_realref(z), acb_realref(z), X0, 64);
+        mag_set_ui(arb_radref(acb_realref(z)), (ulong) ((X1 - X0) / (2 * K) + 1));
+        arb_set_si(acb_imagref(z), H);
+        ok = time_em_no_zero(f, a, z, 64);
+    }
+    for (side = 0; side < 2 && ok; side++)
+        for (k = 0; k < K && ok; k++)
+        {
+            arb_set_si(acb_realref(z), side ? X1 : X0);
+            arb_set_si(acb_imagref(z), (2 * k + 1) * H);
+            arb_div_si(acb_imagref(z), acb_imagref(z), 2 * K, 64);
+            mag_set_ui(arb_radref(acb_imagref(z)), (ulong) (H / (2 * K) + 1));
+            ok = time_em_no_zero(f, a, z, 64);
+        }
+    acb_clear(z);
+    return ok;
+}
+
+/* 12. the zero exclusion of the checks that make F_slow and F_none
+   analytic on a rectangle (em.c, _no_zero; docs "On a wide box"): for
+   f = ((n - x0)^2 + y0^2) g(n), g's roots near 1 and near 1/b as the
+   modes' (-1, -3, 1e6 +- 1e5 i) and a factor -1 (a negative dominant
+   coefficient), along the boundary of a rectangle holding x0 + i y0 no
+   index a and no number of boxes passes (the argument principle would
+   be wrong), a lone ball holding the root fails, and a rectangle away
+   from both roots passes with some index (the check is not vacuous) */
+static void
+check_no_zero(void)
+{
+    fmpq_poly_t f, g;
+    acb_t z;
+    slong a, K, Ks[3] = { 4, 16, 64 }, x0 = 30000, y0 = 9000;
+    int i, some;
+    fmpq_poly_init(f); fmpq_poly_init(g); acb_init(z);
+    /* g = -(n + 1)(n + 3)^2 ((n - 1e6)^2 + 1e10) */
+    fmpq_poly_set_str(g, "2  1 1");
+    fmpq_poly_set_str(f, "3  9 6 1");
+    fmpq_poly_mul(g, g, f);
+    fmpq_poly_set_str(f, "3  1010000000000 -2000000 1");
+    fmpq_poly_mul(g, g, f);
+    fmpq_poly_neg(g, g);
+    fmpq_poly_set_coeff_si(f, 2, 1);                 /* (n - x0)^2 + y0^2 */
+    fmpq_poly_set_coeff_si(f, 1, -2 * x0);
+    fmpq_poly_set_coeff_si(f, 0, x0 * x0 + y0 * y0);
+    fmpq_poly_mul(f, f, g);
+    for (a = 0; a <= fmpq_poly_degree(f); a++)
+        for (i = 0; i < 3; i++)
+        {
+            K = Ks[i];
+            CHECK(!_boundary_passes(f, a, 16000, 48000, 14000, K),
+                  "no_zero: a root inside [16000, 48000] x [-14000, 14000] passed with a = %ld, K = %ld",
+                  (long) a, (long) K);
+            CHECK(!_boundary_passes(f, a, 20000, 40000, 10000, K),
+                  "no_zero: a root inside [20000, 40000] x [-10000, 10000] passed with a = %ld, K = %ld",
+                  (long) a, (long) K);
+        }
+    for (a = -1; a <= fmpq_poly_degree(f); a++)
+    {
+        arb_set_si(acb_realref(z), x0 + 10);
+        arb_set_si(acb_imagref(z), y0 - 20);
+        mag_set_ui(arb_radref(acb_realref(z)), 50);
+        mag_set_ui(arb_radref(acb_imagref(z)), 50);
+        CHECK(!time_em_no_zero(f, a, z, 64), "no_zero: a ball holding the root passed with a = %ld", (long) a);
+    }
+    /* away from both roots: [100, 200] (below x0, |z| < 1e6) and
+       [60000, 120000] x [-20000, 20000] */
+    for (some = 0, a = 0; a <= fmpq_poly_degree(f); a++)
+        some |= _boundary_passes(f, a, 100, 200, 50, 16);
+    CHECK(some, "no_zero: [100, 200] x [-50, 50] refused with every index");
+    for (some = 0, a = 0; a <= fmpq_poly_degree(f); a++)
+        some |= _boundary_passes(f, a, 60000, 120000, 20000, 16);
+    CHECK(some, "no_zero: [60000, 120000] x [-20000, 20000] refused with every index");
+    fmpq_poly_clear(f); fmpq_poly_clear(g); acb_clear(z);
+}
+
 static void
 check_pieces(void)
 {
@@ -1309,6 +1401,7 @@ main(void)
     check_q2();
     check_em();
     check_none();
+    check_no_zero();
     check_pieces();
     check_split();
     check_stable();

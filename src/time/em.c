@@ -46,6 +46,7 @@ enum { EM_S = 0, EM_P, EM_A, EM_B, EM_W, EM_C,
        EM_R, EM_V, EM_U, EM_AL, EM_BE,              /* F_slow's, on boxes (_f_slow) */
        EM_N1, EM_N2,                                /* F_none's, on boxes (_f_none) */
        EM_RATIOS };
+enum { EM_NZ_NONE = 0, EM_NZ_SLOW };                /* _no_zero's polynomials: q0 (or q1), q1 */
 
 #define EM_BOX_PREC 64                              /* the precision of the bounds M_j */
 
@@ -80,6 +81,12 @@ typedef struct
        takes five ratios at the same z (a cache, written through const) */
     struct em_box_cache *box;
     slong blen;                 /* the longest num or den */
+    /* the polynomials whose zeros the checks exclude (_no_zero): q0 (one
+       pole: q1), which F_none's denominators divide, and q1 (two poles),
+       F_slow's; and the index of each one's dominant term, held fixed
+       along one rectangle's boundary (_rect_bound; -1: the ball's own) */
+    arb_poly_struct nz_q[2];
+    slong nz_a[2];
     arb_ptr zp;                 /* scratch for the maxlen powers of a node (_em_real) */
     arb_struct nden[EM_RATIOS]; /* the denominators at the node of zp, */
     int nhave;                  /* those computed (bits by ratio) */
@@ -123,6 +130,32 @@ _real_part(arb_poly_t r, const acb_poly_t f)
         arb_set(r->coeffs + i, acb_realref(f->coeffs + i));
     _arb_poly_set_length(r, f->length);
     _arb_poly_normalise(r);
+}
+
+/* the box cache, for powers up to e->blen */
+static void
+_box_init(em_t e)
+{
+    int k;
+    e->box = flint_malloc(sizeof(struct em_box_cache));
+    acb_init(e->box->z);
+    e->box->w = _acb_vec_init(e->blen);
+    e->box->zp = _acb_vec_init(e->blen);
+    e->box->valid = 0;
+    for (k = 0; k < EM_RATIOS; k++)
+        acb_init(e->box->den + k);
+}
+
+static void
+_box_clear(em_t e)
+{
+    int k;
+    for (k = 0; k < EM_RATIOS; k++)
+        acb_clear(e->box->den + k);
+    acb_clear(e->box->z);
+    _acb_vec_clear(e->box->w, e->blen);
+    _acb_vec_clear(e->box->zp, e->blen);
+    flint_free(e->box);
 }
 
 static void
@@ -199,14 +232,17 @@ _em_init(em_t e, const time_modes_t M, int what, const arb_t tau, int tau_inf, s
             e->maxlen = FLINT_MAX(e->maxlen, FLINT_MAX(e->anum[k].length, e->aden[k].length));
         e->blen = FLINT_MAX(e->blen, FLINT_MAX(e->anum[k].length, e->aden[k].length));
     }
+    for (k = 0; k < 2; k++)
+    {
+        arb_poly_init(e->nz_q + k);
+        arb_poly_set_fmpq_poly(e->nz_q + k, M->q[k == EM_NZ_NONE && e->deg == 2 ? 0 : 1], prec);
+        e->blen = FLINT_MAX(e->blen, e->nz_q[k].length);
+        e->nz_a[k] = -1;
+    }
     e->zp = _arb_vec_init(e->maxlen);
-    e->box = flint_malloc(sizeof(struct em_box_cache));
-    acb_init(e->box->z);
-    e->box->w = _acb_vec_init(e->blen);
-    e->box->zp = _acb_vec_init(e->blen);
-    e->box->valid = 0;
+    _box_init(e);
     for (k = 0; k < EM_RATIOS; k++)
-        arb_init(e->nden + k), acb_init(e->box->den + k);
+        arb_init(e->nden + k);
     e->nhave = 0;
     arb_set_fmpq(e->logy, M->y, prec);
     arb_log(e->logy, e->logy, prec);
@@ -228,12 +264,10 @@ _em_clear(em_t e)
     for (k = 0; k < EM_RATIOS; k++)
         acb_poly_clear(e->num + k), acb_poly_clear(e->den + k),
         arb_poly_clear(e->anum + k), arb_poly_clear(e->aden + k),
-        arb_clear(e->nden + k), acb_clear(e->box->den + k);
+        arb_clear(e->nden + k);
     _arb_vec_clear(e->zp, e->maxlen);
-    acb_clear(e->box->z);
-    _acb_vec_clear(e->box->w, e->blen);
-    _acb_vec_clear(e->box->zp, e->blen);
-    flint_free(e->box);
+    arb_poly_clear(e->nz_q + 0); arb_poly_clear(e->nz_q + 1);
+    _box_clear(e);
     arb_clear(e->logy); arb_clear(e->tau);
 }
 
@@ -331,26 +365,33 @@ _laurent(acb_t r, const arb_poly_t f, slong a, const struct em_box_cache *c, slo
    centred form needs z's radius small beside |z| for the denominator to
    exclude 0 */
 static void
+_box_powers(const em_t e, const acb_t z, slong prec)
+{
+    struct em_box_cache *c = e->box;
+    double re, im;
+    acb_t w;
+    if (c->valid && c->prec == prec && acb_equal(c->z, z))
+        return;
+    acb_init(w);
+    acb_inv(w, z, prec);
+    _acb_vec_set_powers(c->w, w, e->blen, prec);
+    acb_clear(w);
+    _acb_vec_set_powers(c->zp, z, e->blen, prec);
+    acb_set(c->z, z);
+    re = arf_get_d(arb_midref(acb_realref(z)), ARF_RND_NEAR);
+    im = arf_get_d(arb_midref(acb_imagref(z)), ARF_RND_NEAR);
+    c->lz = 0.5 * log2(re * re + im * im);
+    c->prec = prec;
+    c->valid = 1;
+    c->have = 0;
+}
+
+static void
 _ratio_box(acb_t r, const em_t e, int k, const acb_t z, slong prec)
 {
     struct em_box_cache *c = e->box;
-    acb_t w;
     slong a, b;
-    acb_init(w);
-    if (!c->valid || c->prec != prec || !acb_equal(c->z, z))
-    {
-        acb_inv(w, z, prec);
-        _acb_vec_set_powers(c->w, w, e->blen, prec);
-        _acb_vec_set_powers(c->zp, z, e->blen, prec);
-        acb_set(c->z, z);
-        c->lz = 0.5 * log2(arf_get_d(arb_midref(acb_realref(z)), ARF_RND_NEAR)
-                           * arf_get_d(arb_midref(acb_realref(z)), ARF_RND_NEAR)
-                           + arf_get_d(arb_midref(acb_imagref(z)), ARF_RND_NEAR)
-                           * arf_get_d(arb_midref(acb_imagref(z)), ARF_RND_NEAR));
-        c->prec = prec;
-        c->valid = 1;
-        c->have = 0;
-    }
+    _box_powers(e, z, prec);
     a = _dominant(e->anum + k, c->lz);
     b = _dominant(e->aden + k, c->lz);
     _laurent(r, e->anum + k, a, c, prec);
@@ -364,7 +405,31 @@ _ratio_box(acb_t r, const em_t e, int k, const acb_t z, slong prec)
         acb_mul(r, r, c->zp + (a - b), prec);        /* 1/z of a wide box may hold 0 */
     else if (a < b)
         acb_mul(r, r, c->w + (b - a), prec);
-    acb_clear(w);
+}
+
+/* 1 when L = z^-a f(z)/f_a avoids (-inf, 0] on the ball z, f = e->nz_q[k]
+   and a the index of its dominant term (e->nz_a[k], or the ball's own).
+   On a lone ball this proves f != 0 on it.  Along the boundary of a
+   rectangle in Re z > 0, with the same a on every box (_rect_bound), it
+   proves f has no zero inside: L winds 0 times about 0 (the lower half of
+   the boundary is the conjugate image, f being real), z^-a has neither
+   zero nor pole inside, and by the argument principle neither has f. */
+static int
+_no_zero(const em_t e, int k, const acb_t z, slong prec)
+{
+    const arb_poly_struct *f = e->nz_q + k;
+    acb_t L;
+    slong a;
+    int ok;
+    acb_init(L);
+    _box_powers(e, z, prec);
+    a = e->nz_a[k] >= 0 ? e->nz_a[k] : _dominant(f, e->box->lz);
+    _laurent(L, f, a, e->box, prec);
+    if (arf_sgn(arb_midref(f->coeffs + a)) < 0)
+        acb_neg(L, L);
+    ok = arb_is_positive(acb_realref(L)) || !arb_contains_zero(acb_imagref(L));
+    acb_clear(L);
+    return ok;
 }
 
 /* ratio k at one ball z: in 1/z on a wide box (_ratio_box), Horner in
@@ -718,26 +783,25 @@ _slow_term(acb_t d, const acb_t v1, const acb_t x2, int i, slong prec)
    u = q0 q2/q1^2, V = q2/q1, r = q0/q1 (all moderate where s = x1 + x2
    grows like n^3 and a wide box encloses s badly): with c = sqrt(1 - 4u),
      1/x1 = -2V/(tau (1 + c)),  x2 = -2 r tau/(1 + c),  x1 - x2 = -c tau/V.
-   0 unless |u| <= 1/8 and V avoids (-inf, 0] on the box: the conditions
-   under which F_slow is analytic on a rectangle whose boundary they hold on */
+   0 unless q1 has no zero (_no_zero) and 1 - 4u avoids (-inf, 0] on the
+   box: the conditions under which F_slow is analytic on a rectangle whose
+   boundary they hold on */
 static int
 _slow_poles(acb_t c, acb_t v1, acb_t x2, const em_t e, const acb_t z, slong prec)
 {
     acb_t t;
-    mag_t m;
     int ok;
-    acb_init(t); mag_init(m);
+    acb_init(t);
     _ratio_one(t, e, EM_U, z, prec);
-    acb_get_mag(m, t);
-    _ratio_one(v1, e, EM_V, z, prec);                /* V = q2/q1 */
-    ok = mag_cmp_2exp_si(m, -3) <= 0
-         && (arb_is_positive(acb_realref(v1)) || !arb_contains_zero(acb_imagref(v1)));
+    acb_mul_2exp_si(t, t, 2);
+    acb_sub_ui(c, t, 1, prec);
+    acb_neg(c, c);                                   /* 1 - 4u */
+    ok = (arb_is_positive(acb_realref(c)) || !arb_contains_zero(acb_imagref(c)))
+         && _no_zero(e, EM_NZ_SLOW, z, prec);
     if (ok)
     {
-        acb_mul_2exp_si(t, t, 2);
-        acb_sub_ui(c, t, 1, prec);
-        acb_neg(c, c);
-        acb_sqrt(c, c, prec);                        /* Re(1 - 4u) >= 1/2: the principal root */
+        _ratio_one(v1, e, EM_V, z, prec);            /* V = q2/q1 */
+        acb_sqrt(c, c, prec);                        /* off the cut: the principal root, Re c > 0 */
         acb_add_ui(t, c, 1, prec);
         acb_inv(t, t, prec);
         acb_mul_2exp_si(t, t, 1);                    /* 2/(1 + c) */
@@ -749,7 +813,7 @@ _slow_poles(acb_t c, acb_t v1, acb_t x2, const em_t e, const acb_t z, slong prec
         acb_mul_arb(x2, x2, e->tau, prec);
         acb_neg(x2, x2);
     }
-    acb_clear(t); mag_clear(m);
+    acb_clear(t);
     return ok;
 }
 
@@ -846,15 +910,18 @@ _larger_pole(acb_t x1, const acb_t s, acb_t w, slong prec)
    rational in n (one pole: the same without p1), and F_exp = y^n tau^j
    [tau (p0/q2) D_j + (p1/q2) D_{j-1}] (one pole: y^n (p0/q1) tau^j e^x x^{-j}).
    1 when the box passes the check under which F_none is analytic on a
-   rectangle whose boundary boxes pass it: q0/q2 (one pole: q0/q1, EM_S)
-   off (-inf, 0], so that by the argument principle q0 has no zero inside
-   (q2 has none), and the denominators of p0/q0, p0 q1/q0^2, p1/q0 divide
-   q0 or q0^2; t becomes that ratio on the box */
+   rectangle whose boundary boxes pass it: q0 (one pole: q1) has no zero
+   inside (_no_zero), and the denominators of p0/q0, p0 q1/q0^2, p1/q0
+   divide q0 or q0^2.  (q0/q2 off (-inf, 0], the check before, is
+   z^{d0-d2} times a constant above q2's roots and turns with arg z: at
+   b = 1e-6, tau = 1e3 its image crossed the negative axis on the margins
+   x_j/2, and F_none's pieces took two sub-pieces each.)  t becomes q0/q2
+   (one pole: q0/q1, EM_S) on the box */
 static int
 _none_check(acb_t t, const em_t e, const acb_t z, slong prec)
 {
     _ratio_one(t, e, e->deg == 2 ? EM_P : EM_S, z, prec);
-    return arb_is_positive(acb_realref(t)) || !arb_contains_zero(acb_imagref(t));
+    return _no_zero(e, EM_NZ_NONE, z, prec);
 }
 
 static void
@@ -1758,6 +1825,9 @@ _rect_bound(mag_t M, em_t e, slong a, slong c, slong rho, slong K, int cuts, slo
         ok = _max_on(M, e, z, EM_MAX_DEPTH, prec);   /* one evaluation, not cut */
         goto cleanup;
     }
+    /* the checks along this boundary: one dominant index each (_no_zero) */
+    for (k = 0; k < 2; k++)
+        e->nz_a[k] = _dominant(e->nz_q + k, log2(0.5 * (double) (a + c)));
     /* the top side [a - rho, c + rho] + i H */
     mag_set_ui(rr, (ulong) (c - a + 2 * rho));
     mag_div_ui(rr, rr, (ulong) (2 * K));
@@ -1787,6 +1857,7 @@ _rect_bound(mag_t M, em_t e, slong a, slong c, slong rho, slong K, int cuts, slo
             ok = _max_on(M, e, z, EM_MAX_DEPTH - cuts, prec);
         }
 cleanup:
+    e->nz_a[0] = e->nz_a[1] = -1;
     if (!ok)
         mag_inf(M);
     acb_clear(z); arb_clear(re); arb_clear(im);
@@ -2123,9 +2194,11 @@ _consider(mag_t Mj, em_search_t *S, em_t e, const slong *x, slong *rho, slong j,
         S->tried[S->ntried][0] = r, S->tried[S->ntried][1] = K, S->ntried++;
     mag_init(u);
     c = _try_bound(u, e, x, rho, j, r, K, pg, prec);
-    /* a finer bound must repay its 6K + 1 evaluations (3 sides of K boxes,
-       and the cuts) */
-    if (c < S->best && (S->best == EM_NONE || K <= S->K || c + (6 * K + 1) * EM_BOX_COST < S->best))
+    /* the fewer nodes win: a candidate's evaluations are spent once it is
+       tried.  (A finer bound had to repay its 6K + 1 evaluations, a rule
+       from when the boxes enclosed badly: at b = 1e-6, tau = 1e3 it kept
+       one box's 2^241 over four a side's 2^59, 92 nodes where 46 do.) */
+    if (c < S->best)
         S->best = c, S->rbest = r, S->K = K, mag_set(Mj, u);
     mag_clear(u);
 }
@@ -2906,5 +2979,23 @@ time_em_parts_none(acb_t F, acb_t Fn, mag_t bz, mag_t phi, const time_modes_t M,
     mag_zero(phi);
     ok = ok && _fast_on(phi, e, A, B, 0, NULL);
     _em_clear(e);
+    return ok;
+}
+
+/* for tests: _no_zero for the polynomial f on the ball z, with the
+   dominant index a (-1: the ball's own) */
+int
+time_em_no_zero(const fmpq_poly_t f, slong a, const acb_t z, slong prec)
+{
+    em_t e;
+    int ok;
+    arb_poly_init(e->nz_q + 0);
+    arb_poly_set_fmpq_poly(e->nz_q + 0, f, prec);
+    e->blen = FLINT_MAX(1, e->nz_q->length);
+    e->nz_a[0] = a;
+    _box_init(e);
+    ok = e->nz_q->length > 0 && a < e->nz_q->length && _no_zero(e, 0, z, prec);
+    _box_clear(e);
+    arb_poly_clear(e->nz_q + 0);
     return ok;
 }

@@ -148,6 +148,11 @@ int time_em_sum_pieces(arb_t res, time_em_pieces_t *out, const time_modes_t M, i
    finite */
 int time_em_parts_none(acb_t F, acb_t Fn, mag_t bz, mag_t phi, const time_modes_t M, int what,
                        const arb_t tau, const acb_t z, slong A, slong B, slong prec);
+/* for tests: 1 when z^-a f(z)/f_a avoids (-inf, 0] on the ball z (a the
+   index of f's dominant term there when a = -1), in Re z > 0: on a lone
+   ball it proves f != 0 there, along a rectangle's boundary with one a
+   that f has no zero inside (docs/time-domain.md, "On a wide box") */
+int time_em_no_zero(const fmpq_poly_t f, slong a, const acb_t z, slong prec);
 void time_ej(acb_t r, const acb_t x, int j, slong prec);
 
 /* the planar membrane's kernel, step, MSD or exponent (CAPMOB_TIME_*) at the
