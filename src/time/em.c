@@ -62,6 +62,10 @@ typedef struct
     int fast;                   /* _fast_mag bounds: F - F_slow (1) or F - F_none (2) */
     slong ks2;                  /* a chain: F_slow from ks, F_none from ks2 (> J: none) */
     mag_struct *dsc2;           /* and F_none's disc bounds there (ks2 and J) */
+    /* the half-side of the square each disc bound was taken on, by split
+       (1: F_slow, 2: F_none) and piece start (_fast_disc) */
+    slong dr[3][TIME_EM_MAX_PIECES + 1];
+    slong mmax;                 /* the largest m the ends may take (the precision) */
     slong evals;                /* evaluations at a point or ball */
     /* the ratios the formulas use, each reduced exactly by its gcd (fewer
        small roots: a ball about n widens less), numerator and denominator;
@@ -254,6 +258,7 @@ _em_init(em_t e, const time_modes_t M, int what, const arb_t tau, int tau_inf, s
     e->fast = 1;
     e->ks2 = WORD_MAX;
     e->dsc2 = NULL;
+    e->mmax = prec;
     e->evals = 0;
 }
 
@@ -432,7 +437,7 @@ _no_zero(const em_t e, int k, const acb_t z, slong prec)
     return ok;
 }
 
-/* ratio k at one ball z: in 1/z on a wide box (_ratio_box), Horner in
+/* ratio k at one ball z: by dominant terms on a wide box (_ratio_box), Horner in
    real arithmetic at a real point, in complex arithmetic elsewhere */
 static void
 _ratio_one(acb_t r, const em_t e, int k, const acb_t z, slong prec)
@@ -1797,7 +1802,7 @@ _max_on(mag_t M, em_t e, const acb_t z, int depth, slong prec)
    boundary will do: the top side and the two vertical sides, K boxes each,
    a box not finite cut up to `cuts` times (_max_on).  cuts < 0 tries one
    box holding the whole rectangle instead (one evaluation; on a wide box
-   the ratios are summed in 1/n, _ratio_box).  0 when an evaluation is not
+   the ratios by their dominant terms, _ratio_box).  0 when an evaluation is not
    finite. */
 static int
 _rect_bound(mag_t M, em_t e, slong a, slong c, slong rho, slong K, int cuts, slong prec)
@@ -2307,9 +2312,11 @@ _fast_on(mag_t r, em_t e, slong A, slong B, int depth, const mag_t want)
     return ok;
 }
 
-/* r >= |F_fast| on the square of half-side R = _fast_r(n) about the
-   integer n, which holds the disc of that radius: Cauchy's estimate bounds
-   the Taylor coefficient k of F_fast at n by r/R^k.  (Radius 1 gave r
+/* r >= |F_fast| (F - F_slow or F - F_none, e->fast) on the square of
+   half-side R = _fast_r(x_j) about the piece start x_j, or of R/4 (at
+   least EM_FAST_R_MIN) when that square's bound is not finite, which holds
+   the disc of that radius: Cauchy's estimate bounds the Taylor
+   coefficient k of F_fast at x_j by r/R^k; R goes to e->dr.  (Radius 1 gave r
    itself for every k, and the ends' Bernoulli factors |B_2k|/(2k), 1e35 at
    m = 31, then made a result at tau = 1e-3 and 254 bits 1e4 times wider
    than its goal; at radius 64 their sum with 64^{1-2k} is below 1 for
@@ -2317,6 +2324,7 @@ _fast_on(mag_t r, em_t e, slong A, slong B, int depth, const mag_t want)
    R <= n/4 keeps the square at |z| >= 3n/4, away from q2's zeros, which
    lie below N0/2 (time_em_sum).) */
 #define EM_FAST_R 64
+#define EM_FAST_R_MIN 16    /* sum_{k<=100} |B_2k|/(2k) 16^{1-2k} < 1 */
 
 static slong
 _fast_r(slong n)
@@ -2325,17 +2333,48 @@ _fast_r(slong n)
 }
 
 static int
-_fast_disc(mag_t r, em_t e, slong n)
+_fast_disc(mag_t r, em_t e, const slong *x, slong j)
 {
     acb_t z;
-    int ok;
+    slong R = _fast_r(x[j]);
+    int ok, tries;
     acb_init(z);
-    acb_set_si(z, n);
-    mag_set_ui(arb_radref(acb_realref(z)), (ulong) _fast_r(n));
-    mag_set_ui(arb_radref(acb_imagref(z)), (ulong) _fast_r(n));
-    ok = _fast_mag(r, e, z, EM_BOX_PREC);
+    for (tries = 0; tries < 2; tries++)
+    {
+        acb_set_si(z, x[j]);
+        mag_set_ui(arb_radref(acb_realref(z)), (ulong) R);
+        mag_set_ui(arb_radref(acb_imagref(z)), (ulong) R);
+        ok = _fast_mag(r, e, z, EM_BOX_PREC);
+        e->dr[e->fast][j] = R;
+        /* where the square is wide beside the poles' variation (at b = 1e-3,
+           tau = 1e3 near n = 1e3, where the roots of q1 lie: F_none's split
+           could not start before 2,016) */
+        if (ok || R <= EM_FAST_R_MIN)
+            break;
+        R = FLINT_MAX(R / 4, EM_FAST_R_MIN);
+    }
     acb_clear(z);
     return ok;
+}
+
+static void _bernoulli_factor(mag_t c, slong R, slong m, slong prec);
+
+/* a weight for the disc bound at x_j in the split's criterion: 2^20 on
+   the full square (its Bernoulli factor is below 1 for every m <= 200),
+   the factor itself at the largest m on a smaller one */
+static void
+_disc_weight(mag_t w, const em_t e, const slong *x, slong j)
+{
+    mag_one(w);
+    mag_mul_2exp_si(w, w, 20);
+    if (e->dr[e->fast][j] < _fast_r(x[j]))
+    {
+        mag_t c;
+        mag_init(c);
+        _bernoulli_factor(c, e->dr[e->fast][j], e->mmax, EM_BOX_PREC);
+        mag_max(w, w, c);
+        mag_clear(c);
+    }
 }
 
 /* 0 when piece j cannot qualify for F_none: the bound of its segment is
@@ -2371,19 +2410,19 @@ static slong
 _choose_split(mag_struct *phi, mag_struct *dsc, em_t e, const slong *x, slong J, const mag_t goal, int mode,
               slong before, slong top)
 {
-    mag_t cum, t, lim, want;
+    mag_t cum, t, lim, want, w;
     slong j, ks = J;
     if (e->tau_inf || J < 2 || (mode == 1 && (e->deg != 2 || e->shift[EM_S] < 2)))
         return J;                                    /* F_slow: no pole growing faster than n */
     e->fast = mode;
-    mag_init(cum); mag_init(t); mag_init(lim); mag_init(want);
+    mag_init(cum); mag_init(t); mag_init(lim); mag_init(want); mag_init(w);
     mag_mul_2exp_si(lim, goal, -6);
     if (mode == 2 && before > 1 && before <= J && !_none_quick(e, x, before - 1, lim))
         before = -1;                                 /* cannot start before piece `before` */
     if (before < 0)
         goto done;
     ks = top;
-    if (top >= 2 && _fast_disc(dsc + top, e, x[top]))
+    if (top >= 2 && _fast_disc(dsc + top, e, x, top))
         for (j = top - 1; j >= 1; j--)
         {
             mag_zero(phi + j);
@@ -2397,17 +2436,19 @@ _choose_split(mag_struct *phi, mag_struct *dsc, em_t e, const slong *x, slong J,
                 break;
             mag_mul_ui(t, phi + j, (ulong) (2 * (x[j + 1] - x[j]) + 1));
             mag_add(cum, cum, t);
-            if (!_fast_disc(dsc + j, e, x[j]))
+            if (!_fast_disc(dsc + j, e, x, j))
                 break;
-            mag_add(t, dsc + j, dsc + top);
-            mag_mul_2exp_si(t, t, 20);
+            _disc_weight(w, e, x, j);
+            mag_mul(t, dsc + j, w);
+            _disc_weight(w, e, x, top);
+            mag_addmul(t, dsc + top, w);
             mag_add(t, t, cum);
             if (mag_cmp(t, lim) > 0)
                 break;
             ks = j;
         }
 done:
-    mag_clear(cum); mag_clear(t); mag_clear(lim); mag_clear(want);
+    mag_clear(cum); mag_clear(t); mag_clear(lim); mag_clear(want); mag_clear(w);
     e->fast = 1;
     return ks == top ? J : ks;
 }
@@ -2630,20 +2671,22 @@ _fast_ends(acb_t S, acb_ptr Fb, const mag_struct *dsc, const mag_struct *phi, co
     mag_t t, c, w;
     slong k;
     int chain = e->ks2 > ks && e->ks2 < J;
+    int first = chain ? 1 : e->split, last = chain ? 2 : e->split;   /* whose bounds dsc holds */
     mag_init(t); mag_init(c); mag_init(w);
     mag_set(w, chain ? e->dsc2 + J : dsc + J);
     for (k = 0; k < 2 * m; k++)
     {
         acb_add_error_mag(Fb + k, w);
-        mag_div_ui(w, w, (ulong) _fast_r(x[J]));     /* dsc_J/R_J^k */
+        mag_div_ui(w, w, (ulong) e->dr[last][J]);   /* dsc_J/R_J^k */
     }
-    _bernoulli_factor(t, _fast_r(x[ks]), m, prec);
+    _bernoulli_factor(t, e->dr[first][ks], m, prec);
     mag_mul(c, t, dsc + ks);
     if (chain)
     {
         /* F_slow meets F_none at x_ks2: (F_slow - F_none) = (F - F_none) -
-           (F - F_slow), within the sum of both disc bounds */
-        _bernoulli_factor(t, _fast_r(x[e->ks2]), m, prec);
+           (F - F_slow), within the sum of both disc bounds, each on a
+           square at least the smaller one */
+        _bernoulli_factor(t, FLINT_MIN(e->dr[1][e->ks2], e->dr[2][e->ks2]), m, prec);
         mag_add(w, dsc + e->ks2, e->dsc2 + e->ks2);
         mag_addmul(c, t, w);
     }
