@@ -185,6 +185,57 @@ _check_exact_run(const capmob_point_t p)
     acb_clear(g); acb_clear(G); arb_clear(xn); arb_clear(x2n);
 }
 
+/* the fixed-point direct sum (self_exact.c, _capmob_self_exact_add) of
+   the terms 1..N against the sum of the fast form's balls at 256 bits: it
+   must overlap them, with the fraction bits P the first term's scale plus
+   prec = 128 (and then lose at most the 16 + 2 bits(N) bits sum.c adds as
+   a guard) or prec = 12 (the rounding bound then dominates the radius); N = 1000 passes the 128-bit limbs' limit
+   n128 at these points, so the fmpz differences take over mid-run */
+static void
+_check_fixed_sum(const capmob_point_t p, slong N)
+{
+    capmob_params_t par;
+    capmob_self_exact_t E;
+    acb_t g, S, F;
+    arb_t xn;
+    slong n, prec, hp = 256;
+    int ok;
+    capmob_params_init(par);
+    acb_init(g); acb_init(S); acb_init(F); arb_init(xn);
+    capmob_params_set_point(par, p, hp);
+    if (_capmob_self_exact_init(E, p))
+    {
+        acb_zero(S);
+        arb_one(xn);
+        for (n = 1; n <= N; n++)
+        {
+            arb_mul(xn, xn, par->x, hp);
+            _capmob_self_term(g, n, par, xn, hp);
+            acb_add(S, S, g, hp);
+        }
+        for (prec = 12; prec <= 128; prec += 116)
+        {
+            ok = 1;
+            _capmob_self_exact_sum_start(E, prec, 0);
+            for (n = 1; n <= N && ok; n++)
+                ok = _capmob_self_exact_add(E, n) == CAPMOB_OK;
+            _capmob_self_exact_sum_get(F, E, prec);
+            ok = ok && acb_overlaps(F, S) && acb_is_finite(F) && (prec < 128 || acb_is_zero(S)
+                                                          || acb_rel_accuracy_bits(F) > prec - 16 - 2 * (slong) FLINT_BIT_COUNT(N));
+            if (!ok)
+            {
+                printf("  fixed: "); acb_printd(F, 20); printf("\n  balls: "); acb_printd(S, 20);
+                printf("\n  "); _print_case(N, 0, p); printf("\n");
+            }
+            CHECK(ok, "the fixed-point sum of %ld terms at %ld bits (n128 = %ld) misses the balls' sum",
+                  (long) N, (long) prec, (long) E->n128);
+        }
+    }
+    _capmob_self_exact_clear(E);
+    capmob_params_clear(par);
+    acb_clear(g); acb_clear(S); acb_clear(F); arb_clear(xn);
+}
+
 int
 main(void)
 {
@@ -206,6 +257,22 @@ main(void)
     {
         _fixed_membrane(p, model);
         _check_exact_run(p);
+        {
+            fmpq_t h0, b0;
+            fmpq_init(h0); fmpq_init(b0);
+            fmpq_set(h0, p->h); fmpq_set(b0, p->b);
+            for (i = 0; i < 2; i++)
+            {
+                fmpq_set_si(p->h, 1, i == 0 ? 5 : 1000);  /* y = x^2 near 0.7 and 0.998 */
+                fmpq_div_2exp(p->b, p->h, 1);
+                _check_fixed_sum(p, 1);             /* the floors' +2 a term alone */
+                _check_fixed_sum(p, 2);
+                _check_fixed_sum(p, 300);
+                _check_fixed_sum(p, 1000);
+            }
+            fmpq_set(p->h, h0); fmpq_set(p->b, b0);
+            fmpq_clear(h0); fmpq_clear(b0);
+        }
         for (i = 0; i < sizeof(fixed_n) / sizeof(fixed_n[0]); i++)
         {
             slong prec = 96 + 8 * FLINT_BIT_COUNT(fixed_n[i]);

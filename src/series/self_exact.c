@@ -95,6 +95,33 @@ _scaled_poly(fmpz_poly_t re, fmpz_poly_t im, const capmob_monomial_t *tab, slong
     fmpz_clear(t);
 }
 
+/* The largest n up to which every Delta^k P(m), m <= n, k <= d = deg P,
+   of the four polynomials fits a signed 128-bit integer: |Delta^k P(m)|
+   <= 2^k max_{m <= j <= m+k} |P(j)| <= 2^d (d + 1) 2^cb (n + d)^d (cb the
+   coefficients' bits), so it suffices that cb + d + bits(d + 1) +
+   d bits(n + d) <= 126.  0: never */
+static slong
+_n128(const capmob_self_exact_struct *E)
+{
+    const fmpz_poly_struct *P[4] = { E->num_re, E->num_im, E->den_re, E->den_im };
+    slong k, lim = WORD_MAX / 4, d, cb, room, b;
+    for (k = 0; k < 4; k++)
+    {
+        d = E->deg[k];
+        if (d < 0)
+            continue;
+        cb = FLINT_ABS(fmpz_poly_max_bits(P[k]));
+        room = 126 - cb - d - (slong) FLINT_BIT_COUNT((ulong) (d + 1));
+        if (room < 0)
+            return 0;
+        if (d == 0)
+            continue;
+        b = FLINT_MIN(room / d, 40);                 /* n + d < 2^b */
+        lim = FLINT_MIN(lim, (WORD(1) << b) - 1 - d);
+    }
+    return FLINT_MAX(lim, 0);
+}
+
 int
 _capmob_self_exact_init(capmob_self_exact_t E, const capmob_point_struct *p)
 {
@@ -109,8 +136,14 @@ _capmob_self_exact_init(capmob_self_exact_t E, const capmob_point_struct *p)
     fmpz_init(E->n);
     for (j = 0; j < 7; j++)
         fmpz_init(E->v + j);
+    fmpz_init(E->ynum); fmpz_init(E->yden); fmpz_init(E->X);
+    fmpz_init(E->sre); fmpz_init(E->sim); fmpz_init(E->q); fmpz_init(E->t);
+    mag_init(E->err);
+    E->P = 0, E->want = 0, E->count = 0;
     for (j = 0; j < 4; j++)
-        E->fd[j] = NULL, E->deg[j] = -1;
+        E->fd[j] = NULL, E->w[j] = NULL, E->deg[j] = -1;
+    E->fast = 0;
+    E->n128 = 0;
     E->at = 0;
     E->ok = 0;
     da = _max_field(T, 0); db = _max_field(T, 1); dc = _max_field(T, 2); dx = _max_field(T, 3);
@@ -129,6 +162,8 @@ _capmob_self_exact_init(capmob_self_exact_t E, const capmob_point_struct *p)
     fmpq_inv(x, x);                                  /* x = 1/(1+h) */
     fmpz_set(xn, fmpq_numref(x));
     fmpz_set(qx, fmpq_denref(x));
+    fmpz_mul(E->ynum, xn, xn);                       /* y = x^2 */
+    fmpz_mul(E->yden, qx, qx);
     /* A[j][k] = (ar + i ai)^j qa^{da-j} (br + i bi)^k qb^{db-k} */
     for (j = 0; j <= da; j++)
         for (k = 0; k <= db; k++)
@@ -172,7 +207,11 @@ _capmob_self_exact_init(capmob_self_exact_t E, const capmob_point_struct *p)
     E->deg[2] = fmpz_poly_degree(E->den_re);
     E->deg[3] = fmpz_poly_degree(E->den_im);
     for (j = 0; j < 4; j++)
+    {
         E->fd[j] = _fmpz_vec_init(FLINT_MAX(E->deg[j], 0) + 1);
+        E->w[j] = flint_calloc(2 * (FLINT_MAX(E->deg[j], 0) + 1), sizeof(ulong));
+    }
+    E->n128 = _n128(E);
     for (j = 0; j < EXACT_MAXPOW; j++)
         for (k = 0; k < EXACT_MAXPOW; k++)
             fmpz_clear(A[j][k] + 0), fmpz_clear(A[j][k] + 1), fmpz_clear(X[j] + k);
@@ -191,9 +230,12 @@ _capmob_self_exact_clear(capmob_self_exact_t E)
     fmpz_clear(E->n);
     for (j = 0; j < 7; j++)
         fmpz_clear(E->v + j);
+    fmpz_clear(E->ynum); fmpz_clear(E->yden); fmpz_clear(E->X);
+    fmpz_clear(E->sre); fmpz_clear(E->sim); fmpz_clear(E->q); fmpz_clear(E->t);
+    mag_clear(E->err);
     for (j = 0; j < 4; j++)
         if (E->fd[j] != NULL)
-            _fmpz_vec_clear(E->fd[j], FLINT_MAX(E->deg[j], 0) + 1);
+            _fmpz_vec_clear(E->fd[j], FLINT_MAX(E->deg[j], 0) + 1), flint_free(E->w[j]);
 }
 
 static void
@@ -221,20 +263,59 @@ _capmob_self_exact_polys(acb_poly_t num, acb_poly_t den, const capmob_self_exact
     _to_acb_poly(den, E->den_re, E->den_im, prec);
 }
 
+/* the fmpz table from the 128-bit one, or back (it fits: n <= n128) */
+static void
+_table_to_fmpz(capmob_self_exact_struct *E)
+{
+    slong k, i;
+    for (k = 0; k < 4; k++)
+        for (i = 0; i <= E->deg[k]; i++)
+            fmpz_set_signed_uiui(E->fd[k] + i, E->w[k][2 * i + 1], E->w[k][2 * i]);
+}
+
+static void
+_table_to_w(capmob_self_exact_struct *E)
+{
+    slong k, i;
+    for (k = 0; k < 4; k++)
+        for (i = 0; i <= E->deg[k]; i++)
+            fmpz_get_signed_uiui(E->w[k] + 2 * i + 1, E->w[k] + 2 * i, E->fd[k] + i);
+}
+
 /* v[0..3] = the four polynomials at n: by their forward differences when n
-   follows the last n (deg exact additions each), else by Horner at
-   n .. n + deg and differencing (P(m+1) = P(m) + Delta P(m), and each
-   Delta^k likewise, Delta^deg constant: exact integers, so no error) */
+   follows the last n (deg exact additions each, in two limbs while the
+   values fit, _n128), else by Horner at n .. n + deg and differencing
+   (P(m+1) = P(m) + Delta P(m), and each Delta^k likewise, Delta^deg
+   constant: exact integers, so no error) */
 static void
 _values(fmpz *v, capmob_self_exact_struct *E, slong n)
 {
     const fmpz_poly_struct *P[4] = { E->num_re, E->num_im, E->den_re, E->den_im };
     slong k, i, j;
-    if (E->at > 0 && n == E->at + 1)
+    if (E->at > 0 && n == E->at + 1 && E->fast && n <= E->n128)
+    {
+        for (k = 0; k < 4; k++)
+        {
+            ulong *w = E->w[k];
+            for (i = 0; i < E->deg[k]; i++)
+            {
+                /* two's complement: the true sum fits, so the wrap is exact */
+                ulong lo = w[2 * i] + w[2 * i + 2];
+                w[2 * i + 1] += w[2 * i + 3] + (lo < w[2 * i]);
+                w[2 * i] = lo;
+            }
+        }
+    }
+    else if (E->at > 0 && n == E->at + 1)
+    {
+        if (E->fast)
+            _table_to_fmpz(E), E->fast = 0;
         for (k = 0; k < 4; k++)
             for (i = 0; i < E->deg[k]; i++)
                 fmpz_add(E->fd[k] + i, E->fd[k] + i, E->fd[k] + i + 1);
+    }
     else
+    {
         for (k = 0; k < 4; k++)
         {
             for (i = 0; i <= E->deg[k]; i++)
@@ -246,9 +327,30 @@ _values(fmpz *v, capmob_self_exact_struct *E, slong n)
                 for (i = E->deg[k]; i >= j; i--)
                     fmpz_sub(E->fd[k] + i, E->fd[k] + i, E->fd[k] + i - 1);
         }
+        E->fast = n <= E->n128;
+        if (E->fast)
+            _table_to_w(E);
+    }
     E->at = n;
     for (k = 0; k < 4; k++)
-        fmpz_set(v + k, E->fd[k]);                   /* a zero polynomial's table is [0] */
+        if (E->fast)
+            fmpz_set_signed_uiui(v + k, E->w[k][1], E->w[k][0]);
+        else
+            fmpz_set(v + k, E->fd[k]);               /* a zero polynomial's table is [0] */
+}
+
+/* v4 + i v5 = NUM_S(n) conj DEN_S(n), v6 = |DEN_S(n)|^2, exactly */
+static void
+_products(fmpz *v, capmob_self_exact_struct *E, slong n)
+{
+    _values(v, E, n);
+    /* v4 + i v5 = (v0 + i v1)(v2 - i v3), v6 = v2^2 + v3^2 */
+    fmpz_mul(v + 4, v + 0, v + 2);
+    fmpz_addmul(v + 4, v + 1, v + 3);
+    fmpz_mul(v + 5, v + 1, v + 2);
+    fmpz_submul(v + 5, v + 0, v + 3);
+    fmpz_mul(v + 6, v + 2, v + 2);
+    fmpz_addmul(v + 6, v + 3, v + 3);
 }
 
 /* g_n = x^{2n} N/D = x^{2n} N conj(D)/|D|^2: the product and |D|^2 exactly
@@ -267,14 +369,7 @@ _capmob_self_exact_term(acb_t g, capmob_self_exact_t E, slong n, const arb_t x2n
         acb_indeterminate(g);
         return CAPMOB_ERR_INPUT;
     }
-    _values(v, E, n);
-    /* v4 + i v5 = (v0 + i v1)(v2 - i v3), v6 = v2^2 + v3^2 */
-    fmpz_mul(v + 4, v + 0, v + 2);
-    fmpz_addmul(v + 4, v + 1, v + 3);
-    fmpz_mul(v + 5, v + 1, v + 2);
-    fmpz_submul(v + 5, v + 0, v + 3);
-    fmpz_mul(v + 6, v + 2, v + 2);
-    fmpz_addmul(v + 6, v + 3, v + 3);
+    _products(v, E, n);
     if (fmpz_is_zero(v + 6))
     {
         acb_indeterminate(g);
@@ -286,4 +381,117 @@ _capmob_self_exact_term(acb_t g, capmob_self_exact_t E, slong n, const arb_t x2n
     arb_mul_fmpz(acb_imagref(g), s, v + 5, prec);
     arb_clear(s);
     return acb_is_finite(g) ? CAPMOB_OK : CAPMOB_ERR_SINGULAR;
+}
+
+/* The direct sum in fixed point (docs/self-mobility.md, "The sum in fixed
+   point").  With t_n = 2^P y^n, X_n = floor(X_{n-1} ynum/yden) (X_1 =
+   floor(2^P ynum/yden)) has 0 <= t_n - X_n <= n.  A term's parts are
+   T = floor(Q v/2^k), Q = floor(X_n 2^k/v6), v = v4 or v5 and
+   2^k > |v4|, |v5|: with B_n >= |v|/v6,
+     |t_n v/v6 - T| <= (t_n - X_n) B_n + |v|/2^k + 1 <= n B_n + 2,
+   so sum g_n = 2^-P (sum T) within 2^-P (sum n B_n + 2 count) a part.
+   Exact integer work and one division a term, where the balls took a
+   division and two products with a radius each, and the sum's additions. */
+/* about log2 |g_1| from the values at n = 1 (v, k = their bits), or
+   log2 |g_2| where NUM_S(1) = 0 */
+static slong
+_scale(const capmob_self_exact_struct *E, const fmpz *v, slong k)
+{
+    slong ly = (slong) fmpz_bits(E->ynum) - (slong) fmpz_bits(E->yden), bn, bd;
+    fmpz_t a, m;
+    if (k > 0)
+        return k - (slong) fmpz_bits(v + 6) + ly;
+    fmpz_init(a); fmpz_init(m);
+    fmpz_set_ui(m, 2);
+    fmpz_poly_evaluate_fmpz(a, E->num_re, m);
+    bn = fmpz_bits(a);
+    fmpz_poly_evaluate_fmpz(a, E->num_im, m);
+    bn = FLINT_MAX(bn, (slong) fmpz_bits(a));
+    fmpz_poly_evaluate_fmpz(a, E->den_re, m);
+    bd = fmpz_bits(a);
+    fmpz_poly_evaluate_fmpz(a, E->den_im, m);
+    bd = FLINT_MAX(bd, (slong) fmpz_bits(a));
+    fmpz_clear(a); fmpz_clear(m);
+    return bn > 0 ? bn - bd + 2 * ly : 0;
+}
+
+void
+_capmob_self_exact_sum_start(capmob_self_exact_t E, slong prec, slong guard)
+{
+    fmpz_zero(E->sre);
+    fmpz_zero(E->sim);
+    fmpz_zero(E->X);
+    mag_zero(E->err);
+    E->count = 0;
+    E->want = prec + guard;                          /* P is set at n = 1 */
+    E->P = 0;
+}
+
+int
+_capmob_self_exact_add(capmob_self_exact_t E, slong n)
+{
+    fmpz *v = E->v;
+    slong k;
+    mag_t b, d;
+    if (n != E->count + 1 || n > CAPMOB_MAX_TERMS_LIMIT)
+        return CAPMOB_ERR_INPUT;
+    _products(v, E, n);
+    if (fmpz_is_zero(v + 6))
+        return CAPMOB_ERR_SINGULAR;                  /* DEN(n) = 0: the mode is singular */
+    k = FLINT_MAX(fmpz_bits(v + 4), fmpz_bits(v + 5));
+    if (n == 1)
+    {
+        /* 2^-P about 2^-want times the first term (|g_n| ~ y^n 2^{k - bits
+           v6}; the second where the first is 0, as bending's is), never
+           coarser than 2^-want: the scale only sets the cost, not the bound */
+        slong lg = _scale(E, v, k);
+        E->P = E->want + FLINT_MAX(0, -lg);
+        fmpz_one(E->X);
+        fmpz_mul_2exp(E->X, E->X, (ulong) E->P);
+    }
+    if (fmpz_abs_fits_ui(E->ynum) && fmpz_abs_fits_ui(E->yden))
+    {
+        fmpz_mul_ui(E->X, E->X, fmpz_get_ui(E->ynum));
+        fmpz_fdiv_q_ui(E->X, E->X, fmpz_get_ui(E->yden));   /* X_n (X >= 0) */
+    }
+    else
+    {
+        fmpz_mul(E->X, E->X, E->ynum);
+        fmpz_fdiv_q(E->X, E->X, E->yden);
+    }
+    fmpz_mul_2exp(E->t, E->X, (ulong) k);
+    fmpz_fdiv_q(E->q, E->t, v + 6);                  /* Q */
+    fmpz_mul(E->t, E->q, v + 4);
+    fmpz_fdiv_q_2exp(E->t, E->t, (ulong) k);
+    fmpz_add(E->sre, E->sre, E->t);
+    fmpz_mul(E->t, E->q, v + 5);
+    fmpz_fdiv_q_2exp(E->t, E->t, (ulong) k);
+    fmpz_add(E->sim, E->sim, E->t);
+    /* n B_n, B_n = max(|v4|, |v5|)/v6 rounded up */
+    mag_init(b); mag_init(d);
+    mag_set_fmpz(b, fmpz_cmpabs(v + 4, v + 5) >= 0 ? v + 4 : v + 5);
+    mag_set_fmpz_lower(d, v + 6);
+    mag_div(b, b, d);
+    mag_mul_ui(b, b, (ulong) n);
+    mag_add(E->err, E->err, b);
+    mag_clear(b); mag_clear(d);
+    E->count = n;
+    return CAPMOB_OK;
+}
+
+void
+_capmob_self_exact_sum_get(acb_t s, const capmob_self_exact_struct *E, slong prec)
+{
+    mag_t e;
+    mag_init(e);
+    mag_set_ui(e, (ulong) (2 * E->count));
+    mag_add(e, e, E->err);
+    mag_mul_2exp_si(e, e, -E->P);
+    arb_set_round_fmpz(acb_realref(s), E->sre, prec + E->P);
+    arb_set_round_fmpz(acb_imagref(s), E->sim, prec + E->P);
+    acb_mul_2exp_si(s, s, -E->P);
+    acb_set_round(s, s, prec);
+    arb_add_error_mag(acb_realref(s), e);
+    arb_add_error_mag(acb_imagref(s), e);
+    mag_clear(e);
 }

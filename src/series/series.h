@@ -129,6 +129,19 @@ typedef struct
        so that the next n costs deg additions (at = 0: none yet) */
     fmpz *fd[4];
     slong deg[4], at;
+    /* the same in two's-complement 128-bit integers (two limbs, low first)
+       while every Delta^k P(m) provably fits (fast, up to n128): a term's
+       differences by limb additions, not fmpz calls */
+    ulong *w[4];
+    int fast;
+    slong n128;
+    /* the direct sum in fixed point (_capmob_self_exact_add): y = x^2 =
+       ynum/yden, X = floor(2^P y^n), the sums of the terms' fixed-point
+       parts, err >= sum n B_n (B_n >= |NUM_S conj DEN_S|/|DEN_S|^2 by part)
+       and count terms, each off by at most n B_n + 2 units of 2^-P */
+    fmpz_t ynum, yden, X, sre, sim, q, t;
+    mag_t err;
+    slong P, want, count;
 }
 capmob_self_exact_struct;
 typedef capmob_self_exact_struct capmob_self_exact_t[1];
@@ -140,6 +153,14 @@ void _capmob_self_exact_clear(capmob_self_exact_t E);
 void _capmob_self_exact_polys(acb_poly_t num, acb_poly_t den, const capmob_self_exact_struct *E, slong prec);
 /* the term n, from x2n = x^{2n} */
 int _capmob_self_exact_term(acb_t g, capmob_self_exact_t E, slong n, const arb_t x2n, slong prec);
+/* the direct sum of the terms 1, 2, ... in fixed point, one rounding bound
+   for the whole sum (docs/self-mobility.md, "The sum in fixed point"):
+   start it for an absolute accuracy of about 2^-prec times the first
+   term (guard = the extra bits of 2^-P), add the terms in order, and get
+   the sum so far as a ball */
+void _capmob_self_exact_sum_start(capmob_self_exact_t E, slong prec, slong guard);
+int _capmob_self_exact_add(capmob_self_exact_t E, slong n);
+void _capmob_self_exact_sum_get(acb_t s, const capmob_self_exact_struct *E, slong prec);
 
 /* Adds a tail bound to an enclosure (to the real part only for real parameters). */
 void _capmob_add_tail(acb_t z, const capmob_params_t par, const mag_t tail);

@@ -265,6 +265,11 @@ _capmob_series_pass_multi(acb_ptr res, slong *terms, mag_ptr tail_used, const in
         exact_zero[k] = quantity[k] == CAPMOB_UTHETA && par->theta_pole;
     }
     arb_one(xn);
+    /* self's exact terms are summed in fixed point: 2^-P below 2^-prec of
+       the first term by 16 bits and twice the bits of the most terms (the
+       rounding bound grows like sum n B_n) */
+    if (E->ok)
+        _capmob_self_exact_sum_start(E, prec, 16 + 2 * FLINT_BIT_COUNT((ulong) FLINT_MAX(max_terms, 1)));
 
     N = FLINT_MIN(_initial_terms(p, tol, j), max_terms);
     for (;;)
@@ -272,12 +277,16 @@ _capmob_series_pass_multi(acb_ptr res, slong *terms, mag_ptr tail_used, const in
         for (; n < N; )
         {
             n++;
-            /* x^n, or for self's exact terms x^{2n} (one product either way) */
-            arb_mul(xn, xn, E->ok ? par->y : par->x, prec);
+            if (E->ok)
+            {
+                status = _capmob_self_exact_add(E, n);
+                if (status != CAPMOB_OK)
+                    goto done;
+                continue;
+            }
+            arb_mul(xn, xn, par->x, prec);           /* x^n */
             if (both)
                 status = _deformation_terms(g + 0, g + 1, n, par, xn, &L, prec);
-            else if (E->ok)
-                status = _capmob_self_exact_term(g + 0, E, n, xn, prec);
             else
                 status = _term(g + 0, quantity[0], n, par, xn, &L, prec);
             if (status != CAPMOB_OK)
@@ -285,6 +294,8 @@ _capmob_series_pass_multi(acb_ptr res, slong *terms, mag_ptr tail_used, const in
             for (k = 0; k < nq; k++)
                 acb_add(s + k, s + k, g + k, prec);
         }
+        if (E->ok)
+            _capmob_self_exact_sum_get(s + 0, E, prec);
         done_all = 1;
         more = 0;
         for (k = 0; k < nq; k++)
