@@ -2147,9 +2147,9 @@ _fits(const mag_t Mj, const slong *x, const slong *rho, slong j, const mag_t pg,
 }
 
 /* The bound M_j: its cost is the nodes it asks for (sub-pieces times
-   nodes) plus EM_BOX_COST a box evaluated for it (a box costs about two
-   nodes); EM_NONE when it does not fit */
-#define EM_BOX_COST 2
+   nodes), EM_NONE when it does not fit; the box evaluations a candidate
+   takes are spent once it is tried, and the search's order (_choose_bound)
+   decides which are tried */
 #define EM_ONE_BOX_ENOUGH 40                         /* nodes a sub-piece that need no search */
 #define EM_NONE (WORD_MAX / 4)
 
