@@ -392,6 +392,7 @@ _capmob_self_exact_term(acb_t g, capmob_self_exact_t E, slong n, const arb_t x2n
    so sum g_n = 2^-P (sum T) within 2^-P (sum n B_n + 2 count) a part.
    Exact integer work and one division a term, where the balls took a
    division and two products with a radius each, and the sum's additions. */
+
 /* about log2 |g_1| from the values at n = 1 (v, k = their bits), or
    log2 |g_2| where NUM_S(1) = 0 */
 static slong

@@ -360,15 +360,7 @@ _laurent(acb_t r, const arb_poly_t f, slong a, const struct em_box_cache *c, slo
     arb_clear(t);
 }
 
-/* ratio k on a wide ball z (excluding 0), as z^{a - b} (z^-a num(z))/(z^-b den(z))
-   with a, b the indices of the dominant terms of num and den at |z|: each
-   Laurent polynomial is its dominant coefficient up to O(r/|z|) for the
-   roots r below |z| and O(|z|/r) for those above, however wide z is.  The
-   reversed form (a, b the degrees) alone widened s = -(q1/q2) tau on a box
-   of half-width 3e3 about 1.5e4 + 7e3 i to 160 where it varies by 12
-   (b = 1e-6: roots near 1 and near 1/b) and bounded e^{x2} by e^{200}; the
-   centred form needs z's radius small beside |z| for the denominator to
-   exclude 0 */
+/* the powers z^i, (1/z)^i (i < blen) and log2 |mid z| of the box z, once a box */
 static void
 _box_powers(const em_t e, const acb_t z, slong prec)
 {
@@ -391,6 +383,15 @@ _box_powers(const em_t e, const acb_t z, slong prec)
     c->have = 0;
 }
 
+/* ratio k on a wide ball z (excluding 0), as z^{a - b} (z^-a num(z))/(z^-b den(z))
+   with a, b the indices of the dominant terms of num and den at |z|: each
+   Laurent polynomial is its dominant coefficient up to O(r/|z|) for the
+   roots r below |z| and O(|z|/r) for those above, however wide z is.  The
+   reversed form (a, b the degrees) alone widened s = -(q1/q2) tau on a box
+   of half-width 3e3 about 1.5e4 + 7e3 i to 160 where it varies by 12
+   (b = 1e-6: roots near 1 and near 1/b) and bounded e^{x2} by e^{200}; the
+   centred form needs z's radius small beside |z| for the denominator to
+   exclude 0 */
 static void
 _ratio_box(acb_t r, const em_t e, int k, const acb_t z, slong prec)
 {
