@@ -2411,12 +2411,12 @@ static slong
 _choose_split(mag_struct *phi, mag_struct *dsc, em_t e, const slong *x, slong J, const mag_t goal, int mode,
               slong before, slong top)
 {
-    mag_t cum, t, lim, want, w;
+    mag_t cum, t, lim, want, w, dtop;
     slong j, ks = J;
     if (e->tau_inf || J < 2 || (mode == 1 && (e->deg != 2 || e->shift[EM_S] < 2)))
         return J;                                    /* F_slow: no pole growing faster than n */
     e->fast = mode;
-    mag_init(cum); mag_init(t); mag_init(lim); mag_init(want); mag_init(w);
+    mag_init(cum); mag_init(t); mag_init(lim); mag_init(want); mag_init(w); mag_init(dtop);
     mag_mul_2exp_si(lim, goal, -6);
     if (mode == 2 && before > 1 && before <= J && !_none_quick(e, x, before - 1, lim))
         before = -1;                                 /* cannot start before piece `before` */
@@ -2424,6 +2424,9 @@ _choose_split(mag_struct *phi, mag_struct *dsc, em_t e, const slong *x, slong J,
         goto done;
     ks = top;
     if (top >= 2 && _fast_disc(dsc + top, e, x, top))
+    {
+        _disc_weight(w, e, x, top);
+        mag_mul(dtop, dsc + top, w);                 /* the same for every j */
         for (j = top - 1; j >= 1; j--)
         {
             mag_zero(phi + j);
@@ -2441,15 +2444,15 @@ _choose_split(mag_struct *phi, mag_struct *dsc, em_t e, const slong *x, slong J,
                 break;
             _disc_weight(w, e, x, j);
             mag_mul(t, dsc + j, w);
-            _disc_weight(w, e, x, top);
-            mag_addmul(t, dsc + top, w);
+            mag_add(t, t, dtop);
             mag_add(t, t, cum);
             if (mag_cmp(t, lim) > 0)
                 break;
             ks = j;
         }
+    }
 done:
-    mag_clear(cum); mag_clear(t); mag_clear(lim); mag_clear(want); mag_clear(w);
+    mag_clear(cum); mag_clear(t); mag_clear(lim); mag_clear(want); mag_clear(w); mag_clear(dtop);
     e->fast = 1;
     return ks == top ? J : ks;
 }
