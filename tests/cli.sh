@@ -286,6 +286,11 @@ set +f
 refuse "--points takes a count" bench --near-plane --points 0
 refuse "--points takes a count" bench --near-plane --points
 refuse "go with --near-plane" bench --points 5
+refuse "go with --near-plane" bench --worst 5
+refuse "--worst takes a count" bench --near-plane --worst 0
+# --worst K lists K evaluations (4 points: 8 evaluations, all listed at 8)
+[ "$("$capmob" bench --near-plane --points 4 --seed 3 --worst 8 2>/dev/null | grep -c ',capmob eval ')" -eq 8 ] && ok \
+    || bad "bench --near-plane --worst 8 does not list the 8 evaluations"
 refuse "unknown option '--near'" bench --near
 
 echo "$pass passed, $fail failed"

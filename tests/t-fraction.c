@@ -93,6 +93,128 @@ check_overlap(const capmob_point_t p, slong digits)
     check_overlap_q(CAPMOB_SELF, p, digits);
 }
 
+/* S = sum_{n>=N} z^n/(n - rho) term by term, with the tail past M bounded
+   by z^M/((1 - z) D), D = min |n - rho| (a lower bound): the reference for
+   the far-pole sum */
+static void
+far_pole_direct(acb_t s, const acb_t rho, const arb_t z, const arb_t one_minus_z, slong N, slong prec)
+{
+    acb_t t;
+    arb_t zn, d;
+    mag_t tail, D, m;
+    slong n, M = N + (slong) ((prec + 20) * 0.7 / arf_get_d(arb_midref(one_minus_z), ARF_RND_UP));
+    acb_init(t); arb_init(zn); arb_init(d); mag_init(tail); mag_init(D); mag_init(m);
+    acb_zero(s);
+    arb_pow_ui(zn, z, N, prec);
+    for (n = N; n < M; n++)
+    {
+        acb_sub_si(t, rho, n, prec);
+        acb_neg(t, t);
+        acb_inv(t, t, prec);
+        acb_addmul_arb(s, t, zn, prec);
+        arb_mul(zn, zn, z, prec);
+    }
+    /* D = min over n >= M of |n - rho| >= |Im rho| */
+    arb_get_mag_lower(D, acb_imagref(rho));
+    arb_get_mag(tail, zn);
+    arb_get_mag_lower(m, one_minus_z);
+    mag_mul_lower(m, m, D);
+    mag_div(tail, tail, m);
+    acb_add_error_mag(s, tail);
+    acb_clear(t); arb_clear(zn); arb_clear(d); mag_clear(tail); mag_clear(D); mag_clear(m);
+}
+
+/* The far-pole sum (Euler-Maclaurin with E1, docs/fraction-sum.md) against
+   the direct sum, at poles around the summation range and three
+   precisions; and it must decline where it does not apply */
+static void
+check_far_pole(void)
+{
+    /* rho = re + i im, with 1 - z = 1/300 (the method asks |ln z| <= 1/256;
+       the direct sums then take 40-120 thousand terms) */
+    static const double poles[][2] = { { -0.5, 1e4 }, { -0.5, -3e4 }, { 3000, 400 }, { -5000, 300 },
+                                       { -900, -700 }, { 2e6, -1e5 }, { -0.5, 300 }, { 1000, -260 } };
+    acb_t rho, f, d;
+    arb_t z, u;
+    slong i, j, N, prec;
+    acb_init(rho); acb_init(f); acb_init(d); arb_init(z); arb_init(u);
+    for (i = 0; i < (slong) (sizeof(poles) / sizeof(poles[0])); i++)
+        for (j = 0; j < 3; j++)
+        {
+            prec = j == 0 ? 64 : j == 1 ? 128 : 256;
+            N = 2 + j;
+            arb_set_ui(u, 1);
+            arb_div_ui(u, u, 300, prec + 64);
+            arb_sub_ui(z, u, 1, prec + 64);
+            arb_neg(z, z);
+            acb_set_d_d(rho, poles[i][0], poles[i][1]);
+            CHECK(_capmob_series_far_pole_sum(f, rho, z, u, N, prec), "far pole %g%+gi declined at %ld bits",
+                  poles[i][0], poles[i][1], (long) prec);
+            far_pole_direct(d, rho, z, u, N, prec + 32);
+            CHECK(acb_overlaps(f, d), "far pole %g%+gi, %ld bits: Euler-Maclaurin and the direct sum disagree",
+                  poles[i][0], poles[i][1], (long) prec);
+            CHECK(acb_rel_accuracy_bits(f) > prec - 12, "far pole %g%+gi: %ld of %ld bits",
+                  poles[i][0], poles[i][1], (long) acb_rel_accuracy_bits(f), (long) prec);
+        }
+    /* few terms (K = 1, 2): the remainder bound, not the rounding, sets the
+       radius, and must still cover the truth */
+    for (i = 0; i < (slong) (sizeof(poles) / sizeof(poles[0])); i++)
+        for (j = 1; j <= 2; j++)
+        {
+            acb_set_d_d(rho, poles[i][0], poles[i][1]);
+            CHECK(_capmob_series_far_pole_sum_K(f, rho, z, u, 2, j, 128), "far pole, K = %ld: declined", (long) j);
+            far_pole_direct(d, rho, z, u, 2, 160);
+            CHECK(acb_overlaps(f, d), "far pole %g%+gi, K = %ld: the remainder bound does not cover",
+                  poles[i][0], poles[i][1], (long) j);
+        }
+    /* an inexact pole (a ball of radius 1e-9, as the isolated roots are):
+       the result must contain the sums at points of the ball */
+    for (i = 0; i < (slong) (sizeof(poles) / sizeof(poles[0])); i++)
+        for (j = 0; j < 2; j++)
+        {
+            acb_set_d_d(rho, poles[i][0], poles[i][1]);
+            acb_set_d_d(d, j == 0 ? 7e-10 : 0, j == 0 ? 0 : -7e-10);
+            acb_add(d, d, rho, 256);
+            mag_set_d(arb_radref(acb_realref(rho)), 1e-9);
+            mag_set_d(arb_radref(acb_imagref(rho)), 1e-9);
+            CHECK(_capmob_series_far_pole_sum(f, rho, z, u, 2, 128), "far pole ball: declined");
+            acb_set(rho, d);
+            far_pole_direct(d, rho, z, u, 2, 160);
+            CHECK(acb_overlaps(f, d), "far pole %g%+gi, a ball: a point of it not covered",
+                  poles[i][0], poles[i][1]);
+        }
+    /* ... and an inexact z (radius 1e-12, as z = x^2 from a ball x): the
+       sums at its ends must be covered */
+    for (i = 0; i < (slong) (sizeof(poles) / sizeof(poles[0])); i++)
+        for (j = 0; j < 2; j++)
+        {
+            arb_t zb, ub;
+            arb_init(zb); arb_init(ub);
+            acb_set_d_d(rho, poles[i][0], poles[i][1]);
+            arb_set(zb, z);
+            arb_set(ub, u);
+            mag_set_d(arb_radref(zb), 1e-12);
+            mag_set_d(arb_radref(ub), 1e-12);
+            CHECK(_capmob_series_far_pole_sum(f, rho, zb, ub, 2, 128), "far pole, z a ball: declined");
+            arb_set_d(ub, j == 0 ? 0.99e-12 : -0.99e-12);
+            arb_sub(ub, u, ub, 256);              /* 1 - z' */
+            arb_sub_ui(zb, ub, 1, 256);
+            arb_neg(zb, zb);
+            far_pole_direct(d, rho, zb, ub, 2, 160);
+            CHECK(acb_overlaps(f, d), "far pole %g%+gi, z a ball: an end of it not covered",
+                  poles[i][0], poles[i][1]);
+            arb_clear(zb); arb_clear(ub);
+        }
+    /* declined: a pole within 256 of the range; z not close to 1 */
+    acb_set_d_d(rho, -0.5, 100);
+    CHECK(!_capmob_series_far_pole_sum(f, rho, z, u, 2, 128), "a near pole was taken");
+    arb_set_d(u, 0.5);
+    arb_set_d(z, 0.5);
+    acb_set_d_d(rho, -0.5, 1e4);
+    CHECK(!_capmob_series_far_pole_sum(f, rho, z, u, 2, 128), "z = 1/2 was taken");
+    acb_clear(rho); acb_clear(f); acb_clear(d); arb_clear(z); arb_clear(u);
+}
+
 int
 main(void)
 {
@@ -111,6 +233,8 @@ main(void)
     acb_init(z); acb_init(w); arb_init(r); capmob_info_init(info);
     fmpq_init(one);
     fmpq_one(one);
+
+    check_far_pole();
 
     /* the overlap points, the three membrane models */
     for (den = 100; den <= 10000; den *= 10)

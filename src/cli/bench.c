@@ -453,7 +453,7 @@ cmd_bench(int argc, char **argv)
         { "1/100000000", "1", NULL, 30, F, 21 },
     };
     size_t i, ncases = sizeof(cases) / sizeof(cases[0]);
-    int quick = 0, near = 0, points = 0, a, bad = 0;
+    int quick = 0, near = 0, points = 0, worst = 10, worst_set = 0, a, bad = 0;
     unsigned long long seed = 1;
 
     for (a = 2; a < argc && !bad; a++)
@@ -463,19 +463,22 @@ cmd_bench(int argc, char **argv)
             quick = 1;
         else if (!strcmp(argv[a], "--near-plane"))
             near = 1;
-        else if (!strcmp(argv[a], "--points") || !strcmp(argv[a], "--seed"))
+        else if (!strcmp(argv[a], "--points") || !strcmp(argv[a], "--seed") || !strcmp(argv[a], "--worst"))
         {
+            int count = strcmp(argv[a], "--seed") != 0;
             unsigned long long v = a + 1 < argc ? strtoull(argv[a + 1], &end, 10) : 0;
             if (a + 1 == argc || *end != '\0' || argv[a + 1][0] == '-' || end == argv[a + 1]
-                || (!strcmp(argv[a], "--points") && (v < 1 || v > 100000)))
+                || (count && (v < 1 || v > 100000)))
             {
                 fprintf(stderr, "capmob bench: %s takes %s, not '%s'\n", argv[a],
-                        !strcmp(argv[a], "--points") ? "a count from 1 to 100000" : "a non-negative integer",
+                        count ? "a count from 1 to 100000" : "a non-negative integer",
                         a + 1 < argc ? argv[a + 1] : "nothing");
                 return 2;
             }
             if (!strcmp(argv[a], "--points"))
                 points = (int) v;
+            else if (!strcmp(argv[a], "--worst"))
+                worst = (int) v, worst_set = 1;
             else
                 seed = v;
             a++;
@@ -488,24 +491,25 @@ cmd_bench(int argc, char **argv)
         int help = !strcmp(argv[a - 1], "--help");
         fprintf(help ? stdout : stderr,
                 "usage: capmob bench [--quick]\n"
-                "       capmob bench --near-plane [--points N] [--seed S] [--quick]\n"
+                "       capmob bench --near-plane [--points N] [--seed S] [--worst K] [--quick]\n"
                 "  median compute time of 'self' at h = 2b over repeated runs, one core;\n"
                 "  --near-plane: one evaluation each of a fixed-seed random sample of N points\n"
                 "  (default 200, seed 1; --quick: 12) near the planar membrane, self, ur and utheta,\n"
-                "  every membrane, 30 and 100 digits: p50, p90, p99, max, and the slowest points\n"
-                "  as the capmob eval commands that reproduce them (docs/report.md)\n");
+                "  every membrane, 30 and 100 digits: p50, p90, p99, max, and the K slowest\n"
+                "  evaluations (default 10) as the capmob eval commands that reproduce them\n"
+                "  (docs/report.md)\n");
         if (!help)
             fprintf(stderr, "capmob bench: unknown option '%s'\n", argv[a - 1]);
         return help ? 0 : 2;
     }
-    if (!near && (points > 0 || seed != 1))
+    if (!near && (points > 0 || seed != 1 || worst_set))
     {
-        fprintf(stderr, "capmob bench: --points and --seed go with --near-plane\n");
+        fprintf(stderr, "capmob bench: --points, --seed and --worst go with --near-plane\n");
         return 2;
     }
     if (near)
     {
-        int refused = cli_bench_near_plane(points > 0 ? points : quick ? 12 : 200, (uint64_t) seed, 10);
+        int refused = cli_bench_near_plane(points > 0 ? points : quick ? 12 : 200, (uint64_t) seed, worst);
         if (refused > 0)
             fprintf(stderr, "capmob bench --near-plane: %d evaluations refused (listed)\n", refused);
         return 0;

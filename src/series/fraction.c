@@ -707,6 +707,202 @@ _fraction_head(acb_t s, int quantity, slong N0, const capmob_params_t par, slong
     return status;
 }
 
+/* ---- a pole far from the summation range (docs/fraction-sum.md, "Far
+   poles") ----
+
+   S(rho) = sum_{n>=N} z^n/(n - rho), 0 < z < 1, by Euler-Maclaurin on
+   g(t) = e^{tL}/(t - rho), L = ln z < 0:
+
+       S = e^{rho L} E1(-(N - rho) L) + g(N)/2 - sum_{k=1}^{K} (B_2k/2k) c_{2k-1} + R,
+
+   c_m = g^{(m)}(N)/m! the Taylor coefficients of g at N, and
+   |R| <= 8e (2K)!/(2 pi r)^{2K} z^N/(D |L|) for any r <= min(D/2, 1/|L|),
+   D <= |t - rho| on t >= N (Cauchy's estimate of g^{(2K)} on the circle of
+   radius r).  Arb's Lerch transcendent loses thousands of bits when
+   |N - rho| |L| is large (z = 1 - 8e-8, Im a = 5e10: 7,000 bits, 5 s); here
+   the terms shrink like (2K)!/(2 pi r)^{2K}, a few dozen bits each.  (With
+   N = N0 here; the caller's head covers n < N0.) */
+
+#define FAR_POLE_MIN 256          /* D and 1/|L| at least this: else Lerch */
+#define FAR_POLE_K_MAX 200
+
+/* D: |t - rho| >= |Im rho|, and >= t - Re rho >= N - Re rho */
+static void
+_far_pole_dist(mag_t D, const acb_t rho, slong N, slong prec)
+{
+    arb_t a;
+    mag_t m;
+    arb_init(a); mag_init(m);
+    arb_get_mag_lower(D, acb_imagref(rho));
+    arb_sub_si(a, acb_realref(rho), N, prec);
+    arb_neg(a, a);
+    if (arb_is_positive(a))
+    {
+        arb_get_mag_lower(m, a);
+        mag_max(D, D, m);
+    }
+    arb_clear(a); mag_clear(m);
+}
+
+/* The K for which 8e (2K)!/((2 pi r)^{2K} |L|) < 2^-(prec + 8) (the error
+   against g(N)'s size z^N/D, in doubles: the bound itself is proved in
+   _capmob_series_far_pole_sum); 0 when none up to FAR_POLE_K_MAX. */
+static slong
+_far_pole_K(double r, double absL, slong prec)
+{
+    double l = log(8 * 2.718281828459045 / absL), target = -(prec + 8) * 0.6931471805599453;
+    slong K;
+    for (K = 1; K <= FAR_POLE_K_MAX; K++)
+    {
+        l += log((2.0 * K - 1) * (2.0 * K)) - 2 * log(2 * 3.141592653589793 * r);
+        if (l < target)
+            return K;
+    }
+    return 0;
+}
+
+/* the Taylor coefficients c_0..c_{len-1} of g(N + t) = z^N e^{tL}/(a + t),
+   a = N - rho: the product of e^{tL} and 1/(a + t) = sum (-1)^i t^i/a^{i+1} */
+static void
+_far_pole_taylor(acb_ptr c, slong len, const arb_t L, const arb_t zN, const acb_t a, slong prec)
+{
+    acb_ptr e = _acb_vec_init(len), q = _acb_vec_init(len);
+    slong i;
+    acb_one(e + 0);
+    acb_inv(q + 0, a, prec);
+    for (i = 1; i < len; i++)
+    {
+        acb_mul_arb(e + i, e + i - 1, L, prec);
+        acb_div_ui(e + i, e + i, i, prec);
+        acb_div(q + i, q + i - 1, a, prec);
+        acb_neg(q + i, q + i);
+    }
+    _acb_poly_mullow(c, e, len, q, len, len, prec);
+    _acb_vec_scalar_mul_arb(c, c, len, zN, prec);
+    _acb_vec_clear(e, len); _acb_vec_clear(q, len);
+}
+
+/* E1(w) for w off (-inf, 0].  Arb's E1 cancels at moderate |w| (|w| = 30:
+   46 bits lost) and widens an inexact w by far more than E1 varies over it
+   (5e-18 became 2e-7), so it is evaluated at the exact midpoint m, once
+   more with what was lost, and the rest covered by the mean value
+   inequality: |E1(w) - E1(m)| <= |w - m| sup |E1'|, E1' = -e^{-w}/w, over
+   the ball (convex, and off the cut). */
+static void
+_far_pole_e1(acb_t res, const acb_t w, slong prec)
+{
+    acb_t one, m, t;
+    mag_t r, a, b;
+    acb_init(one); acb_init(m); acb_init(t);
+    mag_init(r); mag_init(a); mag_init(b);
+    acb_one(one);
+    acb_get_mid(m, w);
+    acb_hypgeom_expint(res, one, m, prec);
+    if (acb_rel_accuracy_bits(res) < prec - 4)
+        acb_hypgeom_expint(res, one, m, 2 * prec - FLINT_MAX(0, acb_rel_accuracy_bits(res)) + 8);
+    acb_neg(t, w);
+    acb_exp(t, t, prec);
+    acb_get_mag(a, t);
+    acb_get_mag_lower(b, w);
+    mag_div(a, a, b);
+    mag_hypot(r, arb_radref(acb_realref(w)), arb_radref(acb_imagref(w)));
+    mag_mul(r, r, a);
+    acb_add_error_mag(res, r);
+    acb_clear(one); acb_clear(m); acb_clear(t);
+    mag_clear(r); mag_clear(a); mag_clear(b);
+}
+
+/* S(rho) as above; 0 (nothing done) when it does not apply: z
+   outside (0, 1), D or 1/|L| below FAR_POLE_MIN, -(N - rho) L on or near
+   the cut of E1, or no K reaches the precision. */
+int
+_capmob_series_far_pole_sum(acb_t res, const acb_t rho, const arb_t z, const arb_t one_minus_z, slong N,
+                            slong prec)
+{
+    return _capmob_series_far_pole_sum_K(res, rho, z, one_minus_z, N, 0, prec);
+}
+
+/* the same with K_fixed Euler-Maclaurin terms (0: chosen for prec) */
+int
+_capmob_series_far_pole_sum_K(acb_t res, const acb_t rho, const arb_t z, const arb_t one_minus_z, slong N,
+                              slong K_fixed, slong prec)
+{
+    arb_t L, zN, bk;
+    acb_t a, w, t;
+    acb_ptr c;
+    mag_t D, absL, r, e, u;
+    slong K, k, wp;
+    int ok = 0;
+    if (!arb_is_positive(z) || !arb_is_positive(one_minus_z))
+        return 0;
+    arb_init(L); arb_init(zN); arb_init(bk);
+    acb_init(a); acb_init(w); acb_init(t);
+    mag_init(D); mag_init(absL); mag_init(r); mag_init(e); mag_init(u);
+    /* L, N - rho and the exponents rho L, -(N - rho) L to wp = prec plus the
+       bits of |rho L|: e^{rho L} and E1 are each of size e^{+-|rho L|} and
+       their product is not, so an exponent good to 2^-prec absolutely would
+       cost log2 |rho L| bits (13 at rho = 2e6, 1 - z = 1/300) */
+    {
+        double re = arf_get_d(arb_midref(acb_realref(rho)), ARF_RND_NEAR);
+        double im = arf_get_d(arb_midref(acb_imagref(rho)), ARF_RND_NEAR);
+        double e = hypot(re, im) * 2 * arf_get_d(arb_midref(one_minus_z), ARF_RND_NEAR);  /* >= |rho L| */
+        wp = prec + 8 + (e < 1e300 ? (slong) ceil(log2(1 + e)) : 1000);
+    }
+    arb_neg(L, one_minus_z);
+    arb_log1p(L, L, wp);                      /* L = log(1 - (1 - z)), no cancellation */
+    arb_get_mag(absL, L);                     /* |L| from above, for r */
+    _far_pole_dist(D, rho, N, prec);
+    /* r = min(D/2, 1/|L|), from below */
+    mag_mul_2exp_si(r, D, -1);
+    mag_one(u);
+    mag_div_lower(u, u, absL);
+    mag_min(r, r, u);
+    acb_sub_si(a, rho, N, wp);
+    acb_neg(a, a);                            /* a = N - rho */
+    acb_mul_arb(w, a, L, wp);
+    acb_neg(w, w);                            /* -(N - rho) L */
+    if (mag_cmp_2exp_si(D, 8) >= 0 && mag_cmp_2exp_si(u, 8) >= 0
+        && (arb_is_positive(acb_realref(w)) || !arb_contains_zero(acb_imagref(w)))
+        && (K = K_fixed > 0 ? K_fixed : _far_pole_K(mag_get_d(r) * 0.999, mag_get_d(absL), prec)) > 0)
+    {
+        c = _acb_vec_init(2 * K);
+        arb_pow_ui(zN, z, N, prec);
+        _far_pole_taylor(c, 2 * K, L, zN, a, prec);
+        /* the integral: e^{rho L} E1(w) */
+        _far_pole_e1(res, w, prec);
+        acb_mul_arb(t, rho, L, wp);
+        acb_exp(t, t, prec);
+        acb_mul(res, res, t, prec);
+        /* g(N)/2 = c_0/2 */
+        acb_mul_2exp_si(t, c + 0, -1);
+        acb_add(res, res, t, prec);
+        for (k = 1; k <= K; k++)
+        {
+            arb_bernoulli_ui(bk, 2 * k, prec);
+            arb_div_ui(bk, bk, 2 * k, prec);
+            acb_submul_arb(res, c + 2 * k - 1, bk, prec);
+        }
+        /* |R| <= 8e (2K)!/(2 pi r)^{2K} z^N/(D |L|); 8e < 22, 2 pi > 6 */
+        mag_mul_ui_lower(u, r, 6);
+        mag_pow_ui_lower(u, u, 2 * K);
+        mag_fac_ui(e, 2 * K);
+        mag_div(e, e, u);
+        mag_mul_ui(e, e, 22);
+        arb_get_mag(u, zN);
+        mag_mul(e, e, u);
+        arb_get_mag_lower(u, L);
+        mag_mul_lower(u, u, D);
+        mag_div(e, e, u);
+        acb_add_error_mag(res, e);
+        ok = acb_is_finite(res);
+        _acb_vec_clear(c, 2 * K);
+    }
+    arb_clear(L); arb_clear(zN); arb_clear(bk);
+    acb_clear(a); acb_clear(w); acb_clear(t);
+    mag_clear(D); mag_clear(absL); mag_clear(r); mag_clear(e); mag_clear(u);
+    return ok;
+}
+
 /* s += the tail sum_{n>=N0} z^n F(n), F = Q + R/DEN: the polynomial part
    sum_j Q_j sum_{n>=N0} n^j z^n, and the poles z^N0 sum_k r_k Phi(z, 1, N0 - rho_k) */
 static int
@@ -735,6 +931,11 @@ _fraction_geometric_tail(acb_t s, const acb_poly_t Q, const acb_poly_t R, const 
         acb_poly_evaluate(r, R, roots + k, prec);
         acb_poly_evaluate(t, dden, roots + k, prec);
         acb_div(r, r, t, prec);
+        if (_capmob_series_far_pole_sum(t, roots + k, zr, one_minus_z, N0, prec))
+        {
+            acb_addmul(s, t, r, prec);        /* z^N0 is in the moments */
+            continue;
+        }
         acb_sub_si(a, roots + k, N0, prec);
         acb_neg(a, a);
         if (!_lerch_phi_1(t, z, a, prec))

@@ -170,6 +170,17 @@ void _capmob_sum_nk_geom_bound(mag_t res, const arb_t z, ulong na, int K, slong 
 /* The sum itself, as a ball, given 1 - z computed without cancellation. */
 void _capmob_sum_nk_geom(arb_t res, const arb_t z, const arb_t one_minus_z, ulong na, int K, slong prec);
 
+/* S = sum_{n >= N} z^n/(n - rho) for 0 < z < 1 and a pole rho far from the
+   summation range (at least 256 from every n >= N, and |ln z| <= 1/256), by
+   Euler-Maclaurin with a proved remainder (fraction.c, docs/fraction-sum.md,
+   "Far poles"); returns 0 where that does not apply or would not reach about
+   prec bits.  Exported for tests. */
+int _capmob_series_far_pole_sum(acb_t res, const acb_t rho, const arb_t z, const arb_t one_minus_z,
+                                slong N, slong prec);
+/* the same with K Euler-Maclaurin terms (0: as many as prec needs) */
+int _capmob_series_far_pole_sum_K(acb_t res, const acb_t rho, const arb_t z, const arb_t one_minus_z,
+                                  slong N, slong K, slong prec);
+
 /* dmu/mu0 (quantity CAPMOB_SELF), or U_r at theta = 0 or pi (CAPMOB_UR, par
    set at a pole), with no truncation: the first terms summed, the rest in
    closed form by partial fractions of the general term over x^{jn} and Lerch

@@ -40,7 +40,7 @@ _capmob()
                 [ "${cur#-}" = "$cur" ] && COMPREPLY+=($(compgen -f -X '!*.csv' -- "$cur")) ;;
         planar-study) COMPREPLY=($(compgen -W "--b-min --digits --h-over-b --model --beta --betaB --time --plot --help" -- "$cur")) ;;
         report) COMPREPLY=($(compgen -W "--quick --plot --help" -- "$cur")) ;;
-        bench) COMPREPLY=($(compgen -W "--quick --near-plane --points --seed --help" -- "$cur")) ;;
+        bench) COMPREPLY=($(compgen -W "--quick --near-plane --points --seed --worst --help" -- "$cur")) ;;
         *) COMPREPLY=($(compgen -W "--help" -- "$cur")) ;;
     esac
 }
