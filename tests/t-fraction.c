@@ -337,6 +337,58 @@ main(void)
             check_overlap_q(CAPMOB_UR, p, 20);
             check_overlap_q(CAPMOB_UTHETA, p, 20);
         }
+    /* ... without losing bits to the ray's growth (docs/fraction-sum.md,
+       "U_r and U_theta at any theta"): at h = 1.176e-3, theta = 0.712 pi,
+       beta = 0.0187, EB = 231 a pole at 0.5008 - 0.036i made the pass at
+       400 bits lose 150 (the first pass at 100 digits always failed) */
+    {
+        fmpq_t beta, EB;
+        fmpq_init(beta); fmpq_init(EB);
+        set_model(p, 10, 0);
+        fmpq_set_str(p->h, "117608/100000000", 10);
+        fmpq_set_str(beta, "187/10000", 10);
+        fmpq_set_si(EB, 231, 1);
+        p->has_beta = p->has_EB = p->has_betaB = 0;
+        capmob_point_set_beta(p, beta);
+        capmob_point_set_beta_EB(p, beta, EB);
+        p->has_theta = 1;
+        p->theta_pi = 1;
+        fmpq_set_si(p->theta, 712, 1000);
+        capmob_params_set_point(par, p, 400);
+        CHECKP(_capmob_series_fraction_sum(z, &terms, CAPMOB_UR, par, 400) == CAPMOB_OK, p, "ur, 400 bits");
+        CHECKP(acb_rel_accuracy_bits(z) > 340, p, "ur at 400 bits keeps %ld bits", (long) acb_rel_accuracy_bits(z));
+        capmob_params_set_point(par, p, 800);
+        CHECKP(_capmob_series_fraction_sum(w, &terms, CAPMOB_UR, par, 800) == CAPMOB_OK, p, "ur, 800 bits");
+        CHECKP(acb_overlaps(z, w), p, "ur at 400 and 800 bits disagree");
+        p->theta_pi = 0;
+        fmpq_zero(p->theta);
+        fmpq_clear(beta); fmpq_clear(EB);
+    }
+    /* ... and with the cluster guard from the isolated roots: bending at
+       h = 3.6729e-12, theta = 0.283 pi, betaB = 37.8 has a pole pair near
+       -1/2 at distance 7e-39 that the approximations at 400 bits do not
+       resolve (a guard of 248 bits was guessed, 507 are needed, and the pass
+       kept 24 bits) */
+    {
+        fmpq_t betaB;
+        fmpq_init(betaB);
+        set_model(p, 10, 1);
+        fmpq_set_str(p->h, "36729/10000000000000000", 10);
+        fmpq_set_str(betaB, "378/10", 10);
+        p->has_beta = p->has_EB = p->has_betaB = 0;
+        capmob_point_set_betaB(p, betaB);
+        p->has_theta = 1;
+        p->theta_pi = 1;
+        fmpq_set_si(p->theta, 283, 1000);
+        capmob_params_set_point(par, p, 400);
+        CHECKP(_capmob_series_fraction_sum_capped(z, &terms, CAPMOB_UR, par, p, WORD_MAX, 400) == CAPMOB_OK, p,
+               "ur, bending, 400 bits");
+        CHECKP(acb_rel_accuracy_bits(z) > 340, p, "ur, bending, at 400 bits keeps %ld bits",
+               (long) acb_rel_accuracy_bits(z));
+        p->theta_pi = 0;
+        fmpq_zero(p->theta);
+        fmpq_clear(betaB);
+    }
     /* ... and at random physical membranes (alpha, alphaB on the negative
        imaginary axis, as from beta and EB; limits included), C, h and theta.
        (Away from that axis poles can sit near the positive real axis, where

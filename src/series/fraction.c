@@ -287,6 +287,37 @@ _head_term(acb_t g, int quantity, slong n, const capmob_params_t par, const arb_
 }
 
 #define PSI_MAX 1.45             /* the steepest ray: 83 degrees off the real axis */
+#define RAY_LOSS 16              /* growth g at most sigma/16: see _best_ray */
+
+/* The ray for the pole rho = re + i im: among psi = PSI_MAX i/12, |i| <= 12,
+   the one with the largest decay sigma = N0 cos psi - Re(rho e^{i psi})
+   whose growth g = max(0, Re(rho e^{i psi})) is at most sigma/RAY_LOSS (or,
+   with none such, the largest sigma, *g_ok = 0); returns sigma.
+
+   Why the growth: K(w) = G(w) - head is formed by subtraction, with an
+   absolute error of about 2^-prec |G| wherever |w| is small, and the factor
+   e^{rho u} multiplies it by e^{g v} out to V ~ prec ln 2/sigma, where the
+   integrand itself has decayed: about prec g/sigma bits are lost.  A pole
+   at 0.5008 - 0.036i with N0 = 2 lost 150 of 410 bits, and U_r at 100
+   digits was redone at 497 and 621 bits (0.95 s, one pass 0.2 s). */
+static double
+_best_ray(double *psi, int *g_ok, double re, double im, slong N0)
+{
+    double best = -1, any = -1, bpsi = 0, apsi = 0;
+    int i;
+    for (i = -12; i <= 12; i++)
+    {
+        double ps = PSI_MAX * i / 12, gr = re * cos(ps) - im * sin(ps);
+        double sg = N0 * cos(ps) - gr;
+        if (sg > any)
+            any = sg, apsi = ps;
+        if (sg > best && RAY_LOSS * FLINT_MAX(gr, 0.0) <= sg)
+            best = sg, bpsi = ps;
+    }
+    *g_ok = best > 0;
+    *psi = *g_ok ? bpsi : apsi;
+    return *g_ok ? best : any;
+}
 
 /* ---- the deformation away from the poles (docs/fraction-sum.md, "U_r and
    U_theta at any theta") ----
@@ -368,7 +399,7 @@ _pole_integrand(acb_ptr out, const acb_t v, void *param, slong order, slong prec
           = e^{i psi} int_0^inf e^{rho u} K(x e^{-u}) dv,  u = v e^{i psi},
    valid when cos psi > 0 and sigma = N0 cos psi - Re(rho e^{i psi}) > 0 (each
    term's integral converges to 1/(n - rho), and the sum converges absolutely);
-   psi is chosen to make sigma largest.  |K(w)| <= C_W |w|^N0/(1-|w|)^2 with
+   psi from _best_ray.  |K(w)| <= C_W |w|^N0/(1-|w|)^2 with
    C_W = 1 (U_r, |P_n| <= 1) or N0 + 1 (U_theta, |dP_n/dtheta| <= n + 1/2 <= ...),
    so the part beyond V is at most C_W x^N0 e^{-sigma V}/(sigma (1-x)^2). */
 static int
@@ -376,17 +407,11 @@ _pole_sum(acb_t res, kint_t *k, slong prec)
 {
     double re = arf_get_d(arb_midref(acb_realref(k->rho)), ARF_RND_NEAR);
     double im = arf_get_d(arb_midref(acb_imagref(k->rho)), ARF_RND_NEAR);
-    double best = -1, bpsi = 0, V, sig;
+    double best, bpsi, V, sig;
     arb_t psi, c, sn, t;
     mag_t tol, tail;
-    int i, ok = 1;
-    for (i = -12; i <= 12; i++)
-    {
-        double ps = PSI_MAX * i / 12;
-        double sg = k->N0 * cos(ps) - (re * cos(ps) - im * sin(ps));
-        if (sg > best)
-            best = sg, bpsi = ps;
-    }
+    int ok = 1, g_ok;
+    best = _best_ray(&bpsi, &g_ok, re, im, k->N0);
     if (!(best > 0))
         return 0;
     arb_init(psi); arb_init(c); arb_init(sn); arb_init(t);
@@ -513,35 +538,49 @@ _legendre_moment(acb_t res, int j, const kint_t *k, slong prec)
 }
 
 /* The pole integrals need, for every pole, an angle psi (|psi| <= PSI_MAX)
-   with sigma = N0 cos psi - Re(rho e^{i psi}) > 0 (see _pole_sum), and a
-   sigma that is not small against |rho - N0|: a pole near the positive real
-   axis beyond N0 has none, so N0 moves past it; at most max_N0, else -1 (the
-   caller falls back). */
+   with sigma = N0 cos psi - Re(rho e^{i psi}) > 0 (see _pole_sum), a sigma
+   that is not small against |rho - N0|, and a growth at most sigma/RAY_LOSS
+   (_best_ray): a pole near the positive real axis has none until N0 is
+   raised past it (to about 17 Re rho: N0 = 9 for rho near 1/2); at most
+   max_N0, else -1 (the caller falls back). */
 #define MAX_N0_LEGENDRE 20000
+
+/* whether N0 serves the pole re + i im */
+static int
+_legendre_N0_serves(double re, double im, slong N0)
+{
+    double psi;
+    int g_ok;
+    double best = _best_ray(&psi, &g_ok, re, im, N0);
+    /* the decay sigma must be a fair part of |rho - N0|, the rate at which
+       e^{rho u} turns along the ray: else the integrand oscillates many
+       times over its decay length and the quadrature crawls */
+    return g_ok && best >= 1 && best >= 0.2 * hypot(re - N0, im);
+}
+
 static slong
 _legendre_N0(acb_srcptr roots, slong d, slong N0, slong max_N0)
 {
     slong k;
-    int i;
-    for (k = 0; k < d; k++)
+    int changed = 1;
+    /* raising N0 for one pole only lengthens the others' decay, but can
+       shorten it against |rho - N0|: until no pole asks for more */
+    while (changed)
     {
-        double re = arf_get_d(arb_midref(acb_realref(roots + k)), ARF_RND_NEAR);
-        double im = arf_get_d(arb_midref(acb_imagref(roots + k)), ARF_RND_NEAR);
-        double best = -1, mod = hypot(re - N0, im);
-        for (i = -12; i <= 12; i++)
+        changed = 0;
+        for (k = 0; k < d; k++)
         {
-            double ps = PSI_MAX * i / 12;
-            double sg = N0 * cos(ps) - (re * cos(ps) - im * sin(ps));
-            best = sg > best ? sg : best;
-        }
-        /* the decay sigma must be a fair part of |rho - N0|, the rate at which
-           e^{rho u} turns along the ray: else the integrand oscillates many
-           times over its decay length and the quadrature crawls */
-        if (best < 1 || best < 0.2 * mod)
-        {
-            if (!(re + 2 < max_N0))
+            double re = arf_get_d(arb_midref(acb_realref(roots + k)), ARF_RND_NEAR);
+            double im = arf_get_d(arb_midref(acb_imagref(roots + k)), ARF_RND_NEAR);
+            if (_legendre_N0_serves(re, im, N0))
+                continue;
+            if (re + 2 > N0)
+                N0 = (slong) ceil(re) + 2;
+            while (N0 < max_N0 && !_legendre_N0_serves(re, im, N0))
+                N0 += 1 + N0 / 64;
+            if (N0 >= max_N0)
                 return -1;
-            N0 = FLINT_MAX(N0, (slong) ceil(re) + 2);
+            changed = 1;
         }
     }
     return N0;
@@ -660,7 +699,19 @@ _fraction_isolate(acb_ptr *roots, slong *d, int *zero_tail, acb_poly_t num, acb_
         }
         _fraction_polys(num, den, u, tab, *parp, *wp);
         if (acb_poly_degree(den) == *d && _isolate_roots(*roots, den, 1, *wp))
-            return CAPMOB_OK;
+        {
+            /* the guard again, from the isolated roots: the approximations
+               at prec may not resolve a cluster at all (bending at
+               h = 3.7e-15: 248 bits guessed, 507 needed, and every pole
+               integral was run at 661 bits in vain) */
+            slong need = _cluster_guard(*roots, *d);
+            if (need > guard_max)
+                return CAPMOB_DECLINED;
+            if (prec + need + 16 <= *wp || tries == 3)
+                return CAPMOB_OK;
+            *wp = prec + need + 16;
+            continue;
+        }
         if (tries == 3)
             return CAPMOB_DECLINED;
         *wp *= 2;
