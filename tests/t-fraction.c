@@ -205,6 +205,28 @@ check_far_pole(void)
                   poles[i][0], poles[i][1]);
             arb_clear(zb); arb_clear(ub);
         }
+    /* E1 on a ball (radius 1e-6): it must contain E1 at points of the ball */
+    {
+        static const double ws[][2] = { { 1, 30 }, { 0.0025, 30 }, { 20, 11 }, { -5, 0.5 }, { 3, -300 } };
+        acb_t w, e, p;
+        acb_init(w); acb_init(e); acb_init(p);
+        for (i = 0; i < 5; i++)
+            for (j = 0; j < 4; j++)
+            {
+                acb_set_d_d(w, ws[i][0], ws[i][1]);
+                mag_set_d(arb_radref(acb_realref(w)), 1e-6);
+                mag_set_d(arb_radref(acb_imagref(w)), 1e-6);
+                _capmob_series_e1(e, w, 128);
+                acb_set_d_d(p, ws[i][0] + (j < 2 ? (j ? -9.9e-7 : 9.9e-7) : 0),
+                            ws[i][1] + (j < 2 ? 0 : (j == 2 ? -9.9e-7 : 9.9e-7)));
+                acb_one(d);
+                acb_hypgeom_expint(p, d, p, 256);
+                CHECK(acb_contains(e, p), "E1 on a ball at %g%+gi misses a point of it", ws[i][0], ws[i][1]);
+                CHECK(acb_rel_accuracy_bits(e) > 10, "E1 on a ball at %g%+gi: %ld bits", ws[i][0], ws[i][1],
+                      (long) acb_rel_accuracy_bits(e));
+            }
+        acb_clear(w); acb_clear(e); acb_clear(p);
+    }
     /* declined: a pole within 256 of the range; z not close to 1 */
     acb_set_d_d(rho, -0.5, 100);
     CHECK(!_capmob_series_far_pole_sum(f, rho, z, u, 2, 128), "a near pole was taken");

@@ -702,7 +702,7 @@ _fraction_isolate(acb_ptr *roots, slong *d, int *zero_tail, acb_poly_t num, acb_
         {
             /* the guard again, from the isolated roots: the approximations
                at prec may not resolve a cluster at all (bending at
-               h = 3.7e-15: 248 bits guessed, 507 needed, and every pole
+               h = 3.7e-12: 248 bits guessed, 507 needed, and every pole
                integral was run at 661 bits in vain) */
             slong need = _cluster_guard(*roots, *d);
             if (need > guard_max)
@@ -774,7 +774,7 @@ _fraction_head(acb_t s, int quantity, slong N0, const capmob_params_t par, slong
    the terms shrink like (2K)!/(2 pi r)^{2K}, a few dozen bits each.  (With
    N = N0 here; the caller's head covers n < N0.) */
 
-#define FAR_POLE_MIN 256          /* D and 1/|L| at least this: else Lerch */
+#define FAR_POLE_MIN_LOG2 8      /* D and 1/|L| at least 2^8 = 256: else Lerch */
 #define FAR_POLE_K_MAX 200
 
 /* D: |t - rho| >= |Im rho|, and >= t - Re rho >= N - Re rho */
@@ -839,8 +839,8 @@ _far_pole_taylor(acb_ptr c, slong len, const arb_t L, const arb_t zN, const acb_
    more with what was lost, and the rest covered by the mean value
    inequality: |E1(w) - E1(m)| <= |w - m| sup |E1'|, E1' = -e^{-w}/w, over
    the ball (convex, and off the cut). */
-static void
-_far_pole_e1(acb_t res, const acb_t w, slong prec)
+void
+_capmob_series_e1(acb_t res, const acb_t w, slong prec)
 {
     acb_t one, m, t;
     mag_t r, a, b;
@@ -864,7 +864,7 @@ _far_pole_e1(acb_t res, const acb_t w, slong prec)
 }
 
 /* S(rho) as above; 0 (nothing done) when it does not apply: z
-   outside (0, 1), D or 1/|L| below FAR_POLE_MIN, -(N - rho) L on or near
+   outside (0, 1), D or 1/|L| below 2^FAR_POLE_MIN_LOG2, -(N - rho) L on or near
    the cut of E1, or no K reaches the precision. */
 int
 _capmob_series_far_pole_sum(acb_t res, const acb_t rho, const arb_t z, const arb_t one_minus_z, slong N,
@@ -912,7 +912,7 @@ _capmob_series_far_pole_sum_K(acb_t res, const acb_t rho, const arb_t z, const a
     acb_neg(a, a);                            /* a = N - rho */
     acb_mul_arb(w, a, L, wp);
     acb_neg(w, w);                            /* -(N - rho) L */
-    if (mag_cmp_2exp_si(D, 8) >= 0 && mag_cmp_2exp_si(u, 8) >= 0
+    if (mag_cmp_2exp_si(D, FAR_POLE_MIN_LOG2) >= 0 && mag_cmp_2exp_si(u, FAR_POLE_MIN_LOG2) >= 0
         && (arb_is_positive(acb_realref(w)) || !arb_contains_zero(acb_imagref(w)))
         && (K = K_fixed > 0 ? K_fixed : _far_pole_K(mag_get_d(r) * 0.999, mag_get_d(absL), prec)) > 0)
     {
@@ -920,7 +920,7 @@ _capmob_series_far_pole_sum_K(acb_t res, const acb_t rho, const arb_t z, const a
         arb_pow_ui(zN, z, N, prec);
         _far_pole_taylor(c, 2 * K, L, zN, a, prec);
         /* the integral: e^{rho L} E1(w) */
-        _far_pole_e1(res, w, prec);
+        _capmob_series_e1(res, w, prec);
         acb_mul_arb(t, rho, L, wp);
         acb_exp(t, t, prec);
         acb_mul(res, res, t, prec);
@@ -984,7 +984,7 @@ _fraction_geometric_tail(acb_t s, const acb_poly_t Q, const acb_poly_t R, const 
         acb_div(r, r, t, prec);
         if (_capmob_series_far_pole_sum(t, roots + k, zr, one_minus_z, N0, prec))
         {
-            acb_addmul(s, t, r, prec);        /* z^N0 is in the moments */
+            acb_addmul(s, t, r, prec);        /* S includes z^N0 */
             continue;
         }
         acb_sub_si(a, roots + k, N0, prec);

@@ -177,6 +177,10 @@ void _capmob_sum_nk_geom(arb_t res, const arb_t z, const arb_t one_minus_z, ulon
    prec bits.  Exported for tests. */
 int _capmob_series_far_pole_sum(acb_t res, const acb_t rho, const arb_t z, const arb_t one_minus_z,
                                 slong N, slong prec);
+/* E1(w) on a ball w off (-inf, 0]: Arb's E1 at the midpoint plus the mean
+   value bound |w - m| sup |e^{-w}/w| (fraction.c).  Exported for tests. */
+void _capmob_series_e1(acb_t res, const acb_t w, slong prec);
+
 /* the same with K Euler-Maclaurin terms (0: as many as prec needs) */
 int _capmob_series_far_pole_sum_K(acb_t res, const acb_t rho, const arb_t z, const arb_t one_minus_z,
                                   slong N, slong K, slong prec);
