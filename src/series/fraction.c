@@ -290,9 +290,10 @@ _head_term(acb_t g, int quantity, slong n, const capmob_params_t par, const arb_
 #define RAY_LOSS 16              /* growth g at most sigma/16: see _best_ray */
 
 /* The ray for the pole rho = re + i im: among psi = PSI_MAX i/12, |i| <= 12,
-   the one with the largest decay sigma = N0 cos psi - Re(rho e^{i psi})
-   whose growth g = max(0, Re(rho e^{i psi})) is at most sigma/RAY_LOSS (or,
-   with none such, the largest sigma, *g_ok = 0); returns sigma.
+   the one (*index = i) with the largest decay sigma = N0 cos psi -
+   Re(rho e^{i psi}) whose growth g = max(0, Re(rho e^{i psi})) is at most
+   sigma/RAY_LOSS (or, with none such, the largest sigma, *g_ok = 0);
+   returns sigma.
 
    Why the growth: K(w) = G(w) - head is formed by subtraction, with an
    absolute error of about 2^-prec |G| wherever |w| is small, and the factor
@@ -301,22 +302,30 @@ _head_term(acb_t g, int quantity, slong n, const capmob_params_t par, const arb_
    at 0.5008 - 0.036i with N0 = 2 lost 150 of 410 bits, and U_r at 100
    digits was redone at 497 and 621 bits (0.95 s, one pass 0.2 s). */
 static double
-_best_ray(double *psi, int *g_ok, double re, double im, slong N0)
+_best_ray_any(int *index, int *g_ok, double *sigma_any, double re, double im, slong N0)
 {
-    double best = -1, any = -1, bpsi = 0, apsi = 0;
-    int i;
+    double best = -1, any = -1;
+    int i, bi = 0, ai = 0;
     for (i = -12; i <= 12; i++)
     {
         double ps = PSI_MAX * i / 12, gr = re * cos(ps) - im * sin(ps);
         double sg = N0 * cos(ps) - gr;
         if (sg > any)
-            any = sg, apsi = ps;
+            any = sg, ai = i;
         if (sg > best && RAY_LOSS * FLINT_MAX(gr, 0.0) <= sg)
-            best = sg, bpsi = ps;
+            best = sg, bi = i;
     }
     *g_ok = best > 0;
-    *psi = *g_ok ? bpsi : apsi;
+    *index = *g_ok ? bi : ai;
+    *sigma_any = any;
     return *g_ok ? best : any;
+}
+
+static double
+_best_ray(int *index, int *g_ok, double re, double im, slong N0)
+{
+    double any;
+    return _best_ray_any(index, g_ok, &any, re, im, N0);
 }
 
 /* ---- the deformation away from the poles (docs/fraction-sum.md, "U_r and
@@ -331,7 +340,10 @@ typedef struct
     int quantity;
     slong N0;
     const capmob_params_t *par;
-    acb_t eth, rho, dir;        /* e^{i theta}, the pole, e^{i psi} */
+    acb_t eth, dir;             /* e^{i theta}, e^{i psi} */
+    acb_srcptr rho, wt;         /* the m poles sharing the ray, and their
+                                   weights (NULL: one pole, weight 1) */
+    slong m;
     acb_ptr headw;              /* W_n, n < N0 */
 }
 kint_t;
@@ -373,105 +385,165 @@ _kernel(acb_t res, const acb_t w, const kint_t *k, int analytic, slong prec)
     return 0;
 }
 
-/* the integrand e^{i psi} e^{rho u} K(x e^{-u}), u = v e^{i psi} */
+/* the integrand e^{i psi} (sum_k c_k e^{rho_k u}) K(x e^{-u}), u = v e^{i psi}
+   (one K for every pole on the ray) */
 static int
 _pole_integrand(acb_ptr out, const acb_t v, void *param, slong order, slong prec)
 {
     const kint_t *k = param;
-    acb_t u, w, e;
+    acb_t u, w, e, t;
+    slong j;
     if (order > 1)
         flint_abort();
-    acb_init(u); acb_init(w); acb_init(e);
+    acb_init(u); acb_init(w); acb_init(e); acb_init(t);
     acb_mul(u, v, k->dir, prec);
     acb_neg(w, u);
     acb_exp(w, w, prec);
     acb_mul_arb(w, w, (*k->par)->x, prec);
     _kernel(out, w, k, order != 0, prec);
-    acb_mul(e, k->rho, u, prec);
-    acb_exp(e, e, prec);
+    for (j = 0; j < k->m; j++)
+    {
+        acb_mul(t, k->rho + j, u, prec);
+        acb_exp(t, t, prec);
+        if (k->wt == NULL)
+            acb_add(e, e, t, prec);
+        else
+            acb_addmul(e, t, k->wt + j, prec);
+    }
     acb_mul(out, out, e, prec);
     acb_mul(out, out, k->dir, prec);
-    acb_clear(u); acb_clear(w); acb_clear(e);
+    acb_clear(u); acb_clear(w); acb_clear(e); acb_clear(t);
     return 0;
+}
+
+/* ln |z| of a ball's midpoint, in doubles (-1e4 for 0): a weight's scale */
+static double
+_log_abs(const acb_t z)
+{
+    mag_t m;
+    double l;
+    mag_init(m);
+    arf_get_mag(m, arb_midref(acb_realref(z)));
+    {
+        mag_t q;
+        mag_init(q);
+        arf_get_mag(q, arb_midref(acb_imagref(z)));
+        mag_max(m, m, q);
+        mag_clear(q);
+    }
+    l = mag_is_zero(m) ? -1e4 : mag_get_d_log2_approx(m) * 0.6931471805599453;
+    mag_clear(m);
+    return l;
+}
+
+/* The integral's part beyond V, sum_k |c_k| C_W x^N0 e^{-sigma_k V} /
+   (sigma_k (1 - x)^2), 1 - x = h x, from lower bounds sg of the sigma_k (see
+   _pole_sum) */
+static void
+_pole_tail(mag_t tail, const kint_t *k, arb_srcptr sg, double V, slong prec)
+{
+    arb_t e, xN, hx2;
+    mag_t m, q;
+    slong j;
+    arb_init(e); arb_init(xN); arb_init(hx2); mag_init(m); mag_init(q);
+    arb_pow_ui(xN, (*k->par)->x, k->N0, prec);
+    arb_mul(hx2, (*k->par)->h, (*k->par)->x, prec);
+    arb_sqr(hx2, hx2, prec);
+    mag_zero(tail);
+    for (j = 0; j < k->m; j++)
+    {
+        arb_set_d(e, V);
+        arb_mul(e, e, sg + j, prec);
+        arb_neg(e, e);
+        arb_exp(e, e, prec);
+        arb_mul(e, e, xN, prec);
+        arb_div(e, e, hx2, prec);
+        arb_div(e, e, sg + j, prec);
+        if (k->quantity != CAPMOB_UR)
+            arb_mul_si(e, e, k->N0 + 1, prec);
+        arb_get_mag(m, e);
+        if (k->wt != NULL)
+        {
+            acb_get_mag(q, k->wt + j);
+            mag_mul(m, m, q);
+        }
+        mag_add(tail, tail, m);
+    }
+    arb_clear(e); arb_clear(xN); arb_clear(hx2); mag_clear(m); mag_clear(q);
 }
 
 /* T(rho) = sum_{n>=N0} x^n W_n/(n - rho)
           = e^{i psi} int_0^inf e^{rho u} K(x e^{-u}) dv,  u = v e^{i psi},
    valid when cos psi > 0 and sigma = N0 cos psi - Re(rho e^{i psi}) > 0 (each
    term's integral converges to 1/(n - rho), and the sum converges absolutely);
-   psi from _best_ray.  |K(w)| <= C_W |w|^N0/(1-|w|)^2 with
+   psi = PSI_MAX index/12 from _best_ray.  |K(w)| <= C_W |w|^N0/(1-|w|)^2 with
    C_W = 1 (U_r, |P_n| <= 1) or N0 + 1 (U_theta, |dP_n/dtheta| <= n + 1/2 <= ...),
-   so the part beyond V is at most C_W x^N0 e^{-sigma V}/(sigma (1-x)^2). */
+   so the part beyond V is at most C_W x^N0 e^{-sigma V}/(sigma (1-x)^2).
+   For the m poles of k sharing the ray, with weights c_k, res =
+   sum_k c_k T(rho_k) from one integral, its tail the sum of the poles'
+   tails times |c_k|, V long enough for each, and the tolerance scaled by
+   the smallest |c_k| (each pole's share is then held as a lone pole's was). */
 static int
-_pole_sum(acb_t res, kint_t *k, slong prec)
+_pole_sum(acb_t res, kint_t *k, int index, slong prec)
 {
-    double re = arf_get_d(arb_midref(acb_realref(k->rho)), ARF_RND_NEAR);
-    double im = arf_get_d(arb_midref(acb_imagref(k->rho)), ARF_RND_NEAR);
-    double best, bpsi, V, sig;
-    arb_t psi, c, sn, t;
+    double V = 0, wmin = 1, *sig = flint_malloc(sizeof(double) * k->m), *lw = flint_malloc(sizeof(double) * k->m);
+    double omx = arf_get_d(arb_midref((*k->par)->h), ARF_RND_NEAR);  /* 1 - x ~ h */
+    arb_t psi, c, sn;
+    arb_ptr sg = _arb_vec_init(k->m);
+    acb_t a, b;
     mag_t tol, tail;
-    int ok = 1, g_ok;
-    best = _best_ray(&bpsi, &g_ok, re, im, k->N0);
-    if (!(best > 0))
-        return 0;
-    arb_init(psi); arb_init(c); arb_init(sn); arb_init(t);
+    slong j;
+    int ok = 1;
+    arb_init(psi); arb_init(c); arb_init(sn);
+    acb_init(a); acb_init(b);
     mag_init(tol); mag_init(tail);
-    arb_set_d(psi, bpsi);                     /* an exact dyadic angle */
+    arb_set_d(psi, PSI_MAX * index / 12);     /* an exact dyadic angle */
     arb_sin_cos(sn, c, psi, prec);
     acb_set_arb_arb(k->dir, c, sn);
-    /* sigma, rigorously, from below */
-    acb_mul(res, k->rho, k->dir, prec);
-    arb_mul_si(t, c, k->N0, prec);
-    arb_sub(t, t, acb_realref(res), prec);
-    if (!arb_is_positive(t))
-        ok = 0;
-    else
+    /* each sigma_k, rigorously, from below; V from the slowest */
+    for (j = 0; j < k->m && ok; j++)
     {
-        acb_t a, b;
-        arb_t e;
-        acb_init(a); acb_init(b); arb_init(e);
-        sig = arf_get_d(arb_midref(t), ARF_RND_NEAR);
-        /* V: the bound beyond it below 2^-(prec+20) */
-        {
-            double omx = arf_get_d(arb_midref((*k->par)->h), ARF_RND_NEAR);  /* 1 - x ~ h */
-            V = ((prec + 20) * 0.6931471805599453 + log((double) k->N0 + 1) - 2 * log(omx / (1 + omx))
-                 - log(sig)) / sig;
-            if (!(V > 0))
-                V = 1 / sig;
-        }
-        /* tail = C_W x^N0 e^{-sigma V} / (sigma (1 - x)^2), 1 - x = h x */
-        arb_set_d(e, V);
-        arb_mul(e, e, t, prec);
-        arb_neg(e, e);
-        arb_exp(e, e, prec);
-        arb_pow_ui(acb_realref(a), (*k->par)->x, k->N0, prec);
-        arb_mul(e, e, acb_realref(a), prec);
-        arb_mul(acb_realref(b), (*k->par)->h, (*k->par)->x, prec);
-        arb_sqr(acb_realref(b), acb_realref(b), prec);
-        arb_div(e, e, acb_realref(b), prec);
-        arb_div(e, e, t, prec);
-        if (k->quantity != CAPMOB_UR)
-            arb_mul_si(e, e, k->N0 + 1, prec);
-        arb_get_mag(tail, e);
-        /* the integral over [0, V] */
-        acb_zero(a);
-        acb_set_d(b, V);
-        mag_set_ui_2exp_si(tol, 1, -(prec + 20));
-        {
-            /* a budget: an integrand that is hard here (a pole the ray passes
-               close by, many turns of e^{rho u}) makes the pass fail and the
-               caller fall back to the direct sum, rather than crawl */
-            acb_calc_integrate_opt_t opt;
-            acb_calc_integrate_opt_init(opt);
-            opt->eval_limit = 20000;
-            if (acb_calc_integrate(res, _pole_integrand, k, a, b, prec, tol, opt, prec) != ARB_CALC_SUCCESS
-                || !acb_is_finite(res))
-                ok = 0;
-        }
-        acb_add_error_mag(res, tail);
-        acb_clear(a); acb_clear(b); arb_clear(e);
+        acb_mul(a, k->rho + j, k->dir, prec);
+        arb_mul_si(sg + j, c, k->N0, prec);
+        arb_sub(sg + j, sg + j, acb_realref(a), prec);
+        if (!arb_is_positive(sg + j))
+            ok = 0;
+        sig[j] = arf_get_d(arb_midref(sg + j), ARF_RND_NEAR);
+        lw[j] = k->wt == NULL ? 0 : _log_abs(k->wt + j);
     }
-    arb_clear(psi); arb_clear(c); arb_clear(sn); arb_clear(t);
+    if (!ok)
+        goto done;
+    for (j = 0; j < k->m; j++)
+        wmin = j == 0 || lw[j] < wmin ? lw[j] : wmin;     /* log of the smallest weight */
+    for (j = 0; j < k->m; j++)
+    {
+        /* V: this pole's part of the bound beyond it below 2^-(prec+20) c_min */
+        double Vj = ((prec + 20) * 0.6931471805599453 + (lw[j] - wmin) + log((double) k->N0 + 1)
+                     - 2 * log(omx / (1 + omx)) - log(sig[j])) / sig[j];
+        V = FLINT_MAX(V, Vj > 0 ? Vj : 1 / sig[j]);
+    }
+    _pole_tail(tail, k, sg, V, prec);
+    /* the integral over [0, V] */
+    acb_zero(a);
+    acb_set_d(b, V);
+    mag_set_ui_2exp_si(tol, 1, (slong) floor(wmin / 0.6931471805599453) - (prec + 20));
+    {
+        /* a budget: an integrand that is hard here (a pole the ray passes
+           close by, many turns of e^{rho u}) makes the pass fail and the
+           caller fall back to the direct sum, rather than crawl */
+        acb_calc_integrate_opt_t opt;
+        acb_calc_integrate_opt_init(opt);
+        opt->eval_limit = 20000;
+        if (acb_calc_integrate(res, _pole_integrand, k, a, b, prec, tol, opt, prec) != ARB_CALC_SUCCESS
+            || !acb_is_finite(res))
+            ok = 0;
+    }
+    acb_add_error_mag(res, tail);
+done:
+    flint_free(sig); flint_free(lw);
+    _arb_vec_clear(sg, k->m);
+    arb_clear(psi); arb_clear(c); arb_clear(sn);
+    acb_clear(a); acb_clear(b);
     mag_clear(tol); mag_clear(tail);
     return ok;
 }
@@ -549,13 +621,15 @@ _legendre_moment(acb_t res, int j, const kint_t *k, slong prec)
 static int
 _legendre_N0_serves(double re, double im, slong N0)
 {
-    double psi;
-    int g_ok;
-    double best = _best_ray(&psi, &g_ok, re, im, N0);
+    int index, g_ok;
+    double any, best = _best_ray_any(&index, &g_ok, &any, re, im, N0);
     /* the decay sigma must be a fair part of |rho - N0|, the rate at which
        e^{rho u} turns along the ray: else the integrand oscillates many
-       times over its decay length and the quadrature crawls */
-    return g_ok && best >= 1 && best >= 0.2 * hypot(re - N0, im);
+       times over its decay length and the quadrature crawls; and the growth
+       limit must not cost more than half the decay the best ray has (a pole
+       at 0.5008 - 0.036i with N0 = 7 took a ray at -69 degrees with sigma
+       2.3, 1,864 integrand evaluations, where N0 = 9 gives psi = 0 and 8.5) */
+    return g_ok && best >= 1 && best >= 0.2 * hypot(re - N0, im) && best >= 0.5 * any;
 }
 
 static slong
@@ -586,6 +660,54 @@ _legendre_N0(acb_srcptr roots, slong d, slong N0, slong max_N0)
     return N0;
 }
 
+/* s += sum_k r_k T(rho_k), r_k = R(rho_k)/DEN'(rho_k): one integral for
+   the poles that share a ray (the poles near the real axis, at 1/2, -1/2,
+   -3/2 and their near-twins, all take psi = 0), the residues inside the
+   integrand; a lone pole as before, its residue outside */
+static void
+_deformation_poles(acb_t s, kint_t *k, const acb_poly_t R, const acb_poly_t dden, acb_srcptr roots, slong d,
+                   int *status, slong prec)
+{
+    acb_ptr r = _acb_vec_init(d), grho = _acb_vec_init(d), gwt = _acb_vec_init(d);
+    int *ray = flint_malloc(sizeof(int) * d), *done = flint_calloc(d, sizeof(int)), g_ok;
+    acb_t t;
+    slong j, i, m;
+    acb_init(t);
+    for (j = 0; j < d; j++)
+    {
+        acb_poly_evaluate(r + j, R, roots + j, prec);
+        acb_poly_evaluate(t, dden, roots + j, prec);
+        acb_div(r + j, r + j, t, prec);
+        _best_ray(ray + j, &g_ok, arf_get_d(arb_midref(acb_realref(roots + j)), ARF_RND_NEAR),
+                  arf_get_d(arb_midref(acb_imagref(roots + j)), ARF_RND_NEAR), k->N0);
+    }
+    for (j = 0; j < d && *status == CAPMOB_OK; j++)
+    {
+        if (done[j])
+            continue;
+        for (i = j, m = 0; i < d; i++)
+            if (!done[i] && ray[i] == ray[j])
+            {
+                acb_set(grho + m, roots + i);
+                acb_set(gwt + m, r + i);
+                done[i] = 1;
+                m++;
+            }
+        k->rho = grho;
+        k->m = m;
+        k->wt = m > 1 ? gwt : NULL;
+        if (!_pole_sum(t, k, ray[j], prec))
+            *status = CAPMOB_DECLINED;
+        else if (m > 1)
+            acb_add(s, s, t, prec);
+        else
+            acb_addmul(s, t, r + j, prec);
+    }
+    _acb_vec_clear(r, d); _acb_vec_clear(grho, d); _acb_vec_clear(gwt, d);
+    flint_free(ray); flint_free(done);
+    acb_clear(t);
+}
+
 /* adds to s the tail sum_{n>=N0} x^n F(n) W_n of U_r or U_theta at any theta:
    F = Q + R/DEN, R/DEN = sum_k r_k/(n - rho_k) */
 static int
@@ -594,7 +716,7 @@ _deformation_tail(acb_t s, const acb_poly_t Q, const acb_poly_t R, const acb_pol
 {
     kint_t k;
     acb_poly_t dden;
-    acb_t t, r;
+    acb_t t;
     arb_t w;
     slong j, n;
     int status = CAPMOB_OK;
@@ -603,9 +725,9 @@ _deformation_tail(acb_t s, const acb_poly_t Q, const acb_poly_t R, const acb_pol
     k.quantity = quantity;
     k.N0 = N0;
     k.par = (const capmob_params_t *) par;
-    acb_init(k.eth); acb_init(k.rho); acb_init(k.dir);
+    acb_init(k.eth); acb_init(k.dir);
     k.headw = _acb_vec_init(N0);
-    acb_poly_init(dden); acb_init(t); acb_init(r); arb_init(w);
+    acb_poly_init(dden); acb_init(t); arb_init(w);
     acb_set_arb_arb(k.eth, par->cos_theta, par->sin_theta);
     for (n = 0; n < N0; n++)
     {
@@ -618,20 +740,10 @@ _deformation_tail(acb_t s, const acb_poly_t Q, const acb_poly_t R, const acb_pol
         acb_addmul(s, t, Q->coeffs + j, prec);
     }
     acb_poly_derivative(dden, den, prec);
-    for (j = 0; j < d && status == CAPMOB_OK; j++)
-    {
-        acb_poly_evaluate(r, R, roots + j, prec);
-        acb_poly_evaluate(t, dden, roots + j, prec);
-        acb_div(r, r, t, prec);
-        acb_set(k.rho, roots + j);
-        if (!_pole_sum(t, &k, prec))
-            status = CAPMOB_DECLINED;
-        else
-            acb_addmul(s, t, r, prec);
-    }
-    acb_clear(k.eth); acb_clear(k.rho); acb_clear(k.dir);
+    _deformation_poles(s, &k, R, dden, roots, d, &status, prec);
+    acb_clear(k.eth); acb_clear(k.dir);
     _acb_vec_clear(k.headw, N0);
-    acb_poly_clear(dden); acb_clear(t); acb_clear(r); arb_clear(w);
+    acb_poly_clear(dden); acb_clear(t); arb_clear(w);
     return status;
 }
 
