@@ -416,7 +416,8 @@ _pole_integrand(acb_ptr out, const acb_t v, void *param, slong order, slong prec
     return 0;
 }
 
-/* ln |z| of a ball's midpoint, in doubles (-1e4 for 0): a weight's scale */
+/* ln |z| of a ball's midpoint, in doubles, within [-1e4, 1e4] (-1e4 for 0):
+   a weight's scale */
 static double
 _log_abs(const acb_t z)
 {
@@ -432,6 +433,7 @@ _log_abs(const acb_t z)
         mag_clear(q);
     }
     l = mag_is_zero(m) ? -1e4 : mag_get_d_log2_approx(m) * 0.6931471805599453;
+    l = FLINT_MAX(-1e4, FLINT_MIN(1e4, l));   /* a scale; and the caller casts it */
     mag_clear(m);
     return l;
 }
@@ -648,6 +650,8 @@ _legendre_N0(acb_srcptr roots, slong d, slong N0, slong max_N0)
             double im = arf_get_d(arb_midref(acb_imagref(roots + k)), ARF_RND_NEAR);
             if (_legendre_N0_serves(re, im, N0))
                 continue;
+            if (!(re + 2 < max_N0))
+                return -1;                    /* also a NaN: checked before the cast */
             if (re + 2 > N0)
                 N0 = (slong) ceil(re) + 2;
             while (N0 < max_N0 && !_legendre_N0_serves(re, im, N0))
