@@ -411,6 +411,21 @@ main(void)
         fmpq_zero(p->theta);
         fmpq_clear(betaB);
     }
+    /* ... and a cluster (docs/fraction-sum.md, "Clusters by their moments"):
+       bending with alphaB = -1e-9 i at h = 1e-2 puts pole pairs within
+       2^-24 of each other; the moments' closed form must overlap the
+       direct sum */
+    for (i = 0; i < 2; i++)
+    {
+        set_model(p, 200, 1);
+        p->has_beta = p->has_EB = p->has_betaB = 0;
+        fmpq_zero(p->alphaB_re);
+        fmpq_set_si(p->alphaB_im, -1, 1000000000);
+        p->has_theta = 1;
+        p->theta_pi = 0;
+        fmpq_set_si(p->theta, 1, 1);
+        check_overlap_q(i == 0 ? CAPMOB_UR : CAPMOB_UTHETA, p, 20);
+    }
     /* ... and at random physical membranes (alpha, alphaB on the negative
        imaginary axis, as from beta and EB; limits included), C, h and theta.
        (Away from that axis poles can sit near the positive real axis, where

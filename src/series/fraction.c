@@ -344,6 +344,12 @@ typedef struct
     acb_srcptr rho, wt;         /* the m poles sharing the ray, and their
                                    weights (NULL: one pole, weight 1) */
     slong m;
+    acb_srcptr mu;              /* with clusters (else NULL): pole j is the
+                                   centre of mu + j Jmax, its J[j] moments,
+                                   radius eps[j], weight wt[j] = sum |r| */
+    const slong *J;
+    mag_srcptr eps;
+    slong Jmax;
     acb_ptr headw;              /* W_n, n < N0 */
 }
 kint_t;
@@ -385,6 +391,40 @@ _kernel(acb_t res, const acb_t w, const kint_t *k, int analytic, slong prec)
     return 0;
 }
 
+/* sum_{i<J} mu_i u^i/i! for the cluster j of k, with the rest of
+   sum_k r_k e^{tau_k u} = sum_i mu_i u^i/i! (tau_k = rho_k - centre,
+   |tau_k| <= eps) bounded by M (eps |u|)^J/J! e^{eps |u|}, M = sum |r_k| */
+static void
+_cluster_factor(acb_t q, const kint_t *k, slong j, const acb_t u, slong prec)
+{
+    acb_t p;
+    mag_t a, b, f;
+    slong i, J = k->J[j];
+    acb_init(p); mag_init(a); mag_init(b); mag_init(f);
+    acb_zero(q);
+    acb_one(p);
+    for (i = 0; i < J; i++)
+    {
+        acb_addmul(q, p, k->mu + j * k->Jmax + i, prec);
+        acb_mul(p, p, u, prec);
+        acb_div_ui(p, p, i + 1, prec);
+    }
+    if (!mag_is_zero(k->eps + j))
+    {
+        acb_get_mag(a, u);
+        mag_mul(a, a, k->eps + j);                /* eps |u| */
+        mag_exp(b, a);
+        mag_pow_ui(a, a, J);
+        mag_mul(a, a, b);
+        mag_rfac_ui(f, J);
+        mag_mul(a, a, f);
+        acb_get_mag(b, k->wt + j);
+        mag_mul(a, a, b);
+        acb_add_error_mag(q, a);
+    }
+    acb_clear(p); mag_clear(a); mag_clear(b); mag_clear(f);
+}
+
 /* the integrand e^{i psi} (sum_k c_k e^{rho_k u}) K(x e^{-u}), u = v e^{i psi}
    (one K for every pole on the ray) */
 static int
@@ -407,8 +447,16 @@ _pole_integrand(acb_ptr out, const acb_t v, void *param, slong order, slong prec
         acb_exp(t, t, prec);
         if (k->wt == NULL)
             acb_add(e, e, t, prec);
-        else
+        else if (k->mu == NULL)
             acb_addmul(e, t, k->wt + j, prec);
+        else
+        {
+            acb_t q;
+            acb_init(q);
+            _cluster_factor(q, k, j, u, prec);
+            acb_addmul(e, t, q, prec);
+            acb_clear(q);
+        }
     }
     acb_mul(out, out, e, prec);
     acb_mul(out, out, k->dir, prec);
@@ -508,6 +556,15 @@ _pole_sum(acb_t res, kint_t *k, int index, slong prec)
         acb_mul(a, k->rho + j, k->dir, prec);
         arb_mul_si(sg + j, c, k->N0, prec);
         arb_sub(sg + j, sg + j, acb_realref(a), prec);
+        if (k->mu != NULL)
+        {
+            /* every pole of the cluster: |Re(tau e^{i psi})| <= eps */
+            arb_t em;
+            arb_init(em);
+            arf_set_mag(arb_midref(em), k->eps + j);
+            arb_sub(sg + j, sg + j, em, prec);
+            arb_clear(em);
+        }
         if (!arb_is_positive(sg + j))
             ok = 0;
         sig[j] = arf_get_d(arb_midref(sg + j), ARF_RND_NEAR);
@@ -664,26 +721,118 @@ _legendre_N0(acb_srcptr roots, slong d, slong N0, slong max_N0)
     return N0;
 }
 
+#define CLUSTER_LOG2 24          /* poles closer than 2^-24 form a cluster */
+
+/* cl[j] = the first pole of j's cluster (single linkage at 2^-CLUSTER_LOG2,
+   from the midpoints); returns whether any pole has company */
+static int
+_clusters(slong *cl, acb_srcptr roots, slong d)
+{
+    slong j, i, q;
+    int any = 0;
+    for (j = 0; j < d; j++)
+        cl[j] = j;
+    for (j = 0; j < d; j++)
+        for (i = j + 1; i < d; i++)
+        {
+            double dr = arf_get_d(arb_midref(acb_realref(roots + j)), ARF_RND_NEAR)
+                - arf_get_d(arb_midref(acb_realref(roots + i)), ARF_RND_NEAR);
+            double di = arf_get_d(arb_midref(acb_imagref(roots + j)), ARF_RND_NEAR)
+                - arf_get_d(arb_midref(acb_imagref(roots + i)), ARF_RND_NEAR);
+            if (hypot(dr, di) < ldexp(1.0, -CLUSTER_LOG2))
+            {
+                slong a = cl[j], b = cl[i];
+                for (q = 0; q < d; q++)
+                    if (cl[q] == FLINT_MAX(a, b))
+                        cl[q] = FLINT_MIN(a, b);
+                any = 1;
+            }
+        }
+    return any;
+}
+
+/* The cluster with first pole j0 as one item (docs/fraction-sum.md,
+   "Clusters by their moments"): centre c (the exact midpoint of j0's ball),
+   mu_i = sum_k r_k tau_k^i for i < J (tau_k = rho_k - c, at prec_hi),
+   eps >= every |tau_k|, M >= sum |r_k|.  J: the first with
+   M (eps V)^J/J! below 2^-(prec + 20), V = 2^10 (the rays are shorter). */
+static void
+_cluster_item(acb_t c, acb_ptr mu, slong *J, mag_t eps, mag_t M, const slong *cl, slong j0, acb_srcptr roots,
+              acb_srcptr r, slong d, slong Jmax, slong prec, slong prec_hi)
+{
+    acb_t tau, p;
+    mag_t a;
+    slong q, i;
+    double l;
+    acb_init(tau); acb_init(p); mag_init(a);
+    acb_get_mid(c, roots + j0);
+    _acb_vec_zero(mu, Jmax);
+    mag_zero(eps);
+    mag_zero(M);
+    for (q = 0; q < d; q++)
+        if (cl[q] == j0)
+        {
+            acb_sub(tau, roots + q, c, prec_hi);
+            acb_get_mag(a, tau);
+            mag_max(eps, eps, a);
+            acb_get_mag(a, r + q);
+            mag_add(M, M, a);
+            acb_set(p, r + q);
+            for (i = 0; i < Jmax; i++)
+            {
+                acb_add(mu + i, mu + i, p, prec_hi);
+                acb_mul(p, p, tau, prec_hi);
+            }
+        }
+    l = mag_get_d_log2_approx(M);
+    for (*J = 1; *J < Jmax; (*J)++)
+    {
+        /* log2 of M (eps 2^10)^J / J! */
+        double e = l + *J * (mag_get_d_log2_approx(eps) + 10) - lgamma((double) *J + 1) / 0.6931471805599453;
+        if (mag_is_zero(eps) || e < -(prec + 20))
+            break;
+    }
+    for (i = 0; i < *J; i++)
+        acb_set_round(mu + i, mu + i, prec);
+    acb_clear(tau); acb_clear(p); mag_clear(a);
+}
+
 /* s += sum_k r_k T(rho_k), r_k = R(rho_k)/DEN'(rho_k): one integral for
    the poles that share a ray (the poles near the real axis, at 1/2, -1/2,
    -3/2 and their near-twins, all take psi = 0), the residues inside the
-   integrand; a lone pole as before, its residue outside */
+   integrand; a lone pole as before, its residue outside.  With clusters,
+   the residues (at prec_hi) enter by their moments only, and everything
+   else runs at prec. */
 static void
 _deformation_poles(acb_t s, kint_t *k, const acb_poly_t R, const acb_poly_t dden, acb_srcptr roots, slong d,
-                   int *status, slong prec)
+                   int *status, slong prec, slong prec_hi)
 {
+    const slong Jmax = 16;
     acb_ptr r = _acb_vec_init(d), grho = _acb_vec_init(d), gwt = _acb_vec_init(d);
-    int *ray = flint_malloc(sizeof(int) * d), *done = flint_calloc(d, sizeof(int)), g_ok;
+    acb_ptr cen = _acb_vec_init(d), mu = _acb_vec_init(d * Jmax), gmu = _acb_vec_init(d * Jmax);
+    mag_ptr eps = _mag_vec_init(d), geps = _mag_vec_init(d), M = _mag_vec_init(d);
+    slong *cl = flint_malloc(sizeof(slong) * d), *J = flint_malloc(sizeof(slong) * d), *gJ = flint_malloc(sizeof(slong) * d);
+    int *ray = flint_malloc(sizeof(int) * d), *done = flint_calloc(d, sizeof(int)), g_ok, clustered;
     acb_t t;
     slong j, i, m;
     acb_init(t);
     for (j = 0; j < d; j++)
     {
-        acb_poly_evaluate(r + j, R, roots + j, prec);
-        acb_poly_evaluate(t, dden, roots + j, prec);
-        acb_div(r + j, r + j, t, prec);
-        _best_ray(ray + j, &g_ok, arf_get_d(arb_midref(acb_realref(roots + j)), ARF_RND_NEAR),
-                  arf_get_d(arb_midref(acb_imagref(roots + j)), ARF_RND_NEAR), k->N0);
+        acb_poly_evaluate(r + j, R, roots + j, prec_hi);
+        acb_poly_evaluate(t, dden, roots + j, prec_hi);
+        acb_div(r + j, r + j, t, prec_hi);
+    }
+    clustered = _clusters(cl, roots, d);
+    for (j = 0; j < d; j++)
+    {
+        if (clustered && cl[j] == j)
+            _cluster_item(cen + j, mu + j * Jmax, J + j, eps + j, M + j, cl, j, roots, r, d, Jmax, prec, prec_hi);
+        else if (!clustered)
+            acb_set(cen + j, roots + j);
+        if (cl[j] != j)
+            done[j] = 1;                      /* in its cluster's item */
+        _best_ray(ray + j, &g_ok, arf_get_d(arb_midref(acb_realref(cen + j)), ARF_RND_NEAR),
+                  arf_get_d(arb_midref(acb_imagref(cen + j)), ARF_RND_NEAR), k->N0);
     }
     for (j = 0; j < d && *status == CAPMOB_OK; j++)
     {
@@ -692,22 +841,38 @@ _deformation_poles(acb_t s, kint_t *k, const acb_poly_t R, const acb_poly_t dden
         for (i = j, m = 0; i < d; i++)
             if (!done[i] && ray[i] == ray[j])
             {
-                acb_set(grho + m, roots + i);
-                acb_set(gwt + m, r + i);
+                acb_set(grho + m, cen + i);
+                if (clustered)
+                {
+                    _acb_vec_set(gmu + m * Jmax, mu + i * Jmax, Jmax);
+                    gJ[m] = J[i];
+                    mag_set(geps + m, eps + i);
+                    acb_zero(gwt + m);
+                    arf_set_mag(arb_midref(acb_realref(gwt + m)), M + i);
+                }
+                else
+                    acb_set(gwt + m, r + i);
                 done[i] = 1;
                 m++;
             }
         k->rho = grho;
         k->m = m;
-        k->wt = m > 1 ? gwt : NULL;
+        k->wt = m > 1 || clustered ? gwt : NULL;
+        k->mu = clustered ? gmu : NULL;
+        k->J = gJ;
+        k->eps = geps;
+        k->Jmax = Jmax;
         if (!_pole_sum(t, k, ray[j], prec))
             *status = CAPMOB_DECLINED;
-        else if (m > 1)
+        else if (m > 1 || clustered)
             acb_add(s, s, t, prec);
         else
             acb_addmul(s, t, r + j, prec);
     }
     _acb_vec_clear(r, d); _acb_vec_clear(grho, d); _acb_vec_clear(gwt, d);
+    _acb_vec_clear(cen, d); _acb_vec_clear(mu, d * Jmax); _acb_vec_clear(gmu, d * Jmax);
+    _mag_vec_clear(eps, d); _mag_vec_clear(geps, d); _mag_vec_clear(M, d);
+    flint_free(cl); flint_free(J); flint_free(gJ);
     flint_free(ray); flint_free(done);
     acb_clear(t);
 }
@@ -716,7 +881,8 @@ _deformation_poles(acb_t s, kint_t *k, const acb_poly_t R, const acb_poly_t dden
    F = Q + R/DEN, R/DEN = sum_k r_k/(n - rho_k) */
 static int
 _deformation_tail(acb_t s, const acb_poly_t Q, const acb_poly_t R, const acb_poly_t den,
-                  acb_srcptr roots, slong d, int quantity, const capmob_params_t par, slong N0, slong prec)
+                  acb_srcptr roots, slong d, int quantity, const capmob_params_t par, slong N0, slong prec,
+                  slong prec_hi)
 {
     kint_t k;
     acb_poly_t dden;
@@ -743,8 +909,8 @@ _deformation_tail(acb_t s, const acb_poly_t Q, const acb_poly_t R, const acb_pol
         _legendre_moment(t, (int) j, &k, prec);
         acb_addmul(s, t, Q->coeffs + j, prec);
     }
-    acb_poly_derivative(dden, den, prec);
-    _deformation_poles(s, &k, R, dden, roots, d, &status, prec);
+    acb_poly_derivative(dden, den, prec_hi);
+    _deformation_poles(s, &k, R, dden, roots, d, &status, prec, prec_hi);
     acb_clear(k.eth); acb_clear(k.dir);
     _acb_vec_clear(k.headw, N0);
     acb_poly_clear(dden); acb_clear(t); arb_clear(w);
@@ -832,6 +998,30 @@ _fraction_isolate(acb_ptr *roots, slong *d, int *zero_tail, acb_poly_t num, acb_
             return CAPMOB_DECLINED;
         *wp *= 2;
     }
+}
+
+/* The working precision after the isolation, for U_r and U_theta off the
+   poles: with clusters, whose residues enter by their moments only
+   (_cluster_item), the guard is what the distances between the clusters
+   ask, plus a quarter of the guard the closest pair asked (the accuracy the
+   cluster guard had left past the tolerance, so that no result comes out
+   wider for it) and 16 bits; else prec_hi itself. */
+static slong
+_cluster_prec(acb_srcptr roots, slong d, slong prec, slong prec_hi)
+{
+    slong *cl = flint_malloc(sizeof(slong) * d), j, n = 0, wp = prec_hi;
+    acb_ptr rep = _acb_vec_init(d);
+    if (_clusters(cl, roots, d))
+    {
+        for (j = 0; j < d; j++)
+            if (cl[j] == j)
+                acb_set(rep + n++, roots + j);
+        wp = prec + _cluster_guard(rep, n) + _cluster_guard(roots, d) / 4 + 32;
+        wp = FLINT_MIN(wp, prec_hi);
+    }
+    flint_free(cl);
+    _acb_vec_clear(rep, d);
+    return wp;
 }
 
 /* z and 1 - z of the geometric factor: self z = y (1 - z = u); U_r at the
@@ -1150,7 +1340,7 @@ _capmob_series_fraction_sum_capped(acb_t res, slong *terms, int quantity, const 
     acb_poly_t num, den, Q, R;
     acb_ptr roots = NULL;
     acb_t s;
-    slong d = 0, N0 = 0;
+    slong d = 0, N0 = 0, prec_caller = prec, prec_hi;
     /* self: sum_n y^n F(n) times 3b/4; U_r at theta = 0 or pi: -sum_n (+-x)^n F(n);
        U_r, U_theta elsewhere: -sum_n x^n F(n) W_n (the pole integrals) */
     int status, zero_tail = 0, legendre = quantity != CAPMOB_SELF && !par_in->theta_pole;
@@ -1162,6 +1352,9 @@ _capmob_series_fraction_sum_capped(acb_t res, slong *terms, int quantity, const 
     capmob_params_init(parw);
 
     status = _fraction_isolate(&roots, &d, &zero_tail, num, den, u, tab, &par, parw, pt, guard_max, &prec);
+    prec_hi = prec;
+    if (legendre && status == CAPMOB_OK && !zero_tail)
+        prec = _cluster_prec(roots, d, prec_caller, prec_hi);
     if (zero_tail)
         N0 = 2;
     else if (status == CAPMOB_OK)
@@ -1176,9 +1369,9 @@ _capmob_series_fraction_sum_capped(acb_t res, slong *terms, int quantity, const 
         status = _fraction_head(s, quantity, N0, par, prec);
     if (status == CAPMOB_OK && !zero_tail)
     {
-        acb_poly_divrem(Q, R, num, den, prec);
+        acb_poly_divrem(Q, R, num, den, prec_hi);
         if (legendre)
-            status = _deformation_tail(s, Q, R, den, roots, d, quantity, par, N0, prec) == CAPMOB_OK
+            status = _deformation_tail(s, Q, R, den, roots, d, quantity, par, N0, prec, prec_hi) == CAPMOB_OK
                 ? CAPMOB_OK : CAPMOB_DECLINED;
         else
             status = _fraction_geometric_tail(s, Q, R, den, roots, d, zr, one_minus_z, N0, prec);
