@@ -214,6 +214,17 @@ _choose_N0(acb_srcptr roots, slong d, slong max_N0)
    measured losses at b = 1e-3 .. 1e-8 stay below 4 log2(1/delta) (from the
    closest pair of approximate roots).  A guess only: the result's radius is
    what is checked. */
+/* |mid a - mid b| in doubles: a distance that chooses work, never a bound */
+static double
+_mid_dist(const acb_t a, const acb_t b)
+{
+    double dr = arf_get_d(arb_midref(acb_realref(a)), ARF_RND_NEAR)
+        - arf_get_d(arb_midref(acb_realref(b)), ARF_RND_NEAR);
+    double di = arf_get_d(arb_midref(acb_imagref(a)), ARF_RND_NEAR)
+        - arf_get_d(arb_midref(acb_imagref(b)), ARF_RND_NEAR);
+    return sqrt(dr * dr + di * di);
+}
+
 static slong
 _cluster_guard(acb_srcptr roots, slong d)
 {
@@ -222,11 +233,7 @@ _cluster_guard(acb_srcptr roots, slong d)
     for (k = 0; k < d; k++)
         for (i = k + 1; i < d; i++)
         {
-            double dr = arf_get_d(arb_midref(acb_realref(roots + k)), ARF_RND_NEAR)
-                - arf_get_d(arb_midref(acb_realref(roots + i)), ARF_RND_NEAR);
-            double di = arf_get_d(arb_midref(acb_imagref(roots + k)), ARF_RND_NEAR)
-                - arf_get_d(arb_midref(acb_imagref(roots + i)), ARF_RND_NEAR);
-            double dd = sqrt(dr * dr + di * di);
+            double dd = _mid_dist(roots + k, roots + i);
             if (dd < dmin)
                 dmin = dd;
         }
@@ -734,12 +741,7 @@ _clusters(slong *cl, acb_srcptr roots, slong d)
         cl[j] = j;
     for (j = 0; j < d; j++)
         for (i = j + 1; i < d; i++)
-        {
-            double dr = arf_get_d(arb_midref(acb_realref(roots + j)), ARF_RND_NEAR)
-                - arf_get_d(arb_midref(acb_realref(roots + i)), ARF_RND_NEAR);
-            double di = arf_get_d(arb_midref(acb_imagref(roots + j)), ARF_RND_NEAR)
-                - arf_get_d(arb_midref(acb_imagref(roots + i)), ARF_RND_NEAR);
-            if (hypot(dr, di) < ldexp(1.0, -CLUSTER_LOG2))
+            if (_mid_dist(roots + j, roots + i) < ldexp(1.0, -CLUSTER_LOG2))
             {
                 slong a = cl[j], b = cl[i];
                 for (q = 0; q < d; q++)
@@ -747,7 +749,6 @@ _clusters(slong *cl, acb_srcptr roots, slong d)
                         cl[q] = FLINT_MIN(a, b);
                 any = 1;
             }
-        }
     return any;
 }
 
@@ -825,12 +826,15 @@ _deformation_poles(acb_t s, kint_t *k, const acb_poly_t R, const acb_poly_t dden
     clustered = _clusters(cl, roots, d);
     for (j = 0; j < d; j++)
     {
-        if (clustered && cl[j] == j)
-            _cluster_item(cen + j, mu + j * Jmax, J + j, eps + j, M + j, cl, j, roots, r, d, Jmax, prec, prec_hi);
-        else if (!clustered)
-            acb_set(cen + j, roots + j);
         if (cl[j] != j)
+        {
             done[j] = 1;                      /* in its cluster's item */
+            continue;
+        }
+        if (clustered)
+            _cluster_item(cen + j, mu + j * Jmax, J + j, eps + j, M + j, cl, j, roots, r, d, Jmax, prec, prec_hi);
+        else
+            acb_set(cen + j, roots + j);
         _best_ray(ray + j, &g_ok, arf_get_d(arb_midref(acb_realref(cen + j)), ARF_RND_NEAR),
                   arf_get_d(arb_midref(acb_imagref(cen + j)), ARF_RND_NEAR), k->N0);
     }
@@ -1005,7 +1009,7 @@ _fraction_isolate(acb_ptr *roots, slong *d, int *zero_tail, acb_poly_t num, acb_
    (_cluster_item), the guard is what the distances between the clusters
    ask, plus a quarter of the guard the closest pair asked (the accuracy the
    cluster guard had left past the tolerance, so that no result comes out
-   wider for it) and 16 bits; else prec_hi itself. */
+   wider for it) and 32 bits; else prec_hi itself. */
 static slong
 _cluster_prec(acb_srcptr roots, slong d, slong prec, slong prec_hi)
 {
