@@ -12,6 +12,7 @@
 
 #include <math.h>
 #include "testlib.h"
+#include "arb_hypgeom.h"
 #include "paper.h"
 #include "series/series.h"
 
@@ -237,6 +238,143 @@ check_far_pole(void)
     acb_clear(rho); acb_clear(f); acb_clear(d); arb_clear(z); arb_clear(u);
 }
 
+/* T(rho) = sum_{n>=N0} x^n W_n/(n - rho) term by term, W_n = P_n(c) or
+   dP_n/dtheta = -sin(theta) P_n'(c) by the three-term recurrence (restarted
+   from Arb's Legendre functions every 16 steps), the tail past M bounded by (M + 1) x^M/((1 - x)^2 |Im rho|)
+   (|W_n| <= n + 1/2): the reference for the expansion in 1/rho */
+static void
+legendre_pole_direct(acb_t s, int quantity, const capmob_params_t par, slong N0, const acb_t rho, slong prec)
+{
+    arb_t P, Pm, dP, dPm, t, xn, w;
+    acb_t q;
+    mag_t tail, m;
+    slong n, M = N0 + (slong) ((prec + 20) * 0.7 / arf_get_d(arb_midref(par->h), ARF_RND_DOWN));
+    arb_init(P); arb_init(Pm); arb_init(dP); arb_init(dPm); arb_init(t); arb_init(xn); arb_init(w);
+    acb_init(q); mag_init(tail); mag_init(m);
+    arb_one(Pm);                              /* P_0, P_1 and their derivatives */
+    arb_set(P, par->cos_theta);
+    arb_zero(dPm);
+    arb_one(dP);
+    arb_one(xn);
+    acb_zero(s);
+    for (n = 0; n < M; n++)
+    {
+        /* W_n from (P_{n-1}, P_n) = (Pm, P) for n >= 1; n = 0 apart */
+        if (quantity == CAPMOB_UR)
+            arb_set(w, n == 0 ? Pm : P);
+        else
+        {
+            arb_mul(w, n == 0 ? dPm : dP, par->sin_theta, prec);
+            arb_neg(w, w);
+        }
+        if (n >= N0)
+        {
+            acb_sub_si(q, rho, n, prec);
+            acb_neg(q, q);
+            acb_inv(q, q, prec);
+            arb_mul(w, w, xn, prec);
+            acb_addmul_arb(s, q, w, prec);
+        }
+        arb_mul(xn, xn, par->x, prec);
+        if (n >= 1 && (n + 1) % 16 == 0)
+        {
+            /* the recurrence widens the balls by up to 1 + sqrt 2 a step:
+               P_n, P_{n+1} afresh from Arb every 16 steps */
+            arb_hypgeom_legendre_p_ui(Pm, dPm, n, par->cos_theta, prec + 64);
+            arb_hypgeom_legendre_p_ui(P, dP, n + 1, par->cos_theta, prec + 64);
+        }
+        else if (n >= 1)
+        {
+            /* (n+1) P_{n+1} = (2n+1) c P_n - n P_{n-1}, P'_{n+1} = P'_{n-1} + (2n+1) P_n */
+            arb_mul(t, par->cos_theta, P, prec + 64);
+            arb_mul_si(t, t, 2 * n + 1, prec + 64);
+            arb_submul_si(t, Pm, n, prec + 64);
+            arb_div_si(t, t, n + 1, prec + 64);
+            arb_addmul_si(dPm, P, 2 * n + 1, prec + 64);
+            arb_swap(dPm, dP);
+            arb_swap(Pm, P);
+            arb_swap(P, t);
+        }
+    }
+    arb_get_mag(tail, xn);                    /* x^M */
+    mag_mul_ui(tail, tail, M + 1);
+    {
+        /* 1 - x = h x */
+        arb_t hx;
+        arb_init(hx);
+        arb_mul(hx, par->h, par->x, prec);
+        arb_get_mag_lower(m, hx);
+        arb_clear(hx);
+    }
+    mag_mul_lower(m, m, m);
+    mag_div(tail, tail, m);
+    arb_get_mag_lower(m, acb_imagref(rho));
+    mag_div(tail, tail, m);
+    acb_add_error_mag(s, tail);
+    arb_clear(P); arb_clear(Pm); arb_clear(dP); arb_clear(dPm); arb_clear(t); arb_clear(xn); arb_clear(w);
+    acb_clear(q); mag_clear(tail); mag_clear(m);
+}
+
+/* The expansion in 1/rho of the pole sums of U_r, U_theta (docs/fraction-sum.md,
+   "Far poles of U_r, U_theta") against the direct sum at h = 1e-2, for poles
+   near the imaginary axis (shear) and below the positive real axis (bending),
+   two N0 and two theta; and it must decline a pole too close */
+static void
+check_legendre_far(capmob_point_t p, capmob_params_t par)
+{
+    static const double rho[4][2] = { { -0.5, -3000 }, { -0.5, 2500 }, { 1800, -1100 }, { -1700, -1000 } };
+    acb_t a, b, r;
+    slong prec = 200, i, q, N0;
+    acb_init(a); acb_init(b); acb_init(r);
+    set_model(p, 200, 0);
+    p->has_theta = 1;
+    p->theta_pi = 0;
+    for (i = 0; i < 2; i++)
+    {
+        fmpq_set_si(p->theta, i == 0 ? 1 : 29, i == 0 ? 1 : 10);     /* theta = 1, 2.9 */
+        capmob_params_set_point(par, p, prec);
+        for (q = 0; q < 2; q++)
+            for (N0 = 3; N0 <= 9; N0 += 6)
+            {
+                int quantity = q == 0 ? CAPMOB_UR : CAPMOB_UTHETA;
+                slong j;
+                for (j = 0; j < 4; j++)
+                {
+                    acb_set_d_d(r, rho[j][0], rho[j][1]);
+                    CHECKP(_capmob_series_legendre_far_T(a, quantity, par, N0, r, 0, prec), p,
+                           "the expansion in 1/rho declined rho = %g%+gi", rho[j][0], rho[j][1]);
+                    legendre_pole_direct(b, quantity, par, N0, r, prec);
+                    CHECKP(acb_overlaps(a, b) && acb_rel_accuracy_bits(a) > prec - 40
+                           && acb_rel_accuracy_bits(b) > prec - 40, p,
+                           "1/rho expansion, rho = %g%+gi, N0 = %ld, quantity %d: off the direct sum, or %ld / %ld bits",
+                           rho[j][0], rho[j][1], (long) N0, quantity, (long) acb_rel_accuracy_bits(a),
+                           (long) acb_rel_accuracy_bits(b));
+                }
+            }
+    }
+    /* with few terms the remainder bound must cover the rest, and not by
+       much: J = 2, 4, 8 at the first pole, theta = 2.9 */
+    for (i = 1; i <= 8; i *= 2)
+    {
+        double lr, le;
+        acb_set_d_d(r, rho[0][0], rho[0][1]);
+        CHECKP(_capmob_series_legendre_far_T(a, CAPMOB_UR, par, 3, r, 2 * i, prec), p, "J = %ld refused", 2 * i);
+        legendre_pole_direct(b, CAPMOB_UR, par, 3, r, prec);
+        acb_sub(b, b, a, prec);
+        lr = mag_get_d_log2_approx(arb_radref(acb_realref(a)));
+        le = arf_is_zero(arb_midref(acb_realref(b))) ? -1e9
+             : arf_get_d(arb_midref(acb_realref(b)), ARF_RND_NEAR);
+        le = le == -1e9 ? le : log2(fabs(le) + 1e-300);
+        CHECKP(acb_contains_zero(b) && lr - le < 64, p,
+               "J = %ld: the remainder bound 2^%.1f misses, or is 2^%.1f times the error", 2 * i, lr, lr - le);
+    }
+    acb_set_d_d(r, -0.5, -30);                /* |rho| r ~ 15: not served */
+    CHECKP(!_capmob_series_legendre_far_T(a, CAPMOB_UR, par, 3, r, 0, prec), p, "the expansion took rho = -0.5 - 30i");
+    p->has_theta = 0;
+    fmpq_zero(p->theta);
+    acb_clear(a); acb_clear(b); acb_clear(r);
+}
+
 int
 main(void)
 {
@@ -257,6 +395,7 @@ main(void)
     fmpq_one(one);
 
     check_far_pole();
+    check_legendre_far(p, par);
 
     /* the overlap points, the three membrane models */
     for (den = 100; den <= 10000; den *= 10)

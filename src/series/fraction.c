@@ -614,6 +614,320 @@ done:
     return ok;
 }
 
+/* ---- far poles of U_r, U_theta by the expansion in 1/rho (docs/fraction-sum.md,
+   "Far poles of U_r, U_theta") ----
+
+   f(u) = K(x e^{-u}) = sum_j f_j u^j is analytic on the disc |u| <= r when r
+   is below the distance to the nearest singularity, u = ln x +- i theta;
+   with M >= |f| there and s = -Re(rho e^{i psi}) > 0 on a ray with cos psi > 0,
+
+       T(rho) = int_ray e^{rho u} f(u) du = sum_{j<J} f_j j!/(-rho)^{j+1} + R,
+       |R| <= 2 M J!/(s^{J+1} r^J) + e^{-s r/2} (C_W/(h x)^2 + 4 M)/s
+
+   whenever s r >= 4J.  A pole with |rho| r in the thousands (near the plane,
+   |rho| ~ 1/h) takes a few dozen f_j, formed once for all such poles by
+   power series, where its integral took 1,000 to 4,000 integrand
+   evaluations. */
+
+#define FAR_SERIES_JMAX 160      /* a longer expansion: the integral is cheaper */
+#define FAR_SERIES_N0_MAX 64     /* the head costs N0 J in the series */
+
+typedef struct
+{
+    double r;                    /* the disc |u| <= r (a dyadic of 8 bits) */
+    mag_t M;                     /* >= |f| on it; 0: no expansion here */
+    mag_t B;                     /* >= |K(w)| for |w| <= x: C_W/(h x)^2 */
+    acb_ptr f;                   /* f_j, j < len (NULL: not yet formed) */
+    slong len;
+}
+far_series_t;
+
+/* >= |f(u)| on the ball u: |G| = |a|^{-1/2} |b|^{-1/2} with a, b = 1 - e^{+-i theta} w
+   (on either branch), times |sin(theta) w| |G|^2 for U_theta, plus |head|;
+   0 when a or b may vanish on the ball */
+static void
+_far_series_bound(mag_t M, const acb_t u, const kint_t *k, slong prec)
+{
+    const capmob_params_struct *par = *k->par;
+    acb_t w, a, t;
+    mag_t ma, mb, g;
+    slong n;
+    acb_init(w); acb_init(a); acb_init(t);
+    mag_init(ma); mag_init(mb); mag_init(g);
+    acb_neg(w, u);
+    acb_exp(w, w, prec);
+    acb_mul_arb(w, w, par->x, prec);
+    acb_mul(a, w, k->eth, prec);
+    acb_sub_ui(a, a, 1, prec);
+    acb_get_mag_lower(ma, a);
+    acb_conj(t, k->eth);
+    acb_mul(a, w, t, prec);
+    acb_sub_ui(a, a, 1, prec);
+    acb_get_mag_lower(mb, a);
+    mag_mul_lower(ma, ma, mb);
+    mag_zero(M);
+    if (!mag_is_zero(ma))
+    {
+        mag_rsqrt(g, ma);
+        if (k->quantity != CAPMOB_UR)
+        {
+            mag_pow_ui(M, g, 3);
+            acb_get_mag(ma, w);
+            mag_mul(M, M, ma);
+            arb_get_mag(ma, par->sin_theta);
+            mag_mul(g, M, ma);
+        }
+        /* the head, by Horner on the ball */
+        acb_zero(a);
+        for (n = k->N0 - 1; n >= 0; n--)
+        {
+            acb_mul(a, a, w, prec);
+            acb_add(a, a, k->headw + n, prec);
+        }
+        acb_get_mag(ma, a);
+        mag_add(M, g, ma);
+    }
+    acb_clear(w); acb_clear(a); acb_clear(t);
+    mag_clear(ma); mag_clear(mb); mag_clear(g);
+}
+
+#define FAR_SERIES_ARCS 16
+
+/* r, M and B for the kernel of k (M = 0 when they are not proved).  a and
+   b vanish only at u = ln x +- i theta + 2 pi i m, at least
+   d0 = sqrt(ln(1 + h)^2 + theta'^2) from 0, theta' = acos(cos theta) in
+   [0, pi]: f is analytic on |u| < d0; r = d0/2 from below, and M the largest
+   bound over FAR_SERIES_ARCS balls that cover the circle |u| = r (the
+   maximum modulus principle) */
+static void
+_far_series_init(far_series_t *F, const kint_t *k)
+{
+    const capmob_params_struct *par = *k->par;
+    const slong lp = 64;         /* bounds: low precision serves */
+    arb_t t, d0;
+    acb_t u;
+    mag_t m;
+    slong i;
+    int ex;
+    mag_init(F->M); mag_init(F->B);
+    F->f = NULL;
+    F->len = 0;
+    F->r = 0;
+    if (k->N0 > FAR_SERIES_N0_MAX)
+        return;
+    arb_init(t); arb_init(d0); acb_init(u); mag_init(m);
+    arb_log1p(d0, par->h, lp);
+    arb_sqr(d0, d0, lp);
+    arb_acos(t, par->cos_theta, lp);
+    arb_sqr(t, t, lp);
+    arb_add(d0, d0, t, lp);
+    arb_sqrt(d0, d0, lp);
+    arb_get_lbound_arf(arb_midref(t), d0, lp);
+    {
+        double e = 0.5 * arf_get_d(arb_midref(t), ARF_RND_DOWN), mm;
+        if (!(e > 1e-300) || !(e < 1e300))
+            goto done;
+        mm = frexp(e, &ex);
+        F->r = ldexp(floor(ldexp(mm, 8)), ex - 8);   /* 8 bits, down: r <= d0/2 */
+    }
+    for (i = 0; i < FAR_SERIES_ARCS; i++)
+    {
+        /* the ball about r e^{i phi_i}, radius r pi/ARCS, holds the i-th arc */
+        double ph = 2 * 3.141592653589793 * (i + 0.5) / FAR_SERIES_ARCS;
+        acb_set_d_d(u, F->r * cos(ph), F->r * sin(ph));
+        mag_set_d(arb_radref(acb_realref(u)), 1.01 * F->r * 3.141592653589793 / FAR_SERIES_ARCS);
+        mag_set(arb_radref(acb_imagref(u)), arb_radref(acb_realref(u)));
+        _far_series_bound(m, u, k, lp);
+        if (mag_is_zero(m))
+        {
+            mag_zero(F->M);
+            goto done;
+        }
+        mag_max(F->M, F->M, m);
+    }
+    /* B = C_W/(h x)^2 */
+    arb_mul(t, par->h, par->x, lp);
+    arb_sqr(t, t, lp);
+    arb_inv(t, t, lp);
+    if (k->quantity != CAPMOB_UR)
+        arb_mul_si(t, t, k->N0 + 1, lp);
+    arb_get_mag(F->B, t);
+    if (!mag_is_finite(F->B) || !mag_is_finite(F->M))
+        mag_zero(F->M);
+done:
+    arb_clear(t); arb_clear(d0); acb_clear(u); mag_clear(m);
+}
+
+static void
+_far_series_clear(far_series_t *F)
+{
+    if (F->f != NULL)
+        _acb_vec_clear(F->f, F->len);
+    mag_clear(F->M); mag_clear(F->B);
+}
+
+/* The J the pole re + i im needs, with the ray (*index) that makes s
+   largest; 0 when the expansion does not reach 2^-(prec+20) within
+   FAR_SERIES_JMAX terms (a choice in doubles: _far_series_T proves) */
+static slong
+_far_series_J(int *index, const far_series_t *F, double re, double im, slong prec)
+{
+    double s = -1, sr, lM, goal = -(double) (prec + 20);
+    slong i, J;
+    if (mag_is_zero(F->M))
+        return 0;
+    for (i = -12; i <= 12; i++)
+    {
+        double ps = PSI_MAX * i / 12, si = -(re * cos(ps) - im * sin(ps));
+        if (si > s)
+            s = si, *index = (int) i;
+    }
+    sr = s * F->r;
+    if (!(sr >= 8))
+        return 0;
+    lM = mag_get_d_log2_approx(F->M);
+    {
+        /* the part beyond r/2: e^{-s r/2} (B + 4M)/s */
+        mag_t b;
+        double lb;
+        mag_init(b);
+        mag_mul_2exp_si(b, F->M, 2);
+        mag_add(b, b, F->B);
+        lb = mag_get_d_log2_approx(b);
+        mag_clear(b);
+        if (-0.5 * sr / 0.6931471805599453 + lb - log2(s) > goal)
+            return 0;
+    }
+    for (J = 1; J <= FAR_SERIES_JMAX && 4 * J <= sr; J++)
+        if (1 + lM + lgamma((double) J + 1) / 0.6931471805599453 - (J + 1) * log2(s) - J * log2(F->r) <= goal)
+            return J;
+    return 0;
+}
+
+/* f_j, j < len: the Taylor coefficients of f(u) = K(x e^{-u}) at u = 0, from
+   w = x e^{-u}, G = (1 - e^{i theta} w)^{-1/2} (1 - e^{-i theta} w)^{-1/2}
+   (principal branches: both constant terms have positive real part), U_theta
+   -sin(theta) w G^3, minus the head sum_{n<N0} W_n x^n e^{-n u} */
+static void
+_far_series_coeffs(far_series_t *F, const kint_t *k, slong len, slong prec)
+{
+    const capmob_params_struct *par = *k->par;
+    acb_poly_t w, a, b, g;
+    acb_t c, e;
+    arb_t t;
+    slong j, n;
+    acb_poly_init(w); acb_poly_init(a); acb_poly_init(b); acb_poly_init(g);
+    acb_init(c); acb_init(e); arb_init(t);
+    acb_poly_fit_length(w, len);
+    arb_set(t, par->x);
+    for (j = 0; j < len; j++)
+    {
+        acb_set_arb(w->coeffs + j, t);        /* x (-1)^j/j! */
+        arb_div_si(t, t, -(j + 1), prec);
+    }
+    _acb_poly_set_length(w, len);
+    _acb_poly_normalise(w);
+    acb_poly_scalar_mul(a, w, k->eth, prec);
+    acb_poly_neg(a, a);
+    acb_poly_add_si(a, a, 1, prec);
+    acb_conj(e, k->eth);
+    acb_poly_scalar_mul(b, w, e, prec);
+    acb_poly_neg(b, b);
+    acb_poly_add_si(b, b, 1, prec);
+    acb_poly_rsqrt_series(a, a, len, prec);
+    acb_poly_rsqrt_series(b, b, len, prec);
+    acb_poly_mullow(g, a, b, len, prec);
+    if (k->quantity != CAPMOB_UR)
+    {
+        acb_poly_pow_ui_trunc_binexp(a, g, 3, len, prec);
+        acb_poly_mullow(g, a, w, len, prec);
+        acb_set_arb(e, par->sin_theta);
+        acb_neg(e, e);
+        acb_poly_scalar_mul(g, g, e, prec);
+    }
+    F->f = _acb_vec_init(len);
+    F->len = len;
+    for (j = 0; j < len; j++)
+        acb_poly_get_coeff_acb(F->f + j, g, j);
+    arb_one(t);
+    for (n = 0; n < k->N0; n++)
+    {
+        acb_mul_arb(c, k->headw + n, t, prec);    /* W_n x^n (-n)^j/j! */
+        for (j = 0; j < len; j++)
+        {
+            acb_sub(F->f + j, F->f + j, c, prec);
+            acb_mul_si(c, c, -n, prec);
+            acb_div_ui(c, c, j + 1, prec);
+        }
+        arb_mul(t, t, par->x, prec);
+    }
+    acb_poly_clear(w); acb_poly_clear(a); acb_poly_clear(b); acb_poly_clear(g);
+    acb_clear(c); acb_clear(e); arb_clear(t);
+}
+
+/* T(rho) from its first J f_j (F->len >= J) on the ray index, with the
+   remainder above; returns 0 when s r >= 4J is not proved */
+static int
+_far_series_T(acb_t res, const far_series_t *F, slong J, int index, const acb_t rho, slong prec)
+{
+    arb_t psi, c, sn, s;
+    acb_t q, p;
+    mag_t sl, rl, a, b;
+    slong j;
+    int ok = 0;
+    arb_init(psi); arb_init(c); arb_init(sn); arb_init(s);
+    acb_init(q); acb_init(p);
+    mag_init(sl); mag_init(rl); mag_init(a); mag_init(b);
+    arb_set_d(psi, PSI_MAX * index / 12);
+    arb_sin_cos(sn, c, psi, prec);
+    acb_set_arb_arb(p, c, sn);
+    acb_mul(p, p, rho, prec);
+    arb_neg(s, acb_realref(p));               /* s = -Re(rho e^{i psi}) */
+    if (!arb_is_positive(s))
+        goto done;
+    arb_get_mag_lower(sl, s);
+    mag_set_d(rl, F->r);                      /* exact: 8 bits */
+    mag_mul_lower(a, sl, rl);
+    mag_set_ui(b, 4 * J);
+    if (mag_cmp(a, b) < 0)
+        goto done;
+    /* sum_{j<J} f_j j!/(-rho)^{j+1} */
+    acb_inv(q, rho, prec);
+    acb_neg(q, q);
+    acb_set(p, q);
+    acb_zero(res);
+    for (j = 0; j < J; j++)
+    {
+        acb_addmul(res, F->f + j, p, prec);
+        acb_mul(p, p, q, prec);
+        acb_mul_ui(p, p, j + 1, prec);
+    }
+    /* 2 M J!/(s^{J+1} r^J) */
+    mag_fac_ui(a, J);
+    mag_mul(a, a, F->M);
+    mag_mul_2exp_si(a, a, 1);
+    mag_pow_ui_lower(b, sl, J + 1);
+    mag_div(a, a, b);
+    mag_pow_ui_lower(b, rl, J);
+    mag_div(a, a, b);
+    acb_add_error_mag(res, a);
+    /* e^{-s r/2} (B + 4M)/s */
+    mag_mul_lower(b, sl, rl);
+    mag_mul_2exp_si(b, b, -1);
+    mag_expinv(b, b);
+    mag_mul_2exp_si(a, F->M, 2);
+    mag_add(a, a, F->B);
+    mag_mul(a, a, b);
+    mag_div(a, a, sl);
+    acb_add_error_mag(res, a);
+    ok = acb_is_finite(res);
+done:
+    arb_clear(psi); arb_clear(c); arb_clear(sn); arb_clear(s);
+    acb_clear(q); acb_clear(p);
+    mag_clear(sl); mag_clear(rl); mag_clear(a); mag_clear(b);
+    return ok;
+}
+
 /* sum_{n>=N0} n^j x^n W_n, j = 0, 1, from G and its derivative at w = x:
    U_r: G, x G' = x (c - x) G^3;  U_theta: -s x G^3, -s x (G^3 + 3x (c - x) G^5) */
 static void
@@ -798,6 +1112,43 @@ _cluster_item(acb_t c, acb_ptr mu, slong *J, mag_t eps, mag_t M, const slong *cl
     acb_clear(tau); acb_clear(p); mag_clear(a);
 }
 
+/* s += r_j T(rho_j) for the lone poles (cl[j] == j, no other pole in j's
+   cluster) that the expansion in 1/rho serves, each marked done */
+static void
+_far_poles(acb_t s, int *done, const kint_t *k, acb_srcptr r, acb_srcptr roots, const slong *cl, slong d,
+           slong prec)
+{
+    far_series_t F;
+    slong *J = flint_calloc(d, sizeof(slong)), Jneed = 0, j, q;
+    int *index = flint_calloc(d, sizeof(int));
+    acb_t t;
+    acb_init(t);
+    _far_series_init(&F, k);
+    for (j = 0; j < d; j++)
+    {
+        int lone = !done[j];
+        for (q = 0; q < d && lone; q++)
+            lone = q == j || cl[q] != j;
+        if (lone)
+            J[j] = _far_series_J(index + j, &F, arf_get_d(arb_midref(acb_realref(roots + j)), ARF_RND_NEAR),
+                                 arf_get_d(arb_midref(acb_imagref(roots + j)), ARF_RND_NEAR), prec);
+        Jneed = FLINT_MAX(Jneed, J[j]);
+    }
+    if (Jneed > 0)
+    {
+        _far_series_coeffs(&F, k, Jneed, prec);
+        for (j = 0; j < d; j++)
+            if (J[j] > 0 && _far_series_T(t, &F, J[j], index[j], roots + j, prec))
+            {
+                acb_addmul(s, t, r + j, prec);
+                done[j] = 1;
+            }
+    }
+    _far_series_clear(&F);
+    flint_free(J); flint_free(index);
+    acb_clear(t);
+}
+
 /* s += sum_k r_k T(rho_k), r_k = R(rho_k)/DEN'(rho_k): one integral for
    the poles that share a ray (the poles near the real axis, at 1/2, -1/2,
    -3/2 and their near-twins, all take psi = 0), the residues inside the
@@ -838,6 +1189,7 @@ _deformation_poles(acb_t s, kint_t *k, const acb_poly_t R, const acb_poly_t dden
         _best_ray(ray + j, &g_ok, arf_get_d(arb_midref(acb_realref(cen + j)), ARF_RND_NEAR),
                   arf_get_d(arb_midref(acb_imagref(cen + j)), ARF_RND_NEAR), k->N0);
     }
+    _far_poles(s, done, k, r, roots, cl, d, prec);
     for (j = 0; j < d && *status == CAPMOB_OK; j++)
     {
         if (done[j])
@@ -883,6 +1235,36 @@ _deformation_poles(acb_t s, kint_t *k, const acb_poly_t R, const acb_poly_t dden
 
 /* adds to s the tail sum_{n>=N0} x^n F(n) W_n of U_r or U_theta at any theta:
    F = Q + R/DEN, R/DEN = sum_k r_k/(n - rho_k) */
+/* the kernel's constants for quantity at par: e^{i theta}, and W_n for n < N0 */
+static void
+_kint_init(kint_t *k, int quantity, const capmob_params_t par, slong N0, slong prec)
+{
+    arb_t w;
+    slong n;
+    arb_init(w);
+    k->quantity = quantity;
+    k->N0 = N0;
+    k->par = (const capmob_params_t *) par;
+    acb_init(k->eth); acb_init(k->dir);
+    k->headw = _acb_vec_init(N0);
+    acb_set_arb_arb(k->eth, par->cos_theta, par->sin_theta);
+    for (n = 0; n < N0; n++)
+    {
+        _legendre_w(w, quantity, n, par, prec);
+        acb_set_arb(k->headw + n, w);
+    }
+    arb_clear(w);
+}
+
+static void
+_kint_clear(kint_t *k)
+{
+    acb_clear(k->eth); acb_clear(k->dir);
+    _acb_vec_clear(k->headw, k->N0);
+}
+
+/* adds to s the tail sum_{n>=N0} x^n F(n) W_n of U_r or U_theta at any theta:
+   F = Q + R/DEN, R/DEN = sum_k r_k/(n - rho_k) */
 static int
 _deformation_tail(acb_t s, const acb_poly_t Q, const acb_poly_t R, const acb_poly_t den,
                   acb_srcptr roots, slong d, int quantity, const capmob_params_t par, slong N0, slong prec,
@@ -891,23 +1273,12 @@ _deformation_tail(acb_t s, const acb_poly_t Q, const acb_poly_t R, const acb_pol
     kint_t k;
     acb_poly_t dden;
     acb_t t;
-    arb_t w;
-    slong j, n;
+    slong j;
     int status = CAPMOB_OK;
     if (acb_poly_length(Q) > 2)
         return CAPMOB_DECLINED;           /* moments of order 2 and more: not written */
-    k.quantity = quantity;
-    k.N0 = N0;
-    k.par = (const capmob_params_t *) par;
-    acb_init(k.eth); acb_init(k.dir);
-    k.headw = _acb_vec_init(N0);
-    acb_poly_init(dden); acb_init(t); arb_init(w);
-    acb_set_arb_arb(k.eth, par->cos_theta, par->sin_theta);
-    for (n = 0; n < N0; n++)
-    {
-        _legendre_w(w, quantity, n, par, prec);
-        acb_set_arb(k.headw + n, w);
-    }
+    _kint_init(&k, quantity, par, N0, prec);
+    acb_poly_init(dden); acb_init(t);
     for (j = 0; j < acb_poly_length(Q); j++)
     {
         _legendre_moment(t, (int) j, &k, prec);
@@ -915,10 +1286,33 @@ _deformation_tail(acb_t s, const acb_poly_t Q, const acb_poly_t R, const acb_pol
     }
     acb_poly_derivative(dden, den, prec_hi);
     _deformation_poles(s, &k, R, dden, roots, d, &status, prec, prec_hi);
-    acb_clear(k.eth); acb_clear(k.dir);
-    _acb_vec_clear(k.headw, N0);
-    acb_poly_clear(dden); acb_clear(t); arb_clear(w);
+    _kint_clear(&k);
+    acb_poly_clear(dden); acb_clear(t);
     return status;
+}
+
+int
+_capmob_series_legendre_far_T(acb_t res, int quantity, const capmob_params_t par, slong N0, const acb_t rho,
+                              slong J_force, slong prec)
+{
+    kint_t k;
+    far_series_t F;
+    slong J;
+    int index, ok = 0;
+    _kint_init(&k, quantity, par, N0, prec);
+    _far_series_init(&F, &k);
+    J = _far_series_J(&index, &F, arf_get_d(arb_midref(acb_realref(rho)), ARF_RND_NEAR),
+                      arf_get_d(arb_midref(acb_imagref(rho)), ARF_RND_NEAR), prec);
+    if (J > 0 && J_force > 0)
+        J = J_force;
+    if (J > 0)
+    {
+        _far_series_coeffs(&F, &k, J, prec);
+        ok = _far_series_T(res, &F, J, index, rho, prec);
+    }
+    _far_series_clear(&F);
+    _kint_clear(&k);
+    return ok;
 }
 
 int

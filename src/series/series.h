@@ -185,6 +185,15 @@ void _capmob_series_e1(acb_t res, const acb_t w, slong prec);
 int _capmob_series_far_pole_sum_K(acb_t res, const acb_t rho, const arb_t z, const arb_t one_minus_z,
                                   slong N, slong K, slong prec);
 
+/* T(rho) = sum_{n >= N0} x^n W_n/(n - rho), W_n = P_n(cos theta) (CAPMOB_UR)
+   or dP_n/dtheta (CAPMOB_UTHETA), by its expansion in 1/rho with a proved
+   remainder (fraction.c, docs/fraction-sum.md, "Far poles of U_r,
+   U_theta"); returns 0 where that does not reach 2^-(prec+20).  J_force > 0
+   takes that many terms instead, where it serves (the remainder bound then
+   covers the rest).  Exported for tests. */
+int _capmob_series_legendre_far_T(acb_t res, int quantity, const capmob_params_t par, slong N0,
+                                  const acb_t rho, slong J_force, slong prec);
+
 /* dmu/mu0 (quantity CAPMOB_SELF), or U_r at theta = 0 or pi (CAPMOB_UR, par
    set at a pole), with no truncation: the first terms summed, the rest in
    closed form by partial fractions of the general term over x^{jn} and Lerch
