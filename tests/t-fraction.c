@@ -226,10 +226,23 @@ check_far_pole(void)
                 CHECK(acb_rel_accuracy_bits(e) > 10, "E1 on a ball at %g%+gi: %ld bits", ws[i][0], ws[i][1],
                       (long) acb_rel_accuracy_bits(e));
             }
+        /* at an exact point past the reach of Arb's asymptotic series
+           (|w| = 175: Arb 2.23 keeps no bit from 260 to 500 bits), the
+           precision asked for, against Arb at 1000 bits */
+        for (j = 200; j <= 400; j += 20)
+        {
+            acb_set_d_d(w, 151.3, 87.4);
+            _capmob_series_e1(e, w, j);
+            acb_one(d);
+            acb_hypgeom_expint(p, d, w, 1000);
+            CHECK(acb_overlaps(e, p) && acb_rel_accuracy_bits(e) > j - 8, "E1 at 151.3+87.4i, %ld bits: %ld kept",
+                  (long) j, (long) acb_rel_accuracy_bits(e));
+        }
         acb_clear(w); acb_clear(e); acb_clear(p);
     }
-    /* declined: a pole within 256 of the range; z not close to 1 */
-    acb_set_d_d(rho, -0.5, 100);
+    /* declined: a pole too near the range for the precision (r = 10 <
+       prec/8 + 8 = 24); z not close to 1 */
+    acb_set_d_d(rho, -0.5, 20);
     CHECK(!_capmob_series_far_pole_sum(f, rho, z, u, 2, 128), "a near pole was taken");
     arb_set_d(u, 0.5);
     arb_set_d(z, 0.5);
@@ -594,6 +607,29 @@ main(void)
     }
     p->has_theta = 0;
     fmpq_zero(p->theta);
+
+    /* a pole's share far above the term (docs/fraction-sum.md, "A pole's
+       share far above the term"): at b = 1/100, beta = 1.3352e-7 a residue
+       of 4e12 at -1/2 + 2.2e5 i cancels 24 bits against the polynomial
+       part; with the residue guard the closed form keeps what the direct
+       sum keeps at the same precision, and overlaps it */
+    {
+        fmpq_t beta;
+        fmpq_init(beta);
+        set_model(p, 100, 0);
+        fmpq_set_str(beta, "133352/1000000000000", 10);
+        p->has_beta = p->has_EB = p->has_betaB = 0;
+        capmob_point_set_beta(p, beta);
+        capmob_params_set_point(par, p, 128);
+        CHECKP(_capmob_series_fraction_sum_capped(z, &terms, CAPMOB_SELF, par, p, WORD_MAX, 128) == CAPMOB_OK, p,
+               "self, 128 bits");
+        CHECKP(acb_rel_accuracy_bits(z) > 118, p, "self at 128 bits keeps %ld bits", (long) acb_rel_accuracy_bits(z));
+        CHECKP(capmob_self_sum(w, par, 4000, 128) == CAPMOB_OK, p, "the direct sum, 4000 terms");
+        CHECKP(acb_overlaps(z, w) && acb_rel_accuracy_bits(w) > 90, p,
+               "the closed form and the direct sum disagree (or the direct sum keeps %ld bits)",
+               (long) acb_rel_accuracy_bits(w));
+        fmpq_clear(beta);
+    }
 
     /* alpha = inf: the paper's hardSphere, far past the direct sum's reach */
     for (den = 10; den <= 10000000; den *= 10)

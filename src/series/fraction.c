@@ -242,6 +242,56 @@ _cluster_guard(acb_srcptr roots, slong d)
     return (slong) ceil(-4 * log2(dmin));
 }
 
+/* The bits partial fractions lose where a pole's share far exceeds the
+   term: F = Q + sum_k r_k/(n - rho_k) with |r_k/(n - rho_k)| >> |F(n)| makes
+   Q and the poles cancel (self at b = 1/100, beta = 1.3e-7: r = 4e12 at
+   rho = -1/2 + 2.2e5 i, 24 bits, and the result came out 150 times wider
+   than the direct sum's).  log2 of max_k |r_k/(2 - rho_k)| over |F(2)|, in
+   doubles from 64-bit balls, 0 below RESIDUE_GUARD_MIN (the 16 guard bits
+   the isolation adds cover that): a choice of precision only. */
+#define RESIDUE_GUARD_MIN 8
+
+static slong
+_residue_guard(const acb_poly_t num, const acb_poly_t den, acb_srcptr roots, slong d)
+{
+    const slong lp = 64;
+    acb_poly_t Q, R, dd;
+    acb_t r, t, two;
+    mag_t m, big, f;
+    slong k, g = 0;
+    acb_poly_init(Q); acb_poly_init(R); acb_poly_init(dd);
+    acb_init(r); acb_init(t); acb_init(two);
+    mag_init(m); mag_init(big); mag_init(f);
+    acb_poly_divrem(Q, R, num, den, lp);
+    acb_poly_derivative(dd, den, lp);
+    acb_set_ui(two, 2);
+    for (k = 0; k < d; k++)
+    {
+        acb_get_mid(t, roots + k);
+        acb_poly_evaluate(r, R, t, lp);
+        acb_poly_evaluate(t, dd, t, lp);
+        acb_div(r, r, t, lp);                 /* r_k */
+        acb_get_mid(t, roots + k);
+        acb_sub(t, two, t, lp);
+        acb_div(r, r, t, lp);                 /* r_k/(2 - rho_k) */
+        acb_get_mag(m, r);
+        mag_max(big, big, m);
+    }
+    acb_poly_evaluate(r, num, two, lp);
+    acb_poly_evaluate(t, den, two, lp);
+    acb_div(r, r, t, lp);
+    acb_get_mag_lower(f, r);
+    if (mag_is_finite(big) && !mag_is_zero(f))
+    {
+        double l = mag_get_d_log2_approx(big) - mag_get_d_log2_approx(f);
+        g = l > RESIDUE_GUARD_MIN && l < 1e4 ? (slong) ceil(l) : 0;
+    }
+    acb_poly_clear(Q); acb_poly_clear(R); acb_poly_clear(dd);
+    acb_clear(r); acb_clear(t); acb_clear(two);
+    mag_clear(m); mag_clear(big); mag_clear(f);
+    return g;
+}
+
 /* NUM and DEN of a _u table at working precision wp */
 static void
 _fraction_polys(acb_poly_t num, acb_poly_t den, arb_t u, const capmob_series_table_t *tab,
@@ -1361,7 +1411,7 @@ _fraction_isolate(acb_ptr *roots, slong *d, int *zero_tail, acb_poly_t num, acb_
         return CAPMOB_DECLINED;
     *roots = _acb_vec_init(*d);
     acb_poly_find_roots(*roots, den, NULL, 4 * prec, prec);
-    guard = _cluster_guard(*roots, *d);
+    guard = FLINT_MAX(_cluster_guard(*roots, *d), _residue_guard(num, den, *roots, *d));
     if (guard > guard_max)
         return CAPMOB_DECLINED;   /* nearly coincident poles (alphaB -> 0) and a cheap direct sum */
     *wp = prec + guard + 16;
@@ -1384,7 +1434,7 @@ _fraction_isolate(acb_ptr *roots, slong *d, int *zero_tail, acb_poly_t num, acb_
                at prec may not resolve a cluster at all (bending at
                h = 3.7e-12: 248 bits guessed, 507 needed, and every pole
                integral was run at 661 bits in vain) */
-            slong need = _cluster_guard(*roots, *d);
+            slong need = FLINT_MAX(_cluster_guard(*roots, *d), _residue_guard(num, den, *roots, *d));
             if (need > guard_max)
                 return CAPMOB_DECLINED;
             if (prec + need + 16 <= *wp || tries == 3)
@@ -1478,8 +1528,17 @@ _fraction_head(acb_t s, int quantity, slong N0, const capmob_params_t par, slong
    the terms shrink like (2K)!/(2 pi r)^{2K}, a few dozen bits each.  (With
    N = N0 here; the caller's head covers n < N0.) */
 
-#define FAR_POLE_MIN_LOG2 8      /* D and 1/|L| at least 2^8 = 256: else Lerch */
 #define FAR_POLE_K_MAX 200
+
+/* the r = min(D/2, 1/|L|) a pole near the range is moved to (by
+   _far_pole_shifted): the remainder shrinks like (2K)!/(2 pi r)^{2K}, at
+   best about e^{-2 pi r}, so r must be above prec ln 2/(2 pi) = 0.11 prec
+   for any K to serve; prec/8 + 8 leaves K well inside FAR_POLE_K_MAX */
+static double
+_far_pole_r_want(slong prec)
+{
+    return (double) (prec / 8 + 8);
+}
 
 /* D: |t - rho| >= |Im rho|, and >= t - Re rho >= N - Re rho */
 static void
@@ -1517,24 +1576,26 @@ _far_pole_K(double r, double absL, slong prec)
 }
 
 /* the Taylor coefficients c_0..c_{len-1} of g(N + t) = z^N e^{tL}/(a + t),
-   a = N - rho: the product of e^{tL} and 1/(a + t) = sum (-1)^i t^i/a^{i+1} */
+   a = N - rho: (a + t) g = z^N e^{tL} gives a c_m + c_{m-1} = z^N L^m/m! */
 static void
 _far_pole_taylor(acb_ptr c, slong len, const arb_t L, const arb_t zN, const acb_t a, slong prec)
 {
-    acb_ptr e = _acb_vec_init(len), q = _acb_vec_init(len);
-    slong i;
-    acb_one(e + 0);
-    acb_inv(q + 0, a, prec);
-    for (i = 1; i < len; i++)
+    acb_t q;
+    arb_t e;
+    slong m;
+    acb_init(q); arb_init(e);
+    acb_inv(q, a, prec);
+    arb_set(e, zN);                           /* z^N L^m/m! */
+    acb_mul_arb(c + 0, q, e, prec);
+    for (m = 1; m < len; m++)
     {
-        acb_mul_arb(e + i, e + i - 1, L, prec);
-        acb_div_ui(e + i, e + i, i, prec);
-        acb_div(q + i, q + i - 1, a, prec);
-        acb_neg(q + i, q + i);
+        arb_mul(e, e, L, prec);
+        arb_div_ui(e, e, m, prec);
+        acb_neg(c + m, c + m - 1);
+        acb_add_arb(c + m, c + m, e, prec);
+        acb_mul(c + m, c + m, q, prec);
     }
-    _acb_poly_mullow(c, e, len, q, len, len, prec);
-    _acb_vec_scalar_mul_arb(c, c, len, zN, prec);
-    _acb_vec_clear(e, len); _acb_vec_clear(q, len);
+    acb_clear(q); arb_clear(e);
 }
 
 /* E1(w) for w off (-inf, 0].  Arb's E1 cancels at moderate |w| (|w| = 30:
@@ -1553,8 +1614,18 @@ _capmob_series_e1(acb_t res, const acb_t w, slong prec)
     acb_one(one);
     acb_get_mid(m, w);
     acb_hypgeom_expint(res, one, m, prec);
-    if (acb_rel_accuracy_bits(res) < prec - 4)
-        acb_hypgeom_expint(res, one, m, 2 * prec - FLINT_MAX(0, acb_rel_accuracy_bits(res)) + 8);
+    {
+        /* Arb 2.23 past what the asymptotic series reaches (about
+           |w| log2 e bits) sums a convergent series that cancels: at
+           w = 151 + 87i it keeps 244 bits at 250 and none from 260 to 500,
+           so each retry adds what was still missing */
+        slong wp = prec, tries;
+        for (tries = 0; tries < 4 && acb_rel_accuracy_bits(res) < prec - 4; tries++)
+        {
+            wp += prec - FLINT_MAX(0, acb_rel_accuracy_bits(res)) + 16;
+            acb_hypgeom_expint(res, one, m, wp);
+        }
+    }
     acb_neg(t, w);
     acb_exp(t, t, prec);
     acb_get_mag(a, t);
@@ -1568,7 +1639,7 @@ _capmob_series_e1(acb_t res, const acb_t w, slong prec)
 }
 
 /* S(rho) as above; 0 (nothing done) when it does not apply: z
-   outside (0, 1), D or 1/|L| below 2^FAR_POLE_MIN_LOG2, -(N - rho) L on or near
+   outside (0, 1), r = min(D/2, 1/|L|) below 4, -(N - rho) L on or near
    the cut of E1, or no K reaches the precision. */
 int
 _capmob_series_far_pole_sum(acb_t res, const acb_t rho, const arb_t z, const arb_t one_minus_z, slong N,
@@ -1616,7 +1687,7 @@ _capmob_series_far_pole_sum_K(acb_t res, const acb_t rho, const arb_t z, const a
     acb_neg(a, a);                            /* a = N - rho */
     acb_mul_arb(w, a, L, wp);
     acb_neg(w, w);                            /* -(N - rho) L */
-    if (mag_cmp_2exp_si(D, FAR_POLE_MIN_LOG2) >= 0 && mag_cmp_2exp_si(u, FAR_POLE_MIN_LOG2) >= 0
+    if (mag_cmp_2exp_si(r, 2) >= 0
         && (arb_is_positive(acb_realref(w)) || !arb_contains_zero(acb_imagref(w)))
         && (K = K_fixed > 0 ? K_fixed : _far_pole_K(mag_get_d(r) * 0.999, mag_get_d(absL), prec)) > 0)
     {
@@ -1658,6 +1729,50 @@ _capmob_series_far_pole_sum_K(acb_t res, const acb_t rho, const arb_t z, const a
     return ok;
 }
 
+#define FAR_POLE_SHIFT_MAX 4096
+
+/* S(rho) from N0 for a pole too near the range for Euler-Maclaurin there:
+   sum_{N0<=n<N} z^n/(n - rho) term by term, and S from N = N0 + shift, the
+   shift the least that puts rho 2r + 1 from [N, inf), r the smaller of
+   _far_pole_r_want and 1/|L| (the shift at most FAR_POLE_SHIFT_MAX); 0 when
+   it does not apply.  Near the plane this is cheaper than Lerch, whose
+   transformation near z = 1 is dear (fig2 spent half its time there). */
+static int
+_far_pole_shifted(acb_t res, const acb_t rho, const arb_t z, const arb_t one_minus_z, slong N0, slong prec)
+{
+    double re = arf_get_d(arb_midref(acb_realref(rho)), ARF_RND_NEAR);
+    double im = arf_get_d(arb_midref(acb_imagref(rho)), ARF_RND_NEAR);
+    double omz = arf_get_d(arb_midref(one_minus_z), ARF_RND_NEAR), need;
+    acb_t t;
+    arb_t zn;
+    slong N, n;
+    int ok;
+    if (!(omz > 0 && omz < 0.5))
+        return 0;
+    need = 2 * FLINT_MIN(_far_pole_r_want(prec), -1 / log1p(-omz)) + 1;
+    if (!(need > 8) || !(fabs(re) < 1e15) || fabs(im) >= need)
+        return 0;                             /* 1/|L| too small, or no shift needed (or none helps) */
+    N = FLINT_MAX(N0, (slong) ceil(re + need));
+    if (N == N0 || N - N0 > FAR_POLE_SHIFT_MAX)
+        return 0;
+    acb_init(t); arb_init(zn);
+    ok = _capmob_series_far_pole_sum(res, rho, z, one_minus_z, N, prec);
+    if (ok)
+    {
+        arb_pow_ui(zn, z, N0, prec);
+        for (n = N0; n < N; n++)
+        {
+            acb_sub_si(t, rho, n, prec);
+            acb_neg(t, t);
+            acb_inv(t, t, prec);
+            acb_addmul_arb(res, t, zn, prec);
+            arb_mul(zn, zn, z, prec);
+        }
+    }
+    acb_clear(t); arb_clear(zn);
+    return ok;
+}
+
 /* s += the tail sum_{n>=N0} z^n F(n), F = Q + R/DEN: the polynomial part
    sum_j Q_j sum_{n>=N0} n^j z^n, and the poles z^N0 sum_k r_k Phi(z, 1, N0 - rho_k) */
 static int
@@ -1686,7 +1801,8 @@ _fraction_geometric_tail(acb_t s, const acb_poly_t Q, const acb_poly_t R, const 
         acb_poly_evaluate(r, R, roots + k, prec);
         acb_poly_evaluate(t, dden, roots + k, prec);
         acb_div(r, r, t, prec);
-        if (_capmob_series_far_pole_sum(t, roots + k, zr, one_minus_z, N0, prec))
+        if (_capmob_series_far_pole_sum(t, roots + k, zr, one_minus_z, N0, prec)
+            || _far_pole_shifted(t, roots + k, zr, one_minus_z, N0, prec))
         {
             acb_addmul(s, t, r, prec);        /* S includes z^N0 */
             continue;
