@@ -251,6 +251,55 @@ check_far_pole(void)
     acb_clear(rho); acb_clear(f); acb_clear(d); arb_clear(z); arb_clear(u);
 }
 
+/* The expansion in 1/rho of the geometric kernel (self and U_r at the
+   poles, z not close to 1) against the direct sum: z = 5/6 and -5/6, two
+   far poles of the stiff scene at h = 1/5 and more, two precisions, two N0;
+   with J = 2, 4, 8 forced the bound must cover the rest; and a pole at
+   0.5 - 3i is declined */
+static void
+check_geom_far(void)
+{
+    /* the last two only at z = -5/6, where the disc is wider (r = pi/2
+       against |ln(5/6)|/2 = 0.09) */
+    static const double poles[][2] = { { -2.5, -15874 }, { -13747.8, -7937 }, { -0.5, 3e4 }, { 1e5, -6e4 },
+                                       { -0.5, 900 }, { 500, -700 } };
+    acb_t rho, f, d;
+    arb_t z, u;
+    slong i, j, q, prec;
+    acb_init(rho); acb_init(f); acb_init(d); arb_init(z); arb_init(u);
+    for (q = 0; q < 2; q++)
+        for (j = 0; j < 2; j++)
+        {
+            prec = j == 0 ? 128 : 400;
+            arb_set_ui(u, 1);
+            arb_div_ui(u, u, 6, prec + 64);           /* 1 - |z| */
+            arb_sub_ui(z, u, 1, prec + 64);
+            if (q == 0)
+                arb_neg(z, z);                        /* 5/6, else -5/6 */
+            for (i = 0; i < (q == 0 ? 4 : 6); i++)
+            {
+                slong N0 = 2 + 5 * j;
+                acb_set_d_d(rho, poles[i][0], poles[i][1]);
+                CHECK(_capmob_series_geom_far_T(f, rho, z, N0, 0, prec), "geometric far pole %g%+gi, z %s5/6: declined",
+                      poles[i][0], poles[i][1], q == 0 ? "" : "-");
+                far_pole_direct(d, rho, z, u, N0, prec + 32);
+                CHECK(acb_overlaps(f, d) && acb_rel_accuracy_bits(f) > prec - 16,
+                      "geometric far pole %g%+gi, z %s5/6, %ld bits: off the direct sum, or %ld bits", poles[i][0],
+                      poles[i][1], q == 0 ? "" : "-", (long) prec, (long) acb_rel_accuracy_bits(f));
+            }
+            for (i = 2; i <= 8 && j == 0; i *= 2)
+            {
+                acb_set_d_d(rho, poles[0][0], poles[0][1]);
+                CHECK(_capmob_series_geom_far_T(f, rho, z, 2, i, prec), "J = %ld declined", (long) i);
+                far_pole_direct(d, rho, z, u, 2, prec + 32);
+                CHECK(acb_overlaps(f, d), "geometric far pole, J = %ld: the remainder bound misses", (long) i);
+            }
+        }
+    acb_set_d_d(rho, 0.5, -3);
+    CHECK(!_capmob_series_geom_far_T(f, rho, z, 2, 0, 128), "a near pole was taken");
+    acb_clear(rho); acb_clear(f); acb_clear(d); arb_clear(z); arb_clear(u);
+}
+
 /* T(rho) = sum_{n>=N0} x^n W_n/(n - rho) term by term, W_n = P_n(c) or
    dP_n/dtheta = -sin(theta) P_n'(c) by the three-term recurrence (restarted
    from Arb's Legendre functions every 16 steps), the tail past M bounded by (M + 1) x^M/((1 - x)^2 |Im rho|)
@@ -408,6 +457,7 @@ main(void)
     fmpq_one(one);
 
     check_far_pole();
+    check_geom_far();
     check_legendre_far(p, par);
 
     /* the issue's overlap points, the three membrane models */
@@ -684,10 +734,13 @@ main(void)
         capmob_point_clear(q); arb_clear(d);
     }
 
-    /* auto leaves the closed form for a cheap direct sum: U_r at theta = 0,
-       h = 1/5, alphaB = -1e-12 i (bending only) has 253 direct terms, past
-       the 200 at which auto tries the closed form, whose pole pairs then
-       nearly coincide (it once went on to 5824 bits and 5.7 s) */
+    /* no dear closed form for a cheap direct sum: U_r at theta = 0,
+       h = 1/5, alphaB = -1e-12 i (bending only) has 441 direct terms at 20
+       digits, past the 200 at which auto tries the closed form, whose pole
+       pairs nearly coincide and whose far poles sit at z = 5/6 (it once went
+       on to 5824 bits and 5.7 s; auto then left it for the direct sum, at
+       0.74 s in all).  With the far poles by their expansion in 1/rho it
+       takes one pass at the caller's precision, and overlaps the direct sum */
     set_bh(p, 10);
     p->alpha_inf = p->alphaB_inf = 0;
     p->has_beta = p->has_EB = p->has_betaB = 0;
@@ -697,7 +750,11 @@ main(void)
     p->theta_pi = 0;
     fmpq_zero(p->theta);
     CHECKP(eval_method_q(z, info, CAPMOB_UR, p, CAPMOB_METHOD_AUTO, 20) == CAPMOB_OK, p, "ur, alphaB = -1e-12 i");
-    CHECKP(info->method == CAPMOB_METHOD_DIRECT, p, "auto kept the dear closed form (prec %ld)", (long) info->prec);
+    CHECKP(eval_method_q(w, info, CAPMOB_UR, p, CAPMOB_METHOD_FRACTION, 20) == CAPMOB_OK && info->prec < 200, p,
+           "the closed form climbed to %ld bits", (long) info->prec);
+    CHECKP(acb_overlaps(z, w), p, "auto and the closed form disagree");
+    CHECKP(eval_method_q(w, info, CAPMOB_UR, p, CAPMOB_METHOD_DIRECT, 20) == CAPMOB_OK && acb_overlaps(z, w), p,
+           "auto and the direct sum disagree");
     p->has_theta = 0;
 
     /* auto by predicted cost (docs/fraction-sum.md, "Where the method

@@ -696,8 +696,9 @@ far_series_t;
    (on either branch), times |sin(theta) w| |G|^2 for U_theta, plus |head|;
    0 when a or b may vanish on the ball */
 static void
-_far_series_bound(mag_t M, const acb_t u, const kint_t *k, slong prec)
+_far_series_bound(mag_t M, const acb_t u, const void *ctx, slong prec)
 {
+    const kint_t *k = ctx;
     const capmob_params_struct *par = *k->par;
     acb_t w, a, t;
     mag_t ma, mb, g;
@@ -743,69 +744,155 @@ _far_series_bound(mag_t M, const acb_t u, const kint_t *k, slong prec)
 
 #define FAR_SERIES_ARCS 16
 
-/* r, M and B for the kernel of k (M = 0 when they are not proved).  a and
-   b vanish only at u = ln x +- i theta + 2 pi i m, at least
-   d0 = sqrt(ln(1 + h)^2 + theta'^2) from 0, theta' = acos(cos theta) in
-   [0, pi]: f is analytic on |u| < d0; r = d0/2 from below, and M the largest
-   bound over FAR_SERIES_ARCS balls that cover the circle |u| = r (the
-   maximum modulus principle) */
-static void
-_far_series_init(far_series_t *F, const kint_t *k)
+/* r = d0/2 from below, rounded down to 8 bits (d0 a lower bound of the
+   distance from 0 to the nearest singularity of f), and M the largest of
+   bound() over FAR_SERIES_ARCS balls of radius 1.01 r pi/ARCS about
+   r e^{2 pi i (k + 1/2)/ARCS}, which cover the circle |u| = r: by the
+   maximum modulus principle M >= |f| on the disc.  Returns 0 (M = 0) when
+   r or a bound is not proved. */
+static int
+_far_series_disc(far_series_t *F, const arb_t d0, void (*bound)(mag_t, const acb_t, const void *, slong),
+                 const void *ctx)
 {
-    const capmob_params_struct *par = *k->par;
     const slong lp = 64;         /* bounds: low precision serves */
-    arb_t t, d0;
+    arf_t lo;
     acb_t u;
     mag_t m;
     slong i;
-    int ex;
+    int ex, ok = 1;
+    double e;
+    arf_init(lo); acb_init(u); mag_init(m);
+    mag_zero(F->M);
+    arb_get_lbound_arf(lo, d0, lp);
+    e = 0.5 * arf_get_d(lo, ARF_RND_DOWN);
+    if (!(e > 1e-300) || !(e < 1e300))
+        ok = 0;
+    else
+    {
+        double mm = frexp(e, &ex);
+        F->r = ldexp(floor(ldexp(mm, 8)), ex - 8);   /* 8 bits, down: r <= d0/2 */
+    }
+    for (i = 0; i < FAR_SERIES_ARCS && ok; i++)
+    {
+        double ph = 2 * 3.141592653589793 * (i + 0.5) / FAR_SERIES_ARCS;
+        acb_set_d_d(u, F->r * cos(ph), F->r * sin(ph));
+        mag_set_d(arb_radref(acb_realref(u)), 1.01 * F->r * 3.141592653589793 / FAR_SERIES_ARCS);
+        mag_set(arb_radref(acb_imagref(u)), arb_radref(acb_realref(u)));
+        bound(m, u, ctx, lp);
+        if (mag_is_zero(m) || !mag_is_finite(m))
+            ok = 0;
+        mag_max(F->M, F->M, m);
+    }
+    if (!ok)
+        mag_zero(F->M);
+    arf_clear(lo); acb_clear(u); mag_clear(m);
+    return ok;
+}
+
+static void
+_far_series_init_empty(far_series_t *F)
+{
     mag_init(F->M); mag_init(F->B);
     F->f = NULL;
     F->len = 0;
     F->r = 0;
+}
+
+/* r, M and B for the kernel of k (M = 0 when they are not proved).  a and
+   b vanish only at u = ln x +- i theta + 2 pi i m, at least
+   d0 = sqrt(ln(1 + h)^2 + theta'^2) from 0, theta' = acos(cos theta) in
+   [0, pi]: f is analytic on |u| < d0 */
+static void
+_far_series_init(far_series_t *F, const kint_t *k)
+{
+    const capmob_params_struct *par = *k->par;
+    const slong lp = 64;
+    arb_t t, d0;
+    _far_series_init_empty(F);
     if (k->N0 > FAR_SERIES_N0_MAX)
         return;
-    arb_init(t); arb_init(d0); acb_init(u); mag_init(m);
+    arb_init(t); arb_init(d0);
     arb_log1p(d0, par->h, lp);
     arb_sqr(d0, d0, lp);
     arb_acos(t, par->cos_theta, lp);
     arb_sqr(t, t, lp);
     arb_add(d0, d0, t, lp);
     arb_sqrt(d0, d0, lp);
-    arb_get_lbound_arf(arb_midref(t), d0, lp);
+    if (_far_series_disc(F, d0, _far_series_bound, k))
     {
-        double e = 0.5 * arf_get_d(arb_midref(t), ARF_RND_DOWN), mm;
-        if (!(e > 1e-300) || !(e < 1e300))
-            goto done;
-        mm = frexp(e, &ex);
-        F->r = ldexp(floor(ldexp(mm, 8)), ex - 8);   /* 8 bits, down: r <= d0/2 */
-    }
-    for (i = 0; i < FAR_SERIES_ARCS; i++)
-    {
-        /* the ball about r e^{i phi_i}, radius r pi/ARCS, holds the i-th arc */
-        double ph = 2 * 3.141592653589793 * (i + 0.5) / FAR_SERIES_ARCS;
-        acb_set_d_d(u, F->r * cos(ph), F->r * sin(ph));
-        mag_set_d(arb_radref(acb_realref(u)), 1.01 * F->r * 3.141592653589793 / FAR_SERIES_ARCS);
-        mag_set(arb_radref(acb_imagref(u)), arb_radref(acb_realref(u)));
-        _far_series_bound(m, u, k, lp);
-        if (mag_is_zero(m))
-        {
+        /* B = C_W/(h x)^2 */
+        arb_mul(t, par->h, par->x, lp);
+        arb_sqr(t, t, lp);
+        arb_inv(t, t, lp);
+        if (k->quantity != CAPMOB_UR)
+            arb_mul_si(t, t, k->N0 + 1, lp);
+        arb_get_mag(F->B, t);
+        if (!mag_is_finite(F->B))
             mag_zero(F->M);
-            goto done;
-        }
-        mag_max(F->M, F->M, m);
     }
-    /* B = C_W/(h x)^2 */
-    arb_mul(t, par->h, par->x, lp);
-    arb_sqr(t, t, lp);
-    arb_inv(t, t, lp);
-    if (k->quantity != CAPMOB_UR)
-        arb_mul_si(t, t, k->N0 + 1, lp);
-    arb_get_mag(F->B, t);
-    if (!mag_is_finite(F->B) || !mag_is_finite(F->M))
-        mag_zero(F->M);
-done:
-    arb_clear(t); arb_clear(d0); acb_clear(u); mag_clear(m);
+    arb_clear(t); arb_clear(d0);
+}
+
+/* The same for the geometric kernel of the self series and of U_r at the
+   poles: f(u) = sum_{n>=N0} (z e^{-u})^n = (z e^{-u})^N0/(1 - z e^{-u}),
+   0 < |z| < 1 real, singular only where z e^{-u} = 1, at
+   u = ln|z| + i arg z + 2 pi i m: d0 = |ln z| (z > 0) or pi (z < 0); and
+   B = |z|^N0/(1 - |z|) >= |f| where |z e^{-u}| <= |z| */
+typedef struct
+{
+    const arb_struct *z;
+    slong N0;
+}
+geom_kernel_t;
+
+/* >= |z e^{-u}|^N0/|1 - z e^{-u}| on the ball u; 0 when 1 - z e^{-u} may vanish */
+static void
+_geom_series_bound(mag_t M, const acb_t u, const void *ctx, slong prec)
+{
+    const geom_kernel_t *g = ctx;
+    acb_t q;
+    mag_t a, b;
+    acb_init(q); mag_init(a); mag_init(b);
+    acb_neg(q, u);
+    acb_exp(q, q, prec);
+    acb_mul_arb(q, q, g->z, prec);
+    acb_get_mag(a, q);
+    mag_pow_ui(a, a, g->N0);
+    acb_sub_ui(q, q, 1, prec);
+    acb_get_mag_lower(b, q);
+    mag_zero(M);
+    if (!mag_is_zero(b))
+        mag_div(M, a, b);
+    acb_clear(q); mag_clear(a); mag_clear(b);
+}
+
+static void
+_geom_series_init(far_series_t *F, const geom_kernel_t *g)
+{
+    const slong lp = 64;
+    arb_t t, d0;
+    _far_series_init_empty(F);
+    arb_init(t); arb_init(d0);
+    if (arb_is_positive(g->z))
+    {
+        arb_log(d0, g->z, lp);
+        arb_neg(d0, d0);
+    }
+    else
+        arb_const_pi(d0, lp);
+    arb_abs(t, g->z);
+    if (arb_is_positive(d0) && _far_series_disc(F, d0, _geom_series_bound, g))
+    {
+        /* B = |z|^N0/(1 - |z|) */
+        arb_sub_ui(d0, t, 1, lp);
+        arb_neg(d0, d0);
+        arb_pow_ui(t, t, g->N0, lp);
+        arb_div(t, t, d0, lp);
+        arb_get_mag(F->B, t);
+        if (!arb_is_positive(d0) || !mag_is_finite(F->B))
+            mag_zero(F->M);
+    }
+    arb_clear(t); arb_clear(d0);
 }
 
 static void
@@ -913,6 +1000,50 @@ _far_series_coeffs(far_series_t *F, const kint_t *k, slong len, slong prec)
     }
     acb_poly_clear(w); acb_poly_clear(a); acb_poly_clear(b); acb_poly_clear(g);
     acb_clear(c); acb_clear(e); arb_clear(t);
+}
+
+/* f_j, j < len, of the geometric kernel: z^N0 e^{-N0 u} times the
+   reciprocal series of 1 - z e^{-u} (real coefficients) */
+static void
+_geom_series_coeffs(far_series_t *F, const geom_kernel_t *g, slong len, slong prec)
+{
+    arb_poly_t e, d;
+    arb_t t;
+    slong j;
+    arb_poly_init(e); arb_poly_init(d); arb_init(t);
+    arb_poly_fit_length(e, len);
+    arb_one(t);
+    for (j = 0; j < len; j++)
+    {
+        arb_set(e->coeffs + j, t);            /* (-1)^j/j! */
+        arb_div_si(t, t, -(j + 1), prec);
+    }
+    _arb_poly_set_length(e, len);
+    _arb_poly_normalise(e);
+    arb_poly_scalar_mul(d, e, g->z, prec);
+    arb_poly_neg(d, d);
+    arb_poly_add_si(d, d, 1, prec);
+    arb_poly_inv_series(d, d, len, prec);
+    arb_one(t);
+    for (j = 0; j < len; j++)
+    {
+        arb_set(e->coeffs + j, t);            /* (-N0)^j/j! */
+        arb_mul_si(t, t, -g->N0, prec);
+        arb_div_ui(t, t, j + 1, prec);
+    }
+    _arb_poly_set_length(e, len);
+    _arb_poly_normalise(e);
+    arb_poly_mullow(d, d, e, len, prec);
+    arb_pow_ui(t, g->z, g->N0, prec);
+    arb_poly_scalar_mul(d, d, t, prec);
+    F->f = _acb_vec_init(len);
+    F->len = len;
+    for (j = 0; j < len; j++)
+    {
+        arb_poly_get_coeff_arb(t, d, j);
+        acb_set_arb(F->f + j, t);
+    }
+    arb_poly_clear(e); arb_poly_clear(d); arb_clear(t);
 }
 
 /* T(rho) from its first J f_j (F->len >= J) on the ray index, with the
@@ -1773,6 +1904,56 @@ _far_pole_shifted(acb_t res, const acb_t rho, const arb_t z, const arb_t one_min
     return ok;
 }
 
+/* S(rho) = sum_{n>=N0} z^n/(n - rho) by the expansion in 1/rho of the
+   geometric kernel (docs/fraction-sum.md, "Far poles of U_r, U_theta"),
+   for a pole far from the range when z is not close to 1 (where
+   Euler-Maclaurin does not serve and Lerch is dear: at z = 5/6,
+   rho = 1.6e4 i and 836 bits, 28 ms).  F is set up at the first call
+   (F->len < 0: not yet), its series formed at the first J asked and
+   re-formed when a later pole asks more; 0 when it does not apply. */
+static int
+_geom_far_pole(acb_t res, far_series_t *F, const geom_kernel_t *g, const acb_t rho, slong prec)
+{
+    int index;
+    slong J;
+    if (F->len < 0)
+        _geom_series_init(F, g);
+    J = _far_series_J(&index, F, arf_get_d(arb_midref(acb_realref(rho)), ARF_RND_NEAR),
+                      arf_get_d(arb_midref(acb_imagref(rho)), ARF_RND_NEAR), prec);
+    if (J == 0)
+        return 0;
+    if (F->len < J)
+    {
+        if (F->f != NULL)
+            _acb_vec_clear(F->f, F->len);
+        _geom_series_coeffs(F, g, J, prec);
+    }
+    return _far_series_T(res, F, J, index, rho, prec);
+}
+
+int
+_capmob_series_geom_far_T(acb_t res, const acb_t rho, const arb_t z, slong N0, slong J_force, slong prec)
+{
+    far_series_t F;
+    geom_kernel_t g;
+    slong J;
+    int index, ok = 0;
+    g.z = z;
+    g.N0 = N0;
+    _geom_series_init(&F, &g);
+    J = _far_series_J(&index, &F, arf_get_d(arb_midref(acb_realref(rho)), ARF_RND_NEAR),
+                      arf_get_d(arb_midref(acb_imagref(rho)), ARF_RND_NEAR), prec);
+    if (J > 0 && J_force > 0)
+        J = J_force;
+    if (J > 0)
+    {
+        _geom_series_coeffs(&F, &g, J, prec);
+        ok = _far_series_T(res, &F, J, index, rho, prec);
+    }
+    _far_series_clear(&F);
+    return ok;
+}
+
 /* s += the tail sum_{n>=N0} z^n F(n), F = Q + R/DEN: the polynomial part
    sum_j Q_j sum_{n>=N0} n^j z^n, and the poles z^N0 sum_k r_k Phi(z, 1, N0 - rho_k) */
 static int
@@ -1783,6 +1964,8 @@ _fraction_geometric_tail(acb_t s, const acb_poly_t Q, const acb_poly_t R, const 
     acb_poly_t dden;
     acb_t p, t, r, a, z;
     arb_t mom, yN;
+    far_series_t F;
+    geom_kernel_t g;
     slong j, k;
     int status = CAPMOB_OK;
     acb_poly_init(dden);
@@ -1796,13 +1979,17 @@ _fraction_geometric_tail(acb_t s, const acb_poly_t Q, const acb_poly_t R, const 
     }
     acb_poly_derivative(dden, den, prec);
     acb_set_arb(z, zr);
+    g.z = zr;
+    g.N0 = N0;
+    F.len = -1;                               /* not yet set up */
     for (k = 0; k < d && status == CAPMOB_OK; k++)
     {
         acb_poly_evaluate(r, R, roots + k, prec);
         acb_poly_evaluate(t, dden, roots + k, prec);
         acb_div(r, r, t, prec);
         if (_capmob_series_far_pole_sum(t, roots + k, zr, one_minus_z, N0, prec)
-            || _far_pole_shifted(t, roots + k, zr, one_minus_z, N0, prec))
+            || _far_pole_shifted(t, roots + k, zr, one_minus_z, N0, prec)
+            || _geom_far_pole(t, &F, &g, roots + k, prec))
         {
             acb_addmul(s, t, r, prec);        /* S includes z^N0 */
             continue;
@@ -1816,6 +2003,8 @@ _fraction_geometric_tail(acb_t s, const acb_poly_t Q, const acb_poly_t R, const 
     }
     arb_pow_ui(yN, zr, N0, prec);
     acb_addmul_arb(s, p, yN, prec);
+    if (F.len >= 0)
+        _far_series_clear(&F);
     acb_poly_clear(dden);
     acb_clear(p); acb_clear(t); acb_clear(r); acb_clear(a); acb_clear(z);
     arb_clear(mom); arb_clear(yN);

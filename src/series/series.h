@@ -194,6 +194,11 @@ int _capmob_series_far_pole_sum_K(acb_t res, const acb_t rho, const arb_t z, con
 int _capmob_series_legendre_far_T(acb_t res, int quantity, const capmob_params_t par, slong N0,
                                   const acb_t rho, slong J_force, slong prec);
 
+/* S(rho) = sum_{n >= N0} z^n/(n - rho), 0 < |z| < 1, by the same expansion
+   of the geometric kernel; 0 where it does not reach 2^-(prec+20); J_force
+   as above.  Exported for tests. */
+int _capmob_series_geom_far_T(acb_t res, const acb_t rho, const arb_t z, slong N0, slong J_force, slong prec);
+
 /* dmu/mu0 (quantity CAPMOB_SELF), or U_r at theta = 0 or pi (CAPMOB_UR, par
    set at a pole), with no truncation: the first terms summed, the rest in
    closed form by partial fractions of the general term over x^{jn} and Lerch
