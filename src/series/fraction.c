@@ -27,6 +27,7 @@
 #include "acb_calc.h"
 #include "arb_calc.h"         /* ARB_CALC_SUCCESS: acb_calc.h does not include it with FLINT 3 */
 #include "arb_hypgeom.h"
+#include "arb_poly.h"           /* the geometric kernel's series; not in acb_poly.h with FLINT 3 */
 #include "series/series.h"
 
 /* Encloses the roots of P, a polynomial of degree d >= 1 with ball
@@ -482,6 +483,62 @@ _cluster_factor(acb_t q, const kint_t *k, slong j, const acb_t u, slong prec)
     acb_clear(p); mag_clear(a); mag_clear(b); mag_clear(f);
 }
 
+/* K(w) at w = x e^{-v}, v real (psi = 0, where the poles near the real
+   axis take most of the integrand evaluations), in real arithmetic, at
+   about a third of the cost: G = (1 - 2cw + w^2)^{-1/2}, the product of the
+   two conjugate principal roots of _kernel (each factor has positive real
+   part, so the product is the positive root of |1 - w e^{i theta}|^2).  The
+   radicand is formed as (1 - w)^2 + 2w (1 - c), with 1 - w = x (h - expm1(-v))
+   and 1 - c = sin^2/(1 + c) for c >= 0: as 1 - 2cw + w^2 it cancels (at
+   h = 7e-7, theta = 1.4e-4 it is 1e-12 and lost 40 bits, and the pass
+   climbed to 1184 bits in vain) */
+static void
+_kernel_real(arb_t res, arb_t w, const arb_t v, const kint_t *k, slong prec)
+{
+    const capmob_params_struct *par = *k->par;
+    arb_t t, a;
+    slong n;
+    arb_init(t); arb_init(a);
+    arb_neg(t, v);
+    arb_expm1(t, t, prec);
+    arb_sub(t, par->h, t, prec);
+    arb_mul(t, t, par->x, prec);              /* 1 - w */
+    arb_sub_ui(w, t, 1, prec);
+    arb_neg(w, w);                            /* w */
+    arb_sqr(t, t, prec);
+    if (arb_is_nonnegative(par->cos_theta))
+    {
+        arb_add_ui(a, par->cos_theta, 1, prec);
+        arb_div(a, par->sin_theta, a, prec);
+        arb_mul(a, a, par->sin_theta, prec);
+    }
+    else
+    {
+        arb_sub_ui(a, par->cos_theta, 1, prec);
+        arb_neg(a, a);
+    }
+    arb_mul(a, a, w, prec);
+    arb_mul_2exp_si(a, a, 1);
+    arb_add(t, t, a, prec);                   /* (1 - w)^2 + 2w (1 - c) */
+    arb_rsqrt(res, t, prec);
+    if (k->quantity != CAPMOB_UR)
+    {
+        arb_pow_ui(t, res, 3, prec);
+        arb_mul(t, t, w, prec);
+        arb_mul(res, t, par->sin_theta, prec);
+        arb_neg(res, res);
+    }
+    /* minus the head, by Horner */
+    arb_zero(t);
+    for (n = k->N0 - 1; n >= 0; n--)
+    {
+        arb_mul(t, t, w, prec);
+        arb_add(t, t, acb_realref(k->headw + n), prec);
+    }
+    arb_sub(res, res, t, prec);
+    arb_clear(t); arb_clear(a);
+}
+
 /* the integrand e^{i psi} (sum_k c_k e^{rho_k u}) K(x e^{-u}), u = v e^{i psi}
    (one K for every pole on the ray) */
 static int
@@ -494,10 +551,19 @@ _pole_integrand(acb_ptr out, const acb_t v, void *param, slong order, slong prec
         flint_abort();
     acb_init(u); acb_init(w); acb_init(e); acb_init(t);
     acb_mul(u, v, k->dir, prec);
-    acb_neg(w, u);
-    acb_exp(w, w, prec);
-    acb_mul_arb(w, w, (*k->par)->x, prec);
-    _kernel(out, w, k, order != 0, prec);
+    if (order == 0 && acb_is_real(u))
+    {
+        /* a node on the real ray: w = x e^{-v} real */
+        _kernel_real(acb_realref(out), acb_realref(w), acb_realref(u), k, prec);
+        arb_zero(acb_imagref(out));
+    }
+    else
+    {
+        acb_neg(w, u);
+        acb_exp(w, w, prec);
+        acb_mul_arb(w, w, (*k->par)->x, prec);
+        _kernel(out, w, k, order != 0, prec);
+    }
     for (j = 0; j < k->m; j++)
     {
         acb_mul(t, k->rho + j, u, prec);
@@ -941,6 +1007,14 @@ _far_series_J(int *index, const far_series_t *F, double re, double im, slong pre
     return 0;
 }
 
+/* the same for the pole rho, from its midpoint */
+static slong
+_far_series_J_at(int *index, const far_series_t *F, const acb_t rho, slong prec)
+{
+    return _far_series_J(index, F, arf_get_d(arb_midref(acb_realref(rho)), ARF_RND_NEAR),
+                         arf_get_d(arb_midref(acb_imagref(rho)), ARF_RND_NEAR), prec);
+}
+
 /* f_j, j < len: the Taylor coefficients of f(u) = K(x e^{-u}) at u = 0, from
    w = x e^{-u}, G = (1 - e^{i theta} w)^{-1/2} (1 - e^{-i theta} w)^{-1/2}
    (principal branches: both constant terms have positive real part), U_theta
@@ -1311,8 +1385,7 @@ _far_poles(acb_t s, int *done, const kint_t *k, acb_srcptr r, acb_srcptr roots, 
         for (q = 0; q < d && lone; q++)
             lone = q == j || cl[q] != j;
         if (lone)
-            J[j] = _far_series_J(index + j, &F, arf_get_d(arb_midref(acb_realref(roots + j)), ARF_RND_NEAR),
-                                 arf_get_d(arb_midref(acb_imagref(roots + j)), ARF_RND_NEAR), prec);
+            J[j] = _far_series_J_at(index + j, &F, roots + j, prec);
         Jneed = FLINT_MAX(Jneed, J[j]);
     }
     if (Jneed > 0)
@@ -1482,8 +1555,7 @@ _capmob_series_legendre_far_T(acb_t res, int quantity, const capmob_params_t par
     int index, ok = 0;
     _kint_init(&k, quantity, par, N0, prec);
     _far_series_init(&F, &k);
-    J = _far_series_J(&index, &F, arf_get_d(arb_midref(acb_realref(rho)), ARF_RND_NEAR),
-                      arf_get_d(arb_midref(acb_imagref(rho)), ARF_RND_NEAR), prec);
+    J = _far_series_J_at(&index, &F, rho, prec);
     if (J > 0 && J_force > 0)
         J = J_force;
     if (J > 0)
@@ -1918,8 +1990,7 @@ _geom_far_pole(acb_t res, far_series_t *F, const geom_kernel_t *g, const acb_t r
     slong J;
     if (F->len < 0)
         _geom_series_init(F, g);
-    J = _far_series_J(&index, F, arf_get_d(arb_midref(acb_realref(rho)), ARF_RND_NEAR),
-                      arf_get_d(arb_midref(acb_imagref(rho)), ARF_RND_NEAR), prec);
+    J = _far_series_J_at(&index, F, rho, prec);
     if (J == 0)
         return 0;
     if (F->len < J)
@@ -1941,8 +2012,7 @@ _capmob_series_geom_far_T(acb_t res, const acb_t rho, const arb_t z, slong N0, s
     g.z = z;
     g.N0 = N0;
     _geom_series_init(&F, &g);
-    J = _far_series_J(&index, &F, arf_get_d(arb_midref(acb_realref(rho)), ARF_RND_NEAR),
-                      arf_get_d(arb_midref(acb_imagref(rho)), ARF_RND_NEAR), prec);
+    J = _far_series_J_at(&index, &F, rho, prec);
     if (J > 0 && J_force > 0)
         J = J_force;
     if (J > 0)
