@@ -430,6 +430,26 @@ check_legendre_far(capmob_point_t p, capmob_params_t par)
         CHECKP(acb_contains_zero(b) && lr - le < 64, p,
                "J = %ld: the remainder bound 2^%.1f misses, or is 2^%.1f times the error", 2 * i, lr, lr - le);
     }
+    /* the split of the pole sum (docs/fraction-sum.md, "A split of the pole
+       sum") at moderate poles, one past N0 near the positive real axis,
+       against the direct sum: theta = 2.9, both quantities, N0 = 3 and 8 */
+    {
+        static const double mp[4][2] = { { 27.4, -16.1 }, { -0.5, -155 }, { 60, 5 }, { -28.4, -16.1 } };
+        slong qq;
+        for (qq = 0; qq < 2; qq++)
+            for (N0 = 3; N0 <= 8; N0 += 5)
+                for (i = 0; i < 4; i++)
+                {
+                    int quantity = qq == 0 ? CAPMOB_UR : CAPMOB_UTHETA;
+                    acb_set_d_d(r, mp[i][0], mp[i][1]);
+                    CHECKP(_capmob_series_legendre_split_T(a, quantity, par, N0, r, prec), p,
+                           "the split declined rho = %g%+gi", mp[i][0], mp[i][1]);
+                    legendre_pole_direct(b, quantity, par, N0, r, prec);
+                    CHECKP(acb_overlaps(a, b) && acb_rel_accuracy_bits(a) > prec - 40, p,
+                           "split, rho = %g%+gi, N0 = %ld, quantity %d: off the direct sum, or %ld bits",
+                           mp[i][0], mp[i][1], (long) N0, quantity, (long) acb_rel_accuracy_bits(a));
+                }
+    }
     acb_set_d_d(r, -0.5, -30);                /* |rho| r ~ 15: not served */
     CHECKP(!_capmob_series_legendre_far_T(a, CAPMOB_UR, par, 3, r, 0, prec), p, "the expansion took rho = -0.5 - 30i");
     p->has_theta = 0;

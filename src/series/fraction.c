@@ -1367,6 +1367,212 @@ _cluster_item(acb_t c, acb_ptr mu, slong *J, mag_t eps, mag_t M, const slong *cl
     acb_clear(tau); acb_clear(p); mag_clear(a);
 }
 
+/* ---- a pole by a split of its sum (docs/fraction-sum.md, "A split of the
+   pole sum") ----
+
+   For any v0 > 0 and rho off {N0, N0 + 1, ...}, termwise
+   1/(n - rho) = int_0^{v0} e^{-(n - rho) v} dv + e^{-(n - rho) v0}/(n - rho), so
+
+       T(rho) = int_0^{v0} e^{rho v} K(x e^{-v}) dv + e^{rho v0} sum_{n>=N0} q^n W_n/(n - rho),
+
+   q = x e^{-v0} (the segment is finite and sum x^n |W_n| converges, so sum
+   and integral commute).  No ray and no condition on rho: the integral is
+   short, the series converges like q^n, summed to N1 with the rest at most
+   e^{Re(rho) v0} (N1 + 1) q^N1/((1 - q)^2 (N1 - |rho|)) (|W_n| <= n + 1/2,
+   N1 > |rho|).  For the moderate poles near the plane (|rho| ~ 10 to 1000,
+   h ~ 1e-3 .. 3e-2), whose rays turn tens of times over their decay (U_r at
+   h = 1.18e-3, rho = 27.4 - 16.1i: 5,311 integrand evaluations), v0 is
+   chosen so that e^{rho v} turns about once over the segment and grows by
+   at most e^8. */
+
+#define SPLIT_RHO_MIN 4          /* nearer poles: the ray at psi = 0 serves */
+#define SPLIT_N1_MAX 6000
+
+/* v0 (a power of 2) for the pole re + i im: min(1, 4/sqrt|rho|, 8/Re rho) */
+static double
+_split_v0(double re, double im)
+{
+    double a = hypot(re, im), v = FLINT_MIN(1.0, 4 / sqrt(a));
+    int ex;
+    if (re > 0)
+        v = FLINT_MIN(v, 8 / re);
+    frexp(v, &ex);
+    return ldexp(1.0, ex - 1);                /* the power of 2 at or below v */
+}
+
+/* N1 for the tail bound to fall below 2^-(prec+20) (doubles: a choice; the
+   bound is proved where it is added), or 0 past SPLIT_N1_MAX */
+static slong
+_split_N1(double v0, double re, double im, double h, slong N0, slong prec)
+{
+    double lq = -v0 - log1p(h), a = hypot(re, im), g = FLINT_MAX(re, 0.0) * v0;
+    double l1q = -log(-expm1(lq)), goal = (prec + 20) * 0.6931471805599453;
+    slong N = FLINT_MAX(N0, (slong) (2 * a) + 2);
+    while (N <= SPLIT_N1_MAX && g + log(N + 1.0) + N * lq + 2 * l1q - log(N - a) > -goal)
+        N += 1 + N / 8;
+    return N <= SPLIT_N1_MAX ? N : 0;
+}
+
+/* s += sum_k r_k T(rho_k) for the m poles of one v0 (weights r), their
+   integral shared; 0 when the integral fails */
+static int
+_split_group(acb_t s, kint_t *k, acb_srcptr rho, acb_srcptr r, slong m, double v0, slong N1, arb_srcptr W,
+             slong prec)
+{
+    acb_t a, b, t, e, S;
+    arb_t q, qn, v;
+    mag_t tol, tail, u;
+    double remax = 0, wmin = 0;
+    slong j, n, wp;
+    int ok = 1;
+    acb_init(a); acb_init(b); acb_init(t); acb_init(e); acb_init(S);
+    arb_init(q); arb_init(qn); arb_init(v);
+    mag_init(tol); mag_init(tail); mag_init(u);
+    for (j = 0; j < m; j++)
+    {
+        double l = _log_abs(r + j);
+        remax = FLINT_MAX(remax, arf_get_d(arb_midref(acb_realref(rho + j)), ARF_RND_NEAR));
+        wmin = j == 0 || l < wmin ? l : wmin;
+    }
+    /* the integral and the series each up to e^{Re(rho) v0}: so many bits more */
+    wp = prec + 8 + (slong) ceil(remax * v0 * 1.4426950408889634);
+    /* the integral over [0, v0], on the real ray */
+    acb_one(k->dir);
+    k->rho = rho;
+    k->m = m;
+    k->wt = r;
+    k->mu = NULL;
+    arb_set_d(v, v0);                         /* exact: a power of 2 */
+    acb_zero(a);
+    acb_set_arb(b, v);
+    mag_set_ui_2exp_si(tol, 1, (slong) floor(wmin / 0.6931471805599453) - (prec + 20));
+    {
+        acb_calc_integrate_opt_t opt;
+        acb_calc_integrate_opt_init(opt);
+        opt->eval_limit = 20000;
+        if (acb_calc_integrate(t, _pole_integrand, k, a, b, wp, tol, opt, wp) != ARB_CALC_SUCCESS
+            || !acb_is_finite(t))
+            ok = 0;
+    }
+    acb_add(s, s, t, wp);
+    /* the series: e^{rho v0} sum_{N0<=n<N1} q^n W_n/(n - rho), and the rest */
+    arb_neg(q, v);
+    arb_exp(q, q, wp);
+    arb_mul(q, q, (*k->par)->x, wp);          /* q = x e^{-v0} */
+    for (j = 0; j < m && ok; j++)
+    {
+        acb_zero(S);
+        arb_pow_ui(qn, q, k->N0, wp);
+        for (n = k->N0; n < N1; n++)
+        {
+            acb_sub_si(t, rho + j, n, wp);
+            acb_neg(t, t);
+            acb_inv(t, t, wp);
+            arb_mul(v, qn, W + n, wp);
+            acb_addmul_arb(S, t, v, wp);
+            arb_mul(qn, qn, q, wp);
+        }
+        /* the rest: (N1 + 1) q^N1/((1 - q)^2 (N1 - |rho|)), times e^{Re rho v0} below */
+        arb_get_mag(tail, qn);
+        mag_mul_ui(tail, tail, N1 + 1);
+        arb_sub_ui(v, q, 1, wp);
+        arb_neg(v, v);
+        arb_get_mag_lower(u, v);
+        mag_mul_lower(u, u, u);
+        mag_div(tail, tail, u);
+        acb_get_mag(u, rho + j);
+        {
+            mag_t nm;
+            mag_init(nm);
+            mag_set_ui_lower(nm, N1);
+            mag_sub_lower(u, nm, u);          /* N1 - |rho|, from below */
+            mag_clear(nm);
+        }
+        mag_div(tail, tail, u);
+        acb_add_error_mag(S, tail);
+        arb_set_d(v, v0);
+        acb_mul_arb(e, rho + j, v, wp);
+        acb_exp(e, e, wp);                    /* e^{rho v0} */
+        acb_mul(S, S, e, wp);
+        acb_addmul(s, S, r + j, wp);
+    }
+    acb_clear(a); acb_clear(b); acb_clear(t); acb_clear(e); acb_clear(S);
+    arb_clear(q); arb_clear(qn); arb_clear(v);
+    mag_clear(tol); mag_clear(tail); mag_clear(u);
+    return ok;
+}
+
+/* s += r_j T(rho_j) for the lone poles at |rho| >= SPLIT_RHO_MIN not yet done,
+   by the split, one integral for each v0; each marked done.  0 when an
+   integral failed (the pass then fails, as with the rays). */
+static int
+_split_poles(acb_t s, int *done, kint_t *k, acb_srcptr r, acb_srcptr roots, const slong *cl, slong d, slong prec)
+{
+    double *v0 = flint_malloc(sizeof(double) * d);
+    slong *N1 = flint_calloc(d, sizeof(slong)), Nmax = 0, j, i, q, m;
+    acb_ptr grho = _acb_vec_init(d), gr = _acb_vec_init(d);
+    arb_ptr W = NULL;
+    double h = arf_get_d(arb_midref((*k->par)->h), ARF_RND_NEAR);
+    int ok = 1;
+    for (j = 0; j < d; j++)
+    {
+        double re = arf_get_d(arb_midref(acb_realref(roots + j)), ARF_RND_NEAR);
+        double im = arf_get_d(arb_midref(acb_imagref(roots + j)), ARF_RND_NEAR);
+        int lone = !done[j] && hypot(re, im) >= SPLIT_RHO_MIN && fabs(re) < 1e12 && fabs(im) < 1e12;
+        for (q = 0; q < d && lone; q++)
+            lone = q == j || cl[q] != j;
+        if (!lone)
+            continue;
+        v0[j] = _split_v0(re, im);
+        N1[j] = _split_N1(v0[j], re, im, h, k->N0, prec);
+        Nmax = FLINT_MAX(Nmax, N1[j]);
+    }
+    if (Nmax > 0)
+    {
+        /* W_n, n < Nmax, once (the recurrences above the working precision) */
+        capmob_legendre_t L;
+        const capmob_params_struct *par = *k->par;
+        slong wp = prec + 8 + 64;
+        W = _arb_vec_init(Nmax);
+        _capmob_legendre_init(&L, par->cos_theta);
+        for (i = 0; i < Nmax; i++)
+        {
+            if (i > 1)
+                _capmob_legendre_next(&L, i - 1, par->cos_theta, wp);
+            if (k->quantity == CAPMOB_UR)
+                arb_set(W + i, i == 0 ? L.Pm : L.P);
+            else if (i == 0)
+                arb_zero(W + i);
+            else
+            {
+                arb_mul(W + i, L.dP, par->sin_theta, wp);
+                arb_neg(W + i, W + i);
+            }
+        }
+        _capmob_legendre_clear(&L);
+    }
+    for (j = 0; j < d && ok; j++)
+    {
+        if (N1[j] == 0 || done[j])
+            continue;
+        for (i = j, m = 0; i < d; i++)
+            if (N1[i] > 0 && !done[i] && v0[i] == v0[j])
+            {
+                acb_set(grho + m, roots + i);
+                acb_set(gr + m, r + i);
+                N1[j] = FLINT_MAX(N1[j], N1[i]);
+                done[i] = 1;
+                m++;
+            }
+        ok = _split_group(s, k, grho, gr, m, v0[j], N1[j], W, prec);
+    }
+    if (W != NULL)
+        _arb_vec_clear(W, Nmax);
+    flint_free(v0); flint_free(N1);
+    _acb_vec_clear(grho, d); _acb_vec_clear(gr, d);
+    return ok;
+}
+
 /* s += r_j T(rho_j) for the lone poles (cl[j] == j, no other pole in j's
    cluster) that the expansion in 1/rho serves, each marked done */
 static void
@@ -1444,6 +1650,8 @@ _deformation_poles(acb_t s, kint_t *k, const acb_poly_t R, const acb_poly_t dden
                   arf_get_d(arb_midref(acb_imagref(cen + j)), ARF_RND_NEAR), k->N0);
     }
     _far_poles(s, done, k, r, roots, cl, d, prec);
+    if (!_split_poles(s, done, k, r, roots, cl, d, prec))
+        *status = CAPMOB_DECLINED;
     for (j = 0; j < d && *status == CAPMOB_OK; j++)
     {
         if (done[j])
@@ -1564,6 +1772,34 @@ _capmob_series_legendre_far_T(acb_t res, int quantity, const capmob_params_t par
         ok = _far_series_T(res, &F, J, index, rho, prec);
     }
     _far_series_clear(&F);
+    _kint_clear(&k);
+    return ok;
+}
+
+int
+_capmob_series_legendre_split_T(acb_t res, int quantity, const capmob_params_t par, slong N0, const acb_t rho,
+                                slong prec)
+{
+    kint_t k;
+    acb_t one;
+    double re = arf_get_d(arb_midref(acb_realref(rho)), ARF_RND_NEAR);
+    double im = arf_get_d(arb_midref(acb_imagref(rho)), ARF_RND_NEAR);
+    double v0 = _split_v0(re, im);
+    slong N1 = _split_N1(v0, re, im, arf_get_d(arb_midref(par->h), ARF_RND_NEAR), N0, prec), i;
+    arb_ptr W;
+    int ok = 0;
+    if (N1 == 0)
+        return 0;
+    _kint_init(&k, quantity, par, N0, prec);
+    acb_init(one);
+    acb_one(one);
+    W = _arb_vec_init(N1);
+    for (i = 0; i < N1; i++)
+        _legendre_w(W + i, quantity, i, par, prec + 72);
+    acb_zero(res);
+    ok = _split_group(res, &k, rho, one, 1, v0, N1, W, prec);
+    _arb_vec_clear(W, N1);
+    acb_clear(one);
     _kint_clear(&k);
     return ok;
 }

@@ -185,6 +185,20 @@ void _capmob_series_e1(acb_t res, const acb_t w, slong prec);
 int _capmob_series_far_pole_sum_K(acb_t res, const acb_t rho, const arb_t z, const arb_t one_minus_z,
                                   slong N, slong K, slong prec);
 
+/* The Legendre recurrences at cos(theta) = t (sum.c): P_{n-1}, P_n and their
+   t-derivatives, from (P_0, P_1) by _capmob_legendre_next(L, n, t, prec)
+   (to (P_n, P_{n+1})), re-anchored with Arb's Legendre functions every 32
+   steps. */
+typedef struct
+{
+    arb_t Pm, P, dPm, dP;
+}
+capmob_legendre_t;
+
+void _capmob_legendre_init(capmob_legendre_t *L, const arb_t t);
+void _capmob_legendre_clear(capmob_legendre_t *L);
+void _capmob_legendre_next(capmob_legendre_t *L, slong n, const arb_t t, slong prec);
+
 /* T(rho) = sum_{n >= N0} x^n W_n/(n - rho), W_n = P_n(cos theta) (CAPMOB_UR)
    or dP_n/dtheta (CAPMOB_UTHETA), by its expansion in 1/rho with a proved
    remainder (fraction.c, docs/fraction-sum.md, "Far poles of U_r,
@@ -193,6 +207,12 @@ int _capmob_series_far_pole_sum_K(acb_t res, const acb_t rho, const arb_t z, con
    covers the rest).  Exported for tests. */
 int _capmob_series_legendre_far_T(acb_t res, int quantity, const capmob_params_t par, slong N0,
                                   const acb_t rho, slong J_force, slong prec);
+
+/* T(rho) as above by the split of the pole sum (an integral over [0, v0]
+   and a series in (x e^{-v0})^n; fraction.c, docs/fraction-sum.md, "A split
+   of the pole sum"); 0 where it does not apply.  Exported for tests. */
+int _capmob_series_legendre_split_T(acb_t res, int quantity, const capmob_params_t par, slong N0,
+                                    const acb_t rho, slong prec);
 
 /* S(rho) = sum_{n >= N0} z^n/(n - rho), 0 < |z| < 1, by the same expansion
    of the geometric kernel; 0 where it does not reach 2^-(prec+20); J_force

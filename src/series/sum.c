@@ -21,14 +21,8 @@
 #define LEGENDRE_ANCHOR 32
 #define LEGENDRE_GUARD 64
 
-typedef struct
-{
-    arb_t Pm, P, dPm, dP;
-}
-legendre_t;
-
-static void
-_legendre_init(legendre_t *L, const arb_t t)
+void
+_capmob_legendre_init(capmob_legendre_t *L, const arb_t t)
 {
     arb_init(L->Pm); arb_init(L->P); arb_init(L->dPm); arb_init(L->dP);
     arb_one(L->Pm);                           /* P_0 = 1, P_1 = t */
@@ -37,8 +31,8 @@ _legendre_init(legendre_t *L, const arb_t t)
     arb_one(L->dP);
 }
 
-static void
-_legendre_clear(legendre_t *L)
+void
+_capmob_legendre_clear(capmob_legendre_t *L)
 {
     arb_clear(L->Pm); arb_clear(L->P); arb_clear(L->dPm); arb_clear(L->dP);
 }
@@ -46,8 +40,8 @@ _legendre_clear(legendre_t *L)
 /* from (P_{n-1}, P_n) to (P_n, P_{n+1}) (n <= CAPMOB_MAX_TERMS_LIMIT: the
    slongs 2n+1, n, n+1 below are linear in n, |.| < 2^42):
    (n+1) P_{n+1} = (2n+1) t P_n - n P_{n-1},  P'_{n+1} = P'_{n-1} + (2n+1) P_n */
-static void
-_legendre_next(legendre_t *L, slong n, const arb_t t, slong prec)
+void
+_capmob_legendre_next(capmob_legendre_t *L, slong n, const arb_t t, slong prec)
 {
     arb_t u;
     prec += LEGENDRE_GUARD;
@@ -74,7 +68,7 @@ _legendre_next(legendre_t *L, slong n, const arb_t t, slong prec)
    dP_n/dtheta = -sin(theta) P'_n(cos theta) */
 static int
 _deformation_term(acb_t g, int quantity, slong n, const capmob_params_t par,
-                  const arb_t xn, const legendre_t *L, slong prec)
+                  const arb_t xn, const capmob_legendre_t *L, slong prec)
 {
     acb_t cr, ct;
     arb_t w;
@@ -162,12 +156,12 @@ _tail_init(capmob_series_tail_t tail, arb_t c, const capmob_quantity_desc_t *d, 
 /* term n (without the prefactor), advancing the Legendre state */
 static int
 _term(acb_t g, int quantity, slong n, const capmob_params_t par, const arb_t xn,
-      legendre_t *L, slong prec)
+      capmob_legendre_t *L, slong prec)
 {
     if (quantity == CAPMOB_SELF)
         return _capmob_self_term(g, n, par, xn, prec);
     if (n >= 2)
-        _legendre_next(L, n - 1, par->cos_theta, prec);
+        _capmob_legendre_next(L, n - 1, par->cos_theta, prec);
     return _deformation_term(g, quantity, n, par, xn, L, prec);
 }
 
@@ -175,7 +169,7 @@ int
 capmob_series_sum(acb_t res, int quantity, const capmob_params_t par, slong N, slong prec)
 {
     capmob_series_tail_t tail;
-    legendre_t L;
+    capmob_legendre_t L;
     acb_t s, g;
     arb_t xn, c;
     mag_t bound;
@@ -186,7 +180,7 @@ capmob_series_sum(acb_t res, int quantity, const capmob_params_t par, slong N, s
     if (d == NULL)
         return CAPMOB_ERR_INPUT;
     acb_init(s); acb_init(g); arb_init(xn); arb_init(c); mag_init(bound);
-    _legendre_init(&L, par->cos_theta);
+    _capmob_legendre_init(&L, par->cos_theta);
     _tail_init(tail, c, d, par, NULL, prec);
     arb_one(xn);
     for (n = 1; n <= N && status == CAPMOB_OK; n++)
@@ -200,7 +194,7 @@ capmob_series_sum(acb_t res, int quantity, const capmob_params_t par, slong N, s
     _capmob_add_tail(res, par, bound);
     if (status != CAPMOB_OK)
         acb_indeterminate(res);
-    _legendre_clear(&L);
+    _capmob_legendre_clear(&L);
     _capmob_series_tail_clear(tail);
     acb_clear(s); acb_clear(g); arb_clear(xn); arb_clear(c); mag_clear(bound);
     return status;
@@ -216,13 +210,13 @@ capmob_self_sum(acb_t res, const capmob_params_t par, slong N, slong prec)
    (the interior coefficients are shared) */
 static int
 _deformation_terms(acb_t gr, acb_t gt, slong n, const capmob_params_t par, const arb_t xn,
-                   legendre_t *L, slong prec)
+                   capmob_legendre_t *L, slong prec)
 {
     acb_t cr, ct;
     arb_t w;
     int status;
     if (n >= 2)
-        _legendre_next(L, n - 1, par->cos_theta, prec);
+        _capmob_legendre_next(L, n - 1, par->cos_theta, prec);
     acb_init(cr); acb_init(ct); arb_init(w);
     status = capmob_deformation_coeffs(cr, ct, n, par, xn, prec);
     acb_mul_arb(gr, cr, L->P, prec);              /* U_r: cr P_n */
@@ -239,7 +233,7 @@ _capmob_series_pass_multi(acb_ptr res, slong *terms, mag_ptr tail_used, const in
                           const capmob_tol_t tol, slong max_terms, slong prec)
 {
     capmob_series_tail_t tail[2];
-    legendre_t L;
+    capmob_legendre_t L;
     acb_struct s[2], g[2];
     arb_struct c[2];
     acb_t z;
@@ -255,7 +249,7 @@ _capmob_series_pass_multi(acb_ptr res, slong *terms, mag_ptr tail_used, const in
         return CAPMOB_ERR_INPUT;
     j = capmob_quantity_desc(quantity[0])->table->j;
     acb_init(z); arb_init(xn); mag_init(bound); mag_init(thr);
-    _legendre_init(&L, par->cos_theta);
+    _capmob_legendre_init(&L, par->cos_theta);
     _capmob_self_exact_init(E, nq == 1 && quantity[0] == CAPMOB_SELF ? p : NULL);
     for (k = 0; k < nq; k++)
     {
@@ -333,7 +327,7 @@ _capmob_series_pass_multi(acb_ptr res, slong *terms, mag_ptr tail_used, const in
 done:
     *terms = n;
     _capmob_self_exact_clear(E);
-    _legendre_clear(&L);
+    _capmob_legendre_clear(&L);
     for (k = 0; k < nq; k++)
     {
         if (status == CAPMOB_ERR_SINGULAR)
