@@ -431,14 +431,16 @@ check_legendre_far(capmob_point_t p, capmob_params_t par)
                "J = %ld: the remainder bound 2^%.1f misses, or is 2^%.1f times the error", 2 * i, lr, lr - le);
     }
     /* the split of the pole sum (docs/fraction-sum.md, "A split of the pole
-       sum") at moderate poles, one past N0 near the positive real axis,
-       against the direct sum: theta = 2.9, both quantities, N0 = 3 and 8 */
+       sum") at moderate poles, one past N0 near the positive real axis, and
+       two near the real axis, against the direct sum: theta = 2.9, both
+       quantities, N0 = 3 and 8 */
     {
-        static const double mp[4][2] = { { 27.4, -16.1 }, { -0.5, -155 }, { 60, 5 }, { -28.4, -16.1 } };
+        static const double mp[6][2] = { { 27.4, -16.1 }, { -0.5, -155 }, { 60, 5 }, { -28.4, -16.1 },
+                                         { 0.5008, -0.036 }, { -1.5, 0.01 } };
         slong qq;
         for (qq = 0; qq < 2; qq++)
             for (N0 = 3; N0 <= 8; N0 += 5)
-                for (i = 0; i < 4; i++)
+                for (i = 0; i < 6; i++)
                 {
                     int quantity = qq == 0 ? CAPMOB_UR : CAPMOB_UTHETA;
                     acb_set_d_d(r, mp[i][0], mp[i][1]);

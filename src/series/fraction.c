@@ -1385,7 +1385,7 @@ _cluster_item(acb_t c, acb_ptr mu, slong *J, mag_t eps, mag_t M, const slong *cl
    chosen so that e^{rho v} turns about once over the segment and grows by
    at most e^8. */
 
-#define SPLIT_RHO_MIN 4          /* nearer poles: the ray at psi = 0 serves */
+#define SPLIT_RHO_MIN 0          /* every lone pole (it was 4: the near ones at psi = 0 took 1,000 evaluations) */
 #define SPLIT_N1_MAX 6000
 
 /* v0 (a power of 2) for the pole re + i im: min(1, 4/sqrt|rho|, 8/Re rho) */
