@@ -444,13 +444,28 @@ check_legendre_far(capmob_point_t p, capmob_params_t par)
                 {
                     int quantity = qq == 0 ? CAPMOB_UR : CAPMOB_UTHETA;
                     acb_set_d_d(r, mp[i][0], mp[i][1]);
-                    CHECKP(_capmob_series_legendre_split_T(a, quantity, par, N0, r, prec), p,
+                    CHECKP(_capmob_series_legendre_split_T(a, quantity, par, N0, r, 0, prec), p,
                            "the split declined rho = %g%+gi", mp[i][0], mp[i][1]);
                     legendre_pole_direct(b, quantity, par, N0, r, prec);
                     CHECKP(acb_overlaps(a, b) && acb_rel_accuracy_bits(a) > prec - 40, p,
                            "split, rho = %g%+gi, N0 = %ld, quantity %d: off the direct sum, or %ld bits",
                            mp[i][0], mp[i][1], (long) N0, quantity, (long) acb_rel_accuracy_bits(a));
                 }
+    }
+    /* ... and with N1 forced short, the rest's bound must cover what is
+       left out, and not by much (U_r, rho = -0.5 - 155i, N1 = 400, 600,
+       800: the rest about 2^-20 .. 2^-80 of the value) */
+    for (i = 400; i <= 800; i += 200)
+    {
+        double lr, le;
+        acb_set_d_d(r, -0.5, -155);
+        CHECKP(_capmob_series_legendre_split_T(a, CAPMOB_UR, par, 3, r, i, prec), p, "N1 = %ld refused", (long) i);
+        legendre_pole_direct(b, CAPMOB_UR, par, 3, r, prec);
+        acb_sub(b, b, a, prec);
+        lr = mag_get_d_log2_approx(arb_radref(acb_realref(a)));
+        le = log2(fabs(arf_get_d(arb_midref(acb_realref(b)), ARF_RND_NEAR)) + 1e-300);
+        CHECKP(acb_contains_zero(b) && lr - le < 64, p,
+               "N1 = %ld: the rest's bound 2^%.1f misses, or is 2^%.1f times the error", (long) i, lr, lr - le);
     }
     acb_set_d_d(r, -0.5, -30);                /* |rho| r ~ 15: not served */
     CHECKP(!_capmob_series_legendre_far_T(a, CAPMOB_UR, par, 3, r, 0, prec), p, "the expansion took rho = -0.5 - 30i");

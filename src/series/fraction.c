@@ -944,8 +944,10 @@ _geom_series_init(far_series_t *F, const geom_kernel_t *g)
         arb_log(d0, g->z, lp);
         arb_neg(d0, d0);
     }
-    else
+    else if (arb_is_negative(g->z))
         arb_const_pi(d0, lp);
+    else
+        arb_zero(d0);                         /* a ball about 0: no expansion */
     arb_abs(t, g->z);
     if (arb_is_positive(d0) && _far_series_disc(F, d0, _geom_series_bound, g))
     {
@@ -1020,8 +1022,9 @@ _far_series_J_at(int *index, const far_series_t *F, const acb_t rho, slong prec)
    (principal branches: both constant terms have positive real part), U_theta
    -sin(theta) w G^3, minus the head sum_{n<N0} W_n x^n e^{-n u} */
 static void
-_far_series_coeffs(far_series_t *F, const kint_t *k, slong len, slong prec)
+_far_series_coeffs(far_series_t *F, const void *ctx, slong len, slong prec)
 {
+    const kint_t *k = ctx;
     const capmob_params_struct *par = *k->par;
     acb_poly_t w, a, b, g;
     acb_t c, e;
@@ -1079,8 +1082,9 @@ _far_series_coeffs(far_series_t *F, const kint_t *k, slong len, slong prec)
 /* f_j, j < len, of the geometric kernel: z^N0 e^{-N0 u} times the
    reciprocal series of 1 - z e^{-u} (real coefficients) */
 static void
-_geom_series_coeffs(far_series_t *F, const geom_kernel_t *g, slong len, slong prec)
+_geom_series_coeffs(far_series_t *F, const void *ctx, slong len, slong prec)
 {
+    const geom_kernel_t *g = ctx;
     arb_poly_t e, d;
     arb_t t;
     slong j;
@@ -1181,6 +1185,29 @@ done:
     acb_clear(q); acb_clear(p);
     mag_clear(sl); mag_clear(rl); mag_clear(a); mag_clear(b);
     return ok;
+}
+
+/* T(rho) by the expansion, the kernel's coefficients from coeffs(F, ctx,
+   len, prec), formed (again) only when F holds fewer than the J asked;
+   J_force > 0 takes that many where the expansion serves at all.  0 when it
+   does not serve. */
+static int
+_far_series_at(acb_t res, far_series_t *F, void (*coeffs)(far_series_t *, const void *, slong, slong),
+               const void *ctx, const acb_t rho, slong J_force, slong prec)
+{
+    int index;
+    slong J = _far_series_J_at(&index, F, rho, prec);
+    if (J == 0)
+        return 0;
+    if (J_force > 0)
+        J = J_force;
+    if (F->len < J)
+    {
+        if (F->f != NULL)
+            _acb_vec_clear(F->f, F->len);
+        coeffs(F, ctx, J, prec);
+    }
+    return _far_series_T(res, F, J, index, rho, prec);
 }
 
 /* sum_{n>=N0} n^j x^n W_n, j = 0, 1, from G and its derivative at w = x:
@@ -1385,7 +1412,6 @@ _cluster_item(acb_t c, acb_ptr mu, slong *J, mag_t eps, mag_t M, const slong *cl
    chosen so that e^{rho v} turns about once over the segment and grows by
    at most e^8. */
 
-#define SPLIT_RHO_MIN 0          /* every lone pole (it was 4: the near ones at psi = 0 took 1,000 evaluations) */
 #define SPLIT_N1_MAX 6000
 
 /* v0 (a power of 2) for the pole re + i im: min(1, 4/sqrt|rho|, 8/Re rho) */
@@ -1502,8 +1528,9 @@ _split_group(acb_t s, kint_t *k, acb_srcptr rho, acb_srcptr r, slong m, double v
     return ok;
 }
 
-/* s += r_j T(rho_j) for the lone poles at |rho| >= SPLIT_RHO_MIN not yet done,
-   by the split, one integral for each v0; each marked done.  0 when an
+/* s += r_j T(rho_j) for the lone poles not yet done (every one, the poles
+   near the real axis too: at psi = 0 their rays took 1,000 evaluations), by
+   the split, one integral for each v0; each marked done.  0 when an
    integral failed (the pass then fails, as with the rays). */
 static int
 _split_poles(acb_t s, int *done, kint_t *k, acb_srcptr r, acb_srcptr roots, const slong *cl, slong d, slong prec)
@@ -1518,7 +1545,7 @@ _split_poles(acb_t s, int *done, kint_t *k, acb_srcptr r, acb_srcptr roots, cons
     {
         double re = arf_get_d(arb_midref(acb_realref(roots + j)), ARF_RND_NEAR);
         double im = arf_get_d(arb_midref(acb_imagref(roots + j)), ARF_RND_NEAR);
-        int lone = !done[j] && hypot(re, im) >= SPLIT_RHO_MIN && fabs(re) < 1e12 && fabs(im) < 1e12;
+        int lone = !done[j] && fabs(re) < 1e12 && fabs(im) < 1e12;
         for (q = 0; q < d && lone; q++)
             lone = q == j || cl[q] != j;
         if (!lone)
@@ -1695,8 +1722,6 @@ _deformation_poles(acb_t s, kint_t *k, const acb_poly_t R, const acb_poly_t dden
     acb_clear(t);
 }
 
-/* adds to s the tail sum_{n>=N0} x^n F(n) W_n of U_r or U_theta at any theta:
-   F = Q + R/DEN, R/DEN = sum_k r_k/(n - rho_k) */
 /* the kernel's constants for quantity at par: e^{i theta}, and W_n for n < N0 */
 static void
 _kint_init(kint_t *k, int quantity, const capmob_params_t par, slong N0, slong prec)
@@ -1759,18 +1784,10 @@ _capmob_series_legendre_far_T(acb_t res, int quantity, const capmob_params_t par
 {
     kint_t k;
     far_series_t F;
-    slong J;
-    int index, ok = 0;
+    int ok;
     _kint_init(&k, quantity, par, N0, prec);
     _far_series_init(&F, &k);
-    J = _far_series_J_at(&index, &F, rho, prec);
-    if (J > 0 && J_force > 0)
-        J = J_force;
-    if (J > 0)
-    {
-        _far_series_coeffs(&F, &k, J, prec);
-        ok = _far_series_T(res, &F, J, index, rho, prec);
-    }
+    ok = _far_series_at(res, &F, _far_series_coeffs, &k, rho, J_force, prec);
     _far_series_clear(&F);
     _kint_clear(&k);
     return ok;
@@ -1778,7 +1795,7 @@ _capmob_series_legendre_far_T(acb_t res, int quantity, const capmob_params_t par
 
 int
 _capmob_series_legendre_split_T(acb_t res, int quantity, const capmob_params_t par, slong N0, const acb_t rho,
-                                slong prec)
+                                slong N1_force, slong prec)
 {
     kint_t k;
     acb_t one;
@@ -1790,6 +1807,8 @@ _capmob_series_legendre_split_T(acb_t res, int quantity, const capmob_params_t p
     int ok = 0;
     if (N1 == 0)
         return 0;
+    if (N1_force > 0)
+        N1 = N1_force;
     _kint_init(&k, quantity, par, N0, prec);
     acb_init(one);
     acb_one(one);
@@ -2222,20 +2241,9 @@ _far_pole_shifted(acb_t res, const acb_t rho, const arb_t z, const arb_t one_min
 static int
 _geom_far_pole(acb_t res, far_series_t *F, const geom_kernel_t *g, const acb_t rho, slong prec)
 {
-    int index;
-    slong J;
     if (F->len < 0)
         _geom_series_init(F, g);
-    J = _far_series_J_at(&index, F, rho, prec);
-    if (J == 0)
-        return 0;
-    if (F->len < J)
-    {
-        if (F->f != NULL)
-            _acb_vec_clear(F->f, F->len);
-        _geom_series_coeffs(F, g, J, prec);
-    }
-    return _far_series_T(res, F, J, index, rho, prec);
+    return _far_series_at(res, F, _geom_series_coeffs, g, rho, 0, prec);
 }
 
 int
@@ -2243,19 +2251,11 @@ _capmob_series_geom_far_T(acb_t res, const acb_t rho, const arb_t z, slong N0, s
 {
     far_series_t F;
     geom_kernel_t g;
-    slong J;
-    int index, ok = 0;
+    int ok;
     g.z = z;
     g.N0 = N0;
     _geom_series_init(&F, &g);
-    J = _far_series_J_at(&index, &F, rho, prec);
-    if (J > 0 && J_force > 0)
-        J = J_force;
-    if (J > 0)
-    {
-        _geom_series_coeffs(&F, &g, J, prec);
-        ok = _far_series_T(res, &F, J, index, rho, prec);
-    }
+    ok = _far_series_at(res, &F, _geom_series_coeffs, &g, rho, J_force, prec);
     _far_series_clear(&F);
     return ok;
 }

@@ -210,9 +210,11 @@ int _capmob_series_legendre_far_T(acb_t res, int quantity, const capmob_params_t
 
 /* T(rho) as above by the split of the pole sum (an integral over [0, v0]
    and a series in (x e^{-v0})^n; fraction.c, docs/fraction-sum.md, "A split
-   of the pole sum"); 0 where it does not apply.  Exported for tests. */
+   of the pole sum"); 0 where it does not apply.  N1_force > |rho| sums that
+   many series terms instead (the rest's bound then covers the others).
+   Exported for tests. */
 int _capmob_series_legendre_split_T(acb_t res, int quantity, const capmob_params_t par, slong N0,
-                                    const acb_t rho, slong prec);
+                                    const acb_t rho, slong N1_force, slong prec);
 
 /* S(rho) = sum_{n >= N0} z^n/(n - rho), 0 < |z| < 1, by the same expansion
    of the geometric kernel; 0 where it does not reach 2^-(prec+20); J_force
