@@ -97,7 +97,7 @@ endif()
 set(CAPMOB_CORE   src/core/point.c src/core/tol.c src/core/physical.c src/core/parse_number.c
                   src/core/format.c src/core/version.c)
 set(CAPMOB_MODES  src/modes/mode_solve.c src/modes/lamb.c src/modes/pair.c src/modes/displacement.c)
-set(CAPMOB_SERIES src/series/tables.c src/series/table_poly.c src/series/self_term.c src/series/self_exact.c src/series/term.c
+set(CAPMOB_SERIES src/series/tables.c src/series/table_poly.c src/series/self_term.c src/series/exact.c src/series/term.c
                   src/series/tail.c src/series/sum.c src/series/fraction.c)
 set(CAPMOB_PLANAR src/planar/planar.c)
 set(CAPMOB_TIME   src/time/poly.c src/time/mode.c src/time/tail.c src/time/em.c src/time/planar.c src/time/eval.c)

@@ -11,6 +11,7 @@
    alpha = inf, alphaB = inf. */
 #include "testlib.h"
 #include "series/series.h"
+#include "arb_hypgeom.h"
 
 /* a ball is useful when it has at least this many correct bits; the solve
    cancels about n^6 (6 log2 n bits), so the working precision grows with n */
@@ -54,19 +55,19 @@ _check_self(slong n, int model, const capmob_point_t p, slong prec)
     }
     CHECK(ok, "self term: fast form and general solve, n = %ld", (long) n);
 
-    /* the exact-integer form (self_exact.c) where it applies: against the
+    /* the exact-integer form (exact.c) where it applies: against the
        solve, and at least as accurate (its only radius is x^{2n}'s and one
        division's rounding) */
     {
-        capmob_self_exact_t E;
+        capmob_exact_t E;
         acb_t X;
         acb_init(X);
-        if (_capmob_self_exact_init(E, p))
+        if (_capmob_exact_init(E, &capmob_table_self, p))
         {
             arb_t x2n;
             arb_init(x2n);
             arb_sqr(x2n, xn, prec);
-            ok = _capmob_self_exact_term(X, E, n, x2n, prec) == CAPMOB_OK && acb_overlaps(X, G)
+            ok = _capmob_exact_term(X, E, n, x2n, prec) == CAPMOB_OK && acb_overlaps(X, G)
                  && acb_rel_accuracy_bits(X) > MIN_BITS
                  && acb_rel_accuracy_bits(X) >= acb_rel_accuracy_bits(G);  /* no cancellation of its own */
             if (!ok)
@@ -79,7 +80,7 @@ _check_self(slong n, int model, const capmob_point_t p, slong prec)
         }
         else
             CHECK(model >= 3 || p->over_pi, "the exact form declined a finite point, n = %ld", (long) n);
-        _capmob_self_exact_clear(E);
+        _capmob_exact_clear(E);
         acb_clear(X);
     }
 
@@ -112,6 +113,28 @@ _check_deformation(slong n, int model, const capmob_point_t p, slong prec)
     capmob_params_set_point(par, p, prec);
     arb_pow_ui(xn, par->x, n, prec);
     capmob_deformation_coeffs(cr, ct, n, par, xn, prec);
+    /* the exact-integer form (exact.c) of x^n F(n), as the direct sum
+       takes it: against the solve, and at least as accurate */
+    for (r = 0; r < 2; r++)
+    {
+        capmob_exact_t E;
+        acb_srcptr c = r == 0 ? cr : ct;
+        if (_capmob_exact_init(E, r == 0 ? &capmob_table_ur : &capmob_table_utheta, p))
+        {
+            ok = _capmob_exact_term(F, E, n, xn, prec) == CAPMOB_OK && acb_overlaps(F, c)
+                 && acb_rel_accuracy_bits(F) > MIN_BITS && acb_rel_accuracy_bits(F) >= acb_rel_accuracy_bits(c);
+            if (!ok)
+            {
+                printf("  exact: "); acb_printd(F, 20); printf("\n  solve: "); acb_printd(c, 20);
+                printf("\n  "); _print_case(n, model, p); printf("\n");
+            }
+            CHECK(ok, "%s term: exact integers and general solve, n = %ld", r == 0 ? "U_r" : "U_theta", (long) n);
+        }
+        else
+            CHECK(model >= 3 || p->over_pi, "the exact form declined a finite point (%s), n = %ld",
+                  r == 0 ? "U_r" : "U_theta", (long) n);
+        _capmob_exact_clear(E);
+    }
     acb_div_arb(cr, cr, xn, prec);
     acb_div_arb(ct, ct, xn, prec);
     for (r = 0; r < 2; r++)
@@ -159,7 +182,7 @@ static void
 _check_exact_run(const capmob_point_t p)
 {
     capmob_params_t par;
-    capmob_self_exact_t E;
+    capmob_exact_t E;
     acb_t g, G;
     arb_t xn, x2n;
     slong n, prec = 128;
@@ -167,7 +190,7 @@ _check_exact_run(const capmob_point_t p)
     capmob_params_init(par);
     acb_init(g); acb_init(G); arb_init(xn); arb_init(x2n);
     capmob_params_set_point(par, p, prec);
-    if (_capmob_self_exact_init(E, p))
+    if (_capmob_exact_init(E, &capmob_table_self, p))
     {
         arb_one(xn);
         arb_one(x2n);
@@ -175,17 +198,41 @@ _check_exact_run(const capmob_point_t p)
         {
             arb_mul(xn, xn, par->x, prec);
             arb_mul(x2n, x2n, par->y, prec);         /* as the sum keeps it */
-            ok = _capmob_self_exact_term(g, E, n, x2n, prec) == CAPMOB_OK
+            ok = _capmob_exact_term(g, E, n, x2n, prec) == CAPMOB_OK
                  && _capmob_self_term(G, n, par, xn, prec) == CAPMOB_OK && acb_overlaps(g, G);
         }
         CHECK(ok, "the exact form along n: it parts from the fast form at n = %ld", (long) n - 1);
     }
-    _capmob_self_exact_clear(E);
+    _capmob_exact_clear(E);
+    /* U_r and U_theta along n, against the Lamb solve */
+    {
+        acb_t cr, ct;
+        int r;
+        acb_init(cr); acb_init(ct);
+        for (r = 0; r < 2; r++)
+        {
+            if (_capmob_exact_init(E, r == 0 ? &capmob_table_ur : &capmob_table_utheta, p))
+            {
+                arb_one(xn);
+                for (n = 1, ok = 1; n <= 300 && ok; n++)
+                {
+                    arb_mul(xn, xn, par->x, prec);
+                    ok = _capmob_exact_term(g, E, n, xn, prec) == CAPMOB_OK
+                         && capmob_deformation_coeffs(cr, ct, n, par, xn, prec) == CAPMOB_OK
+                         && acb_overlaps(g, r == 0 ? cr : ct);
+                }
+                CHECK(ok, "the exact form of %s along n: it parts from the solve at n = %ld",
+                      r == 0 ? "U_r" : "U_theta", (long) n - 1);
+            }
+            _capmob_exact_clear(E);
+        }
+        acb_clear(cr); acb_clear(ct);
+    }
     capmob_params_clear(par);
     acb_clear(g); acb_clear(G); arb_clear(xn); arb_clear(x2n);
 }
 
-/* the fixed-point direct sum (self_exact.c, _capmob_self_exact_add) of
+/* the fixed-point direct sum (exact.c, _capmob_exact_add) of
    the terms 1..N against the sum of the fast form's balls at 256 bits: it
    must overlap them, with the fraction bits P the first term's scale plus
    prec = 128 (and then lose at most the 16 + 2 bits(N) bits sum.c adds as
@@ -195,7 +242,7 @@ static void
 _check_fixed_sum(const capmob_point_t p, slong N)
 {
     capmob_params_t par;
-    capmob_self_exact_t E;
+    capmob_exact_t E;
     acb_t g, S, F;
     arb_t xn;
     slong n, prec, hp = 256;
@@ -203,7 +250,7 @@ _check_fixed_sum(const capmob_point_t p, slong N)
     capmob_params_init(par);
     acb_init(g); acb_init(S); acb_init(F); arb_init(xn);
     capmob_params_set_point(par, p, hp);
-    if (_capmob_self_exact_init(E, p))
+    if (_capmob_exact_init(E, &capmob_table_self, p))
     {
         acb_zero(S);
         arb_one(xn);
@@ -216,10 +263,10 @@ _check_fixed_sum(const capmob_point_t p, slong N)
         for (prec = 12; prec <= 128; prec += 116)
         {
             ok = 1;
-            _capmob_self_exact_sum_start(E, prec, 0);
+            _capmob_exact_sum_start(E, prec, 0);
             for (n = 1; n <= N && ok; n++)
-                ok = _capmob_self_exact_add(E, n) == CAPMOB_OK;
-            _capmob_self_exact_sum_get(F, E, prec);
+                ok = _capmob_exact_add(E, n) == CAPMOB_OK;
+            _capmob_exact_sum_get(F, E, prec);
             ok = ok && acb_overlaps(F, S) && acb_is_finite(F) && (prec < 128 || acb_is_zero(S)
                                                           || acb_rel_accuracy_bits(F) > prec - 16 - 2 * (slong) FLINT_BIT_COUNT(N));
             if (!ok)
@@ -231,9 +278,94 @@ _check_fixed_sum(const capmob_point_t p, slong N)
                   (long) N, (long) prec, (long) E->n128);
         }
     }
-    _capmob_self_exact_clear(E);
+    _capmob_exact_clear(E);
     capmob_params_clear(par);
     acb_clear(g); acb_clear(S); acb_clear(F); arb_clear(xn);
+}
+
+/* The Legendre recurrence of the deformation sums (sum.c), re-anchored when
+   its radius has used up the guard: P_n and P'_n against Arb's
+   arb_hypgeom_legendre_p_ui at every 97th n up to N, overlapping, and as
+   narrow as the anchoring promises: with t exact to the guard's precision
+   (as the direct sum takes it), rad P_n <= 2^-(prec + 16) and
+   rad P'_n <= (n + 1)^2 2^-(prec + 16); with t a ball of radius 2^-prec
+   (as the closed form's W_n take it), within 2^48 of Arb's own radius (or
+   the first bound, where t is exact anyway). */
+static void
+_check_legendre(const arb_t t, slong N, slong prec, int exact_t)
+{
+    capmob_legendre_t L;
+    arb_t P, dP;
+    mag_t m;
+    slong n;
+    int ok = 1;
+    arb_init(P); arb_init(dP); mag_init(m);
+    _capmob_legendre_init(&L, t);
+    for (n = 2; n <= N && ok; n++)
+    {
+        _capmob_legendre_next(&L, n - 1, prec);      /* now (P_{n-1}, P_n) */
+        if (n % 97 != 0 && n != N)
+            continue;
+        arb_hypgeom_legendre_p_ui(P, dP, (ulong) n, t, prec + CAPMOB_LEGENDRE_GUARD);
+        ok = arb_overlaps(P, L.P) && arb_overlaps(dP, L.dP);
+        if (exact_t)
+        {
+            mag_set_ui_2exp_si(m, 1, -(prec + 16));
+            ok = ok && mag_cmp(arb_radref(L.P), m) <= 0;
+            mag_set_ui_2exp_si(m, (ulong) (n + 1) * (ulong) (n + 1), -(prec + 16));
+            ok = ok && mag_cmp(arb_radref(L.dP), m) <= 0;
+        }
+        else
+        {
+            mag_t e;
+            mag_init(e);
+            mag_mul_2exp_si(m, arb_radref(P), 48);
+            mag_set_ui_2exp_si(e, 1, -(prec + 16));
+            mag_max(m, m, e);
+            ok = ok && mag_cmp(arb_radref(L.P), m) <= 0;
+            mag_mul_2exp_si(m, arb_radref(dP), 48);
+            mag_set_ui_2exp_si(e, (ulong) (n + 1) * (ulong) (n + 1), -(prec + 16));
+            mag_max(m, m, e);
+            ok = ok && mag_cmp(arb_radref(L.dP), m) <= 0;
+            mag_clear(e);
+        }
+        if (!ok)
+        {
+            printf("  n = %ld, t = ", (long) n); arb_printd(t, 20);
+            printf("\n  recurrence: "); arb_printd(L.P, 20); printf(", "); arb_printd(L.dP, 20);
+            printf("\n  Arb:        "); arb_printd(P, 20); printf(", "); arb_printd(dP, 20); printf("\n");
+        }
+    }
+    CHECK(ok, "the Legendre recurrence at %ld bits (t %s) parts from Arb's at n = %ld", (long) prec,
+          exact_t ? "to the guard" : "at prec", (long) n - 1);
+    _capmob_legendre_clear(&L);
+    arb_clear(P); arb_clear(dP); mag_clear(m);
+}
+
+static void
+_check_legendre_all(void)
+{
+    /* cos(theta) at theta = 0.733 pi, 0.026 pi (lambda near 1 + sqrt 2),
+       pi/2 (lambda = 1), and exactly 1 and -1 */
+    static const slong num[] = { 733, 26, 500, 0, 1000 };
+    arb_t t, a;
+    fmpq_t q;
+    size_t i;
+    int j;
+    arb_init(t); arb_init(a); fmpq_init(q);
+    for (i = 0; i < sizeof(num) / sizeof(num[0]); i++)
+        for (j = 0; j < 2; j++)
+        {
+            slong prec = j == 0 ? 128 : 400;
+            fmpq_set_si(q, num[i], 1000);
+            arb_cos_pi_fmpq(t, q, prec + CAPMOB_LEGENDRE_GUARD);
+            _check_legendre(t, 3000, prec, 1);
+            if (num[i] == 0 || num[i] == 1000)
+                continue;
+            arb_cos_pi_fmpq(t, q, prec);
+            _check_legendre(t, 3000, prec, 0);
+        }
+    arb_clear(t); arb_clear(a); fmpq_clear(q);
 }
 
 int
@@ -248,6 +380,7 @@ main(void)
 
     flint_randinit(st);
     capmob_point_init(p);
+    _check_legendre_all();
 
     /* the counterexample's point: h = 1e-5, beta = 1, C = 1 */
     fmpq_set_si(p->h, 1, 100000);

@@ -22,4 +22,8 @@ char *_capmob_strdup(const char *s);
    (fmpq_get_d is 0 below 1e-308: a tolerance of 1e-1000 then read as none) */
 double _capmob_fmpq_log2(const fmpq_t q);
 
+/* s = sin(theta), c = cos(theta) of the point at prec; exact at 0, pi/2 and
+   pi, and *pole = 1 at 0 and pi */
+void _capmob_point_sin_cos_theta(arb_t s, arb_t c, int *pole, const capmob_point_struct *p, slong prec);
+
 #endif

@@ -318,6 +318,37 @@ capmob_point_check(const capmob_point_t p, int quantity, char *msg, size_t msgle
     return _point_range(p, msg, msglen);
 }
 
+/* theta: exact cos and sin at 0, pi/2 and pi, so that the poles are exact */
+void
+_capmob_point_sin_cos_theta(arb_t s, arb_t c, int *pole, const capmob_point_struct *p, slong prec)
+{
+    *pole = 0;
+    if (fmpq_is_zero(p->theta))
+    {
+        arb_one(c);
+        arb_zero(s);
+        *pole = 1;
+    }
+    else if (p->theta_pi)
+    {
+        arb_sin_cos_pi_fmpq(s, c, p->theta, prec);
+        if (fmpq_is_one(p->theta))
+        {
+            arb_set_si(c, -1);
+            arb_zero(s);
+            *pole = 1;
+        }
+    }
+    else
+    {
+        arb_t t;
+        arb_init(t);
+        arb_set_fmpq(t, p->theta, prec);
+        arb_sin_cos(s, c, t, prec);
+        arb_clear(t);
+    }
+}
+
 void
 capmob_params_init(capmob_params_t par)
 {
@@ -384,32 +415,7 @@ capmob_params_set_point(capmob_params_t par, const capmob_point_t p, slong prec)
     acb_mul(par->alpha_alphaB, par->alpha, par->alphaB, prec);
     par->has_shear = p->alpha_inf || !(fmpq_is_zero(p->alpha_re) && fmpq_is_zero(p->alpha_im));
     par->has_bending = p->alphaB_inf || !(fmpq_is_zero(p->alphaB_re) && fmpq_is_zero(p->alphaB_im));
-    /* theta: exact cos and sin at 0, pi/2 and pi, so that the poles are exact */
-    par->theta_pole = 0;
-    if (fmpq_is_zero(p->theta))
-    {
-        arb_one(par->cos_theta);
-        arb_zero(par->sin_theta);
-        par->theta_pole = 1;
-    }
-    else if (p->theta_pi)
-    {
-        arb_sin_cos_pi_fmpq(par->sin_theta, par->cos_theta, p->theta, prec);
-        if (fmpq_is_one(p->theta))
-        {
-            arb_set_si(par->cos_theta, -1);
-            arb_zero(par->sin_theta);
-            par->theta_pole = 1;
-        }
-    }
-    else
-    {
-        arb_t t;
-        arb_init(t);
-        arb_set_fmpq(t, p->theta, prec);
-        arb_sin_cos(par->sin_theta, par->cos_theta, t, prec);
-        arb_clear(t);
-    }
+    _capmob_point_sin_cos_theta(par->sin_theta, par->cos_theta, &par->theta_pole, p, prec);
     par->is_real = (p->alpha_inf || fmpq_is_zero(p->alpha_im))
         && (p->alphaB_inf || fmpq_is_zero(p->alphaB_im));
     fmpq_clear(x);

@@ -1565,7 +1565,7 @@ _split_poles(acb_t s, int *done, kint_t *k, acb_srcptr r, acb_srcptr roots, cons
         for (i = 0; i < Nmax; i++)
         {
             if (i > 1)
-                _capmob_legendre_next(&L, i - 1, par->cos_theta, wp);
+                _capmob_legendre_next(&L, i - 1, wp);
             if (k->quantity == CAPMOB_UR)
                 arb_set(W + i, i == 0 ? L.Pm : L.P);
             else if (i == 0)

@@ -114,11 +114,13 @@ void _capmob_self_term_coeffs(arb_ptr W, arb_ptr d, slong n, const capmob_params
 void _capmob_self_term_fast(acb_t g, slong n, const capmob_params_t par, const acb_t a2,
                             const acb_t aab, const arb_t xn, slong prec);
 
-/* The self term from exact integers (self_exact.c): at a point of exact
-   rational inputs, g_n = x^{2n} NUM_S(n)/DEN_S(n) with Gaussian-integer
-   polynomials built once; ok = 0 where it does not apply (alpha or alphaB
-   infinite, a frequency in Hz, coefficients past CAPMOB_SELF_EXACT_MAX_BITS). */
-#define CAPMOB_SELF_EXACT_MAX_BITS 4096
+/* A series term from exact integers (exact.c): at a point of exact
+   rational inputs, g_n = z^n NUM_S(n)/DEN_S(n) (z = x^j of the table: self's
+   term, or U_r's and U_theta's before their Legendre factor) with
+   Gaussian-integer polynomials built once; ok = 0 where it does not apply
+   (alpha or alphaB infinite, a frequency in Hz, coefficients past
+   CAPMOB_EXACT_MAX_BITS). */
+#define CAPMOB_EXACT_MAX_BITS 4096
 typedef struct
 {
     int ok;
@@ -135,32 +137,33 @@ typedef struct
     ulong *w[4];
     int fast;
     slong n128;
-    /* the direct sum in fixed point (_capmob_self_exact_add): y = x^2 =
-       ynum/yden, X = floor(2^P y^n), the sums of the terms' fixed-point
+    /* the direct sum in fixed point (_capmob_exact_add): z = x^j =
+       znum/zden, X = floor(2^P z^n), the sums of the terms' fixed-point
        parts, err >= sum n B_n (B_n >= |NUM_S conj DEN_S|/|DEN_S|^2 by part)
        and count terms, each off by at most n B_n + 2 units of 2^-P */
-    fmpz_t ynum, yden, X, sre, sim, q, t;
+    fmpz_t znum, zden, X, sre, sim, q, t;
     mag_t err;
     slong P, want, count;
 }
-capmob_self_exact_struct;
-typedef capmob_self_exact_struct capmob_self_exact_t[1];
+capmob_exact_struct;
+typedef capmob_exact_struct capmob_exact_t[1];
 
-/* E->ok, set up for the point p (p = NULL: not wanted, ok = 0); clear it either way */
-int _capmob_self_exact_init(capmob_self_exact_t E, const capmob_point_struct *p);
-void _capmob_self_exact_clear(capmob_self_exact_t E);
+/* E->ok, set up for the table T at the point p (p = NULL: not wanted, ok =
+   0); clear it either way */
+int _capmob_exact_init(capmob_exact_t E, const capmob_series_table_t *T, const capmob_point_struct *p);
+void _capmob_exact_clear(capmob_exact_t E);
 /* NUM_S and DEN_S as ball polynomials (for the tail bound) */
-void _capmob_self_exact_polys(acb_poly_t num, acb_poly_t den, const capmob_self_exact_struct *E, slong prec);
-/* the term n, from x2n = x^{2n} */
-int _capmob_self_exact_term(acb_t g, capmob_self_exact_t E, slong n, const arb_t x2n, slong prec);
+void _capmob_exact_polys(acb_poly_t num, acb_poly_t den, const capmob_exact_struct *E, slong prec);
+/* the term n, from zn = z^n */
+int _capmob_exact_term(acb_t g, capmob_exact_t E, slong n, const arb_t zn, slong prec);
 /* the direct sum of the terms 1, 2, ... in fixed point, one rounding bound
    for the whole sum (docs/self-mobility.md, "The sum in fixed point"):
    start it for an absolute accuracy of about 2^-prec times the first
    term (guard = the extra bits of 2^-P), add the terms in order, and get
    the sum so far as a ball */
-void _capmob_self_exact_sum_start(capmob_self_exact_t E, slong prec, slong guard);
-int _capmob_self_exact_add(capmob_self_exact_t E, slong n);
-void _capmob_self_exact_sum_get(acb_t s, const capmob_self_exact_struct *E, slong prec);
+void _capmob_exact_sum_start(capmob_exact_t E, slong prec, slong guard);
+int _capmob_exact_add(capmob_exact_t E, slong n);
+void _capmob_exact_sum_get(acb_t s, const capmob_exact_struct *E, slong prec);
 
 /* Adds a tail bound to an enclosure (to the real part only for real parameters). */
 void _capmob_add_tail(acb_t z, const capmob_params_t par, const mag_t tail);
@@ -186,18 +189,22 @@ int _capmob_series_far_pole_sum_K(acb_t res, const acb_t rho, const arb_t z, con
                                   slong N, slong K, slong prec);
 
 /* The Legendre recurrences at cos(theta) = t (sum.c): P_{n-1}, P_n and their
-   t-derivatives, from (P_0, P_1) by _capmob_legendre_next(L, n, t, prec)
-   (to (P_n, P_{n+1})), re-anchored with Arb's Legendre functions every 32
-   steps. */
+   t-derivatives, from (P_0, P_1) by _capmob_legendre_next(L, n, prec)
+   (to (P_n, P_{n+1})), re-anchored with Arb's Legendre functions when the
+   radius has used up the guard. */
+#define CAPMOB_LEGENDRE_GUARD 256  /* the recurrence's bits above the working precision */
 typedef struct
 {
+    arb_t t;                    /* cos(theta) */
     arb_t Pm, P, dPm, dP;
+    slong last;                 /* the n of the last anchor (P_n exact or Arb's) */
+    mag_t rP, rdP;              /* the radii of P_n, P'_n there */
 }
 capmob_legendre_t;
 
 void _capmob_legendre_init(capmob_legendre_t *L, const arb_t t);
 void _capmob_legendre_clear(capmob_legendre_t *L);
-void _capmob_legendre_next(capmob_legendre_t *L, slong n, const arb_t t, slong prec);
+void _capmob_legendre_next(capmob_legendre_t *L, slong n, slong prec);
 
 /* T(rho) = sum_{n >= N0} x^n W_n/(n - rho), W_n = P_n(cos theta) (CAPMOB_UR)
    or dP_n/dtheta (CAPMOB_UTHETA), by its expansion in 1/rho with a proved

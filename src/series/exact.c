@@ -1,21 +1,23 @@
-/* The self term from exact integers (issue 17; docs/self-mobility.md,
-   "The exact term").
+/* A series term from exact integers (issue 17; docs/self-mobility.md,
+   "The exact term"): self's, and the deformation's F(n) x^n before its
+   Legendre factor.
 
    At a point of exact rational inputs (finite alpha, alphaB; not the 1/pi of
-   a frequency in Hz) the generated table gives term n of the self series as
-   g_n = x^{2n} NUM(n)/DEN(n), NUM and DEN polynomials in n whose
+   a frequency in Hz) a generated table gives term n of the series as
+   g_n = z^n NUM(n)/DEN(n) (z = x^j: x^2 for self, x for U_r and U_theta,
+   whose terms carry P_n or dP_n/dtheta besides), NUM and DEN polynomials in n whose
    coefficients are polynomials in alpha, alphaB, C, x with integer
    coefficients.  With alpha = (ar + i ai)/qa, alphaB = (br + i bi)/qb,
    C = c/qc, x = xn/qx (integers; ar, ai over a common qa), multiplying every
    monomial alpha^j alphaB^k C^l x^m by qa^{da} qb^{db} qc^{dc} qx^{dx} (the
    largest powers of the tables) scales NUM and DEN by the same integer S, so
 
-       g_n = x^{2n} NUM_S(n)/DEN_S(n),
+       g_n = z^n NUM_S(n)/DEN_S(n),
 
    NUM_S and DEN_S polynomials in n with Gaussian-integer coefficients, built
    once per point.  A term is then exact integers (the polynomials' values by
    forward differences, NUM_S conj(DEN_S) and |DEN_S|^2) and a few roundings:
-   its only radius is theirs and x^{2n}'s.  This replaces the ball Cramer
+   its only radius is theirs and z^n's.  This replaces the ball Cramer
    coefficients of self_term.c (about 65 ball operations a term) where it
    applies. */
 
@@ -101,7 +103,7 @@ _scaled_poly(fmpz_poly_t re, fmpz_poly_t im, const capmob_monomial_t *tab, slong
    coefficients' bits), so it suffices that cb + d + bits(d + 1) +
    d bits(n + d) <= 126.  0: never */
 static slong
-_n128(const capmob_self_exact_struct *E)
+_n128(const capmob_exact_struct *E)
 {
     const fmpz_poly_struct *P[4] = { E->num_re, E->num_im, E->den_re, E->den_im };
     slong k, lim = WORD_MAX / 4, d, cb, room, b;
@@ -123,9 +125,8 @@ _n128(const capmob_self_exact_struct *E)
 }
 
 int
-_capmob_self_exact_init(capmob_self_exact_t E, const capmob_point_struct *p)
+_capmob_exact_init(capmob_exact_t E, const capmob_series_table_t *T, const capmob_point_struct *p)
 {
-    const capmob_series_table_t *T = &capmob_table_self;
     fmpz A[EXACT_MAXPOW][EXACT_MAXPOW][2], X[EXACT_MAXPOW][EXACT_MAXPOW];
     fmpz_t ar, ai, qa, br, bi, qb, pr, pi, xn, qx, t;
     fmpq_t x;
@@ -136,7 +137,7 @@ _capmob_self_exact_init(capmob_self_exact_t E, const capmob_point_struct *p)
     fmpz_init(E->n);
     for (j = 0; j < 7; j++)
         fmpz_init(E->v + j);
-    fmpz_init(E->ynum); fmpz_init(E->yden); fmpz_init(E->X);
+    fmpz_init(E->znum); fmpz_init(E->zden); fmpz_init(E->X);
     fmpz_init(E->sre); fmpz_init(E->sim); fmpz_init(E->q); fmpz_init(E->t);
     mag_init(E->err);
     E->P = 0, E->want = 0, E->count = 0;
@@ -147,7 +148,7 @@ _capmob_self_exact_init(capmob_self_exact_t E, const capmob_point_struct *p)
     E->at = 0;
     E->ok = 0;
     da = _max_field(T, 0); db = _max_field(T, 1); dc = _max_field(T, 2); dx = _max_field(T, 3);
-    if (p == NULL || p->alpha_inf || p->alphaB_inf || p->over_pi || da >= EXACT_MAXPOW || db >= EXACT_MAXPOW
+    if (p == NULL || T == NULL || T->j < 1 || T->j > 2 || p->alpha_inf || p->alphaB_inf || p->over_pi || da >= EXACT_MAXPOW || db >= EXACT_MAXPOW
         || dc >= EXACT_MAXPOW || dx >= EXACT_MAXPOW)
         return 0;
     fmpz_init(ar); fmpz_init(ai); fmpz_init(qa); fmpz_init(br); fmpz_init(bi); fmpz_init(qb);
@@ -162,8 +163,8 @@ _capmob_self_exact_init(capmob_self_exact_t E, const capmob_point_struct *p)
     fmpq_inv(x, x);                                  /* x = 1/(1+h) */
     fmpz_set(xn, fmpq_numref(x));
     fmpz_set(qx, fmpq_denref(x));
-    fmpz_mul(E->ynum, xn, xn);                       /* y = x^2 */
-    fmpz_mul(E->yden, qx, qx);
+    fmpz_pow_ui(E->znum, xn, (ulong) T->j);          /* z = x^j */
+    fmpz_pow_ui(E->zden, qx, (ulong) T->j);
     /* A[j][k] = (ar + i ai)^j qa^{da-j} (br + i bi)^k qb^{db-k} */
     for (j = 0; j <= da; j++)
         for (k = 0; k <= db; k++)
@@ -200,7 +201,7 @@ _capmob_self_exact_init(capmob_self_exact_t E, const capmob_point_struct *p)
     bits = FLINT_MAX(bits, FLINT_ABS(fmpz_poly_max_bits(E->den_re)));
     bits = FLINT_MAX(bits, FLINT_ABS(fmpz_poly_max_bits(E->den_im)));
     /* past a few thousand bits the integers cost more than the balls */
-    E->ok = bits <= CAPMOB_SELF_EXACT_MAX_BITS
+    E->ok = bits <= CAPMOB_EXACT_MAX_BITS
             && !(fmpz_poly_is_zero(E->den_re) && fmpz_poly_is_zero(E->den_im));
     E->deg[0] = fmpz_poly_degree(E->num_re);
     E->deg[1] = fmpz_poly_degree(E->num_im);
@@ -222,7 +223,7 @@ _capmob_self_exact_init(capmob_self_exact_t E, const capmob_point_struct *p)
 }
 
 void
-_capmob_self_exact_clear(capmob_self_exact_t E)
+_capmob_exact_clear(capmob_exact_t E)
 {
     int j;
     fmpz_poly_clear(E->num_re); fmpz_poly_clear(E->num_im);
@@ -230,7 +231,7 @@ _capmob_self_exact_clear(capmob_self_exact_t E)
     fmpz_clear(E->n);
     for (j = 0; j < 7; j++)
         fmpz_clear(E->v + j);
-    fmpz_clear(E->ynum); fmpz_clear(E->yden); fmpz_clear(E->X);
+    fmpz_clear(E->znum); fmpz_clear(E->zden); fmpz_clear(E->X);
     fmpz_clear(E->sre); fmpz_clear(E->sim); fmpz_clear(E->q); fmpz_clear(E->t);
     mag_clear(E->err);
     for (j = 0; j < 4; j++)
@@ -257,7 +258,7 @@ _to_acb_poly(acb_poly_t r, const fmpz_poly_t re, const fmpz_poly_t im, slong pre
 }
 
 void
-_capmob_self_exact_polys(acb_poly_t num, acb_poly_t den, const capmob_self_exact_struct *E, slong prec)
+_capmob_exact_polys(acb_poly_t num, acb_poly_t den, const capmob_exact_struct *E, slong prec)
 {
     _to_acb_poly(num, E->num_re, E->num_im, prec);
     _to_acb_poly(den, E->den_re, E->den_im, prec);
@@ -265,7 +266,7 @@ _capmob_self_exact_polys(acb_poly_t num, acb_poly_t den, const capmob_self_exact
 
 /* the fmpz table from the 128-bit one, or back (it fits: n <= n128) */
 static void
-_table_to_fmpz(capmob_self_exact_struct *E)
+_table_to_fmpz(capmob_exact_struct *E)
 {
     slong k, i;
     for (k = 0; k < 4; k++)
@@ -274,7 +275,7 @@ _table_to_fmpz(capmob_self_exact_struct *E)
 }
 
 static void
-_table_to_w(capmob_self_exact_struct *E)
+_table_to_w(capmob_exact_struct *E)
 {
     slong k, i;
     for (k = 0; k < 4; k++)
@@ -288,7 +289,7 @@ _table_to_w(capmob_self_exact_struct *E)
    (P(m+1) = P(m) + Delta P(m), and each Delta^k likewise, Delta^deg
    constant: exact integers, so no error) */
 static void
-_values(fmpz *v, capmob_self_exact_struct *E, slong n)
+_values(fmpz *v, capmob_exact_struct *E, slong n)
 {
     const fmpz_poly_struct *P[4] = { E->num_re, E->num_im, E->den_re, E->den_im };
     slong k, i, j;
@@ -341,7 +342,7 @@ _values(fmpz *v, capmob_self_exact_struct *E, slong n)
 
 /* v4 + i v5 = NUM_S(n) conj DEN_S(n), v6 = |DEN_S(n)|^2, exactly */
 static void
-_products(fmpz *v, capmob_self_exact_struct *E, slong n)
+_products(fmpz *v, capmob_exact_struct *E, slong n)
 {
     _values(v, E, n);
     /* v4 + i v5 = (v0 + i v1)(v2 - i v3), v6 = v2^2 + v3^2 */
@@ -353,14 +354,14 @@ _products(fmpz *v, capmob_self_exact_struct *E, slong n)
     fmpz_addmul(v + 6, v + 3, v + 3);
 }
 
-/* g_n = x^{2n} N/D = x^{2n} N conj(D)/|D|^2: the product and |D|^2 exactly
-   (fmpz), then x^{2n} divided by the integer |D|^2 and multiplied by the
+/* g_n = z^n N/D = z^n N conj(D)/|D|^2: the product and |D|^2 exactly
+   (fmpz), then z^n divided by the integer |D|^2 and multiplied by the
    integers Re, Im N conj(D), one rounding each (arb_div_fmpz, arb_mul_fmpz:
    no integer is rounded to a ball first; a complex ball division costs
-   about four times that).  x2n is x^{2n}, kept by the caller as a running
+   about four times that).  zn is z^n, kept by the caller as a running
    product of x^2 */
 int
-_capmob_self_exact_term(acb_t g, capmob_self_exact_t E, slong n, const arb_t x2n, slong prec)
+_capmob_exact_term(acb_t g, capmob_exact_t E, slong n, const arb_t zn, slong prec)
 {
     fmpz *v = E->v;
     arb_t s;
@@ -376,7 +377,7 @@ _capmob_self_exact_term(acb_t g, capmob_self_exact_t E, slong n, const arb_t x2n
         return CAPMOB_ERR_SINGULAR;                  /* DEN(n) = 0: the mode is singular */
     }
     arb_init(s);
-    arb_div_fmpz(s, x2n, v + 6, prec);              /* x^{2n}/|D|^2 */
+    arb_div_fmpz(s, zn, v + 6, prec);              /* z^n/|D|^2 */
     arb_mul_fmpz(acb_realref(g), s, v + 4, prec);
     arb_mul_fmpz(acb_imagref(g), s, v + 5, prec);
     arb_clear(s);
@@ -384,8 +385,8 @@ _capmob_self_exact_term(acb_t g, capmob_self_exact_t E, slong n, const arb_t x2n
 }
 
 /* The direct sum in fixed point (docs/self-mobility.md, "The sum in fixed
-   point").  With t_n = 2^P y^n, X_n = floor(X_{n-1} ynum/yden) (X_1 =
-   floor(2^P ynum/yden)) has 0 <= t_n - X_n <= n.  A term's parts are
+   point").  With t_n = 2^P z^n, X_n = floor(X_{n-1} znum/zden) (X_1 =
+   floor(2^P znum/zden)) has 0 <= t_n - X_n <= n.  A term's parts are
    T = floor(Q v/2^k), Q = floor(X_n 2^k/v6), v = v4 or v5 and
    2^k > |v4|, |v5|: with B_n >= |v|/v6,
      |t_n v/v6 - T| <= (t_n - X_n) B_n + |v|/2^k + 1 <= n B_n + 2,
@@ -396,9 +397,9 @@ _capmob_self_exact_term(acb_t g, capmob_self_exact_t E, slong n, const arb_t x2n
 /* about log2 |g_1| from the values at n = 1 (v, k = their bits), or
    log2 |g_2| where NUM_S(1) = 0 */
 static slong
-_scale(const capmob_self_exact_struct *E, const fmpz *v, slong k)
+_scale(const capmob_exact_struct *E, const fmpz *v, slong k)
 {
-    slong ly = (slong) fmpz_bits(E->ynum) - (slong) fmpz_bits(E->yden), bn, bd;
+    slong ly = (slong) fmpz_bits(E->znum) - (slong) fmpz_bits(E->zden), bn, bd;
     fmpz_t a, m;
     if (k > 0)
         return k - (slong) fmpz_bits(v + 6) + ly;
@@ -417,7 +418,7 @@ _scale(const capmob_self_exact_struct *E, const fmpz *v, slong k)
 }
 
 void
-_capmob_self_exact_sum_start(capmob_self_exact_t E, slong prec, slong guard)
+_capmob_exact_sum_start(capmob_exact_t E, slong prec, slong guard)
 {
     fmpz_zero(E->sre);
     fmpz_zero(E->sim);
@@ -429,7 +430,7 @@ _capmob_self_exact_sum_start(capmob_self_exact_t E, slong prec, slong guard)
 }
 
 int
-_capmob_self_exact_add(capmob_self_exact_t E, slong n)
+_capmob_exact_add(capmob_exact_t E, slong n)
 {
     fmpz *v = E->v;
     slong k;
@@ -442,7 +443,7 @@ _capmob_self_exact_add(capmob_self_exact_t E, slong n)
     k = FLINT_MAX(fmpz_bits(v + 4), fmpz_bits(v + 5));
     if (n == 1)
     {
-        /* 2^-P about 2^-want times the first term (|g_n| ~ y^n 2^{k - bits
+        /* 2^-P about 2^-want times the first term (|g_n| ~ z^n 2^{k - bits
            v6}; the second where the first is 0, as bending's is), never
            coarser than 2^-want: the scale only sets the cost, not the bound */
         slong lg = _scale(E, v, k);
@@ -450,15 +451,15 @@ _capmob_self_exact_add(capmob_self_exact_t E, slong n)
         fmpz_one(E->X);
         fmpz_mul_2exp(E->X, E->X, (ulong) E->P);
     }
-    if (fmpz_abs_fits_ui(E->ynum) && fmpz_abs_fits_ui(E->yden))
+    if (fmpz_abs_fits_ui(E->znum) && fmpz_abs_fits_ui(E->zden))
     {
-        fmpz_mul_ui(E->X, E->X, fmpz_get_ui(E->ynum));
-        fmpz_fdiv_q_ui(E->X, E->X, fmpz_get_ui(E->yden));   /* X_n (X >= 0) */
+        fmpz_mul_ui(E->X, E->X, fmpz_get_ui(E->znum));
+        fmpz_fdiv_q_ui(E->X, E->X, fmpz_get_ui(E->zden));   /* X_n (X >= 0) */
     }
     else
     {
-        fmpz_mul(E->X, E->X, E->ynum);
-        fmpz_fdiv_q(E->X, E->X, E->yden);
+        fmpz_mul(E->X, E->X, E->znum);
+        fmpz_fdiv_q(E->X, E->X, E->zden);
     }
     fmpz_mul_2exp(E->t, E->X, (ulong) k);
     fmpz_fdiv_q(E->q, E->t, v + 6);                  /* Q */
@@ -481,7 +482,7 @@ _capmob_self_exact_add(capmob_self_exact_t E, slong n)
 }
 
 void
-_capmob_self_exact_sum_get(acb_t s, const capmob_self_exact_struct *E, slong prec)
+_capmob_exact_sum_get(acb_t s, const capmob_exact_struct *E, slong prec)
 {
     mag_t e;
     mag_init(e);
