@@ -298,7 +298,7 @@ void capmob_free(void *ptr);
    closed form at the working precision (about 950 terms at 30 digits, 32,000
    at 1000); for ur and utheta when it needs fewer than
    CAPMOB_FRACTION_THRESHOLD terms at 30 digits (a fifth of that at
-   theta = 0, pi, five times that elsewhere, where the closed form integrates
+   theta = 0, pi, seven times that elsewhere, where the closed form integrates
    once per pole; growing like (bits/100)^0.7); else the closed form, and
    falls back to the direct sum if the closed form cannot be certified.
    Other quantities have closed forms anyway. */

@@ -164,13 +164,19 @@ _use_fraction(const capmob_point_t p, const capmob_tol_t tol, int quantity)
        costs the same at every alpha */
     if (_shear_extreme(p))
         return 1;
-    /* a U_r term (Lamb coefficients, one precision doubling) costs about five
-       self terms: at the poles the closed form pays off five times sooner;
-       elsewhere it integrates once per pole (20-300 ms), five times later */
+    /* at theta = 0, pi the closed form is geometric sums and pays off five
+       times sooner; elsewhere it integrates once per pole.  A U_r or U_theta
+       term from exact integers costs 1.5 us at 30 digits and 1.8 us at 100,
+       the closed form 8 and 30 ms at the median and 20 and 110 ms at the
+       worst near the plane (docs/report.md, "Choosing the method"): seven times
+       the threshold, about 8,100 terms at 30 digits and 17,000 at 100, where
+       the direct sum costs at most about the closed form's mean and never its
+       tail (five times had taken the closed form at a 16,500-term sum, 108 ms
+       against 33) */
     if (quantity == CAPMOB_SELF)
         return _self_fraction_cheaper(p, tol);
     return _direct_terms_guess(p, tol, j) > (_at_pole(p) ? _fraction_threshold(tol) / 5
-                                             : 5 * _fraction_threshold(tol));
+                                             : 7 * _fraction_threshold(tol));
 }
 
 static int
