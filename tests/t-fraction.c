@@ -718,6 +718,36 @@ main(void)
         fmpq_clear(beta);
     }
 
+    /* pole pairs at 1/2, -1/2, -3/2 within 1e-35 (bending only, betaB = 651,
+       b = 2.66e-10): isolated only at a doubled 1068 bits where the guard
+       asks 604, the rest at 604; the closed form at 124 bits must keep 110
+       of them, and overlap itself at 400 (the rest at 140 bits, the guard
+       dropped, keeps 18; at 256, a quarter of the guard, it still keeps
+       more than 110: the cluster guard is generous here) */
+    {
+        fmpq_t betaB;
+        acb_t hi;
+        fmpq_init(betaB); acb_init(hi);
+        set_model(p, 10, 1);
+        fmpq_set_str(p->b, "266/1000000000000", 10);
+        fmpq_set_str(p->h, "106134/100000000000000", 10);
+        fmpq_set_str(betaB, "651", 10);
+        p->has_beta = p->has_EB = p->has_betaB = 0;
+        capmob_point_set_betaB(p, betaB);
+        capmob_params_set_point(par, p, 124);
+        CHECKP(_capmob_series_fraction_sum_capped(z, &terms, CAPMOB_SELF, par, p, WORD_MAX, 124) == CAPMOB_OK, p,
+               "self, bending, pole pairs, 124 bits");
+        CHECKP(acb_rel_accuracy_bits(z) > 110, p, "self with pole pairs at 124 bits keeps %ld bits",
+               (long) acb_rel_accuracy_bits(z));
+        capmob_params_set_point(par, p, 400);
+        CHECKP(_capmob_series_fraction_sum_capped(hi, &terms, CAPMOB_SELF, par, p, WORD_MAX, 400) == CAPMOB_OK, p,
+               "self, bending, pole pairs, 400 bits");
+        CHECKP(acb_overlaps(z, hi) && acb_rel_accuracy_bits(hi) > 380, p,
+               "self with pole pairs: 124 and 400 bits disagree (or 400 keeps %ld bits)",
+               (long) acb_rel_accuracy_bits(hi));
+        fmpq_clear(betaB); acb_clear(hi);
+    }
+
     /* alpha = inf: the paper's hardSphere, far past the direct sum's reach */
     for (den = 10; den <= 10000000; den *= 10)
     {

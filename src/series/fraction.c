@@ -409,6 +409,7 @@ typedef struct
     mag_srcptr eps;
     slong Jmax;
     acb_ptr headw;              /* W_n, n < N0 */
+    const capmob_point_struct *pt;  /* the point, for cos(theta) to any precision (or NULL) */
 }
 kint_t;
 
@@ -1561,7 +1562,20 @@ _split_poles(acb_t s, int *done, kint_t *k, acb_srcptr r, acb_srcptr roots, cons
         const capmob_params_struct *par = *k->par;
         slong wp = prec + 8 + 64;
         W = _arb_vec_init(Nmax);
-        _capmob_legendre_init(&L, par->cos_theta);
+        if (k->pt != NULL && k->pt->has_theta)
+        {
+            /* cos(theta) to the recurrence's precision: its anchors then
+               come every ~180 steps, not every ~32 (a U_theta at h = 1e-5,
+               30 digits: the W_n to 3251 took 7.6 ms of its 24) */
+            arb_t sn, c;
+            int pole;
+            arb_init(sn); arb_init(c);
+            _capmob_point_sin_cos_theta(sn, c, &pole, k->pt, wp + CAPMOB_LEGENDRE_GUARD);
+            _capmob_legendre_init(&L, c);
+            arb_clear(sn); arb_clear(c);
+        }
+        else
+            _capmob_legendre_init(&L, par->cos_theta);
         for (i = 0; i < Nmax; i++)
         {
             if (i > 1)
@@ -1732,6 +1746,7 @@ _kint_init(kint_t *k, int quantity, const capmob_params_t par, slong N0, slong p
     k->quantity = quantity;
     k->N0 = N0;
     k->par = (const capmob_params_t *) par;
+    k->pt = NULL;
     acb_init(k->eth); acb_init(k->dir);
     k->headw = _acb_vec_init(N0);
     acb_set_arb_arb(k->eth, par->cos_theta, par->sin_theta);
@@ -1754,8 +1769,8 @@ _kint_clear(kint_t *k)
    F = Q + R/DEN, R/DEN = sum_k r_k/(n - rho_k) */
 static int
 _deformation_tail(acb_t s, const acb_poly_t Q, const acb_poly_t R, const acb_poly_t den,
-                  acb_srcptr roots, slong d, int quantity, const capmob_params_t par, slong N0, slong prec,
-                  slong prec_hi)
+                  acb_srcptr roots, slong d, int quantity, const capmob_params_t par,
+                  const capmob_point_struct *pt, slong N0, slong prec, slong prec_hi)
 {
     kint_t k;
     acb_poly_t dden;
@@ -1765,6 +1780,7 @@ _deformation_tail(acb_t s, const acb_poly_t Q, const acb_poly_t R, const acb_pol
     if (acb_poly_length(Q) > 2)
         return CAPMOB_DECLINED;           /* moments of order 2 and more: not written */
     _kint_init(&k, quantity, par, N0, prec);
+    k.pt = pt;
     acb_poly_init(dden); acb_init(t);
     for (j = 0; j < acb_poly_length(Q); j++)
     {
@@ -1896,7 +1912,16 @@ _fraction_isolate(acb_ptr *roots, slong *d, int *zero_tail, acb_poly_t num, acb_
             if (need > guard_max)
                 return CAPMOB_DECLINED;
             if (prec + need + 16 <= *wp || tries == 3)
+            {
+                /* isolated at a doubled precision beyond the need: the
+                   rest runs at what the guard asks (the roots and
+                   polynomials stay valid balls; bending-only self at
+                   b = 2.7e-10 isolated at 1068 bits where 604 suffice, and
+                   its poles took 19 ms there) */
+                if (tries > 0 && prec + need + 16 < *wp)
+                    *wp = prec + need + 16;
                 return CAPMOB_OK;
+            }
             *wp = prec + need + 16;
             continue;
         }
@@ -2380,7 +2405,7 @@ _capmob_series_fraction_sum_capped(acb_t res, slong *terms, int quantity, const 
     {
         acb_poly_divrem(Q, R, num, den, prec_hi);
         if (legendre)
-            status = _deformation_tail(s, Q, R, den, roots, d, quantity, par, N0, prec, prec_hi) == CAPMOB_OK
+            status = _deformation_tail(s, Q, R, den, roots, d, quantity, par, pt, N0, prec, prec_hi) == CAPMOB_OK
                 ? CAPMOB_OK : CAPMOB_DECLINED;
         else
             status = _fraction_geometric_tail(s, Q, R, den, roots, d, zr, one_minus_z, N0, prec);
