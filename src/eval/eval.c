@@ -210,6 +210,7 @@ typedef struct
     int quantity, j;            /* j: terms decay like x^{jn} */
     int series, fraction, fell_back;
     slong prec, start_prec, max_terms, max_prec;
+    slong loss;                 /* the closed form's last loss, prec - accuracy (-1: none yet) */
 }
 eval_state_t;
 
@@ -316,17 +317,38 @@ _next_prec(slong prec, const acb_t res, const capmob_tol_t tol, int status)
     return FLINT_MIN(next, 2 * prec);
 }
 
+/* whether the closed form's passes are predicted to stay short: its loss
+   (prec - accuracy) at this pass did not shrink from the last pass's, and a
+   doubling with that loss still misses the relative tolerance.  Records the
+   loss.  (From one pass alone it cannot be told: alphaB -> 0 lost 331 of
+   131 bits and kept 20 digits at 524, the loss shrinking as the poles
+   resolved.) */
+static int
+_fraction_stays_short(eval_state_t *E, const acb_t res, const capmob_tol_t tol)
+{
+    slong acc = res == NULL ? -WORD_MAX / 4 : FLINT_MAX(acb_rel_accuracy_bits(res), -WORD_MAX / 4);
+    slong loss = E->prec - acc, last = E->loss;
+    E->loss = loss;
+    if (last < 0 || loss < last - 16 || !(fmpq_sgn(tol->rel_tol) > 0))
+        return 0;
+    return (double) (2 * E->prec - loss) < -_capmob_fmpq_log2(tol->rel_tol);
+}
+
 static int
 _eval_next(eval_state_t *E, int *status, capmob_info_t info, const capmob_point_t p, const capmob_tol_t tol,
            const acb_t res)
 {
-    if (E->fraction && tol->method == CAPMOB_METHOD_AUTO && E->prec >= 4 * E->start_prec
+    if (E->fraction && tol->method == CAPMOB_METHOD_AUTO
+        && (_fraction_stays_short(E, res, tol) || E->prec >= 4 * E->start_prec)
         && _direct_terms_guess(p, tol, E->j) <= CAPMOB_FRACTION_CHEAP_DIRECT && !_shear_extreme(p))
     {
-        /* the closed form still short of the tolerance after two doublings
-           while the direct sum is cheap (alphaB -> 0 at h = 1/5 once went on
-           to 5824 bits and 5 s): take the direct sum from the starting
-           precision */
+        /* the closed form still short of the tolerance after two doublings,
+           or predicted to stay short (its loss not shrinking), while the direct
+           sum is cheap (alphaB -> 0 at h = 1/5 once went on to 5824 bits
+           and 5 s; bending-only self at b = 3.35e-3, betaB = 932, 100
+           digits lost 1,659 bits at 357 and at 714, and its pass at 1428
+           took most of 0.2 s against a 7 ms direct sum): take the direct
+           sum from the starting precision */
         E->fraction = 0;
         E->prec = E->start_prec;
         return 1;
@@ -395,6 +417,7 @@ capmob_eval(acb_t res, capmob_info_t info, int quantity, const capmob_point_t p,
     E.series = quantity == CAPMOB_SELF || quantity == CAPMOB_UR || quantity == CAPMOB_UTHETA;
     E.fraction = _use_fraction(p, tol, quantity);
     E.fell_back = 0;
+    E.loss = -1;
     E.prec = E.start_prec = _start_prec(tol) + (quantity == CAPMOB_UR || quantity == CAPMOB_UTHETA ? UR_GUARD : 0);
     E.max_terms = tol->max_terms > 0 ? tol->max_terms : DEFAULT_MAX_TERMS;
     E.max_prec = capmob_tol_max_prec(tol);

@@ -1925,7 +1925,12 @@ _fraction_isolate(acb_ptr *roots, slong *d, int *zero_tail, acb_poly_t num, acb_
             *wp = prec + need + 16;
             continue;
         }
-        if (tries == 3)
+        /* no isolation past what the cap allows: with a cap (a cheap
+           direct sum instead) a guard beyond it is declined anyway, so the
+           isolation is not run there (bending-only self at b = 3.35e-3,
+           betaB = 932, 100 digits: 2856 bits and 0.2 s spent before the
+           decline, against a 7 ms direct sum) */
+        if (tries == 3 || (guard_max < WORD_MAX / 4 && 2 * *wp > prec + guard_max + 16))
             return CAPMOB_DECLINED;
         *wp *= 2;
     }
