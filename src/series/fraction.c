@@ -1565,7 +1565,7 @@ _split_poles(acb_t s, int *done, kint_t *k, acb_srcptr r, acb_srcptr roots, cons
         if (k->pt != NULL && k->pt->has_theta)
         {
             /* cos(theta) to the recurrence's precision: its anchors then
-               come every ~180 steps, not every ~32 (a U_theta at h = 1e-5,
+               come every ~80 steps or more, not every ~32 (a U_theta at h = 1e-5,
                30 digits: the W_n to 3251 took 7.6 ms of its 24) */
             arb_t sn, c;
             int pole;

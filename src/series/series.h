@@ -192,7 +192,7 @@ int _capmob_series_far_pole_sum_K(acb_t res, const acb_t rho, const arb_t z, con
    t-derivatives, from (P_0, P_1) by _capmob_legendre_next(L, n, prec)
    (to (P_n, P_{n+1})), re-anchored with Arb's Legendre functions when the
    radius has used up the guard. */
-#define CAPMOB_LEGENDRE_GUARD 256  /* the recurrence's bits above the working precision */
+#define CAPMOB_LEGENDRE_GUARD 128  /* the recurrence's bits above the working precision */
 typedef struct
 {
     arb_t t;                    /* cos(theta) */

@@ -23,9 +23,11 @@
    came with t (a cos(theta) at the working precision) has grown as much as
    the former fixed 32 steps let it.  An anchor costs some 200 steps at
    n ~ 5000 (45 us at 461 bits against 0.22 us a step): with t to the guard's
-   precision there are about 180 steps between anchors at lambda = 1 +
+   precision there are about 80 steps between anchors at lambda = 1 +
    sqrt 2, more elsewhere (the former 64 bits and 32 steps spent three
-   quarters of a 100-digit U_theta sum on the anchors).  The radius never
+   quarters of a 100-digit U_theta sum on the anchors; a guard of 192 or
+   256 bits was 10 % faster there but made self's later evaluations in the
+   same process 10-15 % slower, docs/deformation.md).  The radius never
    affects soundness, only how much of the guard is left. */
 #define LEGENDRE_MIN_RUN 8       /* an anchor wider than the threshold: not every step */
 
