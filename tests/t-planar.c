@@ -5,6 +5,76 @@
      (shear at beta = 1, bending at betaB = 1, both at EB = 1): the scaled
      difference |self - planar| h/b decreases with b. */
 #include "testlib.h"
+#include "planar/planar.h"
+
+/* e^w E_s(w) on a ball (_capmob_planar_eexpint, a midpoint value and a
+   mean-value bound) at the planar arguments -i betaB and betaB e^{i pi/6},
+   e^{5 i pi/6} (betaB = 17.8, 42.2, 316) and i beta for E_4: the ball w of
+   radius 2^-40 must contain f at its centre and at four points of its rim
+   (each at 300 bits), and keep prec - 16 bits at 200 bits for w exact */
+static void
+_check_eexpint(void)
+{
+    static const double bb[] = { 17.7828, 42.1697, 316.228 };
+    size_t i;
+    int a, k, s;
+    acb_t w, c, f, g, u;
+    arb_t t;
+    acb_init(w); acb_init(c); acb_init(f); acb_init(g); acb_init(u); arb_init(t);
+    for (i = 0; i < sizeof(bb) / sizeof(bb[0]); i++)
+        for (a = 0; a < 4; a++)
+        {
+            /* a = 0: -i bB, 1: bB e^{i pi/6}, 2: bB e^{5 i pi/6}, 3: i bB (E_4) */
+            s = a == 3 ? 4 : 1;
+            arb_set_d(t, bb[i]);
+            acb_zero(c);
+            if (a == 0)
+                arb_neg(acb_imagref(c), t);
+            else if (a == 3)
+                arb_set(acb_imagref(c), t);
+            else
+            {
+                arb_t ang;
+                arb_init(ang);
+                arb_const_pi(ang, 128);
+                arb_mul_ui(ang, ang, a == 1 ? 1 : 5, 128);
+                arb_div_ui(ang, ang, 6, 128);
+                acb_set_arb(u, ang);
+                acb_mul_onei(u, u);
+                acb_exp(u, u, 128);
+                acb_mul_arb(c, u, t, 128);
+                acb_get_mid(c, c);
+                arb_clear(ang);
+            }
+            acb_set(w, c);
+            _capmob_planar_eexpint(f, s, w, 200);
+            CHECK(acb_rel_accuracy_bits(f) >= 184, "e^w E_%d(w) at an exact w keeps %ld of 200 bits", s,
+                  (long) acb_rel_accuracy_bits(f));
+            mag_set_ui_2exp_si(arb_radref(acb_realref(w)), 1, -40);
+            mag_set_ui_2exp_si(arb_radref(acb_imagref(w)), 1, -40);
+            _capmob_planar_eexpint(f, s, w, 128);
+            for (k = 0; k < 5; k++)
+            {
+                acb_set(u, c);
+                if (k > 0)
+                {
+                    arb_t e;
+                    arb_init(e);
+                    arb_set_ui(e, 1);
+                    arb_mul_2exp_si(e, e, -40);
+                    if (k % 2)
+                        arb_neg(e, e);
+                    arb_add(k <= 2 ? acb_realref(u) : acb_imagref(u), k <= 2 ? acb_realref(u) : acb_imagref(u), e,
+                            300);
+                    arb_clear(e);
+                }
+                _capmob_planar_eexpint(g, s, u, 300);
+                CHECK(acb_contains(f, g), "e^w E_%d(w) on a ball misses its point %d (betaB %g, argument %d)", s, k,
+                      bb[i], a);
+            }
+        }
+    acb_clear(w); acb_clear(c); acb_clear(f); acb_clear(g); acb_clear(u); arb_clear(t);
+}
 
 static double
 dist(const acb_t z, double re, double im)
@@ -22,6 +92,7 @@ main(void)
     int k, model;
 
     capmob_point_init(p); acb_init(z); acb_init(w); fmpq_init(beta); fmpq_init(q);
+    _check_eexpint();
     fmpq_set_si(p->b, 1, 10);
     fmpq_set_si(p->h, 1, 5);
 

@@ -13,9 +13,9 @@
 
 #include "planar/planar.h"
 
-/* e^w E_s(w) */
+/* f(w) = e^w E_s(w) on the ball w directly (Arb's enclosure) */
 static void
-_eexpint(acb_t r, slong s, const acb_t w, slong prec)
+_eexpint_ball(acb_t r, slong s, const acb_t w, slong prec)
 {
     acb_t ss, e;
     acb_init(ss); acb_init(e);
@@ -26,13 +26,61 @@ _eexpint(acb_t r, slong s, const acb_t w, slong prec)
     acb_clear(ss); acb_clear(e);
 }
 
+/* f(w) = e^w E_s(w), s >= 1, for a ball w off the branch cut
+   (docs/pair-and-planar.md, "E_s on a ball"): f at the exact midpoint m,
+   retried at the precision it was missing until it keeps prec - 8 bits,
+   plus the mean-value bound |w - m| sup |f'| over the ball, with
+   f' = f - e^w E_{s-1}(w) (E_0(w) = e^{-w}/w) enclosed on the whole ball by
+   Arb from 64 bits up.  On the ball itself Arb 2.23 kept 37 to 79 of 91 bits at
+   betaB = 17.8 (the series it sums cancels, and w's radius grows with it). */
+void
+_capmob_planar_eexpint(acb_t r, slong s, const acb_t w, slong prec)
+{
+    acb_t m, d, t;
+    mag_t e, rad;
+    slong wp = prec, tries;
+    acb_init(m); acb_init(d); acb_init(t);
+    mag_init(e); mag_init(rad);
+    acb_get_mid(m, w);
+    _eexpint_ball(r, s, m, wp);
+    for (tries = 0; tries < 3 && acb_rel_accuracy_bits(r) < prec - 8; tries++)
+    {
+        wp += prec - FLINT_MAX(0, acb_rel_accuracy_bits(r)) + 16;
+        _eexpint_ball(r, s, m, wp);
+    }
+    acb_set_round(r, r, prec);
+    mag_hypot(rad, arb_radref(acb_realref(w)), arb_radref(acb_imagref(w)));
+    if (!mag_is_zero(rad))
+    {
+        /* f' on the ball, from 64 bits up until it holds a few bits (at
+           betaB = 42 Arb's E_1 on the ball keeps none at 64) */
+        slong dp;
+        for (dp = 64; ; dp *= 2)
+        {
+            _eexpint_ball(d, s, w, dp);
+            if (s == 1)
+                acb_inv(t, w, dp);
+            else
+                _eexpint_ball(t, s - 1, w, dp);
+            acb_sub(d, d, t, dp);
+            if (acb_rel_accuracy_bits(d) >= 4 || dp >= 4 * prec)
+                break;
+        }
+        acb_get_mag(e, d);
+        mag_mul(e, e, rad);
+        acb_add_error_mag(r, e);
+    }
+    acb_clear(m); acb_clear(d); acb_clear(t);
+    mag_clear(e); mag_clear(rad);
+}
+
 void
 _capmob_planar_shear(acb_t res, const arb_t b_over_h, const arb_t beta, slong prec)
 {
     acb_t w;
     acb_init(w);
     arb_set(acb_imagref(w), beta);            /* w = i beta */
-    _eexpint(res, 4, w, prec);
+    _capmob_planar_eexpint(res, 4, w, prec);
     acb_mul_arb(res, res, b_over_h, prec);
     acb_mul_si(res, res, -9, prec);
     acb_mul_2exp_si(res, res, -4);
@@ -58,15 +106,15 @@ _capmob_planar_bending(acb_t res, const arb_t b_over_h, const arb_t bB, slong pr
     acb_conj(w, z);
     acb_mul_onei(w, w);
     acb_neg(w, w);                            /* -i conj(zB) */
-    _eexpint(f1, 1, w, prec);
+    _capmob_planar_eexpint(f1, 1, w, prec);
     acb_mul_onei(w, z);
     acb_neg(w, w);                            /* -i zB */
-    _eexpint(f2, 1, w, prec);
+    _capmob_planar_eexpint(f2, 1, w, prec);
     acb_add(phip, f1, f2, prec);
     acb_sub(phim, f1, f2, prec);
     acb_zero(w);
     arb_neg(acb_imagref(w), bB);              /* -i bB */
-    _eexpint(fm, 1, w, prec);
+    _capmob_planar_eexpint(fm, 1, w, prec);
 
     /* (bB^2/12 + i bB/6 + 1/6) phi_+ */
     acb_zero(c);
@@ -180,6 +228,11 @@ _planar_frequencies(int *shear, arb_t beta, int *bend, arb_t bB, const capmob_po
     fmpq_clear(q); arb_clear(t); arb_clear(w);
 }
 
+/* the closed form's cancellation (terms of size betaB^2 against a sum of
+   1e-4 at betaB = 17.8: some 22 bits) is paid in guard bits: a few E_1 at
+   64 more bits cost little (about 1 ms a point) */
+#define PLANAR_GUARD 64
+
 int
 _capmob_planar_pass(acb_t res, const capmob_point_t p, slong prec)
 {
@@ -189,6 +242,7 @@ _capmob_planar_pass(acb_t res, const capmob_point_t p, slong prec)
     int shear, bend;
 
     arb_init(bh); arb_init(beta); arb_init(bB); acb_init(part); fmpq_init(q);
+    prec += PLANAR_GUARD;
     fmpq_div(q, p->b, p->h);
     arb_set_fmpq(bh, q, prec);
     _planar_frequencies(&shear, beta, &bend, bB, p, prec);
