@@ -299,7 +299,8 @@ void capmob_free(void *ptr);
    at 1000); for ur and utheta when it needs fewer than
    CAPMOB_FRACTION_THRESHOLD terms at 30 digits (a fifth of that at
    theta = 0, pi, seven times that elsewhere, where the closed form integrates
-   once per pole; growing like (bits/100)^0.7); else the closed form, and
+   once per pole; growing like (bits/100)^0.7, and off the poles past 100
+   digits by (bits/357)^0.7 more); else the closed form, and
    falls back to the direct sum if the closed form cannot be certified.
    Other quantities have closed forms anyway. */
 enum { CAPMOB_METHOD_AUTO = 0, CAPMOB_METHOD_DIRECT = 1, CAPMOB_METHOD_FRACTION = 2,

@@ -111,6 +111,25 @@ _fraction_threshold(const capmob_tol_t tol)
     return CAPMOB_FRACTION_THRESHOLD * (bits > 100 ? pow(bits / 100, 0.7) : 1.0);
 }
 
+/* Past 100 digits (357 bits) the closed form of U_r and U_theta off the
+   poles grows faster with the precision than (bits/100)^0.7 says, and its
+   cost turns irregular, while their exact direct terms grow slowly (about
+   1.5, 1.9, 3.7 and 15 us at 164, 397, 1061 and 3386 bits): measured on
+   2026-12-24 (docs/report.md, "Choosing the method"), the direct sum was
+   the cheaper at every point tried at 300 and 1000 digits, at
+   h = 0.05 .. 0.01 (300 digits, h = 0.01, 71,669 terms: 0.20 s against
+   0.66 s; 1000 digits, h = 0.02, 117,455 terms: 1.4 s against 6.4 s, and
+   more than 100 s with bending, where auto then spent 14 s before falling
+   back).  So beyond 357 bits the threshold grows by (bits/357)^0.7 more,
+   (bits/357)^1.4 in all: about 74,000 terms at 300 digits and 390,000 at
+   1000, where the direct sum costs at most about 0.3 s and 6 s. */
+static double
+_deformation_high_factor(const capmob_tol_t tol)
+{
+    double bits = (double) _start_prec(tol);
+    return bits > 357 ? pow(bits / 357, 0.7) : 1.0;
+}
+
 /* The predicted costs of self at p bits, in microseconds of the
    development machine (only their ratio matters): one exact direct term,
    and the closed form.  Fitted to warm medians (docs/report.md, "Choosing
@@ -175,8 +194,9 @@ _use_fraction(const capmob_point_t p, const capmob_tol_t tol, int quantity)
        against 33) */
     if (quantity == CAPMOB_SELF)
         return _self_fraction_cheaper(p, tol);
-    return _direct_terms_guess(p, tol, j) > (_at_pole(p) ? _fraction_threshold(tol) / 5
-                                             : 7 * _fraction_threshold(tol));
+    if (_at_pole(p))
+        return _direct_terms_guess(p, tol, j) > _fraction_threshold(tol) / 5;
+    return _direct_terms_guess(p, tol, j) > 7 * _fraction_threshold(tol) * _deformation_high_factor(tol);
 }
 
 static int
