@@ -824,6 +824,23 @@ main(void)
            "auto and the direct sum disagree");
     p->has_theta = 0;
 
+    /* U_r past 100 digits (docs/report.md, "Choosing the method"): at 300
+       digits, h = 1/100, theta = 1, beta = EB = 1 (71,669 direct terms,
+       0.2 s against the closed form's 0.66 s) auto takes the direct sum,
+       which the threshold of (bits/100)^0.7 alone (35,600 terms) had not;
+       it overlaps the closed form at 100 digits */
+    set_model(p, 200, 2);
+    fmpq_set_si(p->h, 1, 100);
+    p->has_theta = 1;
+    p->theta_pi = 0;
+    fmpq_one(p->theta);
+    CHECKP(eval_method_q(z, info, CAPMOB_UR, p, CAPMOB_METHOD_AUTO, 300) == CAPMOB_OK, p, "ur, 300 digits");
+    CHECKP(info->method == CAPMOB_METHOD_DIRECT, p, "auto took the dearer closed form for ur at 300 digits");
+    CHECKP(eval_method_q(w, info, CAPMOB_UR, p, CAPMOB_METHOD_FRACTION, 100) == CAPMOB_OK && acb_overlaps(z, w), p,
+           "ur at 300 digits (auto) and the closed form at 100 disagree");
+    p->has_theta = 0;
+    fmpq_zero(p->theta);
+
     /* auto by predicted cost (docs/fraction-sum.md, "Where the method
        applies"): at 1000 digits, b = 1/30 (17,990 direct terms, 80 ms
        against the closed form's 0.3 s) takes the direct sum, which the fixed
