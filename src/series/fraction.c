@@ -1018,6 +1018,26 @@ _far_series_J_at(int *index, const far_series_t *F, const acb_t rho, slong prec)
                          arf_get_d(arb_midref(acb_imagref(rho)), ARF_RND_NEAR), prec);
 }
 
+/* e = c e^{a u} mod u^len: the coefficients c a^j/j! */
+static void
+_exp_lin_series(arb_poly_t e, const arb_t c, slong a, slong len, slong prec)
+{
+    arb_t t;
+    slong j;
+    arb_init(t);
+    arb_poly_fit_length(e, len);
+    arb_set(t, c);
+    for (j = 0; j < len; j++)
+    {
+        arb_set(e->coeffs + j, t);
+        arb_mul_si(t, t, a, prec);
+        arb_div_ui(t, t, j + 1, prec);
+    }
+    _arb_poly_set_length(e, len);
+    _arb_poly_normalise(e);
+    arb_clear(t);
+}
+
 /* f_j, j < len: the Taylor coefficients of f(u) = K(x e^{-u}) at u = 0, from
    w = x e^{-u}, G = (1 - e^{i theta} w)^{-1/2} (1 - e^{-i theta} w)^{-1/2}
    (principal branches: both constant terms have positive real part), U_theta
@@ -1028,20 +1048,15 @@ _far_series_coeffs(far_series_t *F, const void *ctx, slong len, slong prec)
     const kint_t *k = ctx;
     const capmob_params_struct *par = *k->par;
     acb_poly_t w, a, b, g;
+    arb_poly_t ew;
     acb_t c, e;
     arb_t t;
     slong j, n;
     acb_poly_init(w); acb_poly_init(a); acb_poly_init(b); acb_poly_init(g);
+    arb_poly_init(ew);
     acb_init(c); acb_init(e); arb_init(t);
-    acb_poly_fit_length(w, len);
-    arb_set(t, par->x);
-    for (j = 0; j < len; j++)
-    {
-        acb_set_arb(w->coeffs + j, t);        /* x (-1)^j/j! */
-        arb_div_si(t, t, -(j + 1), prec);
-    }
-    _acb_poly_set_length(w, len);
-    _acb_poly_normalise(w);
+    _exp_lin_series(ew, par->x, -1, len, prec);    /* x e^{-u}: x (-1)^j/j! */
+    acb_poly_set_arb_poly(w, ew);
     acb_poly_scalar_mul(a, w, k->eth, prec);
     acb_poly_neg(a, a);
     acb_poly_add_si(a, a, 1, prec);
@@ -1077,6 +1092,7 @@ _far_series_coeffs(far_series_t *F, const void *ctx, slong len, slong prec)
         arb_mul(t, t, par->x, prec);
     }
     acb_poly_clear(w); acb_poly_clear(a); acb_poly_clear(b); acb_poly_clear(g);
+    arb_poly_clear(ew);
     acb_clear(c); acb_clear(e); arb_clear(t);
 }
 
@@ -1090,28 +1106,12 @@ _geom_series_coeffs(far_series_t *F, const void *ctx, slong len, slong prec)
     arb_t t;
     slong j;
     arb_poly_init(e); arb_poly_init(d); arb_init(t);
-    arb_poly_fit_length(e, len);
-    arb_one(t);
-    for (j = 0; j < len; j++)
-    {
-        arb_set(e->coeffs + j, t);            /* (-1)^j/j! */
-        arb_div_si(t, t, -(j + 1), prec);
-    }
-    _arb_poly_set_length(e, len);
-    _arb_poly_normalise(e);
-    arb_poly_scalar_mul(d, e, g->z, prec);
+    _exp_lin_series(d, g->z, -1, len, prec);       /* z e^{-u} */
     arb_poly_neg(d, d);
     arb_poly_add_si(d, d, 1, prec);
     arb_poly_inv_series(d, d, len, prec);
     arb_one(t);
-    for (j = 0; j < len; j++)
-    {
-        arb_set(e->coeffs + j, t);            /* (-N0)^j/j! */
-        arb_mul_si(t, t, -g->N0, prec);
-        arb_div_ui(t, t, j + 1, prec);
-    }
-    _arb_poly_set_length(e, len);
-    _arb_poly_normalise(e);
+    _exp_lin_series(e, t, -g->N0, len, prec);      /* e^{-N0 u} */
     arb_poly_mullow(d, d, e, len, prec);
     arb_pow_ui(t, g->z, g->N0, prec);
     arb_poly_scalar_mul(d, d, t, prec);
@@ -1562,20 +1562,11 @@ _split_poles(acb_t s, int *done, kint_t *k, acb_srcptr r, acb_srcptr roots, cons
         const capmob_params_struct *par = *k->par;
         slong wp = prec + 8 + 64;
         W = _arb_vec_init(Nmax);
-        if (k->pt != NULL && k->pt->has_theta)
-        {
-            /* cos(theta) to the recurrence's precision: its anchors then
-               come every ~80 steps or more, not every ~32 (a U_theta at h = 1e-5,
-               30 digits: the W_n to 3251 took 7.6 ms of its 24) */
-            arb_t sn, c;
-            int pole;
-            arb_init(sn); arb_init(c);
-            _capmob_point_sin_cos_theta(sn, c, &pole, k->pt, wp + CAPMOB_LEGENDRE_GUARD);
-            _capmob_legendre_init(&L, c);
-            arb_clear(sn); arb_clear(c);
-        }
-        else
-            _capmob_legendre_init(&L, par->cos_theta);
+        /* cos(theta) from the point to the recurrence's precision: its
+           anchors then come every ~80 steps or more, not every ~32 (a
+           U_theta at h = 1e-5, 30 digits: the W_n to 3251 took 7.6 ms of
+           its 24) */
+        _capmob_legendre_init_point(&L, par->cos_theta, k->pt, wp);
         for (i = 0; i < Nmax; i++)
         {
             if (i > 1)
@@ -1925,12 +1916,7 @@ _fraction_isolate(acb_ptr *roots, slong *d, int *zero_tail, acb_poly_t num, acb_
             *wp = prec + need + 16;
             continue;
         }
-        /* no isolation past what the cap allows: with a cap (a cheap
-           direct sum instead) a guard beyond it is declined anyway, so the
-           isolation is not run there (bending-only self at b = 3.35e-3,
-           betaB = 932, 100 digits: 2856 bits and 0.2 s spent before the
-           decline, against a 7 ms direct sum) */
-        if (tries == 3 || (guard_max < WORD_MAX / 4 && 2 * *wp > prec + guard_max + 16))
+        if (tries == 3)
             return CAPMOB_DECLINED;
         *wp *= 2;
     }

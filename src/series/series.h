@@ -205,6 +205,9 @@ capmob_legendre_t;
 void _capmob_legendre_init(capmob_legendre_t *L, const arb_t t);
 void _capmob_legendre_clear(capmob_legendre_t *L);
 void _capmob_legendre_next(capmob_legendre_t *L, slong n, slong prec);
+/* the same at the point p: cos(theta) from p's exact theta to prec + the
+   guard when p gives theta, else t (the caller's cos(theta) ball) */
+void _capmob_legendre_init_point(capmob_legendre_t *L, const arb_t t, const capmob_point_struct *p, slong prec);
 
 /* T(rho) = sum_{n >= N0} x^n W_n/(n - rho), W_n = P_n(cos theta) (CAPMOB_UR)
    or dP_n/dtheta (CAPMOB_UTHETA), by its expansion in 1/rho with a proved

@@ -314,15 +314,15 @@ _deformation_terms(acb_t gr, acb_t gt, slong n, const capmob_params_t par, const
 
 /* L for the terms at p: cos(theta) to the recurrence's precision where the
    point gives theta (the anchors' radii then leave the guard to the
-   recurrence), else par's */
-static void
-_legendre_init_point(capmob_legendre_t *L, const capmob_params_t par, const capmob_point_struct *p, slong prec)
+   recurrence), else t */
+void
+_capmob_legendre_init_point(capmob_legendre_t *L, const arb_t t, const capmob_point_struct *p, slong prec)
 {
     arb_t s, c;
     int pole;
-    if (!p->has_theta)
+    if (p == NULL || !p->has_theta)
     {
-        _capmob_legendre_init(L, par->cos_theta);
+        _capmob_legendre_init(L, t);
         return;
     }
     arb_init(s); arb_init(c);
@@ -345,7 +345,7 @@ _capmob_series_pass_multi(acb_ptr res, slong *terms, mag_ptr tail_used, const in
     mag_t bound, thr;
     slong n = 0, N, more;
     int status = CAPMOB_OK, k, done_all, both = (nq == 2), j;
-    int exact_zero[2];
+    int exact_zero[2], exact_def;
     capmob_exact_t E;                       /* self: the terms from exact integers */
     capmob_exact_t D[2];                    /* U_r, U_theta: x^n F(n) from exact integers */
 
@@ -354,7 +354,7 @@ _capmob_series_pass_multi(acb_ptr res, slong *terms, mag_ptr tail_used, const in
         return CAPMOB_ERR_INPUT;
     j = capmob_quantity_desc(quantity[0])->table->j;
     acb_init(z); arb_init(xn); mag_init(bound); mag_init(thr);
-    _legendre_init_point(&L, par, p, prec);
+    _capmob_legendre_init_point(&L, par->cos_theta, p, prec);
     _capmob_exact_init(E, &capmob_table_self, nq == 1 && quantity[0] == CAPMOB_SELF ? p : NULL);
     for (k = 0; k < nq; k++)
     {
@@ -364,6 +364,7 @@ _capmob_series_pass_multi(acb_ptr res, slong *terms, mag_ptr tail_used, const in
         /* U_theta at a pole: every dP_n/dtheta is an exact 0 */
         exact_zero[k] = quantity[k] == CAPMOB_UTHETA && par->theta_pole;
     }
+    exact_def = quantity[0] != CAPMOB_SELF && D[0]->ok && (!both || D[1]->ok);
     arb_one(xn);
     /* self's exact terms are summed in fixed point: 2^-P below 2^-prec of
        the first term by 16 bits and twice the bits of the most terms (the
@@ -385,7 +386,7 @@ _capmob_series_pass_multi(acb_ptr res, slong *terms, mag_ptr tail_used, const in
                 continue;
             }
             arb_mul(xn, xn, par->x, prec);           /* x^n */
-            if (quantity[0] != CAPMOB_SELF && D[0]->ok && (!both || D[1]->ok))
+            if (exact_def)
             {
                 if (n >= 2)
                     _capmob_legendre_next(&L, n - 1, prec);
